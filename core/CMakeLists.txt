@@ -1,0 +1,27 @@
+# The core library: plants, policies, rewards, filters, samplers, experiments.
+# No Qt here (STYLE.md): Eigen, Boost and nlohmann-json only.
+file(GLOB_RECURSE BPS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
+# The presets in resources/presets/ are compiled into the library as strings.
+file(GLOB BPS_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
+set(BPS_PRESET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/preset_data.cpp)
+# The file list crosses the command line with '|' between names (a ';' would split it).
+string(REPLACE ";" "|" BPS_PRESET_LIST "${BPS_PRESET_FILES}")
+add_custom_command(
+  OUTPUT ${BPS_PRESET_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BPS_PRESET_SOURCE} -DINPUTS=${BPS_PRESET_LIST}
+          -P ${PROJECT_SOURCE_DIR}/core/experiment/embed_presets.cmake
+  DEPENDS ${BPS_PRESET_FILES} ${PROJECT_SOURCE_DIR}/core/experiment/embed_presets.cmake
+  COMMENT "Embedding experiment presets"
+  VERBATIM)
+
+# Hot loops over particles and lanes: -O3 vectorises them (measured with `bps bench`).
+set_source_files_properties(
+  plants/cart_pole.cpp filters/particle_filter.cpp filters/resampling.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
+
+add_library(bps_core STATIC ${BPS_CORE_SOURCES} ${BPS_PRESET_SOURCE})
+target_include_directories(bps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bps_core
+  PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE nlohmann_json::nlohmann_json bps_warnings)

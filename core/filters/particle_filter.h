@@ -1,0 +1,68 @@
+#pragma once
+/// The bootstrap particle filter of thesis Alg. 7: an unbiased, non-negative estimate J_hat of
+/// J(theta) = E[exp(kappa R)], returned as log J_hat (log domain throughout, SPEC.md 6 item 5).
+///
+/// N particles over x_t = (s_t, a_t) move by the rollout model; particle i at step t carries the
+/// potential G_t^i = exp(kappa gamma^(t-1) r_t^i). With resampling at every step before t = n,
+/// log J_hat = sum_t log mean_i G_t^i. With ESS-triggered resampling the weights accumulate
+/// between resamplings and the increment is log( sum_i w_{t-1}^i G_t^i / sum_i w_{t-1}^i ), the
+/// ratio of successive weight means, which keeps the estimate unbiased. N = 1 is one rollout
+/// (Alg. 11): log J_hat = kappa R.
+///
+/// A failed particle (SPEC.md 2) earns the failure reward, then stays frozen: with a terminating
+/// reward it carries potential 1 afterwards (it is resampled away by its tiny weight unless all
+/// particles failed), otherwise the failure reward every step.
+
+#include <string>
+#include <vector>
+
+#include "filters/resampling.h"
+#include "rollout/episode.h"
+
+namespace bps {
+
+struct ParticleFilterOptions {
+  int particles = 100;  ///< N >= 1
+  Resampling resampling = Resampling::kMultinomial;
+  /// Resample when ESS < threshold * N; 1 (the default, Alg. 7) resamples at every step.
+  /// In (0, 1].
+  double ess_threshold = 1.0;
+
+  /// False, with `error` naming the field and the allowed range, when an option is invalid.
+  bool IsValid(std::string* error) const;
+};
+
+/// Owns its workspace, so one filter object must not be used by two threads at once; the
+/// model it points to may be shared.
+class ParticleFilter {
+ public:
+  ParticleFilter(const EpisodeModel& model, const ParticleFilterOptions& options);
+
+  /// log J_hat(theta), finite unless every particle's return is -inf (a reward of -1e8 is
+  /// finite). Draws everything from `rng`.
+  double EstimateLogJ(const double* theta, Rng& rng);
+
+  /// How many resampling steps the last estimate used (for tests and diagnostics).
+  int last_resample_count() const { return last_resample_count_; }
+
+  const ParticleFilterOptions& options() const { return options_; }
+
+ private:
+  double EstimateWithParticles(const double* theta, Rng& rng);
+  // values[k * N + m] = values[k * N + ancestors_[m]] for each of `components` rows.
+  void GatherByAncestors(std::vector<double>& values, int components);
+
+  EpisodeModel model_;
+  ParticleFilterOptions options_;
+  int last_resample_count_ = 0;
+  // Workspace, structure-of-arrays (component k of particle i at [k * N + i]).
+  std::vector<double> states_, next_states_, actions_, one_state_, one_action_;
+  std::vector<double> log_weights_, normalised_weights_, scratch_;
+  std::vector<char> frozen_, frozen_scratch_;
+  std::vector<int> ancestors_;
+};
+
+/// log(mean(exp(values))) without overflow; -inf if every value is -inf.
+double LogMeanExp(const std::vector<double>& values);
+
+}  // namespace bps

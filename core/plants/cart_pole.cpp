@@ -1,0 +1,194 @@
+#include "plants/cart_pole.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "math/vector_sincos.h"
+
+namespace bps {
+
+namespace {
+
+// The equations of motion of the header comment, for the scalar path.
+inline CartPole::State CartPoleDerivative(const CartPoleCoefficients& c,
+                                          const CartPole::State& s, double a) {
+  const double sin_phi = std::sin(s[CartPole::kPhi]);
+  const double cos_phi = std::cos(s[CartPole::kPhi]);
+  const double phi_dot_sq = s[CartPole::kPhiDot] * s[CartPole::kPhiDot];
+  const double force = a - c.b * s[CartPole::kPDot];
+  // 1 / D with D = 4 (M + m) - 3 m cos^2(phi) >= 4 M + m > 0: never singular.
+  const double inverse_d = 1.0 / (c.four_total_mass - c.three_m * cos_phi * cos_phi);
+  const double phi_dd = (-c.three_m_l * phi_dot_sq * sin_phi * cos_phi +
+                         c.six_total_mass_g * sin_phi - 6.0 * force * cos_phi) *
+                        inverse_d * c.inverse_l;
+  const double p_dd =
+      (c.two_m_l * phi_dot_sq * sin_phi - c.three_m_g * sin_phi * cos_phi + 4.0 * force) *
+      inverse_d;
+  return {s[CartPole::kPhiDot], phi_dd, s[CartPole::kPDot], p_dd};
+}
+
+// Particles advanced together by StepBatch, structure-of-arrays so that every loop over the
+// lanes vectorises (8 = two AVX2 registers of doubles).
+constexpr int kLanes = 8;
+
+struct LaneState {
+  double phi[kLanes], phi_dot[kLanes], p[kLanes], p_dot[kLanes];
+};
+
+// The derivative of every lane: the equations of CartPoleDerivative, with VectorSinCos.
+inline void DerivativeLanes(const CartPoleCoefficients& c, const double* force,
+                            const LaneState& y, LaneState& dy) {
+  for (int i = 0; i < kLanes; ++i) {
+    double sin_phi, cos_phi;
+    VectorSinCos(y.phi[i], sin_phi, cos_phi);
+    const double phi_dot_sq = y.phi_dot[i] * y.phi_dot[i];
+    const double f = force[i] - c.b * y.p_dot[i];
+    const double inverse_d = 1.0 / (c.four_total_mass - c.three_m * cos_phi * cos_phi);
+    dy.phi[i] = y.phi_dot[i];
+    dy.phi_dot[i] = (-c.three_m_l * phi_dot_sq * sin_phi * cos_phi +
+                     c.six_total_mass_g * sin_phi - 6.0 * f * cos_phi) *
+                    inverse_d * c.inverse_l;
+    dy.p[i] = y.p_dot[i];
+    dy.p_dot[i] = (c.two_m_l * phi_dot_sq * sin_phi - c.three_m_g * sin_phi * cos_phi +
+                   4.0 * f) *
+                  inverse_d;
+  }
+}
+
+// y = x + scale * k, lane by lane and component by component.
+inline void AddScaled(const LaneState& x, double scale, const LaneState& k, LaneState& y) {
+  for (int i = 0; i < kLanes; ++i) {
+    y.phi[i] = x.phi[i] + scale * k.phi[i];
+    y.phi_dot[i] = x.phi_dot[i] + scale * k.phi_dot[i];
+    y.p[i] = x.p[i] + scale * k.p[i];
+    y.p_dot[i] = x.p_dot[i] + scale * k.p_dot[i];
+  }
+}
+
+// One RK4 step of every lane, in place. Compiled twice, for AVX2 and for the baseline, and
+// chosen at load time by the CPU (GCC's target_clones), so the binary runs everywhere.
+__attribute__((target_clones("avx2", "default")))
+void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, LaneState& x) {
+  LaneState k1, k2, k3, k4, y;
+  DerivativeLanes(c, force, x, k1);
+  AddScaled(x, 0.5 * h, k1, y);
+  DerivativeLanes(c, force, y, k2);
+  AddScaled(x, 0.5 * h, k2, y);
+  DerivativeLanes(c, force, y, k3);
+  AddScaled(x, h, k3, y);
+  DerivativeLanes(c, force, y, k4);
+  const double sixth = h / 6.0;
+  for (int i = 0; i < kLanes; ++i) {
+    x.phi[i] += sixth * (k1.phi[i] + 2.0 * (k2.phi[i] + k3.phi[i]) + k4.phi[i]);
+    x.phi_dot[i] += sixth * (k1.phi_dot[i] + 2.0 * (k2.phi_dot[i] + k3.phi_dot[i]) + k4.phi_dot[i]);
+    x.p[i] += sixth * (k1.p[i] + 2.0 * (k2.p[i] + k3.p[i]) + k4.p[i]);
+    x.p_dot[i] += sixth * (k1.p_dot[i] + 2.0 * (k2.p_dot[i] + k3.p_dot[i]) + k4.p_dot[i]);
+  }
+}
+
+}  // namespace
+
+CartPole::CartPole(const CartPoleParameters& parameters) : parameters_(parameters) {
+  const double m = parameters_.pole_mass;
+  const double total_mass = parameters_.cart_mass + m;
+  const double l = parameters_.pole_length;
+  const double g = parameters_.gravity;
+  coefficients_ = {4.0 * total_mass, 3.0 * m,     3.0 * m * l, 6.0 * total_mass * g,
+                   2.0 * m * l,      3.0 * m * g, 1.0 / l,     parameters_.cart_friction};
+}
+
+bool CartPole::IsFailure(const double* s) const {
+  // One test for all four: a sum is non-finite iff some term is NaN or infinite (or the sum
+  // overflows, at magnitudes ~1e308 that are a divergence anyway).
+  return !std::isfinite(s[0] + s[1] + s[2] + s[3]);
+}
+
+std::vector<std::string> CartPole::state_names() const {
+  return {"phi", "phi_dot", "p", "p_dot"};
+}
+
+CartPole::State CartPole::Derivative(const State& s, double a) const {
+  return CartPoleDerivative(coefficients_, s, a);
+}
+
+void CartPole::Step(const double* s, const double* a, double* s_next, Rng&) const {
+  // Classical RK4 written out rather than through odeint's runge_kutta4: with the derivative
+  // inlined into all four stages it runs about 1.6 times faster here (odeint's stepper does
+  // not inline a member function through its algebra), and this loop is the hot path.
+  const State x = {s[0], s[1], s[2], s[3]};
+  const double force = a[0];
+  const double h = parameters_.dt;
+  const State k1 = CartPoleDerivative(coefficients_, x, force);
+  State y;
+  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + 0.5 * h * k1[k];
+  const State k2 = CartPoleDerivative(coefficients_, y, force);
+  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + 0.5 * h * k2[k];
+  const State k3 = CartPoleDerivative(coefficients_, y, force);
+  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + h * k3[k];
+  const State k4 = CartPoleDerivative(coefficients_, y, force);
+  for (int k = 0; k < kStateDim; ++k) {
+    s_next[k] = x[k] + (h / 6.0) * (k1[k] + 2.0 * (k2[k] + k3[k]) + k4[k]);
+  }
+}
+
+void CartPole::StepBatch(const double* s, const double* a, int count, double* s_next,
+                         Rng& rng) const {
+  for (int start = 0; start < count; start += kLanes) {
+    const int lanes = std::min(kLanes, count - start);
+    LaneState x;
+    double force[kLanes];
+    double largest_angle = 0.0;
+    // Short chunks are padded with copies of their last particle; the padding is not written.
+    for (int i = 0; i < kLanes; ++i) {
+      const int particle = start + std::min(i, lanes - 1);
+      x.phi[i] = s[kPhi * count + particle];
+      x.phi_dot[i] = s[kPhiDot * count + particle];
+      x.p[i] = s[kP * count + particle];
+      x.p_dot[i] = s[kPDot * count + particle];
+      force[i] = a[particle];
+      largest_angle = std::max(largest_angle, std::abs(x.phi[i]));
+    }
+    if (largest_angle <= kVectorSinCosMaxArgument) {
+      Rk4Lanes(coefficients_, parameters_.dt, force, x);
+    } else {
+      // A pole spun round more than ~16,000 times: the vector sine would lose accuracy, so
+      // take the library's (this only happens on the way to a divergence).
+      for (int i = 0; i < lanes; ++i) {
+        const double one_s[kStateDim] = {x.phi[i], x.phi_dot[i], x.p[i], x.p_dot[i]};
+        double one_next[kStateDim];
+        Step(one_s, force + i, one_next, rng);
+        x.phi[i] = one_next[kPhi];
+        x.phi_dot[i] = one_next[kPhiDot];
+        x.p[i] = one_next[kP];
+        x.p_dot[i] = one_next[kPDot];
+      }
+    }
+    for (int i = 0; i < lanes; ++i) {
+      s_next[kPhi * count + start + i] = x.phi[i];
+      s_next[kPhiDot * count + start + i] = x.phi_dot[i];
+      s_next[kP * count + start + i] = x.p[i];
+      s_next[kPDot * count + start + i] = x.p_dot[i];
+    }
+  }
+}
+
+void CartPole::SampleInitialState(double* s, Rng& rng) const {
+  auto uniform = [&rng](double half_width) { return half_width * (2.0 * Uniform01(rng) - 1.0); };
+  s[kPhi] = uniform(parameters_.initial_phi_half_width);
+  s[kPhiDot] = uniform(parameters_.initial_phi_dot_half_width);
+  s[kP] = uniform(parameters_.initial_p_half_width);
+  s[kPDot] = uniform(parameters_.initial_p_dot_half_width);
+}
+
+double CartPole::Energy(const State& s) const {
+  const double m = parameters_.pole_mass;
+  const double total_mass = parameters_.cart_mass + m;
+  const double l = parameters_.pole_length;
+  const double kinetic = 0.5 * total_mass * s[kPDot] * s[kPDot] +
+                         0.5 * m * l * std::cos(s[kPhi]) * s[kPDot] * s[kPhiDot] +
+                         m * l * l * s[kPhiDot] * s[kPhiDot] / 6.0;
+  const double potential = m * parameters_.gravity * 0.5 * l * std::cos(s[kPhi]);
+  return kinetic + potential;
+}
+
+}  // namespace bps

@@ -1,0 +1,30 @@
+#pragma once
+/// The reward interface: r_t = r(s_t, a_t), plus what happens on failure (SPEC.md 5).
+///
+/// A step is a failure when the plant says so (Plant::IsFailure) or the state leaves the
+/// reward's allowed region (IsOutsideRegion, for the rewards that have one). The step then earns
+/// failure_reward(); if ends_on_failure() the episode stops there, otherwise the state is frozen
+/// and every remaining step earns failure_reward() too (an absorbing failure state).
+
+#include <string>
+
+namespace bps {
+
+class Reward {
+ public:
+  virtual ~Reward() = default;
+
+  /// The per-step reward inside the allowed region (larger is better, usually <= 0).
+  virtual double Evaluate(const double* s, const double* a) const = 0;
+  /// True when `s` is outside the region the reward allows (bounded rewards); the step is then
+  /// a failure. The default has no region.
+  virtual bool IsOutsideRegion(const double* s) const;
+  /// The reward of a failed step.
+  virtual double failure_reward() const = 0;
+  /// Whether a failed step ends the episode.
+  virtual bool ends_on_failure() const = 0;
+  /// A short human name, e.g. "quadratic".
+  virtual std::string name() const = 0;
+};
+
+}  // namespace bps

@@ -1,0 +1,76 @@
+#include "samplers/chain_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace bps {
+
+double EffectiveSampleSize(const std::vector<double>& chain) {
+  const int n = static_cast<int>(chain.size());
+  if (n < 4) return n;
+  double mean = 0.0;
+  for (double x : chain) mean += x;
+  mean /= n;
+  std::vector<double> centred(n);
+  for (int i = 0; i < n; ++i) centred[i] = chain[i] - mean;
+  auto autocovariance = [&](int lag) {
+    double sum = 0.0;
+    for (int i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
+    return sum / n;  // the biased (1/n) estimator keeps the sequence positive definite
+  };
+  const double variance = autocovariance(0);
+  if (!(variance > 0.0)) return n;  // a constant chain: every draw is the same information
+  // Geyer (1992): Gamma_m = rho_{2m} + rho_{2m+1} is positive and decreasing for a reversible
+  // chain; sum while positive, forcing monotonicity. tau = -1 + 2 sum_m Gamma_m.
+  double tau = -1.0;
+  double previous_pair = std::numeric_limits<double>::infinity();
+  for (int m = 0; 2 * m + 1 < n; ++m) {
+    double pair = (autocovariance(2 * m) + autocovariance(2 * m + 1)) / variance;
+    if (pair <= 0.0) break;
+    pair = std::min(pair, previous_pair);
+    tau += 2.0 * pair;
+    previous_pair = pair;
+  }
+  // tau >= 1/n guards against an absurd ESS for anti-correlated chains.
+  return n / std::max(tau, 1.0 / n);
+}
+
+ChainSummary SummarizeDraws(const Eigen::MatrixXd& draws, int first) {
+  ChainSummary summary;
+  const int rows = static_cast<int>(draws.rows());
+  const int d = static_cast<int>(draws.cols());
+  first = std::clamp(first, 0, std::max(0, rows - 1));
+  summary.burn_in = first;
+  const int count = rows - first;
+  summary.posterior_mean = Eigen::VectorXd::Zero(d);
+  summary.posterior_sd = Eigen::VectorXd::Zero(d);
+  summary.ess = Eigen::VectorXd::Zero(d);
+  if (count <= 0) return summary;
+  for (int k = 0; k < d; ++k) {
+    std::vector<double> column(count);
+    for (int i = 0; i < count; ++i) column[i] = draws(first + i, k);
+    double mean = 0.0;
+    for (double x : column) mean += x;
+    mean /= count;
+    double sum_squares = 0.0;
+    for (double x : column) sum_squares += (x - mean) * (x - mean);
+    summary.posterior_mean[k] = mean;
+    summary.posterior_sd[k] = count > 1 ? std::sqrt(sum_squares / (count - 1)) : 0.0;
+    summary.ess[k] = EffectiveSampleSize(column);
+  }
+  return summary;
+}
+
+std::string ChainSummary::BriefReport() const {
+  char buffer[256];
+  const double ess_min = ess.size() > 0 ? ess.minCoeff() : 0.0;
+  std::snprintf(buffer, sizeof buffer,
+                "%d iterations, acceptance %.1f%%, ESS min %.1f over the last %d samples, %.2f s",
+                iterations, 100.0 * acceptance_rate, ess_min,
+                static_cast<int>(iterations + 1 - burn_in), seconds);
+  return buffer;
+}
+
+}  // namespace bps

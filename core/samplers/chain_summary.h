@@ -1,0 +1,32 @@
+#pragma once
+/// What an MCMC run reports about itself (Ceres' Summary::BriefReport in spirit).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace bps {
+
+struct ChainSummary {
+  int iterations = 0;
+  double acceptance_rate = 0.0;   ///< accepted proposals / iterations
+  Eigen::VectorXd posterior_mean; ///< over the last quarter of the samples (the thesis' choice)
+  Eigen::VectorXd posterior_sd;   ///< same window, sample standard deviation
+  Eigen::VectorXd ess;            ///< effective sample size per parameter, same window
+  double seconds = 0.0;           ///< wall time of the run
+  int burn_in = 0;                ///< samples dropped before the window
+
+  /// One line, e.g. "5000 iterations, acceptance 26.1%, ESS min 41.2, 3.1 s".
+  std::string BriefReport() const;
+};
+
+/// Effective sample size of a scalar chain: n / (1 + 2 sum_k rho_k) with the autocorrelations
+/// rho_k summed by Geyer's initial monotone sequence estimator (pairs of lags summed while
+/// positive and non-increasing). A constant chain (zero variance) has ESS n.
+double EffectiveSampleSize(const std::vector<double>& chain);
+
+/// Mean, sd and ESS of each column of `draws` (rows are iterations), for rows [first, end).
+ChainSummary SummarizeDraws(const Eigen::MatrixXd& draws, int first);
+
+}  // namespace bps
