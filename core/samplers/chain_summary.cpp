@@ -21,7 +21,8 @@ double EffectiveSampleSize(const std::vector<double>& chain) {
     return sum / n;  // the biased (1/n) estimator keeps the sequence positive definite
   };
   const double variance = autocovariance(0);
-  if (!(variance > 0.0)) return n;  // a constant chain: every draw is the same information
+  // A constant chain (a PMMH run stuck at one state) carries the information of one draw.
+  if (!(variance > 0.0)) return 1.0;
   // Geyer (1992): Gamma_m = rho_{2m} + rho_{2m+1} is positive and decreasing for a reversible
   // chain; sum while positive, forcing monotonicity. tau = -1 + 2 sum_m Gamma_m.
   double tau = -1.0;

@@ -23,7 +23,8 @@ struct ChainSummary {
 
 /// Effective sample size of a scalar chain: n / (1 + 2 sum_k rho_k) with the autocorrelations
 /// rho_k summed by Geyer's initial monotone sequence estimator (pairs of lags summed while
-/// positive and non-increasing). A constant chain (zero variance) has ESS n.
+/// positive and non-increasing). A constant chain (zero variance, e.g. a stuck PMMH run) has
+/// ESS 1: it carries the information of a single draw.
 double EffectiveSampleSize(const std::vector<double>& chain);
 
 /// Mean, sd and ESS of each column of `draws` (rows are iterations), for rows [first, end).

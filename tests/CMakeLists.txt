@@ -1,0 +1,33 @@
+# Every tests/**/*_test.cpp is one QtTest executable run by CTest; the test name is the path
+# below tests/ with '/' replaced by '.', e.g. core.plants.cart_pole_test.
+find_package(Qt6 REQUIRED COMPONENTS Core Test)
+set(CMAKE_AUTOMOC ON)
+
+file(GLOB BPS_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(bps_test_support STATIC ${BPS_TEST_SUPPORT_SOURCES})
+target_include_directories(bps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bps_test_support PUBLIC bps_core Qt6::Core Qt6::Test PRIVATE bps_warnings)
+
+file(GLOB_RECURSE BPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${BPS_TEST_SOURCES})
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "\\.cpp$" "" stem ${relative})
+  string(REPLACE "/" "." test_name ${stem})
+  string(REPLACE "/" "_" target_name ${stem})
+  add_executable(${target_name} ${source})
+  target_link_libraries(${target_name} PRIVATE bps_test_support bps_warnings)
+  # Tests that drive the command line find it here.
+  target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>")
+  add_test(NAME ${test_name} COMMAND ${target_name})
+  set_tests_properties(${test_name} PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+# The command-line tests (tests/app) run the built bps executable, so build it first; they use
+# moc for their test class (set per target, so this works with or without CMAKE_AUTOMOC).
+file(GLOB BPS_APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+foreach(source ${BPS_APP_TEST_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  add_dependencies(app_${stem} bps)
+  set_target_properties(app_${stem} PROPERTIES AUTOMOC ON)
+endforeach()
