@@ -3,7 +3,7 @@
 /// algorithm, seed), read from and written to JSON. The command line, the tests and (later) the
 /// GUI forms are all views of these structs.
 ///
-/// JSON keys (all SI units; every key but "plant.type" has a default):
+/// JSON keys (all SI units; for the cart-pole every key but "plant.type" has a default):
 ///   {"name": "...", "description": "...",
 ///    "plant": {"type": "cart_pole", ...CartPoleParameters by field name...}
 ///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"},
@@ -16,7 +16,20 @@
 ///    "algorithm": {"type": "pmmh", "iterations", "particles", "resampling", "ess_threshold",
 ///                  "proposal_cov", "prior_mean", "prior_cov", "initial_theta"}}
 /// "box" maps state names to [lower, upper], e.g. {"phi": [-0.2094, 0.2094], "p": [-1.5, 1.5]}.
-/// Matrices are arrays of rows; a vector is an array of numbers.
+/// Matrices are arrays of rows; a vector is an array of numbers. Unknown keys are errors at
+/// every level, and so are duplicate keys.
+///
+/// Defaults. Top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description "".
+/// policy: sigma 2 (variance 4, thesis 5.2). reward: type "quadratic". algorithm: type "pmmh",
+/// 5000 iterations, 1 particle, multinomial resampling, ess_threshold 1, prior N(0, 1000 I),
+/// initial_theta 0 (d = state_dim * action_dim). For the cart-pole (SPEC.md 3.1, 5; thesis
+/// 5.2): CartPoleParameters' values; Q = diag(12, 1.25, 2, 0.25), C = [[0.01]], failure -1e8
+/// (quadratic, bounded_quadratic); box |phi| <= 12 deg and |p| <= 1.5 m (interval,
+/// bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval); state_weights
+/// (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
+/// diag(10, 1, 1, 1). The linear-Gaussian plant has no physical defaults: A, B, W, m0, S0 are
+/// required (dt defaults to 1), and so are the reward's Q and C, weights and box where its type
+/// uses them, and algorithm.proposal_cov. Its states are named "s1", "s2", ...
 
 #include <cstdint>
 #include <memory>
@@ -87,10 +100,13 @@ struct Experiment {
   PlantSpec plant;
   PolicySpec policy;
   RewardSpec reward;
-  int horizon = 1000;
-  double gamma = 0.99;
+  int horizon = 1000;   ///< n, steps per episode, >= 1
+  double gamma = 0.99;  ///< discount, in (0, 1]
+  /// Inverse temperature of the pseudo-posterior mu(theta) E[exp(kappa R)], > 0 (SPEC.md 2).
+  /// With returns of order -1e3 per episode, kappa = 1 makes the target so peaked that a
+  /// random-walk chain rarely moves; kappa = 0.01 tempers it (the default preset).
   double kappa = 1.0;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  ///< seeds the sampler's generator: same seed, same chain
   AlgorithmSpec algorithm;
 };
 
@@ -104,9 +120,12 @@ void ValidateExperiment(const Experiment& experiment);
 
 /// Parses and fully validates an experiment (sizes, ranges, positive definiteness, NaN, unknown
 /// keys and types); fills plant-specific defaults (e.g. the cart-pole's Q, C and boxes, the
-/// initial theta 0). Throws ExperimentError naming the field.
+/// initial theta 0). Throws ExperimentError naming the field; a syntax error has field "" and
+/// the message "malformed JSON at line L, column C: ...". Box bounds come back in the plant's
+/// state order. Integers may be written as integral numbers (5e4).
 Experiment ParseExperiment(const std::string& json_text);
-/// Reads and parses a file; a missing or unreadable file is an ExperimentError too.
+/// Reads and parses a file; a missing or unreadable file is an ExperimentError too, with field
+/// "" and the message "cannot read experiment file 'PATH': REASON".
 Experiment LoadExperimentFile(const std::string& path);
 /// The experiment as a complete JSON document (every default written out), pretty-printed.
 /// ParseExperiment(ExperimentToJson(e)) gives e back.

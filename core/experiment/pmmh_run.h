@@ -2,7 +2,9 @@
 /// Builds the sampler an experiment asks for: PMMH with the particle filter of the experiment's
 /// model as its log-target (Alg. 6; with one particle the hardware-style Alg. 10/11).
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "experiment/experiment.h"
 #include "samplers/metropolis_hastings.h"

@@ -1,0 +1,59 @@
+#include "experiment/experiment_defaults.h"
+
+namespace bps::internal {
+
+void CheckKnownType(const std::string& type, const std::vector<std::string>& known,
+                    const std::string& what, const std::string& path) {
+  for (const std::string& name : known) {
+    if (name == type) return;
+  }
+  std::string list;
+  for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+  throw ExperimentError(path, "unknown " + what + " '" + type + "' (known: " + list + ")");
+}
+
+const std::vector<CartPoleField>& CartPoleFields() {
+  using P = CartPoleParameters;
+  static const std::vector<CartPoleField> fields = {
+      {"pole_mass", &P::pole_mass},
+      {"cart_mass", &P::cart_mass},
+      {"pole_length", &P::pole_length},
+      {"cart_friction", &P::cart_friction},
+      {"gravity", &P::gravity},
+      {"dt", &P::dt},
+      {"initial_phi_half_width", &P::initial_phi_half_width},
+      {"initial_p_half_width", &P::initial_p_half_width},
+      {"initial_phi_dot_half_width", &P::initial_phi_dot_half_width},
+      {"initial_p_dot_half_width", &P::initial_p_dot_half_width},
+  };
+  return fields;
+}
+
+Eigen::MatrixXd CartPoleQ() {
+  return Eigen::Vector4d(12.0, 1.25, 2.0, 0.25).asDiagonal();
+}
+
+Eigen::MatrixXd CartPoleC() { return Eigen::MatrixXd::Constant(1, 1, 0.01); }
+
+std::vector<BoxBoundSpec> CartPoleRegionBox() {
+  return {{"phi", -kCartPoleAngleLimit, kCartPoleAngleLimit},
+          {"p", -kCartPolePositionLimit, kCartPolePositionLimit}};
+}
+
+std::vector<BoxBoundSpec> CartPoleAbsoluteBox() {
+  // The thesis uses the absolute reward (eq. 5.9) in 5.1 for a controller of the pole angle
+  // alone and gives no region; its weights ignore p. We end the episode when the pole falls
+  // past the same 12 deg as the interval reward and leave the cart position free, since the
+  // reward does not weigh it. A file can add "p" to the box.
+  return {{"phi", -kCartPoleAngleLimit, kCartPoleAngleLimit}};
+}
+
+std::vector<double> CartPoleStateWeights() { return {3.0, 0.85, 0.0, 0.0}; }
+
+std::vector<double> CartPoleActionWeights() { return {0.1}; }
+
+Eigen::MatrixXd CartPoleProposalCov() {
+  return Eigen::Vector4d(10.0, 1.0, 1.0, 1.0).asDiagonal();
+}
+
+}  // namespace bps::internal

@@ -1,0 +1,199 @@
+// ValidateExperiment: every rule an experiment must satisfy, whoever built it, reported with
+// the JSON path of the field (experiment.h lists the keys).
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "experiment/experiment.h"
+#include "experiment/experiment_checks.h"
+#include "experiment/experiment_defaults.h"
+#include "experiment/experiment_factory.h"
+#include "experiment/json_document.h"
+#include "experiment/json_fields.h"
+
+namespace bps {
+
+namespace {
+
+using internal::CheckAtLeast;
+using internal::CheckFinite;
+using internal::CheckFiniteNumber;
+using internal::CheckKnownType;
+using internal::CheckNonNegative;
+using internal::CheckPositive;
+using internal::CheckSize;
+using internal::CheckSymmetricPd;
+using internal::CheckSymmetricPsd;
+using internal::CheckUnitInterval;
+using internal::FormatNumber;
+using internal::IndexPath;
+
+void CheckCartPole(const CartPoleParameters& parameters) {
+  for (const internal::CartPoleField& field : internal::CartPoleFields()) {
+    const std::string path = std::string("plant.") + field.key;
+    const double value = parameters.*field.member;
+    // Masses, length and step must be positive; friction, gravity and the initial spreads may
+    // be zero (a frictionless cart, no gravity, a fixed initial state).
+    const bool positive = std::strcmp(field.key, "pole_mass") == 0 ||
+                          std::strcmp(field.key, "cart_mass") == 0 ||
+                          std::strcmp(field.key, "pole_length") == 0 ||
+                          std::strcmp(field.key, "dt") == 0;
+    if (positive) {
+      CheckPositive(value, path);
+    } else {
+      CheckNonNegative(value, path);
+    }
+  }
+}
+
+void CheckLinearGaussian(const LinearGaussianParameters& parameters) {
+  const Eigen::MatrixXd& A = parameters.A;
+  if (A.rows() < 1 || A.rows() != A.cols()) {
+    throw ExperimentError("plant.A", "expected a square matrix with at least one row, got " +
+                                         std::to_string(A.rows()) + "x" +
+                                         std::to_string(A.cols()));
+  }
+  CheckFinite(A, "plant.A");
+  const Eigen::Index ds = A.rows();
+  const Eigen::MatrixXd& B = parameters.B;
+  if (B.rows() != ds || B.cols() < 1) {
+    throw ExperimentError("plant.B", "expected a " + std::to_string(ds) +
+                                         "xda matrix (a row per state, da >= 1 columns), got " +
+                                         std::to_string(B.rows()) + "x" +
+                                         std::to_string(B.cols()));
+  }
+  CheckFinite(B, "plant.B");
+  CheckSize(parameters.W, ds, ds, "plant.W");
+  CheckSymmetricPsd(parameters.W, "plant.W");
+  CheckSize(parameters.m0, ds, "plant.m0");
+  CheckFinite(parameters.m0, "plant.m0");
+  CheckSize(parameters.S0, ds, ds, "plant.S0");
+  CheckSymmetricPsd(parameters.S0, "plant.S0");
+  CheckPositive(parameters.dt, "plant.dt");
+}
+
+void CheckPlant(const PlantSpec& plant) {
+  CheckKnownType(plant.type, internal::kPlantTypes, "plant type", "plant.type");
+  if (plant.type == "cart_pole") {
+    CheckCartPole(plant.cart_pole);
+  } else {
+    CheckLinearGaussian(plant.linear_gaussian);
+  }
+}
+
+void CheckPolicy(const PolicySpec& policy) {
+  CheckKnownType(policy.type, internal::kPolicyTypes, "policy type", "policy.type");
+  CheckPositive(policy.sigma, "policy.sigma");
+}
+
+void CheckWeights(const std::vector<double>& weights, int size, const std::string& path) {
+  if (static_cast<int>(weights.size()) != size) {
+    throw ExperimentError(path, "expected " + std::to_string(size) + " numbers, got " +
+                                    std::to_string(weights.size()));
+  }
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    CheckNonNegative(weights[i], IndexPath(path, i));
+  }
+}
+
+void CheckBox(const std::vector<BoxBoundSpec>& box, bool required, const Plant& plant,
+              const std::string& reward_type) {
+  const std::string path = "reward.box";
+  if (required && box.empty()) {
+    const char* article = reward_type.front() == 'i' || reward_type.front() == 'a' ? "an " : "a ";
+    throw ExperimentError(path, article + reward_type +
+                                    " reward needs at least one bound, e.g. {\"" +
+                                    plant.state_names().front() + "\": [-1, 1]}");
+  }
+  const std::vector<std::string> names = plant.state_names();
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const BoxBoundSpec& bound = box[i];
+    if (std::find(names.begin(), names.end(), bound.state) == names.end()) {
+      std::string list;
+      for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+      throw ExperimentError(path, "unknown state '" + bound.state + "' (states: " + list + ")");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (box[j].state == bound.state) {
+        throw ExperimentError(path, "state '" + bound.state + "' is bounded twice");
+      }
+    }
+    const std::string bound_path = path + "." + bound.state;
+    CheckFiniteNumber(bound.lower, IndexPath(bound_path, 0));
+    CheckFiniteNumber(bound.upper, IndexPath(bound_path, 1));
+    if (!(bound.lower < bound.upper)) {
+      throw ExperimentError(bound_path, "the lower bound " + FormatNumber(bound.lower) +
+                                            " must be below the upper bound " +
+                                            FormatNumber(bound.upper));
+    }
+  }
+}
+
+void CheckReward(const RewardSpec& reward, const Plant& plant) {
+  CheckKnownType(reward.type, internal::kRewardTypes, "reward type", "reward.type");
+  const int ds = plant.state_dim();
+  const int da = plant.action_dim();
+  if (reward.type == "interval") {
+    CheckBox(reward.box, true, plant, reward.type);
+    CheckFiniteNumber(reward.outside, "reward.outside");
+    return;
+  }
+  if (reward.type == "absolute") {
+    CheckWeights(reward.state_weights, ds, "reward.state_weights");
+    CheckWeights(reward.action_weights, da, "reward.action_weights");
+    CheckBox(reward.box, false, plant, reward.type);
+  } else {
+    CheckSize(reward.Q, ds, ds, "reward.Q");
+    CheckSymmetricPsd(reward.Q, "reward.Q");
+    CheckSize(reward.C, da, da, "reward.C");
+    CheckSymmetricPsd(reward.C, "reward.C");
+    if (reward.type == "quadratic" && !reward.box.empty()) {
+      throw ExperimentError("reward.box", "a quadratic reward has no box (use bounded_quadratic)");
+    }
+    if (reward.type == "bounded_quadratic") CheckBox(reward.box, true, plant, reward.type);
+  }
+  CheckFiniteNumber(reward.failure, "reward.failure");
+}
+
+void CheckAlgorithm(const AlgorithmSpec& algorithm, int dimension) {
+  CheckKnownType(algorithm.type, internal::kAlgorithmTypes, "algorithm type", "algorithm.type");
+  const MetropolisHastingsOptions& mh = algorithm.mh;
+  CheckAtLeast(mh.iterations, 1, "algorithm.iterations");
+  CheckAtLeast(algorithm.filter.particles, 1, "algorithm.particles");
+  CheckUnitInterval(algorithm.filter.ess_threshold, "algorithm.ess_threshold");
+  CheckSize(mh.proposal_cov, dimension, dimension, "algorithm.proposal_cov");
+  CheckSymmetricPd(mh.proposal_cov, "algorithm.proposal_cov");
+  CheckSize(mh.prior_mean, dimension, "algorithm.prior_mean");
+  CheckFinite(mh.prior_mean, "algorithm.prior_mean");
+  CheckSize(mh.prior_cov, dimension, dimension, "algorithm.prior_cov");
+  CheckSymmetricPd(mh.prior_cov, "algorithm.prior_cov");
+  CheckSize(mh.initial_theta, dimension, "algorithm.initial_theta");
+  CheckFinite(mh.initial_theta, "algorithm.initial_theta");
+  // The options' own checks, as a guard should they learn rules this file does not know.
+  std::string error;
+  if (!algorithm.filter.IsValid(&error) || !mh.IsValid(&error)) {
+    throw ExperimentError("algorithm", error);
+  }
+}
+
+}  // namespace
+
+void ValidateExperiment(const Experiment& experiment) {
+  CheckPlant(experiment.plant);
+  std::unique_ptr<Plant> plant;
+  try {
+    plant = internal::MakePlant(experiment.plant);
+  } catch (const std::invalid_argument& error) {
+    // Not expected: CheckPlant is stricter than the plants' own guards.
+    throw ExperimentError("plant", error.what());
+  }
+  CheckPolicy(experiment.policy);
+  CheckReward(experiment.reward, *plant);
+  CheckAtLeast(experiment.horizon, 1, "horizon");
+  CheckUnitInterval(experiment.gamma, "gamma");
+  CheckPositive(experiment.kappa, "kappa");
+  CheckAlgorithm(experiment.algorithm, plant->state_dim() * plant->action_dim());
+}
+
+}  // namespace bps

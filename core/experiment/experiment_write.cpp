@@ -1,0 +1,91 @@
+// ExperimentToJson: every field written out, in the order experiment.h documents, so that the
+// file is a complete record of the run and ParseExperiment reads the same experiment back.
+#include "experiment/experiment.h"
+#include "experiment/experiment_defaults.h"
+#include "experiment/json_document.h"
+#include "experiment/json_fields.h"
+
+namespace bps {
+
+namespace {
+
+using internal::Json;
+using internal::MatrixToJson;
+using internal::VectorToJson;
+
+Json PlantToJson(const PlantSpec& plant) {
+  Json json = {{"type", plant.type}};
+  if (plant.type == "cart_pole") {
+    for (const internal::CartPoleField& field : internal::CartPoleFields()) {
+      json[field.key] = plant.cart_pole.*field.member;
+    }
+  } else if (plant.type == "linear_gaussian") {
+    const LinearGaussianParameters& p = plant.linear_gaussian;
+    json["A"] = MatrixToJson(p.A);
+    json["B"] = MatrixToJson(p.B);
+    json["W"] = MatrixToJson(p.W);
+    json["m0"] = VectorToJson(p.m0);
+    json["S0"] = MatrixToJson(p.S0);
+    json["dt"] = p.dt;
+  }
+  return json;
+}
+
+Json BoxToJson(const std::vector<BoxBoundSpec>& box) {
+  Json json = Json::object();
+  for (const BoxBoundSpec& bound : box) json[bound.state] = {bound.lower, bound.upper};
+  return json;
+}
+
+Json RewardToJson(const RewardSpec& reward) {
+  Json json = {{"type", reward.type}};
+  if (reward.type == "interval") {
+    json["box"] = BoxToJson(reward.box);
+    json["outside"] = reward.outside;
+    return json;
+  }
+  if (reward.type == "absolute") {
+    json["state_weights"] = reward.state_weights;
+    json["action_weights"] = reward.action_weights;
+    json["box"] = BoxToJson(reward.box);
+  } else {
+    json["Q"] = MatrixToJson(reward.Q);
+    json["C"] = MatrixToJson(reward.C);
+    if (reward.type == "bounded_quadratic") json["box"] = BoxToJson(reward.box);
+  }
+  json["failure"] = reward.failure;
+  return json;
+}
+
+Json AlgorithmToJson(const AlgorithmSpec& algorithm) {
+  const MetropolisHastingsOptions& mh = algorithm.mh;
+  Json json = {{"type", algorithm.type}};
+  json["iterations"] = mh.iterations;
+  json["particles"] = algorithm.filter.particles;
+  json["resampling"] = ResamplingName(algorithm.filter.resampling);
+  json["ess_threshold"] = algorithm.filter.ess_threshold;
+  json["proposal_cov"] = MatrixToJson(mh.proposal_cov);
+  json["prior_mean"] = VectorToJson(mh.prior_mean);
+  json["prior_cov"] = MatrixToJson(mh.prior_cov);
+  json["initial_theta"] = VectorToJson(mh.initial_theta);
+  return json;
+}
+
+}  // namespace
+
+std::string ExperimentToJson(const Experiment& experiment) {
+  Json json = Json::object();
+  json["name"] = experiment.name;
+  json["description"] = experiment.description;
+  json["plant"] = PlantToJson(experiment.plant);
+  json["policy"] = {{"type", experiment.policy.type}, {"sigma", experiment.policy.sigma}};
+  json["reward"] = RewardToJson(experiment.reward);
+  json["horizon"] = experiment.horizon;
+  json["gamma"] = experiment.gamma;
+  json["kappa"] = experiment.kappa;
+  json["seed"] = experiment.seed;
+  json["algorithm"] = AlgorithmToJson(experiment.algorithm);
+  return internal::PrettyPrint(json);
+}
+
+}  // namespace bps

@@ -1,0 +1,432 @@
+// The experiment file: the issue's example, the cart-pole defaults, the round trip through
+// ExperimentToJson, and the models ExperimentModel builds. Bad input is experiment_errors_test.
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "experiment/experiment.h"
+
+namespace bps {
+namespace {
+
+// The example file of issue 2, point 5, verbatim.
+const char* const kIssueExample = R"({"plant": {"type": "linear_gaussian", "A": [[1.0, 0.05], [0.0, 0.98]], "B": [[0.0], [0.05]],
+           "W": [[1e-4, 0], [0, 4e-4]], "m0": [0.3, 0.0], "S0": [[0.01, 0], [0, 0.01]]},
+ "policy": {"type": "linear_gaussian", "sigma": 0.5},
+ "reward": {"type": "quadratic", "Q": [[1.0, 0], [0, 0.1]], "C": [[0.01]]},
+ "horizon": 50, "gamma": 0.99, "kappa": 1.0, "seed": 7,
+ "algorithm": {"type": "pmmh", "iterations": 5000, "particles": 100, "resampling": "multinomial",
+               "proposal_cov": [[0.1, 0], [0, 0.1]], "prior_mean": [0, 0],
+               "prior_cov": [[100, 0], [0, 100]], "initial_theta": [-1.0, -1.0]}})";
+
+// 12 deg in rad, the cart-pole's allowed angle (SPEC.md 5).
+const double kTwelveDegrees = 12.0 * M_PI / 180.0;
+
+Eigen::MatrixXd Matrix(std::initializer_list<std::initializer_list<double>> rows) {
+  Eigen::MatrixXd matrix(static_cast<Eigen::Index>(rows.size()),
+                         static_cast<Eigen::Index>(rows.begin()->size()));
+  Eigen::Index i = 0;
+  for (const auto& row : rows) {
+    Eigen::Index j = 0;
+    for (double value : row) matrix(i, j++) = value;
+    ++i;
+  }
+  return matrix;
+}
+
+Eigen::MatrixXd Diagonal(std::initializer_list<double> values) {
+  Eigen::VectorXd diagonal(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double value : values) diagonal[i++] = value;
+  return diagonal.asDiagonal();
+}
+
+// Exact equality, sizes first (Eigen's == asserts on a size mismatch).
+bool Same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && (a.size() == 0 || a == b);
+}
+
+bool SameCartPole(const CartPoleParameters& a, const CartPoleParameters& b) {
+  return a.pole_mass == b.pole_mass && a.cart_mass == b.cart_mass &&
+         a.pole_length == b.pole_length && a.cart_friction == b.cart_friction &&
+         a.gravity == b.gravity && a.dt == b.dt &&
+         a.initial_phi_half_width == b.initial_phi_half_width &&
+         a.initial_p_half_width == b.initial_p_half_width &&
+         a.initial_phi_dot_half_width == b.initial_phi_dot_half_width &&
+         a.initial_p_dot_half_width == b.initial_p_dot_half_width;
+}
+
+bool SameBox(const std::vector<BoxBoundSpec>& a, const std::vector<BoxBoundSpec>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].state != b[i].state || a[i].lower != b[i].lower || a[i].upper != b[i].upper) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Every field of two experiments, exactly (doubles must survive the text round trip bit for bit).
+void CompareExperiments(const Experiment& a, const Experiment& b) {
+  QCOMPARE(a.name, b.name);
+  QCOMPARE(a.description, b.description);
+  QCOMPARE(a.plant.type, b.plant.type);
+  QVERIFY(SameCartPole(a.plant.cart_pole, b.plant.cart_pole));
+  const LinearGaussianParameters& p = a.plant.linear_gaussian;
+  const LinearGaussianParameters& q = b.plant.linear_gaussian;
+  QVERIFY(Same(p.A, q.A) && Same(p.B, q.B) && Same(p.W, q.W) && Same(p.m0, q.m0) &&
+          Same(p.S0, q.S0));
+  QCOMPARE(p.dt, q.dt);
+  QCOMPARE(a.policy.type, b.policy.type);
+  QCOMPARE(a.policy.sigma, b.policy.sigma);
+  QCOMPARE(a.reward.type, b.reward.type);
+  QVERIFY(Same(a.reward.Q, b.reward.Q));
+  QVERIFY(Same(a.reward.C, b.reward.C));
+  QVERIFY(a.reward.state_weights == b.reward.state_weights);
+  QVERIFY(a.reward.action_weights == b.reward.action_weights);
+  QVERIFY(SameBox(a.reward.box, b.reward.box));
+  QCOMPARE(a.reward.outside, b.reward.outside);
+  QCOMPARE(a.reward.failure, b.reward.failure);
+  QCOMPARE(a.horizon, b.horizon);
+  QCOMPARE(a.gamma, b.gamma);
+  QCOMPARE(a.kappa, b.kappa);
+  QCOMPARE(a.seed, b.seed);
+  QCOMPARE(a.algorithm.type, b.algorithm.type);
+  const MetropolisHastingsOptions& m = a.algorithm.mh;
+  const MetropolisHastingsOptions& n = b.algorithm.mh;
+  QCOMPARE(m.iterations, n.iterations);
+  QVERIFY(Same(m.proposal_cov, n.proposal_cov));
+  QVERIFY(Same(m.prior_mean, n.prior_mean));
+  QVERIFY(Same(m.prior_cov, n.prior_cov));
+  QVERIFY(Same(m.initial_theta, n.initial_theta));
+  QCOMPARE(a.algorithm.filter.particles, b.algorithm.filter.particles);
+  QVERIFY(a.algorithm.filter.resampling == b.algorithm.filter.resampling);
+  QCOMPARE(a.algorithm.filter.ess_threshold, b.algorithm.filter.ess_threshold);
+}
+
+}  // namespace
+
+class ExperimentTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void IssueExampleParses() {
+    const Experiment e = ParseExperiment(kIssueExample);
+    QCOMPARE(e.plant.type, std::string("linear_gaussian"));
+    const LinearGaussianParameters& p = e.plant.linear_gaussian;
+    QVERIFY(Same(p.A, Matrix({{1.0, 0.05}, {0.0, 0.98}})));
+    QVERIFY(Same(p.B, Matrix({{0.0}, {0.05}})));
+    QVERIFY(Same(p.W, Matrix({{1e-4, 0.0}, {0.0, 4e-4}})));
+    QVERIFY(Same(p.m0, Eigen::Vector2d(0.3, 0.0)));
+    QVERIFY(Same(p.S0, Matrix({{0.01, 0.0}, {0.0, 0.01}})));
+    QCOMPARE(p.dt, 1.0);  // LinearGaussianParameters' default
+    QCOMPARE(e.policy.type, std::string("linear_gaussian"));
+    QCOMPARE(e.policy.sigma, 0.5);
+    QCOMPARE(e.reward.type, std::string("quadratic"));
+    QVERIFY(Same(e.reward.Q, Matrix({{1.0, 0.0}, {0.0, 0.1}})));
+    QVERIFY(Same(e.reward.C, Matrix({{0.01}})));
+    QCOMPARE(e.reward.failure, -1e8);
+    QVERIFY(e.reward.box.empty());
+    QCOMPARE(e.horizon, 50);
+    QCOMPARE(e.gamma, 0.99);
+    QCOMPARE(e.kappa, 1.0);
+    QCOMPARE(e.seed, std::uint64_t{7});
+    QCOMPARE(e.algorithm.type, std::string("pmmh"));
+    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    QCOMPARE(e.algorithm.filter.particles, 100);
+    QVERIFY(e.algorithm.filter.resampling == Resampling::kMultinomial);
+    QCOMPARE(e.algorithm.filter.ess_threshold, 1.0);
+    QVERIFY(Same(e.algorithm.mh.proposal_cov, Matrix({{0.1, 0.0}, {0.0, 0.1}})));
+    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::Vector2d(0.0, 0.0)));
+    QVERIFY(Same(e.algorithm.mh.prior_cov, Matrix({{100.0, 0.0}, {0.0, 100.0}})));
+    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::Vector2d(-1.0, -1.0)));
+  }
+
+  void CartPoleDefaults() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}})");
+    QCOMPARE(e.name, std::string());
+    QCOMPARE(e.plant.type, std::string("cart_pole"));
+    QVERIFY(SameCartPole(e.plant.cart_pole, CartPoleParameters{}));
+    QCOMPARE(e.plant.cart_pole.dt, 0.01);
+    QCOMPARE(e.policy.sigma, 2.0);  // variance 4, thesis 5.2
+    QCOMPARE(e.reward.type, std::string("quadratic"));
+    QVERIFY(Same(e.reward.Q, Diagonal({12.0, 1.25, 2.0, 0.25})));
+    QVERIFY(Same(e.reward.C, Matrix({{0.01}})));
+    QCOMPARE(e.reward.failure, -1e8);
+    QVERIFY(e.reward.box.empty());
+    QCOMPARE(e.horizon, 1000);
+    QCOMPARE(e.gamma, 0.99);
+    QCOMPARE(e.kappa, 1.0);
+    QCOMPARE(e.seed, std::uint64_t{1});
+    QCOMPARE(e.algorithm.type, std::string("pmmh"));
+    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    QCOMPARE(e.algorithm.filter.particles, 1);
+    QVERIFY(e.algorithm.filter.resampling == Resampling::kMultinomial);
+    QCOMPARE(e.algorithm.filter.ess_threshold, 1.0);
+    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
+    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::VectorXd::Zero(4)));
+    QVERIFY(Same(e.algorithm.mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(4, 4)));
+    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::VectorXd::Zero(4)));
+  }
+
+  void CartPoleFieldsOverridable() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole",
+        "pole_mass": 0.25, "cart_mass": 1.5, "pole_length": 0.8, "cart_friction": 0,
+        "gravity": 9.80665, "dt": 0.02, "initial_phi_half_width": 0.05,
+        "initial_p_half_width": 0, "initial_phi_dot_half_width": 0.1,
+        "initial_p_dot_half_width": 0.2}})");
+    const CartPoleParameters& p = e.plant.cart_pole;
+    QCOMPARE(p.pole_mass, 0.25);
+    QCOMPARE(p.cart_mass, 1.5);
+    QCOMPARE(p.pole_length, 0.8);
+    QCOMPARE(p.cart_friction, 0.0);
+    QCOMPARE(p.gravity, 9.80665);
+    QCOMPARE(p.dt, 0.02);
+    QCOMPARE(p.initial_phi_half_width, 0.05);
+    QCOMPARE(p.initial_p_half_width, 0.0);
+    QCOMPARE(p.initial_phi_dot_half_width, 0.1);
+    QCOMPARE(p.initial_p_dot_half_width, 0.2);
+  }
+
+  void CartPoleRewardDefaults() {
+    const Experiment interval =
+        ParseExperiment(R"({"plant": {"type": "cart_pole"}, "reward": {"type": "interval"}})");
+    QVERIFY(SameBox(interval.reward.box,
+                    {{"phi", -kTwelveDegrees, kTwelveDegrees}, {"p", -1.5, 1.5}}));
+    QCOMPARE(interval.reward.outside, -10.0);
+
+    const Experiment absolute =
+        ParseExperiment(R"({"plant": {"type": "cart_pole"}, "reward": {"type": "absolute"}})");
+    QVERIFY(absolute.reward.state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
+    QVERIFY(absolute.reward.action_weights == std::vector<double>({0.1}));
+    QVERIFY(SameBox(absolute.reward.box, {{"phi", -kTwelveDegrees, kTwelveDegrees}}));
+    QCOMPARE(absolute.reward.failure, -1000.0);
+
+    const Experiment bounded = ParseExperiment(
+        R"({"plant": {"type": "cart_pole"}, "reward": {"type": "bounded_quadratic"}})");
+    QVERIFY(Same(bounded.reward.Q, Diagonal({12.0, 1.25, 2.0, 0.25})));
+    QVERIFY(Same(bounded.reward.C, Matrix({{0.01}})));
+    QVERIFY(SameBox(bounded.reward.box,
+                    {{"phi", -kTwelveDegrees, kTwelveDegrees}, {"p", -1.5, 1.5}}));
+    QCOMPARE(bounded.reward.failure, -1e8);
+  }
+
+  void BoxIsListedInStateOrder() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"},
+        "reward": {"type": "interval", "box": {"p_dot": [-3, 3], "p": [-1, 1], "phi": [-0.1, 0.1]}}})");
+    QVERIFY(SameBox(e.reward.box, {{"phi", -0.1, 0.1}, {"p", -1.0, 1.0}, {"p_dot", -3.0, 3.0}}));
+  }
+
+  void EveryResamplingSchemeParses() {
+    const std::pair<const char*, Resampling> schemes[] = {
+        {"multinomial", Resampling::kMultinomial},
+        {"systematic", Resampling::kSystematic},
+        {"stratified", Resampling::kStratified},
+        {"residual", Resampling::kResidual}};
+    for (const auto& [name, scheme] : schemes) {
+      // (Plain literals: moc 6.4 loses the class after a raw string that starts with a quote.)
+      const Experiment e = ParseExperiment(
+          "{\"plant\": {\"type\": \"cart_pole\"}, \"algorithm\": {\"resampling\": \"" +
+          std::string(name) + "\", \"ess_threshold\": 0.5}}");
+      QVERIFY(e.algorithm.filter.resampling == scheme);
+      QCOMPARE(e.algorithm.filter.ess_threshold, 0.5);
+    }
+  }
+
+  void IntegersMayBeWrittenAsIntegralNumbers() {
+    // Tools write 5e4 or 50000.0; both mean 50000. Large seeds keep all 64 bits.
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"},
+        "horizon": 1e3, "seed": 18446744073709551615,
+        "algorithm": {"iterations": 5e4, "particles": 10.0}})");
+    QCOMPARE(e.horizon, 1000);
+    QCOMPARE(e.seed, std::uint64_t{18446744073709551615u});
+    QCOMPARE(e.algorithm.mh.iterations, 50000);
+    QCOMPARE(e.algorithm.filter.particles, 10);
+  }
+
+  void BoundaryValuesAreAccepted() {
+    // gamma = 1 (no discount), ess_threshold = 1, zero friction and a PSD (singular) Q.
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole", "cart_friction": 0},
+        "reward": {"type": "quadratic", "Q": [[1,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,0]], "C": [[0]]},
+        "gamma": 1, "horizon": 1, "algorithm": {"iterations": 1, "particles": 1, "ess_threshold": 1}})");
+    QCOMPARE(e.gamma, 1.0);
+    QCOMPARE(e.horizon, 1);
+  }
+
+  void RoundTrip_data() {
+    QTest::addColumn<QString>("json");
+    QTest::newRow("issue example") << QString(kIssueExample);
+    QTest::newRow("cart-pole defaults") << QString(R"({"plant": {"type": "cart_pole"}})");
+    for (const char* type : {"interval", "absolute", "quadratic", "bounded_quadratic"}) {
+      const QString json = R"({"plant": {"type": "cart_pole"}, "reward": {"type": "%1"}})";
+      QTest::newRow(type) << json.arg(type);
+    }
+    // Doubles that have no short decimal form must come back bit for bit.
+    QTest::newRow("awkward values") << QString(R"({"name": "awkward",
+        "plant": {"type": "cart_pole", "pole_mass": 0.30000000000000004, "dt": 0.0033333333333333335,
+                  "gravity": 9.8100000000000005},
+        "policy": {"sigma": 1.4142135623730951},
+        "reward": {"type": "absolute", "state_weights": [0.1, 1e-300, 5e-324, 1.7976931348623157e308],
+                   "action_weights": [3.141592653589793], "box": {"p": [-1.2345678901234567, 2]},
+                   "failure": -123.456},
+        "horizon": 7, "gamma": 0.9999999999999999, "kappa": 1e-12, "seed": 18446744073709551615,
+        "algorithm": {"iterations": 3, "particles": 17, "resampling": "residual",
+                      "ess_threshold": 0.3333333333333333,
+                      "proposal_cov": [[2, 0.5, 0, 0], [0.5, 1, 0, 0], [0, 0, 1e-6, 0], [0, 0, 0, 1e6]],
+                      "prior_mean": [1, -2, 3.5, 0.1], "initial_theta": [73.8, 15.8, 10.9, 12.7]}})");
+  }
+
+  void RoundTrip() {
+    QFETCH(QString, json);
+    const Experiment first = ParseExperiment(json.toStdString());
+    const std::string text = ExperimentToJson(first);
+    const Experiment second = ParseExperiment(text);
+    CompareExperiments(first, second);
+    QCOMPARE(ExperimentToJson(second), text);
+  }
+
+  void StringsRoundTrip() {
+    // Quotes, control characters and non-ASCII text in the name and description survive.
+    Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}})");
+    e.name = "r\xc3\xb6und \"trip\" \\ back";
+    e.description = "tab\tand newline\n";
+    const Experiment back = ParseExperiment(ExperimentToJson(e));
+    QCOMPARE(back.name, e.name);
+    QCOMPARE(back.description, e.description);
+  }
+
+  void WrittenDocumentIsCompleteAndPretty() {
+    const std::string text =
+        ExperimentToJson(ParseExperiment(R"({"plant": {"type": "cart_pole"}})"));
+    for (const char* key : {"\"name\"", "\"description\"", "\"plant\"", "\"pole_mass\"",
+                            "\"initial_p_dot_half_width\"", "\"policy\"", "\"sigma\"",
+                            "\"reward\"", "\"Q\"", "\"C\"", "\"failure\"", "\"horizon\"",
+                            "\"gamma\"", "\"kappa\"", "\"seed\"", "\"algorithm\"",
+                            "\"iterations\"", "\"particles\"", "\"resampling\"",
+                            "\"ess_threshold\"", "\"proposal_cov\"", "\"prior_mean\"",
+                            "\"prior_cov\"", "\"initial_theta\""}) {
+      QVERIFY2(text.find(key) != std::string::npos, key);
+    }
+    // Indent 2, and a matrix row on one line.
+    QVERIFY(text.find("\n  \"plant\": {\n    \"type\": \"cart_pole\"") != std::string::npos);
+    QVERIFY(text.find("\n      [12.0, 0.0, 0.0, 0.0],\n") != std::string::npos);
+  }
+
+  void LoadsAFile() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath("experiment.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(kIssueExample);
+    file.close();
+    const Experiment e = LoadExperimentFile(path.toStdString());
+    QCOMPARE(e.seed, std::uint64_t{7});
+    QCOMPARE(e.horizon, 50);
+  }
+
+  void CartPoleModel() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole", "dt": 0.02},
+        "horizon": 20, "gamma": 0.9, "kappa": 0.01, "policy": {"sigma": 1.5}})");
+    const ExperimentModel model(e);
+    QCOMPARE(model.plant().state_dim(), 4);
+    QCOMPARE(model.plant().action_dim(), 1);
+    QCOMPARE(model.plant().dt(), 0.02);
+    QCOMPARE(model.policy().parameter_dim(), 4);
+    QCOMPARE(model.policy().noise_sd(), 1.5);
+    QVERIFY(model.policy().parameter_names() ==
+            std::vector<std::string>({"k_phi", "k_phi_dot", "k_p", "k_p_dot"}));
+    QCOMPARE(model.reward().name(), std::string("quadratic"));
+    const double s[4] = {0.1, -0.2, 0.3, 0.4};
+    const double a[1] = {2.0};
+    const double expected =
+        -(12 * 0.01 + 1.25 * 0.04 + 2 * 0.09 + 0.25 * 0.16 + 0.01 * 4.0);
+    QCOMPARE(model.reward().Evaluate(s, a), expected);
+    QCOMPARE(model.reward().failure_reward(), -1e8);
+    const EpisodeModel episode = model.episode();
+    QCOMPARE(episode.plant, &model.plant());
+    QCOMPARE(episode.policy, &model.policy());
+    QCOMPARE(episode.reward, &model.reward());
+    QCOMPARE(episode.horizon, 20);
+    QCOMPARE(episode.gamma, 0.9);
+    QCOMPARE(episode.kappa, 0.01);
+    // The model runs: a zero gain lets the pole fall, which the quadratic reward only weighs.
+    Rng rng(3);
+    const Eigen::VectorXd theta = Eigen::VectorXd::Zero(4);
+    const EpisodeReturn result = RunEpisode(episode, theta.data(), rng);
+    QVERIFY(std::isfinite(result.discounted_return));
+    QVERIFY(result.discounted_return < 0.0);
+  }
+
+  void BoxedRewardModels() {
+    const ExperimentModel interval(ParseExperiment(
+        R"({"plant": {"type": "cart_pole"}, "reward": {"type": "interval", "outside": -3}})"));
+    const double a[1] = {0.0};
+    const double inside[4] = {0.2, 5.0, 1.4, -5.0};
+    const double tilted[4] = {0.21, 0.0, 0.0, 0.0};  // past 12 deg = 0.2094 rad
+    const double far[4] = {0.0, 0.0, -1.6, 0.0};
+    QCOMPARE(interval.reward().Evaluate(inside, a), 0.0);
+    QCOMPARE(interval.reward().Evaluate(tilted, a), -3.0);
+    QCOMPARE(interval.reward().Evaluate(far, a), -3.0);
+    QCOMPARE(interval.reward().name(), std::string("interval"));
+
+    const ExperimentModel bounded(ParseExperiment(R"({"plant": {"type": "cart_pole"},
+        "reward": {"type": "bounded_quadratic", "box": {"p_dot": [-1, 2]}}})"));
+    QCOMPARE(bounded.reward().name(), std::string("bounded_quadratic"));
+    const double slow[4] = {0.0, 0.0, 0.0, 1.9};
+    const double fast[4] = {0.0, 0.0, 0.0, 2.1};
+    QVERIFY(!bounded.reward().IsOutsideRegion(slow));
+    QVERIFY(bounded.reward().IsOutsideRegion(fast));
+
+    const ExperimentModel absolute(ParseExperiment(
+        R"({"plant": {"type": "cart_pole"}, "reward": {"type": "absolute"}})"));
+    const double s[4] = {-0.1, 0.2, 7.0, 9.0};
+    const double push[1] = {-2.0};
+    QCOMPARE(absolute.reward().Evaluate(s, push), -(3 * 0.1 + 0.85 * 0.2 + 0.1 * 2.0));
+    QCOMPARE(absolute.reward().failure_reward(), -1000.0);
+    QVERIFY(absolute.reward().IsOutsideRegion(tilted));
+    QVERIFY(!absolute.reward().IsOutsideRegion(far));  // the cart position is free
+  }
+
+  void LinearGaussianModel() {
+    const ExperimentModel model(ParseExperiment(kIssueExample));
+    QCOMPARE(model.plant().state_dim(), 2);
+    QCOMPARE(model.plant().action_dim(), 1);
+    QVERIFY(model.plant().state_names() == std::vector<std::string>({"s1", "s2"}));
+    QVERIFY(model.policy().parameter_names() == std::vector<std::string>({"k_s1", "k_s2"}));
+    QCOMPARE(model.policy().noise_sd(), 0.5);
+    const EpisodeModel episode = model.episode();
+    QCOMPARE(episode.horizon, 50);
+    QCOMPARE(episode.kappa, 1.0);
+  }
+
+  void ModelValidatesExperimentsBuiltInCode() {
+    Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}})");
+    e.policy.sigma = -1.0;
+    try {
+      const ExperimentModel model(e);
+      QFAIL("a negative sigma was accepted");
+    } catch (const ExperimentError& error) {
+      QCOMPARE(error.field(), std::string("policy.sigma"));
+    }
+    // A NaN cannot be written in JSON but can be set in code.
+    e.policy.sigma = 2.0;
+    e.reward.Q(1, 1) = std::nan("");
+    try {
+      ValidateExperiment(e);
+      QFAIL("a NaN in Q was accepted");
+    } catch (const ExperimentError& error) {
+      QCOMPARE(error.field(), std::string("reward.Q[1][1]"));
+      QVERIFY(std::string(error.what()).find("finite") != std::string::npos);
+    }
+  }
+};
+
+}  // namespace bps
+
+QTEST_APPLESS_MAIN(bps::ExperimentTest)
+#include "experiment_test.moc"
