@@ -77,6 +77,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
   const double failure_reward = reward.failure_reward();
   const bool ends_on_failure = reward.ends_on_failure();
   const bool always_resample = options_.ess_threshold >= 1.0;
+  const bool check_region = reward.has_region();
 
   states_.resize(static_cast<std::size_t>(ds) * n_particles);
   next_states_.resize(states_.size());
@@ -110,7 +111,8 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
       }
       for (int k = 0; k < ds; ++k) one_state_[k] = states_[k * n_particles + i];
       double r = failure_reward;
-      bool failed = plant.IsFailure(one_state_.data()) || reward.IsOutsideRegion(one_state_.data());
+      bool failed = plant.IsFailure(one_state_.data()) ||
+                    (check_region && reward.IsOutsideRegion(one_state_.data()));
       if (!failed) {
         for (int j = 0; j < da; ++j) {
           double& action = actions_[j * n_particles + i];
@@ -118,8 +120,9 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
           one_action_[j] = action;
         }
         r = reward.Evaluate(one_state_.data(), one_action_.data());
-        // A NaN reward (e.g. inf - inf from a diverging state) is a failure, never a weight.
-        if (std::isnan(r)) {
+        // A reward below the failure reward, or NaN (inf - inf from a diverging state), is a
+        // failure, never a weight (Reward's contract, as in RunEpisode).
+        if (!(r >= failure_reward)) {
           failed = true;
           r = failure_reward;
         }

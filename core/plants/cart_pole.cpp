@@ -112,23 +112,41 @@ CartPole::State CartPole::Derivative(const State& s, double a) const {
 }
 
 void CartPole::Step(const double* s, const double* a, double* s_next, Rng&) const {
-  // Classical RK4 written out rather than through odeint's runge_kutta4: with the derivative
-  // inlined into all four stages it runs about 1.6 times faster here (odeint's stepper does
-  // not inline a member function through its algebra), and this loop is the hot path.
-  const State x = {s[0], s[1], s[2], s[3]};
-  const double force = a[0];
+  // Classical RK4, unrolled into scalars with the derivative inlined into all four stages:
+  // this is the hot path of every rollout, and it runs about 1.5 times faster than the same
+  // step through odeint's runge_kutta4 or through State arrays (measured with `bps bench`).
+  const CartPoleCoefficients& c = coefficients_;
   const double h = parameters_.dt;
-  const State k1 = CartPoleDerivative(coefficients_, x, force);
-  State y;
-  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + 0.5 * h * k1[k];
-  const State k2 = CartPoleDerivative(coefficients_, y, force);
-  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + 0.5 * h * k2[k];
-  const State k3 = CartPoleDerivative(coefficients_, y, force);
-  for (int k = 0; k < kStateDim; ++k) y[k] = x[k] + h * k3[k];
-  const State k4 = CartPoleDerivative(coefficients_, y, force);
-  for (int k = 0; k < kStateDim; ++k) {
-    s_next[k] = x[k] + (h / 6.0) * (k1[k] + 2.0 * (k2[k] + k3[k]) + k4[k]);
-  }
+  const double force = a[0];
+  const double phi = s[kPhi], phi_dot = s[kPhiDot], p = s[kP], p_dot = s[kPDot];
+  // Angular and cart accelerations at (angle, angle rate, cart velocity).
+  auto accelerations = [&c, force](double angle, double rate, double velocity, double& angle_dd,
+                                   double& velocity_dd) {
+    const double sin_phi = std::sin(angle);
+    const double cos_phi = std::cos(angle);
+    const double rate_sq = rate * rate;
+    const double f = force - c.b * velocity;
+    const double inverse_d = 1.0 / (c.four_total_mass - c.three_m * cos_phi * cos_phi);
+    angle_dd = (-c.three_m_l * rate_sq * sin_phi * cos_phi + c.six_total_mass_g * sin_phi -
+                6.0 * f * cos_phi) *
+               inverse_d * c.inverse_l;
+    velocity_dd =
+        (c.two_m_l * rate_sq * sin_phi - c.three_m_g * sin_phi * cos_phi + 4.0 * f) * inverse_d;
+  };
+  double phi_dd1, p_dd1, phi_dd2, p_dd2, phi_dd3, p_dd3, phi_dd4, p_dd4;
+  accelerations(phi, phi_dot, p_dot, phi_dd1, p_dd1);
+  const double phi_dot1 = phi_dot, p_dot1 = p_dot;
+  const double phi_dot2 = phi_dot + 0.5 * h * phi_dd1, p_dot2 = p_dot + 0.5 * h * p_dd1;
+  accelerations(phi + 0.5 * h * phi_dot1, phi_dot2, p_dot2, phi_dd2, p_dd2);
+  const double phi_dot3 = phi_dot + 0.5 * h * phi_dd2, p_dot3 = p_dot + 0.5 * h * p_dd2;
+  accelerations(phi + 0.5 * h * phi_dot2, phi_dot3, p_dot3, phi_dd3, p_dd3);
+  const double phi_dot4 = phi_dot + h * phi_dd3, p_dot4 = p_dot + h * p_dd3;
+  accelerations(phi + h * phi_dot3, phi_dot4, p_dot4, phi_dd4, p_dd4);
+  const double sixth = h / 6.0;
+  s_next[kPhi] = phi + sixth * (phi_dot1 + 2.0 * (phi_dot2 + phi_dot3) + phi_dot4);
+  s_next[kPhiDot] = phi_dot + sixth * (phi_dd1 + 2.0 * (phi_dd2 + phi_dd3) + phi_dd4);
+  s_next[kP] = p + sixth * (p_dot1 + 2.0 * (p_dot2 + p_dot3) + p_dot4);
+  s_next[kPDot] = p_dot + sixth * (p_dd1 + 2.0 * (p_dd2 + p_dd3) + p_dd4);
 }
 
 void CartPole::StepBatch(const double* s, const double* a, int count, double* s_next,

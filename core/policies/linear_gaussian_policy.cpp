@@ -33,6 +33,16 @@ void LinearGaussianPolicy::Mean(const double* theta, const double* s, double* a_
   }
 }
 
+void LinearGaussianPolicy::SampleAction(const double* theta, const double* s, double* a,
+                                        Rng& rng, bool noise_free) const {
+  for (int j = 0; j < action_dim_; ++j) {
+    const double* row = theta + j * state_dim_;
+    double sum = 0.0;
+    for (int k = 0; k < state_dim_; ++k) sum += row[k] * s[k];
+    a[j] = noise_free ? sum : sum + sigma_ * StandardNormal(rng);
+  }
+}
+
 void LinearGaussianPolicy::MeanBatch(const double* theta, const double* s, int count,
                                      double* a_mean) const {
   for (int j = 0; j < action_dim_; ++j) {

@@ -22,6 +22,8 @@ class LinearGaussianPolicy final : public Policy {
 
   void Mean(const double* theta, const double* s, double* a_mean) const override;
   void MeanBatch(const double* theta, const double* s, int count, double* a_mean) const override;
+  void SampleAction(const double* theta, const double* s, double* a, Rng& rng,
+                    bool noise_free = false) const override;
   void AccumulateGradLogDensity(const double* theta, const double* s, const double* a,
                                 double* grad) const override;
 

@@ -22,6 +22,7 @@ class QuadraticReward final : public Reward {
 
   double Evaluate(const double* s, const double* a) const override;
   bool IsOutsideRegion(const double* s) const override { return !region_.Contains(s); }
+  bool has_region() const override { return !region_.bounds.empty(); }
   double failure_reward() const override { return failure_; }
   bool ends_on_failure() const override { return true; }
   std::string name() const override {

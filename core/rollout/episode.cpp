@@ -15,9 +15,9 @@ double DiscountSum(double gamma, int first, int last) {
 
 namespace {
 
-// True when step `s` is a failure for this model (plant domain or reward region).
-bool IsFailedStep(const EpisodeModel& model, const double* s) {
-  return model.plant->IsFailure(s) || model.reward->IsOutsideRegion(s);
+// True when state `s` is a failure for this model (plant domain or reward region).
+bool IsFailedState(const EpisodeModel& model, bool check_region, const double* s) {
+  return model.plant->IsFailure(s) || (check_region && model.reward->IsOutsideRegion(s));
 }
 
 // The discounted reward of a failure at step t: one step if the episode ends there, otherwise
@@ -34,16 +34,25 @@ EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rn
   const Plant& plant = *model.plant;
   std::vector<double> s(plant.state_dim()), s_next(plant.state_dim()), a(plant.action_dim());
   plant.SampleInitialState(s.data(), rng);
+  const bool check_region = model.reward->has_region();
+  const double failure_reward = model.reward->failure_reward();
   EpisodeReturn result;
   double discount = 1.0;  // gamma^(t-1)
   for (int t = 1; t <= model.horizon; ++t) {
-    if (IsFailedStep(model, s.data())) {
+    double r = 0.0;
+    bool failed = IsFailedState(model, check_region, s.data());
+    if (!failed) {
+      model.policy->SampleAction(theta, s.data(), a.data(), rng);
+      r = model.reward->Evaluate(s.data(), a.data());
+      // Worse than failing (or NaN) is failing: the failure reward bounds every step's reward.
+      failed = !(r >= failure_reward);
+    }
+    if (failed) {
       result.discounted_return += FailureReturn(model, t, discount);
       result.failed_at = t;
       return result;
     }
-    model.policy->SampleAction(theta, s.data(), a.data(), rng);
-    result.discounted_return += discount * model.reward->Evaluate(s.data(), a.data());
+    result.discounted_return += discount * r;
     discount *= model.gamma;
     if (t < model.horizon) {
       plant.Step(s.data(), a.data(), s_next.data(), rng);
@@ -68,18 +77,23 @@ Trajectory SimulateEpisode(const EpisodeModel& model, const double* theta, Rng& 
   } else {
     plant.SampleInitialState(s.data(), rng);
   }
+  const bool check_region = model.reward->has_region();
+  const double failure_reward = model.reward->failure_reward();
   double discount = 1.0;
-  bool frozen = false;  // after a non-terminating failure
+  bool frozen = false;  // after a failure
   for (int t = 1; t <= model.horizon; ++t) {
-    double r = 0.0;
-    if (frozen || IsFailedStep(model, s.data())) {
-      if (!frozen) trajectory.failed_at = t;
-      frozen = true;
-      r = model.reward->failure_reward();
-      a.assign(da, 0.0);
-    } else {
+    double r = failure_reward;
+    bool failed = frozen || IsFailedState(model, check_region, s.data());
+    if (!failed) {
       model.policy->SampleAction(theta, s.data(), a.data(), rng, options.noise_free);
       r = model.reward->Evaluate(s.data(), a.data());
+      failed = !(r >= failure_reward);  // as in RunEpisode
+    }
+    if (failed) {
+      if (!frozen) trajectory.failed_at = t;
+      frozen = true;
+      r = failure_reward;
+      a.assign(da, 0.0);
     }
     trajectory.states.insert(trajectory.states.end(), s.begin(), s.end());
     trajectory.actions.insert(trajectory.actions.end(), a.begin(), a.end());

@@ -37,8 +37,10 @@ class Policy {
                                         double* grad) const = 0;
 
   /// Draws a ~ h_theta(. | s); with `noise_free` returns the mean (the thesis' test runs).
-  void SampleAction(const double* theta, const double* s, double* a, Rng& rng,
-                    bool noise_free = false) const;
+  /// The default is Mean plus noise_sd() times a standard normal per component; policies
+  /// override it to save the calls on the rollout's hot path.
+  virtual void SampleAction(const double* theta, const double* s, double* a, Rng& rng,
+                            bool noise_free = false) const;
 };
 
 }  // namespace bps

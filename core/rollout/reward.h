@@ -5,6 +5,10 @@
 /// reward's allowed region (IsOutsideRegion, for the rewards that have one). The step then earns
 /// failure_reward(); if ends_on_failure() the episode stops there, otherwise the state is frozen
 /// and every remaining step earns failure_reward() too (an absorbing failure state).
+///
+/// A step whose reward would be below failure_reward() (a diverging state whose quadratic cost
+/// exceeds the failure penalty) is a failure too: failing is the worst that can happen, so
+/// the failure reward bounds every step's reward from below.
 
 #include <string>
 
@@ -19,6 +23,8 @@ class Reward {
   /// True when `s` is outside the region the reward allows (bounded rewards); the step is then
   /// a failure. The default has no region.
   virtual bool IsOutsideRegion(const double* s) const;
+  /// Whether IsOutsideRegion can ever be true (lets the rollout skip the call).
+  virtual bool has_region() const { return false; }
   /// The reward of a failed step.
   virtual double failure_reward() const = 0;
   /// Whether a failed step ends the episode.

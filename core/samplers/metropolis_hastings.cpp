@@ -98,7 +98,7 @@ void MetropolisHastings::Initialize() {
   initial.theta = options_.initial_theta;
   initial.log_j_hat = EvaluateTarget(initial.theta);
   initial.log_prior = LogPrior(initial.theta);
-  initial.accepted = true;
+  initial.accepted = false;  // no proposal at iteration 0
   samples_.push_back(std::move(initial));
 }
 

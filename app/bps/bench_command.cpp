@@ -1,0 +1,250 @@
+// bps bench: the speed figures of issue 2 (Performance) for the thesis' cart-pole:
+// (a) plant steps per second through the project's rollout (RunEpisode, N = 1) against the
+//     hand-written scalar loop of bench_scalar_cart_pole.cpp, and their ratio (target >= 0.9);
+// (b) particle-steps per second of the particle filter with N = 100 against the scalar loop
+//     (target >= 1.0);
+// (c) the wall time of the thesis' 5.2 PMMH run (50,000 iterations, N = 1) extrapolated from
+//     2,000 iterations (target < 10 s).
+// Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
+// stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_scalar_cart_pole.h"
+#include "cli_error.h"
+#include "command_line_args.h"
+#include "commands.h"
+#include "experiment/experiment.h"
+#include "experiment/pmmh_run.h"
+#include "filters/particle_filter.h"
+#include "plants/cart_pole.h"
+#include "policies/linear_gaussian_policy.h"
+#include "rewards/quadratic_reward.h"
+#include "rollout/episode.h"
+
+namespace bps::cli {
+
+const char kBenchUsage[] =
+    "Usage: bps bench [--quick]\n"
+    "\n"
+    "Measures, for the thesis' cart-pole (n = 1000, dt = 0.01 s, RK4; linear policy with\n"
+    "sigma = 2; quadratic reward; theta = the LQR gain 73.8,15.8,10.9,12.7), on one thread:\n"
+    "  (a) plant steps/s of the project's rollout with N = 1 and of a hand-written scalar\n"
+    "      loop, and their ratio (target >= 0.9)\n"
+    "  (b) particle-steps/s of the particle filter with N = 100, and its ratio to the scalar\n"
+    "      loop (target >= 1.0)\n"
+    "  (c) wall time of the thesis' 5.2 PMMH run, 50,000 iterations with N = 1, extrapolated\n"
+    "      from 2,000 iterations (target < 10 s)\n"
+    "Each figure is the best of 5 timed runs after a warm-up. Takes about 15 s.\n"
+    "\n"
+    "Options:\n"
+    "  --quick      one short run each (a smoke test; the figures are noisy)\n"
+    "  -h, --help   this text\n";
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kLqrGain[4] = {73.8, 15.8, 10.9, 12.7};  // SPEC.md 3.1, stabilising
+constexpr int kThesisIterations = 50000;                  // thesis 5.2 PMMH run
+
+struct BenchSettings {
+  int repeats = 5;             // timed runs per figure; the best is reported
+  double seconds = 0.5;        // length of one timed run
+  int pmmh_iterations = 2000;  // for (c)
+  int pmmh_repeats = 3;
+};
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Calls `batch` (which returns the steps it ran) until `seconds` have passed; steps per second.
+template <typename Batch>
+double Throughput(Batch&& batch, double seconds) {
+  const Clock::time_point start = Clock::now();
+  long long steps = 0;
+  double elapsed = 0.0;
+  do {
+    steps += batch();
+    elapsed = SecondsSince(start);
+  } while (elapsed < seconds);
+  return steps / elapsed;
+}
+
+// The thesis' cart-pole built from the project's own classes.
+struct BenchModel {
+  CartPole plant;
+  LinearGaussianPolicy policy{CartPole::kStateDim, 1, kScalarSigma, plant.state_names()};
+  QuadraticReward reward{Eigen::Vector4d(12.0, 1.25, 2.0, 0.25).asDiagonal().toDenseMatrix(),
+                         Eigen::MatrixXd::Constant(1, 1, 0.01)};
+  EpisodeModel episode() const {
+    EpisodeModel model;
+    model.plant = &plant;
+    model.policy = &policy;
+    model.reward = &reward;
+    model.horizon = kScalarHorizon;
+    model.gamma = kScalarGamma;
+    model.kappa = 1.0;
+    return model;
+  }
+};
+
+// The same experiment as an experiment file, for the PMMH figure: thesis 5.2 with N = 1,
+// Sigma_q = diag(10, 1, 1, 1), prior N(0, 1000 I), started at the LQR gain.
+std::string ThesisPmmhJson(int iterations) {
+  const nlohmann::json json = {
+      {"name", "bench-thesis-5.2-pmmh-n1"},
+      {"plant", {{"type", "cart_pole"}}},
+      {"policy", {{"type", "linear_gaussian"}, {"sigma", kScalarSigma}}},
+      {"reward",
+       {{"type", "quadratic"},
+        {"Q", {{12.0, 0, 0, 0}, {0, 1.25, 0, 0}, {0, 0, 2.0, 0}, {0, 0, 0, 0.25}}},
+        {"C", {{0.01}}}}},
+      {"horizon", kScalarHorizon},
+      {"gamma", kScalarGamma},
+      {"kappa", 1.0},
+      {"seed", 1},
+      {"algorithm",
+       {{"type", "pmmh"},
+        {"iterations", iterations},
+        {"particles", 1},
+        {"proposal_cov", {{10.0, 0, 0, 0}, {0, 1.0, 0, 0}, {0, 0, 1.0, 0}, {0, 0, 0, 1.0}}},
+        {"prior_mean", {0.0, 0.0, 0.0, 0.0}},
+        {"prior_cov", {{1000.0, 0, 0, 0}, {0, 1000.0, 0, 0}, {0, 0, 1000.0, 0}, {0, 0, 0, 1000.0}}},
+        {"initial_theta", {kLqrGain[0], kLqrGain[1], kLqrGain[2], kLqrGain[3]}}}}};
+  return json.dump();
+}
+
+const char* Verdict(bool pass) { return pass ? "PASS" : "MISS"; }
+
+// Largest relative difference of the returns of the rollout and the scalar loop over the same
+// seeds: checks that the reference computes the same thing.
+double ReturnDifference(const EpisodeModel& model, int episodes) {
+  double largest = 0.0;
+  for (int e = 0; e < episodes; ++e) {
+    Rng rollout_rng(1000 + e), scalar_rng(1000 + e);
+    const double rollout = RunEpisode(model, kLqrGain, rollout_rng).discounted_return;
+    const double scalar = ScalarCartPoleEpisode(kLqrGain, scalar_rng).discounted_return;
+    largest = std::max(largest, std::abs(rollout - scalar) / std::max(1.0, std::abs(scalar)));
+  }
+  return largest;
+}
+
+}  // namespace
+
+int BenchCommand(const Arguments& arguments) {
+  const CommandLineArgs args(arguments, {{"--quick", false}}, 0);
+  if (args.help()) {
+    std::fputs(kBenchUsage, stdout);
+    return kExitSuccess;
+  }
+  BenchSettings settings;
+  if (args.Has("--quick")) settings = {1, 0.05, 100, 1};
+
+  const BenchModel bench_model;
+  const EpisodeModel model = bench_model.episode();
+  std::printf("bps bench: thesis cart-pole, n = %d, dt = %g s, RK4; linear policy sigma = %g;\n"
+              "quadratic reward; theta = (%g, %g, %g, %g); one thread; best of %d runs of "
+              "%.2g s%s\n",
+              kScalarHorizon, kScalarDt, kScalarSigma, kLqrGain[0], kLqrGain[1], kLqrGain[2],
+              kLqrGain[3], settings.repeats, settings.seconds,
+              args.Has("--quick") ? " (--quick: noisy)" : "");
+  std::fflush(stdout);
+
+  // (a) and (b): interleave the contenders so that a frequency change hits all of them.
+  Rng rollout_rng(1), scalar_rng(2), filter_rng(3), single_rng(4);
+  double return_sum = 0.0;  // consumed below, so no loop can be optimised away
+  auto rollout_batch = [&] {
+    long long steps = 0;
+    for (int e = 0; e < 10; ++e) {
+      const EpisodeReturn result = RunEpisode(model, kLqrGain, rollout_rng);
+      return_sum += result.discounted_return;
+      steps += result.failed_at > 0 ? result.failed_at : kScalarHorizon;
+    }
+    return steps;
+  };
+  auto scalar_batch = [&] {
+    long long steps = 0;
+    for (int e = 0; e < 10; ++e) {
+      const ScalarEpisodeResult result = ScalarCartPoleEpisode(kLqrGain, scalar_rng);
+      return_sum += result.discounted_return;
+      steps += result.steps;
+    }
+    return steps;
+  };
+  ParticleFilter filter(model, {100, Resampling::kMultinomial, 1.0});
+  auto filter_batch = [&] {
+    return_sum += filter.EstimateLogJ(kLqrGain, filter_rng);
+    return static_cast<long long>(filter.options().particles) * kScalarHorizon;
+  };
+  ParticleFilter single(model, {1, Resampling::kMultinomial, 1.0});
+  auto single_batch = [&] {
+    long long steps = 0;
+    for (int e = 0; e < 10; ++e) {
+      return_sum += single.EstimateLogJ(kLqrGain, single_rng);
+      steps += kScalarHorizon;
+    }
+    return steps;
+  };
+  const double warm_up = std::min(0.2, settings.seconds);
+  Throughput(rollout_batch, warm_up);
+  Throughput(scalar_batch, warm_up);
+  Throughput(filter_batch, warm_up);
+  Throughput(single_batch, warm_up);
+  double rollout = 0.0, scalar = 0.0, particles = 0.0, single_rate = 0.0;
+  for (int r = 0; r < settings.repeats; ++r) {
+    rollout = std::max(rollout, Throughput(rollout_batch, settings.seconds));
+    scalar = std::max(scalar, Throughput(scalar_batch, settings.seconds));
+    particles = std::max(particles, Throughput(filter_batch, settings.seconds));
+    single_rate = std::max(single_rate, Throughput(single_batch, settings.seconds));
+  }
+  const double rollout_ratio = rollout / scalar;
+  const double filter_ratio = particles / scalar;
+  std::printf("(a) rollout N = 1 (RunEpisode):        %8.3f M steps/s\n", rollout * 1e-6);
+  std::printf("    scalar loop (hand-written):        %8.3f M steps/s\n", scalar * 1e-6);
+  std::printf("    ratio rollout/scalar:              %8.3f    target >= 0.9   %s\n",
+              rollout_ratio, Verdict(rollout_ratio >= 0.9));
+  std::printf("    (particle filter N = 1:            %8.3f M steps/s, ratio %.3f; info only)\n",
+              single_rate * 1e-6, single_rate / scalar);
+  std::printf("    same seeds, |R_rollout - R_scalar| / |R| <= %.3g over 20 episodes\n",
+              ReturnDifference(model, 20));
+  std::printf("(b) particle filter N = 100:           %8.3f M particle-steps/s\n",
+              particles * 1e-6);
+  std::printf("    ratio filter/scalar:               %8.3f    target >= 1.0   %s\n",
+              filter_ratio, Verdict(filter_ratio >= 1.0));
+  std::fflush(stdout);
+
+  // (c) the PMMH run through the same path as `bps run`.
+  const Experiment experiment = ParseExperiment(ThesisPmmhJson(settings.pmmh_iterations));
+  const ExperimentModel pmmh_model(experiment);
+  double best_seconds = 0.0;
+  double acceptance = 0.0;
+  for (int r = 0; r < settings.pmmh_repeats; ++r) {
+    std::unique_ptr<MetropolisHastings> sampler = MakePmmhSampler(pmmh_model);
+    const Clock::time_point start = Clock::now();
+    sampler->Initialize();
+    while (!sampler->done()) sampler->Step();
+    const double seconds = SecondsSince(start);
+    if (r == 0 || seconds < best_seconds) best_seconds = seconds;
+    acceptance = static_cast<double>(sampler->accepted_count()) / sampler->iterations_done();
+  }
+  const double extrapolated = best_seconds * kThesisIterations / settings.pmmh_iterations;
+  std::printf("(c) PMMH thesis 5.2, %d iterations, N = 1: %.3f s measured (acceptance %.1f%%)\n",
+              settings.pmmh_iterations, best_seconds, 100.0 * acceptance);
+  std::printf("    extrapolated to %d iterations:   %8.2f s     target < 10 s   %s\n",
+              kThesisIterations, extrapolated, Verdict(extrapolated < 10.0));
+  // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
+  if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
+  return kExitSuccess;
+}
+
+}  // namespace bps::cli

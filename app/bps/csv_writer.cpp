@@ -1,0 +1,35 @@
+#include "csv_writer.h"
+
+namespace bps::cli {
+
+void CsvWriter::Header(const std::vector<std::string>& columns) {
+  for (const std::string& column : columns) {
+    Separator();
+    std::fputs(column.c_str(), file_);
+  }
+  EndRow();
+}
+
+CsvWriter& CsvWriter::Int(long long value) {
+  Separator();
+  std::fprintf(file_, "%lld", value);
+  return *this;
+}
+
+CsvWriter& CsvWriter::Double(double value) {
+  Separator();
+  std::fprintf(file_, "%.17g", value);
+  return *this;
+}
+
+void CsvWriter::EndRow() {
+  std::fputc('\n', file_);
+  row_started_ = false;
+}
+
+void CsvWriter::Separator() {
+  if (row_started_) std::fputc(',', file_);
+  row_started_ = true;
+}
+
+}  // namespace bps::cli

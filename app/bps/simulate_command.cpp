@@ -1,0 +1,159 @@
+// bps simulate: one episode's time response at a given theta, its IAE per signal (SPEC.md 5)
+// and its return; optionally more episodes to count failures and balanced runs.
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "atomic_output_file.h"
+#include "cli_error.h"
+#include "command_line_args.h"
+#include "commands.h"
+#include "csv_writer.h"
+#include "experiment/experiment.h"
+#include "experiment_source.h"
+#include "plants/cart_pole.h"
+#include "signal_metrics.h"
+
+namespace bps::cli {
+
+const char kSimulateUsage[] =
+    "Usage: bps simulate EXPERIMENT.json|--preset NAME --theta v1,v2,... [--noise-free]\n"
+    "                    [--seed S] [--episodes M] --out FILE.csv\n"
+    "\n"
+    "Runs one episode of the experiment's plant under the policy with parameters theta and\n"
+    "writes its time response: columns t (s, = (step - 1) dt), each state by name (phi,\n"
+    "phi_dot, p, p_dot for the cart-pole; SI units: rad, rad/s, m, m/s), each action (a, N),\n"
+    "and the reward r. An episode ended by a failure stops at the failed step. Prints the IAE\n"
+    "of every signal, sum |x_t| dt, and the same sum without dt (the thesis' table 5.3 seems to\n"
+    "use that), for the cart-pole also phi + p + a; the failure step and the discounted return.\n"
+    "\n"
+    "Options:\n"
+    "  --preset NAME    use a preset instead of a file (see 'bps presets')\n"
+    "  --theta V,...    the policy parameters, comma-separated (required)\n"
+    "  --noise-free     act with the policy mean, no exploration noise (the thesis' test runs)\n"
+    "  --seed S         seed of the initial state and the noise (default the experiment's)\n"
+    "  --episodes M     also run M - 1 more episodes from random initial states and report\n"
+    "                   how many failed and (cart-pole) stayed balanced; FILE.csv holds the\n"
+    "                   first (M >= 1, default 1)\n"
+    "  --out FILE.csv   output file (required; its directory must exist)\n"
+    "  -h, --help       this text\n";
+
+namespace {
+
+// The cart-pole counts as balanced when it stays inside the thesis' interval region (SPEC.md
+// 5: |phi| <= 12 deg, |p| <= 1.5 m) for the whole horizon.
+constexpr double kBalancedPhi = 12.0 * std::numbers::pi / 180.0;  // rad
+constexpr double kBalancedP = 1.5;                    // m
+
+bool IsBalanced(const Trajectory& trajectory, int horizon) {
+  return trajectory.failed_at == 0 && trajectory.steps() == horizon &&
+         MaxAbsState(trajectory, CartPole::kPhi) <= kBalancedPhi &&
+         MaxAbsState(trajectory, CartPole::kP) <= kBalancedP;
+}
+
+void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
+                     const std::vector<std::string>& state_names,
+                     const std::vector<std::string>& action_names) {
+  CsvWriter csv(file);
+  std::vector<std::string> header = {"t"};
+  header.insert(header.end(), state_names.begin(), state_names.end());
+  header.insert(header.end(), action_names.begin(), action_names.end());
+  header.push_back("r");
+  csv.Header(header);
+  const int ds = trajectory.state_dim;
+  const int da = trajectory.action_dim;
+  for (int i = 0; i < trajectory.steps(); ++i) {
+    csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
+    for (int k = 0; k < ds; ++k) csv.Double(trajectory.states[i * ds + k]);
+    for (int j = 0; j < da; ++j) csv.Double(trajectory.actions[i * da + j]);
+    csv.Double(trajectory.rewards[i]);
+    csv.EndRow();
+  }
+}
+
+void PrintIae(const std::vector<SignalIae>& signals) {
+  std::printf("  %-12s %18s %18s\n", "signal", "IAE = sum|x| dt", "sum|x| (no dt)");
+  for (const SignalIae& signal : signals) {
+    std::printf("  %-12s %18.6g %18.6g\n", signal.name.c_str(), signal.iae, signal.step_sum);
+  }
+}
+
+}  // namespace
+
+int SimulateCommand(const Arguments& arguments) {
+  const CommandLineArgs args(arguments,
+                             {{"--preset", true},
+                              {"--theta", true},
+                              {"--noise-free", false},
+                              {"--seed", true},
+                              {"--episodes", true},
+                              {"--out", true}},
+                             1);
+  if (args.help()) {
+    std::fputs(kSimulateUsage, stdout);
+    return kExitSuccess;
+  }
+  const std::string out = OutputFileOption(args);
+  const Experiment experiment = LoadExperimentSource(args);
+  const std::uint64_t seed = args.Seed("--seed").value_or(experiment.seed);
+  const int episodes = args.PositiveInt("--episodes").value_or(1);
+  const ExperimentModel model(experiment);
+  const Eigen::VectorXd theta = ThetaOption(args, model.policy().parameter_dim());
+  const std::vector<std::string> state_names = model.plant().state_names();
+  const std::vector<std::string> action_names = model.plant().action_names();
+  const bool is_cart_pole = experiment.plant.type == "cart_pole";
+
+  SimulateOptions options;
+  options.noise_free = args.Has("--noise-free");
+  Rng rng(seed);
+  const EpisodeModel episode = model.episode();
+  const Trajectory trajectory = SimulateEpisode(episode, theta.data(), rng, options);
+
+  AtomicOutputFile file(out);
+  WriteTrajectory(file.file(), trajectory, state_names, action_names);
+  file.Commit();
+
+  const double dt = trajectory.dt;
+  std::printf("episode: %d of %d steps (%.4g s at dt = %g s), %s, seed %llu\n",
+              trajectory.steps(), experiment.horizon, experiment.horizon * dt, dt,
+              options.noise_free ? "noise-free" : "with exploration noise",
+              static_cast<unsigned long long>(seed));
+  if (trajectory.failed_at > 0) {
+    std::printf("failed_at: step %d (t = %.4g s)\n", trajectory.failed_at,
+                (trajectory.failed_at - 1) * dt);
+  } else {
+    std::printf("failed_at: 0 (no failure)\n");
+  }
+  std::printf("discounted return: %.10g (gamma = %g); log J_hat (N = 1) = kappa R = %.10g\n",
+              trajectory.discounted_return, experiment.gamma,
+              experiment.kappa * trajectory.discounted_return);
+  std::vector<SignalIae> signals = ComputeIae(trajectory, state_names, action_names);
+  if (is_cart_pole) signals.push_back(CombinedIae(signals, {"phi", "p", "a"}));
+  PrintIae(signals);
+
+  if (episodes > 1) {
+    int failed = trajectory.failed_at > 0 ? 1 : 0;
+    int balanced = is_cart_pole && IsBalanced(trajectory, experiment.horizon) ? 1 : 0;
+    double return_sum = trajectory.discounted_return;
+    for (int e = 1; e < episodes; ++e) {
+      const Trajectory next = SimulateEpisode(episode, theta.data(), rng, options);
+      failed += next.failed_at > 0 ? 1 : 0;
+      balanced += is_cart_pole && IsBalanced(next, experiment.horizon) ? 1 : 0;
+      return_sum += next.discounted_return;
+    }
+    std::printf("over %d episodes: %d failed, mean discounted return %.6g\n", episodes, failed,
+                return_sum / episodes);
+    if (is_cart_pole) {
+      std::printf("balanced: %d of %d (no failure, |phi| <= 12 deg and |p| <= 1.5 m for all %d "
+                  "steps)\n",
+                  balanced, episodes, experiment.horizon);
+    }
+  }
+  std::printf("wrote %s\n", out.c_str());
+  return kExitSuccess;
+}
+
+}  // namespace bps::cli
