@@ -43,7 +43,7 @@ const char kBenchUsage[] =
     "      loop (target >= 1.0)\n"
     "  (c) wall time of the thesis' 5.2 PMMH run, 50,000 iterations with N = 1, extrapolated\n"
     "      from 2,000 iterations (target < 10 s)\n"
-    "Each figure is the best of 5 timed runs after a warm-up. Takes about 15 s.\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 15 s.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each (a smoke test; the figures are noisy)\n"
@@ -57,8 +57,8 @@ constexpr double kLqrGain[4] = {73.8, 15.8, 10.9, 12.7};  // SPEC.md 3.1, stabil
 constexpr int kThesisIterations = 50000;                  // thesis 5.2 PMMH run
 
 struct BenchSettings {
-  int repeats = 5;             // timed runs per figure; the best is reported
-  double seconds = 0.5;        // length of one timed run
+  int repeats = 9;             // timed runs per figure, interleaved; the best is reported
+  double seconds = 0.3;        // length of one timed run
   int pmmh_iterations = 2000;  // for (c)
   int pmmh_repeats = 3;
 };

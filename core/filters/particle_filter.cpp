@@ -83,10 +83,11 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
   next_states_.resize(states_.size());
   actions_.resize(static_cast<std::size_t>(da) * n_particles);
   one_state_.resize(ds);
-  one_action_.resize(da);
   log_weights_.assign(n_particles, 0.0);
   normalised_weights_.resize(n_particles);
   frozen_.assign(n_particles, 0);
+  failed_.resize(n_particles);
+  rewards_.resize(n_particles);
 
   for (int i = 0; i < n_particles; ++i) {
     plant.SampleInitialState(one_state_.data(), rng);
@@ -103,31 +104,32 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
 
   for (int t = 1; t <= model_.horizon; ++t) {
     policy.MeanBatch(theta, states_.data(), n_particles, actions_.data());
+    plant.IsFailureBatch(states_.data(), n_particles, failed_.data());
+    if (check_region) {
+      for (int i = 0; i < n_particles; ++i) {
+        if (frozen_[i] || failed_[i]) continue;
+        for (int k = 0; k < ds; ++k) one_state_[k] = states_[k * n_particles + i];
+        failed_[i] = reward.IsOutsideRegion(one_state_.data()) ? 1 : 0;
+      }
+    }
+    // Exploration noise for the particles that act this step, in particle order.
+    for (int i = 0; i < n_particles; ++i) {
+      if (frozen_[i] || failed_[i]) continue;
+      for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * StandardNormal(rng);
+    }
+    // Rewards of all particles at once; those of frozen or failed ones are ignored below.
+    reward.EvaluateBatch(states_.data(), ds, actions_.data(), da, n_particles, rewards_.data());
     const double failure_increment = ends_on_failure ? 0.0 : kappa * discount * failure_reward;
     for (int i = 0; i < n_particles; ++i) {
       if (frozen_[i]) {
         log_weights_[i] += failure_increment;
         continue;
       }
-      for (int k = 0; k < ds; ++k) one_state_[k] = states_[k * n_particles + i];
-      double r = failure_reward;
-      bool failed = plant.IsFailure(one_state_.data()) ||
-                    (check_region && reward.IsOutsideRegion(one_state_.data()));
-      if (!failed) {
-        for (int j = 0; j < da; ++j) {
-          double& action = actions_[j * n_particles + i];
-          action += sigma * StandardNormal(rng);
-          one_action_[j] = action;
-        }
-        r = reward.Evaluate(one_state_.data(), one_action_.data());
-        // A reward below the failure reward, or NaN (inf - inf from a diverging state), is a
-        // failure, never a weight (Reward's contract, as in RunEpisode).
-        if (!(r >= failure_reward)) {
-          failed = true;
-          r = failure_reward;
-        }
-      }
-      if (failed) {
+      double r = failed_[i] ? failure_reward : rewards_[i];
+      // A reward below the failure reward, or NaN (inf - inf from a diverging state), is a
+      // failure, never a weight (Reward's contract, as in RunEpisode).
+      if (failed_[i] || !(r >= failure_reward)) {
+        r = failure_reward;
         frozen_[i] = 1;
         ++frozen_count;
       }

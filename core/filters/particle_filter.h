@@ -56,9 +56,9 @@ class ParticleFilter {
   ParticleFilterOptions options_;
   int last_resample_count_ = 0;
   // Workspace, structure-of-arrays (component k of particle i at [k * N + i]).
-  std::vector<double> states_, next_states_, actions_, one_state_, one_action_;
+  std::vector<double> states_, next_states_, actions_, rewards_, one_state_;
   std::vector<double> log_weights_, normalised_weights_, scratch_;
-  std::vector<char> frozen_, frozen_scratch_;
+  std::vector<char> frozen_, frozen_scratch_, failed_;
   std::vector<int> ancestors_;
 };
 

@@ -2,34 +2,49 @@
 
 #include <cmath>
 
+#include <boost/random/exponential_distribution.hpp>
+
 namespace bps {
 
 namespace {
 
-// Inverts the weights' cumulative sum at the sorted points u[0] <= u[1] <= ... in [0, 1).
+// Inverts the weights' cumulative sum at the sorted points u[0] <= u[1] <= ... in [0, 1): a
+// merge of the two sorted sequences, written without data-dependent branches (the particle
+// filter resamples at every step, and a branchy merge mispredicts about half its tests).
 void InvertSortedUniforms(const std::vector<double>& weights, const std::vector<double>& u,
                           std::vector<int>& ancestors) {
   const int n = static_cast<int>(weights.size());
-  ancestors.resize(u.size());
+  const int count = static_cast<int>(u.size());
+  ancestors.resize(count + 1);  // one spare slot: the loop writes before it knows it is done
   double cumulative = weights[0];
   int i = 0;
-  for (std::size_t m = 0; m < u.size(); ++m) {
-    // The i < n - 1 guard absorbs the last ulp of rounding when the weights sum to 1 - eps.
-    while (u[m] >= cumulative && i < n - 1) cumulative += weights[++i];
+  int m = 0;
+  while (m < count) {
+    // Take particle i for point m if u[m] lies below its cumulative weight; the last particle
+    // takes every remaining point, which absorbs the rounding when the weights sum to 1 - eps.
+    const bool take = (u[m] < cumulative) | (i == n - 1);
     ancestors[m] = i;
+    m += take;
+    const int advance = !take;
+    i += advance;
+    cumulative += advance ? weights[i] : 0.0;
   }
+  ancestors.resize(count);
 }
 
-// N sorted uniforms in O(N): the normalised partial sums of N + 1 exponentials.
+// N sorted uniforms in O(N): the normalised partial sums of N + 1 standard exponentials
+// (Boost's ziggurat sampler, several times cheaper than -log(U)).
 std::vector<double> SortedUniforms(int n, Rng& rng) {
+  boost::random::exponential_distribution<double> exponential;
   std::vector<double> u(n);
   double total = 0.0;
   for (int m = 0; m < n; ++m) {
-    total += -std::log1p(-Uniform01(rng));
+    total += exponential(rng);
     u[m] = total;
   }
-  total += -std::log1p(-Uniform01(rng));
-  for (double& value : u) value /= total;
+  total += exponential(rng);
+  const double inverse_total = 1.0 / total;
+  for (double& value : u) value *= inverse_total;
   return u;
 }
 

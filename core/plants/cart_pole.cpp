@@ -98,9 +98,9 @@ CartPole::CartPole(const CartPoleParameters& parameters) : parameters_(parameter
 }
 
 bool CartPole::IsFailure(const double* s) const {
-  // One test for all four: a sum is non-finite iff some term is NaN or infinite (or the sum
-  // overflows, at magnitudes ~1e308 that are a divergence anyway).
-  return !std::isfinite(s[0] + s[1] + s[2] + s[3]);
+  // Four independent tests combined without short-circuit branches (this runs every step).
+  return !(std::isfinite(s[0]) & std::isfinite(s[1]) & std::isfinite(s[2]) &
+           std::isfinite(s[3]));
 }
 
 std::vector<std::string> CartPole::state_names() const {
@@ -111,7 +111,7 @@ CartPole::State CartPole::Derivative(const State& s, double a) const {
   return CartPoleDerivative(coefficients_, s, a);
 }
 
-void CartPole::Step(const double* s, const double* a, double* s_next, Rng&) const {
+bool CartPole::Step(const double* s, const double* a, double* s_next, Rng&) const {
   // Classical RK4, unrolled into scalars with the derivative inlined into all four stages:
   // this is the hot path of every rollout, and it runs about 1.5 times faster than the same
   // step through odeint's runge_kutta4 or through State arrays (measured with `bps bench`).
@@ -143,10 +143,17 @@ void CartPole::Step(const double* s, const double* a, double* s_next, Rng&) cons
   const double phi_dot4 = phi_dot + h * phi_dd3, p_dot4 = p_dot + h * p_dd3;
   accelerations(phi + h * phi_dot3, phi_dot4, p_dot4, phi_dd4, p_dd4);
   const double sixth = h / 6.0;
-  s_next[kPhi] = phi + sixth * (phi_dot1 + 2.0 * (phi_dot2 + phi_dot3) + phi_dot4);
-  s_next[kPhiDot] = phi_dot + sixth * (phi_dd1 + 2.0 * (phi_dd2 + phi_dd3) + phi_dd4);
-  s_next[kP] = p + sixth * (p_dot1 + 2.0 * (p_dot2 + p_dot3) + p_dot4);
-  s_next[kPDot] = p_dot + sixth * (p_dd1 + 2.0 * (p_dd2 + p_dd3) + p_dd4);
+  const double next_phi = phi + sixth * (phi_dot1 + 2.0 * (phi_dot2 + phi_dot3) + phi_dot4);
+  const double next_phi_dot = phi_dot + sixth * (phi_dd1 + 2.0 * (phi_dd2 + phi_dd3) + phi_dd4);
+  const double next_p = p + sixth * (p_dot1 + 2.0 * (p_dot2 + p_dot3) + p_dot4);
+  const double next_p_dot = p_dot + sixth * (p_dd1 + 2.0 * (p_dd2 + p_dd3) + p_dd4);
+  s_next[kPhi] = next_phi;
+  s_next[kPhiDot] = next_phi_dot;
+  s_next[kP] = next_p;
+  s_next[kPDot] = next_p_dot;
+  // IsFailure(s_next), on the values still in registers.
+  return std::isfinite(next_phi) & std::isfinite(next_phi_dot) & std::isfinite(next_p) &
+         std::isfinite(next_p_dot);
 }
 
 void CartPole::StepBatch(const double* s, const double* a, int count, double* s_next,
@@ -187,6 +194,14 @@ void CartPole::StepBatch(const double* s, const double* a, int count, double* s_
       s_next[kP * count + start + i] = x.p[i];
       s_next[kPDot * count + start + i] = x.p_dot[i];
     }
+  }
+}
+
+void CartPole::IsFailureBatch(const double* s, int count, char* failed) const {
+  for (int i = 0; i < count; ++i) {
+    const bool finite = std::isfinite(s[i]) & std::isfinite(s[count + i]) &
+                        std::isfinite(s[2 * count + i]) & std::isfinite(s[3 * count + i]);
+    failed[i] = finite ? 0 : 1;
   }
 }
 

@@ -59,11 +59,12 @@ class CartPole final : public Plant {
   std::vector<std::string> state_names() const override;
   std::vector<std::string> action_names() const override { return {"a"}; }
 
-  void Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
+  bool Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
   void StepBatch(const double* s, const double* a, int count, double* s_next,
                  Rng& rng) const override;
   void SampleInitialState(double* s, Rng& rng) const override;
   bool IsFailure(const double* s) const override;
+  void IsFailureBatch(const double* s, int count, char* failed) const override;
 
   /// ds/dt at state s under force a (the equations above).
   State Derivative(const State& s, double a) const;

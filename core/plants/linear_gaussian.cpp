@@ -40,7 +40,7 @@ std::vector<std::string> LinearGaussianPlant::state_names() const {
   return names;
 }
 
-void LinearGaussianPlant::Step(const double* s, const double* a, double* s_next,
+bool LinearGaussianPlant::Step(const double* s, const double* a, double* s_next,
                                Rng& rng) const {
   const int ds = state_dim();
   Eigen::Map<const Eigen::VectorXd> state(s, ds);
@@ -49,6 +49,7 @@ void LinearGaussianPlant::Step(const double* s, const double* a, double* s_next,
   for (int k = 0; k < ds; ++k) noise[k] = StandardNormal(rng);
   Eigen::Map<Eigen::VectorXd>(s_next, ds) =
       parameters_.A * state + parameters_.B * action + noise_factor_ * noise;
+  return !IsFailure(s_next);
 }
 
 void LinearGaussianPlant::SampleInitialState(double* s, Rng& rng) const {

@@ -33,7 +33,7 @@ class LinearGaussianPlant final : public Plant {
   double dt() const override { return parameters_.dt; }
   std::vector<std::string> state_names() const override;
 
-  void Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
+  bool Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
   void SampleInitialState(double* s, Rng& rng) const override;
 
   const LinearGaussianParameters& parameters() const { return parameters_; }

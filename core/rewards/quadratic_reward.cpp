@@ -42,4 +42,24 @@ double QuadraticReward::Evaluate(const double* s, const double* a) const {
   return -(state.dot(Q_ * state) + action.dot(C_ * action));
 }
 
+void QuadraticReward::EvaluateBatch(const double* s, int state_dim, const double* a,
+                                    int action_dim, int count, double* r) const {
+  if (!diagonal_) {
+    Reward::EvaluateBatch(s, state_dim, a, action_dim, count, r);
+    return;
+  }
+  // Component by component over all particles: each inner loop vectorises.
+  for (int i = 0; i < count; ++i) r[i] = 0.0;
+  for (int k = 0; k < state_dim; ++k) {
+    const double weight = q_diagonal_[k];
+    const double* component = s + k * count;
+    for (int i = 0; i < count; ++i) r[i] -= weight * component[i] * component[i];
+  }
+  for (int j = 0; j < action_dim; ++j) {
+    const double weight = c_diagonal_[j];
+    const double* component = a + j * count;
+    for (int i = 0; i < count; ++i) r[i] -= weight * component[i] * component[i];
+  }
+}
+
 }  // namespace bps

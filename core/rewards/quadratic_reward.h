@@ -21,6 +21,8 @@ class QuadraticReward final : public Reward {
                   double failure = -1e8);
 
   double Evaluate(const double* s, const double* a) const override;
+  void EvaluateBatch(const double* s, int state_dim, const double* a, int action_dim, int count,
+                     double* r) const override;
   bool IsOutsideRegion(const double* s) const override { return !region_.Contains(s); }
   bool has_region() const override { return !region_.bounds.empty(); }
   double failure_reward() const override { return failure_; }

@@ -31,19 +31,30 @@ double FailureReturn(const EpisodeModel& model, int t, double discount) {
 }  // namespace
 
 EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rng) {
+  // The hot loop of every N = 1 estimate: the models and buffers are held in locals so that
+  // nothing is reloaded through `model` after each virtual call.
   const Plant& plant = *model.plant;
-  std::vector<double> s(plant.state_dim()), s_next(plant.state_dim()), a(plant.action_dim());
-  plant.SampleInitialState(s.data(), rng);
-  const bool check_region = model.reward->has_region();
-  const double failure_reward = model.reward->failure_reward();
+  const Policy& policy = *model.policy;
+  const Reward& reward = *model.reward;
+  const int ds = plant.state_dim();
+  std::vector<double> buffer(2 * ds + plant.action_dim());
+  double* s = buffer.data();
+  double* s_next = s + ds;
+  double* a = s_next + ds;
+  plant.SampleInitialState(s, rng);
+  const bool check_region = reward.has_region();
+  const double failure_reward = reward.failure_reward();
+  const int horizon = model.horizon;
+  const double gamma = model.gamma;
   EpisodeReturn result;
   double discount = 1.0;  // gamma^(t-1)
-  for (int t = 1; t <= model.horizon; ++t) {
-    double r = 0.0;
-    bool failed = IsFailedState(model, check_region, s.data());
+  bool in_domain = !plant.IsFailure(s);  // thereafter from Step's return value
+  for (int t = 1; t <= horizon; ++t) {
+    bool failed = !in_domain || (check_region && reward.IsOutsideRegion(s));
+    double r = failure_reward;
     if (!failed) {
-      model.policy->SampleAction(theta, s.data(), a.data(), rng);
-      r = model.reward->Evaluate(s.data(), a.data());
+      policy.SampleAction(theta, s, a, rng);
+      r = reward.Evaluate(s, a);
       // Worse than failing (or NaN) is failing: the failure reward bounds every step's reward.
       failed = !(r >= failure_reward);
     }
@@ -53,9 +64,9 @@ EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rn
       return result;
     }
     result.discounted_return += discount * r;
-    discount *= model.gamma;
-    if (t < model.horizon) {
-      plant.Step(s.data(), a.data(), s_next.data(), rng);
+    discount *= gamma;
+    if (t < horizon) {
+      in_domain = plant.Step(s, a, s_next, rng);
       std::swap(s, s_next);
     }
   }

@@ -25,6 +25,15 @@ void Plant::StepBatch(const double* s, const double* a, int count, double* s_nex
   }
 }
 
+void Plant::IsFailureBatch(const double* s, int count, char* failed) const {
+  const int ds = state_dim();
+  std::vector<double> one_s(ds);
+  for (int i = 0; i < count; ++i) {
+    for (int k = 0; k < ds; ++k) one_s[k] = s[k * count + i];
+    failed[i] = IsFailure(one_s.data()) ? 1 : 0;
+  }
+}
+
 bool Plant::IsFailure(const double* s) const {
   const int ds = state_dim();
   for (int k = 0; k < ds; ++k) {

@@ -26,8 +26,9 @@ class Plant {
   virtual std::vector<std::string> action_names() const;
 
   /// s_next = the state one step `dt` after `s` under action `a`. `s_next` must not alias `s`.
-  /// Stochastic plants draw their process noise from `rng`.
-  virtual void Step(const double* s, const double* a, double* s_next, Rng& rng) const = 0;
+  /// Stochastic plants draw their process noise from `rng`. Returns !IsFailure(s_next), so a
+  /// rollout tests the domain while the new state is still in registers, without another call.
+  virtual bool Step(const double* s, const double* a, double* s_next, Rng& rng) const = 0;
 
   /// Step for `count` particles stored structure-of-arrays: component k of particle i sits at
   /// [k * count + i] (states) or [j * count + i] (actions). The default gathers each particle
@@ -41,6 +42,10 @@ class Plant {
   /// True when `s` is outside the plant's domain: a non-finite component (the default) or a
   /// plant-specific limit. A failure ends the episode with the reward's failure reward.
   virtual bool IsFailure(const double* s) const;
+
+  /// IsFailure for `count` particles stored structure-of-arrays: failed[i] = 1 or 0. The
+  /// default gathers each particle; plants override it with a loop that vectorises.
+  virtual void IsFailureBatch(const double* s, int count, char* failed) const;
 };
 
 }  // namespace bps

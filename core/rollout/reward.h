@@ -20,6 +20,11 @@ class Reward {
 
   /// The per-step reward inside the allowed region (larger is better, usually <= 0).
   virtual double Evaluate(const double* s, const double* a) const = 0;
+  /// Evaluate for `count` particles stored structure-of-arrays (as in Plant::StepBatch):
+  /// r[i] = Evaluate(s_i, a_i). The default gathers each particle; rewards override it with a
+  /// loop that vectorises. Non-finite states give meaningless but harmless values.
+  virtual void EvaluateBatch(const double* s, int state_dim, const double* a, int action_dim,
+                             int count, double* r) const;
   /// True when `s` is outside the region the reward allows (bounded rewards); the step is then
   /// a failure. The default has no region.
   virtual bool IsOutsideRegion(const double* s) const;

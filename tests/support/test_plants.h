@@ -24,12 +24,13 @@ class NanAfterPlant final : public Plant {
   double dt() const override { return 0.1; }
   std::vector<std::string> state_names() const override { return {"x", "t"}; }
 
-  void Step(const double* s, const double* a, double* s_next, Rng&) const override {
+  bool Step(const double* s, const double* a, double* s_next, Rng&) const override {
     s_next[1] = s[1] + 1.0;
     s_next[0] = decay_ * s[0] + gain_ * a[0];
     if (nan_step_ > 0 && s_next[1] >= nan_step_) {
       s_next[0] = std::numeric_limits<double>::quiet_NaN();
     }
+    return !IsFailure(s_next);
   }
   void SampleInitialState(double* s, Rng&) const override {
     s[0] = x0_;
