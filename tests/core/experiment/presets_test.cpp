@@ -1,5 +1,6 @@
 // The presets that ship with the program (issue 2 point 5, SPEC.md 7): each parses, carries its
 // own name, and has the thesis' 5.2 settings; exactly one is the default.
+#include <numbers>
 #include <set>
 #include <string>
 
@@ -130,18 +131,31 @@ class PresetsTest : public QObject {
   }
 
   void DefaultPresetIsTheQuickQuadraticRun() {
+    // The quadratic reward of eq. (5.13) inside a failure region |phi| <= 30 deg, kappa 0.05:
+    // the settings that learned from 7 of 8 seeds (the README and the preset say why).
     const Experiment e = Preset(DefaultPresetName());
     QCOMPARE(e.plant.type, std::string("cart_pole"));
-    QCOMPARE(e.reward.type, std::string("quadratic"));
+    QCOMPARE(e.reward.type, std::string("bounded_quadratic"));
+    QVERIFY(e.reward.Q == Diagonal(12, 1.25, 2, 0.25));
+    QCOMPARE(e.reward.box.size(), std::size_t{1});
+    QCOMPARE(e.reward.box[0].state, std::string("phi"));
+    QCOMPARE(e.reward.box[0].upper, std::numbers::pi / 6);
     QCOMPARE(e.algorithm.type, std::string("pmmh"));
     QCOMPARE(e.algorithm.filter.particles, 1);
     QCOMPARE(e.algorithm.mh.iterations, 5000);
-    QCOMPARE(e.kappa, 0.01);
+    QCOMPARE(e.kappa, 0.05);
     QCOMPARE(e.gamma, 0.99);
     QCOMPARE(e.horizon, 1000);
     QCOMPARE(e.policy.sigma, 2.0);
     QVERIFY(e.algorithm.mh.proposal_cov == Diagonal(10, 1, 1, 1));
-    QVERIFY(e.description.find("kappa = 0.01") != std::string::npos);
+    QVERIFY(e.description.find("kappa = 0.05") != std::string::npos);
+  }
+
+  void PureQuadraticKappaVariantIsKept() {
+    const Experiment e = Preset("cartpole-quadratic-kappa0p01");
+    QCOMPARE(e.reward.type, std::string("quadratic"));
+    QCOMPARE(e.kappa, 0.01);
+    QCOMPARE(e.algorithm.mh.iterations, 5000);
   }
 };
 
