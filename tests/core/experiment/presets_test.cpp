@@ -1,6 +1,5 @@
 // The presets that ship with the program (issue 2 point 5, SPEC.md 7): each parses, carries its
 // own name, and has the thesis' 5.2 settings; exactly one is the default.
-#include <numbers>
 #include <set>
 #include <string>
 
@@ -139,7 +138,7 @@ class PresetsTest : public QObject {
     QVERIFY(e.reward.Q == Diagonal(12, 1.25, 2, 0.25));
     QCOMPARE(e.reward.box.size(), std::size_t{1});
     QCOMPARE(e.reward.box[0].state, std::string("phi"));
-    QCOMPARE(e.reward.box[0].upper, std::numbers::pi / 6);
+    QCOMPARE(e.reward.box[0].upper, 0.5235987755982988);  // pi / 6, as written in the preset
     QCOMPARE(e.algorithm.type, std::string("pmmh"));
     QCOMPARE(e.algorithm.filter.particles, 1);
     QCOMPARE(e.algorithm.mh.iterations, 5000);
