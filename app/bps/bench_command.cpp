@@ -4,7 +4,10 @@
 // (b) particle-steps per second of the particle filter with N = 100 against the scalar loop
 //     (target >= 1.0);
 // (c) the wall time of the thesis' 5.2 PMMH run (50,000 iterations, N = 1) extrapolated from
-//     2,000 iterations (target < 10 s).
+//     2,000 iterations (target < 10 s);
+// (d) issue 3: rollouts per second of a 100-episode batch with the policy-gradient bookkeeping
+//     (CollectEpisodes: discounted rewards and cumulative grad log h per step) against 100
+//     plain rollouts (RunEpisode), and their ratio (target >= 0.85).
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -25,6 +28,7 @@
 #include "experiment/experiment.h"
 #include "experiment/pmmh_run.h"
 #include "filters/particle_filter.h"
+#include "gradients/episode_batch.h"
 #include "plants/cart_pole.h"
 #include "policies/linear_gaussian_policy.h"
 #include "rewards/quadratic_reward.h"
@@ -43,7 +47,10 @@ const char kBenchUsage[] =
     "      loop (target >= 1.0)\n"
     "  (c) wall time of the thesis' 5.2 PMMH run, 50,000 iterations with N = 1, extrapolated\n"
     "      from 2,000 iterations (target < 10 s)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 15 s.\n"
+    "  (d) rollouts/s of a 100-episode batch with policy-gradient bookkeeping (CollectEpisodes:\n"
+    "      per step the discounted reward and the running sum of grad log h) and of 100 plain\n"
+    "      rollouts (RunEpisode), and their ratio (target >= 0.85)\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 20 s.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each (a smoke test; the figures are noisy)\n"
@@ -55,6 +62,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kLqrGain[4] = {73.8, 15.8, 10.9, 12.7};  // SPEC.md 3.1, stabilising
 constexpr int kThesisIterations = 50000;                  // thesis 5.2 PMMH run
+constexpr int kGradientBatch = 100;                       // thesis 5.2: episodes per batch
 
 struct BenchSettings {
   int repeats = 9;             // timed runs per figure, interleaved; the best is reported
@@ -242,6 +250,38 @@ int BenchCommand(const Arguments& arguments) {
               settings.pmmh_iterations, best_seconds, 100.0 * acceptance);
   std::printf("    extrapolated to %d iterations:   %8.2f s     target < 10 s   %s\n",
               kThesisIterations, extrapolated, Verdict(extrapolated < 10.0));
+  std::fflush(stdout);
+
+  // (d) the policy-gradient batch against as many plain rollouts, interleaved.
+  Rng gradient_rng(5), plain_rng(6);
+  auto gradient_batch = [&] {
+    const std::vector<GradientEpisode> batch =
+        CollectEpisodes(model, kLqrGain, kGradientBatch, gradient_rng);
+    for (const GradientEpisode& episode : batch) return_sum += episode.discounted_return;
+    return static_cast<long long>(batch.size());
+  };
+  auto plain_batch = [&] {
+    for (int e = 0; e < kGradientBatch; ++e) {
+      return_sum += RunEpisode(model, kLqrGain, plain_rng).discounted_return;
+    }
+    return static_cast<long long>(kGradientBatch);
+  };
+  Throughput(gradient_batch, warm_up);
+  Throughput(plain_batch, warm_up);
+  double gradient_rate = 0.0, plain_rate = 0.0;
+  for (int r = 0; r < settings.repeats; ++r) {
+    gradient_rate = std::max(gradient_rate, Throughput(gradient_batch, settings.seconds));
+    plain_rate = std::max(plain_rate, Throughput(plain_batch, settings.seconds));
+  }
+  const double gradient_ratio = gradient_rate / plain_rate;
+  char batch_label[64], plain_label[64];
+  std::snprintf(batch_label, sizeof batch_label, "(d) gradient batch, %d episodes:",
+                kGradientBatch);
+  std::snprintf(plain_label, sizeof plain_label, "    plain, %d x RunEpisode:", kGradientBatch);
+  std::printf("%-39s%8.1f rollouts/s (CollectEpisodes)\n", batch_label, gradient_rate);
+  std::printf("%-39s%8.1f rollouts/s\n", plain_label, plain_rate);
+  std::printf("    ratio gradient/plain:              %8.3f    target >= 0.85  %s\n",
+              gradient_ratio, Verdict(gradient_ratio >= 0.85));
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

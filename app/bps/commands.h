@@ -15,6 +15,8 @@ int RunCommand(const Arguments& arguments);       // run_command.cpp
 int EstimateCommand(const Arguments& arguments);  // estimate_command.cpp
 int SimulateCommand(const Arguments& arguments);  // simulate_command.cpp
 int BenchCommand(const Arguments& arguments);     // bench_command.cpp
+int GradientCommand(const Arguments& arguments);  // gradient_command.cpp
+int CompareCommand(const Arguments& arguments);   // compare_command.cpp
 
 /// Usage texts, printed by `bps COMMAND --help`.
 extern const char kPresetsUsage[];
@@ -22,5 +24,7 @@ extern const char kRunUsage[];
 extern const char kEstimateUsage[];
 extern const char kSimulateUsage[];
 extern const char kBenchUsage[];
+extern const char kGradientUsage[];
+extern const char kCompareUsage[];
 
 }  // namespace bps::cli

@@ -22,6 +22,21 @@ CsvWriter& CsvWriter::Double(double value) {
   return *this;
 }
 
+CsvWriter& CsvWriter::Text(const std::string& value) {
+  Separator();
+  if (value.find_first_of(",\"\r\n") == std::string::npos) {
+    std::fputs(value.c_str(), file_);
+    return *this;
+  }
+  std::fputc('"', file_);
+  for (const char c : value) {
+    if (c == '"') std::fputc('"', file_);
+    std::fputc(c, file_);
+  }
+  std::fputc('"', file_);
+  return *this;
+}
+
 void CsvWriter::EndRow() {
   std::fputc('\n', file_);
   row_started_ = false;

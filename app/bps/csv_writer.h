@@ -17,6 +17,8 @@ class CsvWriter {
   void Header(const std::vector<std::string>& columns);
   CsvWriter& Int(long long value);
   CsvWriter& Double(double value);
+  /// A text field, quoted (RFC 4180) only when it holds a comma, a quote or a line break.
+  CsvWriter& Text(const std::string& value);
   /// Ends the current row with '\n'.
   void EndRow();
 

@@ -22,15 +22,19 @@ using bps::cli::Arguments;
 constexpr char kUsage[] =
     "Usage: bps COMMAND [OPTIONS]\n"
     "\n"
-    "Bayesian policy search by MCMC (pseudo-marginal Metropolis-Hastings over controller gains),\n"
-    "headless: runs the same experiment files as the workbench, for batch work and CI.\n"
+    "Bayesian policy search by MCMC (pseudo-marginal Metropolis-Hastings over controller gains)\n"
+    "and its policy-gradient baselines (REINFORCE, GPOMDP, eNAC), headless: runs the same\n"
+    "experiment files as the workbench, for batch work and CI.\n"
     "\n"
     "Commands:\n"
     "  presets    list the experiment presets, or print one as an experiment file\n"
-    "  run        run the PMMH sampler of an experiment: samples.csv, summary.json\n"
+    "  run        run an experiment's PMMH sampler (samples.csv) or policy gradient\n"
+    "             (learning.csv), and its summary.json\n"
+    "  compare    every preset of a comparison group, K runs each: curves and test-run IAE\n"
     "  estimate   repeated particle-filter estimates of log J(theta)\n"
+    "  gradient   repeated policy-gradient estimates of grad E[R] at theta\n"
     "  simulate   one episode's time response, its IAE and return\n"
-    "  bench      speed of the rollout, the particle filter and a full PMMH run\n"
+    "  bench      speed of the rollout, the particle filter, a PMMH run, a gradient batch\n"
     "\n"
     "Run 'bps COMMAND --help' for a command's options.\n"
     "Exit status: 0 success, 1 runtime error (bad experiment file, I/O), 2 bad command line,\n"
@@ -44,7 +48,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"presets", bps::cli::PresetsCommand},   {"run", bps::cli::RunCommand},
     {"estimate", bps::cli::EstimateCommand}, {"simulate", bps::cli::SimulateCommand},
-    {"bench", bps::cli::BenchCommand},
+    {"bench", bps::cli::BenchCommand},       {"gradient", bps::cli::GradientCommand},
+    {"compare", bps::cli::CompareCommand},
 };
 
 int PrintError(const std::string& message, int status) {
@@ -69,8 +74,8 @@ int Dispatch(const std::vector<std::string>& words) {
   for (const Command& command : kCommands) {
     if (name == command.name) return command.run(Arguments(words.begin() + 1, words.end()));
   }
-  throw bps::cli::UsageError(name, "unknown command (commands: presets, run, estimate, "
-                                   "simulate, bench; see bps --help)");
+  throw bps::cli::UsageError(name, "unknown command (commands: presets, run, compare, "
+                                   "estimate, gradient, simulate, bench; see bps --help)");
 }
 
 }  // namespace

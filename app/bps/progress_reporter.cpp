@@ -24,52 +24,86 @@ ProgressReporter::ProgressReporter(std::string label, int total, std::string uni
       last_print_(start_) {}
 
 void ProgressReporter::Update(int done, double acceptance) {
+  if (!Due(done)) return;
+  Print(done, AcceptanceText(acceptance));
+}
+
+void ProgressReporter::Update(int done, const std::string& detail) {
+  if (!Due(done)) return;
+  Print(done, detail);
+}
+
+void ProgressReporter::Finish(int done, double acceptance) {
+  PrintFinal(done, AcceptanceText(acceptance));
+}
+
+void ProgressReporter::Finish(int done, const std::string& detail) { PrintFinal(done, detail); }
+
+void ProgressReporter::Note(const std::string& text) {
   if (!enabled_) return;
-  const Clock::time_point now = Clock::now();
+  if (terminal_ && printed_) {
+    std::fprintf(stderr, "\r\x1b[K%s\n", text.c_str());
+  } else {
+    std::fprintf(stderr, "%s\n", text.c_str());
+  }
+  std::fflush(stderr);
+}
+
+bool ProgressReporter::Due(int done) {
+  if (!enabled_) return false;
   if (terminal_) {
-    if (now - last_print_ < kTerminalInterval) return;
+    const Clock::time_point now = Clock::now();
+    if (now - last_print_ < kTerminalInterval) return false;
     last_print_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    // "\x1b[K" clears what a longer previous line left at the end.
-    std::fprintf(stderr, "\r%s\x1b[K", Line(done, acceptance, elapsed).c_str());
-    std::fflush(stderr);
-    printed_ = true;
-    return;
+    return true;
   }
   // Plain output: one line each time `done` crosses a multiple of 10% of the total.
   auto reached = [&](int decile) {
     return static_cast<long long>(done) * 10 >= static_cast<long long>(decile) * total_;
   };
-  if (total_ <= 0 || !reached(next_decile_)) return;
+  if (total_ <= 0 || !reached(next_decile_)) return false;
   while (reached(next_decile_)) ++next_decile_;
-  if (done >= total_) return;  // Finish() prints the last line
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(stderr, "%s\n", Line(done, acceptance, elapsed).c_str());
+  return done < total_;  // Finish() prints the last line
+}
+
+void ProgressReporter::Print(int done, const std::string& detail) {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  if (terminal_) {
+    // "\x1b[K" clears what a longer previous line left at the end.
+    std::fprintf(stderr, "\r%s\x1b[K", Line(done, detail, elapsed).c_str());
+    printed_ = true;
+  } else {
+    std::fprintf(stderr, "%s\n", Line(done, detail, elapsed).c_str());
+  }
   std::fflush(stderr);
 }
 
-void ProgressReporter::Finish(int done, double acceptance) {
+void ProgressReporter::PrintFinal(int done, const std::string& detail) {
   if (!enabled_) return;
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
   if (terminal_) {
-    std::fprintf(stderr, "\r%s\x1b[K\n", Line(done, acceptance, elapsed).c_str());
+    std::fprintf(stderr, "\r%s\x1b[K\n", Line(done, detail, elapsed).c_str());
   } else {
-    std::fprintf(stderr, "%s\n", Line(done, acceptance, elapsed).c_str());
+    std::fprintf(stderr, "%s\n", Line(done, detail, elapsed).c_str());
   }
   std::fflush(stderr);
 }
 
-std::string ProgressReporter::Line(int done, double acceptance, double elapsed) const {
+std::string ProgressReporter::AcceptanceText(double acceptance) {
+  if (!(acceptance >= 0.0)) return {};
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "acceptance %.1f%%", 100.0 * acceptance);
+  return buffer;
+}
+
+std::string ProgressReporter::Line(int done, const std::string& detail, double elapsed) const {
   const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
   const int percent = total_ > 0 ? static_cast<int>(100.0 * done / total_) : 100;
   char buffer[256];
-  int length = std::snprintf(buffer, sizeof buffer, "%s: %3d%% %d/%d  %.4g %s/s",
-                             label_.c_str(), percent, done, total_, rate, unit_.c_str());
-  if (acceptance >= 0.0 && length < static_cast<int>(sizeof buffer)) {
-    length += std::snprintf(buffer + length, sizeof buffer - length, "  acceptance %.1f%%",
-                            100.0 * acceptance);
-  }
+  std::snprintf(buffer, sizeof buffer, "%s: %3d%% %d/%d  %.4g %s/s", label_.c_str(), percent,
+                done, total_, rate, unit_.c_str());
   std::string line(buffer);
+  if (!detail.empty()) line += "  " + detail;
   line += "  elapsed " + FormatDuration(elapsed);
   if (done < total_) {
     line += "  left " + (rate > 0.0 ? FormatDuration((total_ - done) / rate) : std::string("?"));

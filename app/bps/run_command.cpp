@@ -1,55 +1,65 @@
-// bps run: the PMMH sampler of an experiment (thesis Alg. 6), driven step by step with a stop
-// flag, its outputs written atomically (run_outputs.h).
+// bps run: the learning algorithm of an experiment, driven step by step with a stop flag, its
+// outputs written atomically: the PMMH sampler (thesis Alg. 6; run_outputs.h) or a policy
+// gradient, REINFORCE, GPOMDP or eNAC (thesis Alg. 1-3; gradient_run_outputs.h). The run
+// itself is experiment_run.h, shared with `bps compare`.
 //
 // Ctrl-C: the run stops between two steps, the temporary output files are deleted and nothing
 // is written ("interrupted", exit status 130). We chose this over a partial summary marked
 // "complete": false because a samples.csv on its own cannot say that it is partial; rerun with
 // fewer --iterations instead.
 
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
-#include <system_error>
 
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
 #include "experiment/experiment.h"
-#include "experiment/pmmh_run.h"
+#include "experiment_run.h"
 #include "experiment_source.h"
 #include "interrupt.h"
+#include "output_directory.h"
 #include "progress_reporter.h"
-#include "run_outputs.h"
 
 namespace bps::cli {
 
 const char kRunUsage[] =
     "Usage: bps run EXPERIMENT.json|--preset NAME [--iterations K] [--seed S] [--particles N]\n"
-    "               [--kappa KAPPA] [--quiet] --out DIR\n"
+    "               [--kappa KAPPA] [--episodes M] [--quiet] --out DIR\n"
     "\n"
-    "Runs the pseudo-marginal Metropolis-Hastings sampler of the experiment (thesis Alg. 6: a\n"
-    "Gaussian random-walk proposal, the particle filter's estimate of J(theta) as the target)\n"
-    "and writes, into DIR (created if missing):\n"
+    "Runs the learning algorithm of the experiment (algorithm.type) and writes, into DIR\n"
+    "(created if missing), for \"pmmh\" (pseudo-marginal Metropolis-Hastings, thesis Alg. 6: a\n"
+    "Gaussian random-walk proposal, the particle filter's estimate of J(theta) as the target):\n"
     "  samples.csv      iteration,theta_1,...,theta_d,log_J_hat,log_prior,accepted; one row per\n"
     "                   iteration, 0 being the initial state\n"
     "  summary.json     acceptance_rate, posterior_mean, posterior_sd, ess (over the last quarter\n"
     "                   of the samples, the thesis' point estimate), seconds, nan_count, ...\n"
+    "for \"reinforce\", \"gpomdp\", \"enac\" (policy gradients, thesis Alg. 1-3: each iteration\n"
+    "one batch of algorithm.episodes episodes, then theta += alpha g):\n"
+    "  learning.csv     iteration,theta_1,...,theta_d,average_return,step_size; one row per\n"
+    "                   iteration 1..K: the theta the batch ran at, the batch's mean return R\n"
+    "                   and the step size alpha of the update that followed\n"
+    "  summary.json     final_theta (after the last update), final_average_return (of the\n"
+    "                   last batch), iterations, seconds, method, parameter_names,\n"
+    "                   skipped_updates, ...\n"
+    "and for both\n"
     "  experiment.json  the experiment actually run, overrides included: rerun it to reproduce\n"
     "Files appear only when the run completed. Progress goes to stderr.\n"
     "\n"
     "Options:\n"
     "  --preset NAME     run a preset instead of a file (see 'bps presets')\n"
-    "  --iterations K    override algorithm.iterations (K >= 1)\n"
-    "  --seed S          override the experiment's seed (same seed, same chain)\n"
-    "  --particles N     override algorithm.particles (N >= 1; 1 is one rollout per iteration)\n"
-    "  --kappa KAPPA     override kappa > 0, the posterior's inverse temperature: the target is\n"
-    "                    prior(theta) * E[exp(kappa R)], so a large kappa sharpens the posterior\n"
-    "                    around high returns and lowers the acceptance rate; with cart-pole\n"
-    "                    returns of order -100, kappa = 1 (the thesis) accepts few proposals\n"
-    "                    (about 3% for cartpole-quadratic-n1); the default preset uses 0.01\n"
+    "  --iterations K    override algorithm.iterations (K >= 1; both kinds)\n"
+    "  --seed S          override the experiment's seed (same seed, same run; both kinds)\n"
+    "  --particles N     pmmh: override algorithm.particles (N >= 1; 1 is one rollout per\n"
+    "                    iteration)\n"
+    "  --kappa KAPPA     pmmh: override kappa > 0, the posterior's inverse temperature: the\n"
+    "                    target is prior(theta) * E[exp(kappa R)], so a large kappa sharpens the\n"
+    "                    posterior around high returns and lowers the acceptance rate; with\n"
+    "                    cart-pole returns of order -100, kappa = 1 (the thesis) accepts few\n"
+    "                    proposals (about 3% for cartpole-quadratic-n1); the default preset\n"
+    "                    uses 0.01\n"
+    "  --episodes M      policy gradients: override algorithm.episodes, the batch size (M >= 1)\n"
     "  --out DIR         output directory (required)\n"
     "  --quiet           no progress on stderr\n"
     "  -h, --help        this text\n"
@@ -59,53 +69,15 @@ const char kRunUsage[] =
 
 namespace {
 
-// Creates `directory` if missing; remembers whether it did, to remove it again (if still
-// empty) when the run does not complete.
-class OutputDirectory {
- public:
-  explicit OutputDirectory(std::string path) : path_(std::move(path)) {
-    std::error_code error;
-    if (std::filesystem::exists(path_, error)) {
-      if (!std::filesystem::is_directory(path_, error)) {
-        throw UsageError("--out", "'" + path_ + "' exists and is not a directory");
-      }
-      return;
-    }
-    if (!std::filesystem::create_directories(path_, error) || error) {
-      throw std::runtime_error("--out: cannot create directory '" + path_ + "': " +
-                               error.message());
-    }
-    created_ = true;
+// An option that only one kind of algorithm has: refused, naming the option, for the other.
+void RejectFor(const CommandLineArgs& args, const std::string& option, const Experiment& experiment,
+               bool applies) {
+  if (args.Has(option) && !applies) {
+    throw UsageError(option, std::string("only for ") +
+                                 (experiment.algorithm.is_gradient() ? "pmmh" : "policy-gradient") +
+                                 " experiments; this one's algorithm.type is '" +
+                                 experiment.algorithm.type + "'");
   }
-  ~OutputDirectory() {
-    if (created_ && !keep_) {
-      std::error_code ignored;
-      std::filesystem::remove(path_, ignored);  // only succeeds when empty
-    }
-  }
-  void Keep() { keep_ = true; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  bool created_ = false;
-  bool keep_ = false;
-};
-
-void PrintResult(const ChainSummary& summary, const MetropolisHastings& sampler,
-                 const std::vector<std::string>& names, const std::string& directory) {
-  std::printf("%s\n", summary.BriefReport().c_str());
-  if (sampler.nan_count() > 0) {
-    std::printf("%d NaN estimates were treated as rejections\n", sampler.nan_count());
-  }
-  std::printf("posterior over the last %d samples (burn-in %d):\n",
-              static_cast<int>(sampler.samples().size()) - summary.burn_in, summary.burn_in);
-  std::printf("  %-14s %14s %14s %10s\n", "parameter", "mean", "sd", "ESS");
-  for (int k = 0; k < static_cast<int>(names.size()); ++k) {
-    std::printf("  %-14s %14.6g %14.6g %10.1f\n", names[k].c_str(), summary.posterior_mean[k],
-                summary.posterior_sd[k], summary.ess[k]);
-  }
-  std::printf("wrote %s/{samples.csv,summary.json,experiment.json}\n", directory.c_str());
 }
 
 }  // namespace
@@ -117,6 +89,7 @@ int RunCommand(const Arguments& arguments) {
                               {"--seed", true},
                               {"--particles", true},
                               {"--kappa", true},
+                              {"--episodes", true},
                               {"--out", true},
                               {"--quiet", false}},
                              1);
@@ -127,53 +100,59 @@ int RunCommand(const Arguments& arguments) {
   // Every check before any file or directory is created.
   const std::string out = args.RequiredValue("--out");
   Experiment experiment = LoadExperimentSource(args);
+  const bool gradient = experiment.algorithm.is_gradient();
+  RejectFor(args, "--particles", experiment, !gradient);
+  RejectFor(args, "--kappa", experiment, !gradient);
+  RejectFor(args, "--episodes", experiment, gradient);
   if (const auto iterations = args.PositiveInt("--iterations")) {
-    experiment.algorithm.mh.iterations = *iterations;
+    SetIterations(experiment, *iterations);
   }
   if (const auto seed = args.Seed("--seed")) experiment.seed = *seed;
   if (const auto particles = args.PositiveInt("--particles")) {
     experiment.algorithm.filter.particles = *particles;
   }
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
+  if (const auto episodes = args.PositiveInt("--episodes")) {
+    experiment.algorithm.gradient.episodes = *episodes;
+  }
+  ValidateExperiment(experiment);
   const std::string source =
       args.Has("--preset") ? "preset " + *args.Value("--preset") : args.positional().front();
 
-  const ExperimentModel model(experiment);
-  std::unique_ptr<MetropolisHastings> sampler = MakePmmhSampler(model);
-  const std::vector<std::string> names = model.policy().parameter_names();
-
   OutputDirectory directory(out);
-  RunOutputs outputs(directory.path());
-
-  const int total = experiment.algorithm.mh.iterations;
+  const int total = gradient ? experiment.algorithm.gradient.iterations
+                             : experiment.algorithm.mh.iterations;
   ProgressReporter progress("bps run", total, "it", !args.Has("--quiet"));
+  const auto detail = [](const RunProgress& tick) {
+    if (!tick.is_gradient) return std::string();
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "average return %.6g", tick.average_return);
+    return std::string(buffer);
+  };
+  RunProgress last;
+  last.is_gradient = gradient;
   InstallInterruptHandler();
-  const auto start = std::chrono::steady_clock::now();
-  sampler->Initialize();
-  while (!sampler->done() && !InterruptRequested()) {
-    sampler->Step();
-    const int done = sampler->iterations_done();
-    progress.Update(done, static_cast<double>(sampler->accepted_count()) / done);
+  const RunResult result =
+      RunExperiment(experiment, source, directory.path(), [&](const RunProgress& tick) {
+        last = tick;
+        if (tick.is_gradient) {
+          progress.Update(tick.iterations_done, detail(tick));
+        } else {
+          progress.Update(tick.iterations_done, tick.acceptance);
+        }
+      });
+  if (last.is_gradient) {
+    progress.Finish(result.iterations_done, detail(last));
+  } else {
+    progress.Finish(result.iterations_done, result.iterations_done > 0 ? last.acceptance : 0.0);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const int done = sampler->iterations_done();
-  progress.Finish(done, done > 0 ? static_cast<double>(sampler->accepted_count()) / done : 0.0);
-  if (!sampler->done()) {
-    std::fprintf(stderr, "bps: interrupted after %d of %d iterations; no output written\n", done,
-                 total);
+  if (!result.complete) {
+    std::fprintf(stderr, "bps: interrupted after %d of %d iterations; no output written\n",
+                 result.iterations_done, total);
     return kExitInterrupted;
   }
-
-  RunRecord record;
-  record.experiment = &experiment;
-  record.source = source;
-  record.parameter_names = names;
-  record.sampler = sampler.get();
-  record.summary = sampler->Summarize(seconds);
-  outputs.Write(record);
   directory.Keep();
-  PrintResult(record.summary, *sampler, names, directory.path());
+  std::fputs(result.report.c_str(), stdout);
   return kExitSuccess;
 }
 

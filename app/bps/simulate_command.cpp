@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ namespace bps::cli {
 
 const char kSimulateUsage[] =
     "Usage: bps simulate EXPERIMENT.json|--preset NAME --theta v1,v2,... [--noise-free]\n"
-    "                    [--seed S] [--episodes M] --out FILE.csv\n"
+    "                    [--initial-state s1,s2,...] [--seed S] [--episodes M] --out FILE.csv\n"
     "\n"
     "Runs one episode of the experiment's plant under the policy with parameters theta and\n"
     "writes its time response: columns t (s, = (step - 1) dt), each state by name (phi,\n"
@@ -34,6 +35,10 @@ const char kSimulateUsage[] =
     "  --preset NAME    use a preset instead of a file (see 'bps presets')\n"
     "  --theta V,...    the policy parameters, comma-separated (required)\n"
     "  --noise-free     act with the policy mean, no exploration noise (the thesis' test runs)\n"
+    "  --initial-state S,...\n"
+    "                   start the first episode from this state (SI units, in the plant's\n"
+    "                   state order) instead of a draw from eta; 'bps compare' tests the\n"
+    "                   cart-pole from 0.17453292519943295,0,0,0 (phi = 10 deg)\n"
     "  --seed S         seed of the initial state and the noise (default the experiment's)\n"
     "  --episodes M     also run M - 1 more episodes from random initial states and report\n"
     "                   how many failed and (cart-pole) stayed balanced; FILE.csv holds the\n"
@@ -88,6 +93,7 @@ int SimulateCommand(const Arguments& arguments) {
                              {{"--preset", true},
                               {"--theta", true},
                               {"--noise-free", false},
+                              {"--initial-state", true},
                               {"--seed", true},
                               {"--episodes", true},
                               {"--out", true}},
@@ -108,6 +114,19 @@ int SimulateCommand(const Arguments& arguments) {
 
   SimulateOptions options;
   options.noise_free = args.Has("--noise-free");
+  Eigen::VectorXd initial_state;
+  if (const std::optional<std::string> text = args.Value("--initial-state")) {
+    try {
+      initial_state = ParseTheta(*text, model.plant().state_dim());
+    } catch (const ExperimentError& error) {
+      // ParseTheta names "--theta"; the message after it is about the list itself.
+      const std::string message = error.what();
+      const std::size_t colon = message.find(": ");
+      throw UsageError("--initial-state",
+                       colon == std::string::npos ? message : message.substr(colon + 2));
+    }
+    options.initial_state = initial_state.data();
+  }
   Rng rng(seed);
   const EpisodeModel episode = model.episode();
   const Trajectory trajectory = SimulateEpisode(episode, theta.data(), rng, options);
@@ -138,8 +157,10 @@ int SimulateCommand(const Arguments& arguments) {
     int failed = trajectory.failed_at > 0 ? 1 : 0;
     int balanced = is_cart_pole && IsBalanced(trajectory, experiment.horizon) ? 1 : 0;
     double return_sum = trajectory.discounted_return;
+    SimulateOptions random_start = options;
+    random_start.initial_state = nullptr;  // the others start from eta
     for (int e = 1; e < episodes; ++e) {
-      const Trajectory next = SimulateEpisode(episode, theta.data(), rng, options);
+      const Trajectory next = SimulateEpisode(episode, theta.data(), rng, random_start);
       failed += next.failed_at > 0 ? 1 : 0;
       balanced += is_cart_pole && IsBalanced(next, experiment.horizon) ? 1 : 0;
       return_sum += next.discounted_return;

@@ -4,32 +4,45 @@
 /// GUI forms are all views of these structs.
 ///
 /// JSON keys (all SI units; for the cart-pole every key but "plant.type" has a default):
-///   {"name": "...", "description": "...",
+///   {"name": "...", "description": "...", "groups": ["thesis-5.2-quadratic", ...],
 ///    "plant": {"type": "cart_pole", ...CartPoleParameters by field name...}
 ///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"},
-///    "policy": {"type": "linear_gaussian", "sigma"},
+///    "policy": {"type": "linear_gaussian", "sigma"}
+///            | {"type": "fuzzy_pd", "sigma", "error_state", "rate_state", "error_universe",
+///               "rate_universe", "consequent"},
 ///    "reward": {"type": "interval", "box", "outside"}
 ///            | {"type": "absolute", "state_weights", "action_weights", "box", "failure"}
 ///            | {"type": "quadratic", "Q", "C", "failure"}
 ///            | {"type": "bounded_quadratic", "Q", "C", "box", "failure"},
 ///    "horizon", "gamma", "kappa", "seed",
 ///    "algorithm": {"type": "pmmh", "iterations", "particles", "resampling", "ess_threshold",
-///                  "proposal_cov", "prior_mean", "prior_cov", "initial_theta"}}
+///                  "proposal_cov", "prior_mean", "prior_cov", "initial_theta"}
+///               | {"type": "reinforce" | "gpomdp" | "enac", "iterations", "episodes",
+///                  "learning_rate" or "eps", "baseline", "initial_theta"}}
 /// "box" maps state names to [lower, upper], e.g. {"phi": [-0.2094, 0.2094], "p": [-1.5, 1.5]}.
 /// Matrices are arrays of rows; a vector is an array of numbers. Unknown keys are errors at
-/// every level, and so are duplicate keys.
+/// every level, and so are duplicate keys; each policy and algorithm type allows only its own
+/// keys ("particles" with "enac" is an error, and so is "episodes" with "pmmh").
 ///
-/// Defaults. Top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description "".
-/// policy: sigma 2 (variance 4, thesis 5.2). reward: type "quadratic". algorithm: type "pmmh",
-/// 5000 iterations, 1 particle, multinomial resampling, ess_threshold 1, prior N(0, 1000 I),
-/// initial_theta 0 (d = state_dim * action_dim). For the cart-pole (SPEC.md 3.1, 5; thesis
-/// 5.2): CartPoleParameters' values; Q = diag(12, 1.25, 2, 0.25), C = [[0.01]], failure -1e8
-/// (quadratic, bounded_quadratic); box |phi| <= 12 deg and |p| <= 1.5 m (interval,
-/// bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval); state_weights
-/// (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
-/// diag(10, 1, 1, 1). The linear-Gaussian plant has no physical defaults: A, B, W, m0, S0 are
-/// required (dt defaults to 1), and so are the reward's Q and C, weights and box where its type
-/// uses them, and algorithm.proposal_cov. Its states are named "s1", "s2", ...
+/// Defaults. Top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description "", groups
+/// []. policy: type "linear_gaussian", sigma 2 (variance 4, thesis 5.2); fuzzy_pd: error_state
+/// "phi", rate_state "phi_dot", error_universe pi/2, rate_universe pi/4, consequent 10 (thesis 5.1,
+/// SPEC.md 4). reward: type "quadratic". algorithm: type "pmmh", 5000 iterations, 1 particle,
+/// multinomial resampling, ess_threshold 1, prior N(0, 1000 I), initial_theta 0 (d = state_dim *
+/// action_dim for the linear policy, 2 for fuzzy_pd). Gradient types: 500 iterations, 100 episodes
+/// (thesis 5.2), baseline "optimal" (eNAC accepts and ignores it: its v plays the baseline's role),
+/// initial_theta 0, and the step: "learning_rate" gives the fixed step theta += alpha g, "eps" the
+/// normalised step alpha = sqrt(eps / g^T g) (theta moves sqrt(eps) per iteration); give at most
+/// one; with neither the step is normalised with eps = 0.1 (the presets' choice, see presets.h).
+/// For the cart-pole (SPEC.md 3.1, 5; thesis 5.2): CartPoleParameters' values; Q = diag(12, 1.25,
+/// 2, 0.25), C = [[0.01]], failure -1e8 (quadratic, bounded_quadratic); box |phi| <= 12 deg and |p|
+/// <= 1.5 m (interval, bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval);
+/// state_weights (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
+/// diag(10, 1, 1, 1), or diag(1, 0.1) for the fuzzy_pd policy's (k_e, k_d). The linear-Gaussian
+/// plant has no physical defaults: A, B, W, m0, S0 are required (dt defaults to 1), and so are the
+/// reward's Q and C, weights and box where its type uses them, and algorithm.proposal_cov. Its
+/// states are named "s1", "s2", ...; a fuzzy_pd policy on it must name its error_state and
+/// rate_state.
 
 #include <cstdint>
 #include <memory>
@@ -41,6 +54,7 @@
 #include <Eigen/Core>
 
 #include "filters/particle_filter.h"
+#include "gradients/policy_gradient.h"
 #include "plants/cart_pole.h"
 #include "plants/linear_gaussian.h"
 #include "rollout/episode.h"
@@ -67,8 +81,16 @@ struct PlantSpec {
 };
 
 struct PolicySpec {
-  std::string type = "linear_gaussian";
+  std::string type = "linear_gaussian";  ///< "linear_gaussian" | "fuzzy_pd"
   double sigma = 2.0;  ///< exploration noise sd (N for the cart-pole; variance 4 in thesis 5.2)
+  /// fuzzy_pd only (FuzzyPdParameters): the state names whose negatives are e and e_dot (names
+  /// of the plant's states), and the universes E, D (> 0) and consequent magnitude (> 0).
+  /// Defaults: "phi", "phi_dot", pi/2, pi/4, 10. The plant must have one action.
+  std::string error_state = "phi";
+  std::string rate_state = "phi_dot";
+  double error_universe = 1.5707963267948966;
+  double rate_universe = 0.7853981633974483;
+  double consequent = 10.0;
 };
 
 struct BoxBoundSpec {
@@ -88,10 +110,18 @@ struct RewardSpec {
   double failure = -1e8;               ///< absolute (-1000 default), (bounded) quadratic
 };
 
+/// The algorithm and its options. Only the options of the type's family are read, written and
+/// validated; ParseExperiment fills the other family with its defaults (where the plant has
+/// them), so that code switching the type gets a usable experiment.
 struct AlgorithmSpec {
-  std::string type = "pmmh";
-  MetropolisHastingsOptions mh;
-  ParticleFilterOptions filter;
+  std::string type = "pmmh";  ///< "pmmh" | "reinforce" | "gpomdp" | "enac"
+  MetropolisHastingsOptions mh;    ///< pmmh
+  ParticleFilterOptions filter;    ///< pmmh
+  /// reinforce, gpomdp, enac. The type decides the method: ParseExperiment sets
+  /// gradient.method from it and MakePolicyGradient overrides a stale one. step_rule is
+  /// kFixed when the file gives "learning_rate", kNormalised otherwise.
+  PolicyGradientOptions gradient;
+  bool is_gradient() const { return type != "pmmh"; }
 };
 
 struct Experiment {
@@ -108,12 +138,18 @@ struct Experiment {
   double kappa = 1.0;
   std::uint64_t seed = 1;  ///< seeds the sampler's generator: same seed, same chain
   AlgorithmSpec algorithm;
+  /// Comparison groups this experiment belongs to (`bps compare GROUP` runs every preset of a
+  /// group), e.g. ["thesis-5.2-quadratic"]. JSON key "groups", default empty. Each name is
+  /// non-empty, listed once, and made of letters, digits, '-', '_' and '.' (it names a
+  /// directory of `bps compare`'s output).
+  std::vector<std::string> groups;
 };
 
 /// Checks an experiment however it was made (a file, a GUI form, code): known types, sizes
-/// against the plant's dimensions (d = state_dim * action_dim for the algorithm's vectors),
-/// ranges, finiteness, symmetry and definiteness (Q, C, W, S0 positive semi-definite;
-/// proposal_cov, prior_cov positive definite), box state names. Throws ExperimentError with the
+/// against the plant's dimensions (d = the policy's parameter count for the algorithm's
+/// vectors), ranges, finiteness, symmetry and definiteness (Q, C, W, S0 positive
+/// semi-definite; proposal_cov, prior_cov positive definite), box and fuzzy_pd state names,
+/// group names. Throws ExperimentError with the
 /// JSON path of the first bad field. ParseExperiment and ExperimentModel call it; call it after
 /// changing a parsed experiment (e.g. a command-line override).
 void ValidateExperiment(const Experiment& experiment);

@@ -56,4 +56,13 @@ Eigen::MatrixXd CartPoleProposalCov() {
   return Eigen::Vector4d(10.0, 1.0, 1.0, 1.0).asDiagonal();
 }
 
+Eigen::MatrixXd FuzzyProposalCov() {
+  // The thesis tunes the fuzzy controller by gradients only and gives no Sigma_q. Near zero the
+  // controller acts like the linear gain u = (C / E) k_e phi + (C / D) k_d phi_dot, i.e.
+  // 6.4 k_e phi + 12.7 k_d phi_dot with the defaults; balancing gains of 15-40 N/rad and
+  // 2-5 N s/rad mean k_e of 2-6 and k_d of 0.15-0.4. Steps of sd 1 and 0.32 cross that range
+  // in a few accepted moves without leaping past it.
+  return Eigen::Vector2d(1.0, 0.1).asDiagonal();
+}
+
 }  // namespace bps::internal

@@ -14,12 +14,24 @@
 namespace bps::internal {
 
 inline const std::vector<std::string> kPlantTypes = {"cart_pole", "linear_gaussian"};
-inline const std::vector<std::string> kPolicyTypes = {"linear_gaussian"};
+inline const std::vector<std::string> kPolicyTypes = {"linear_gaussian", "fuzzy_pd"};
 inline const std::vector<std::string> kRewardTypes = {"interval", "absolute", "quadratic",
                                                       "bounded_quadratic"};
-inline const std::vector<std::string> kAlgorithmTypes = {"pmmh"};
+inline const std::vector<std::string> kAlgorithmTypes = {"pmmh", "reinforce", "gpomdp", "enac"};
 inline const std::vector<std::string> kResamplingNames = {"multinomial", "systematic",
                                                           "stratified", "residual"};
+inline const std::vector<std::string> kBaselineNames = {"optimal", "none"};
+
+/// The keys of each policy type and algorithm family; any other key is an error.
+inline const std::vector<std::string> kLinearPolicyKeys = {"type", "sigma"};
+inline const std::vector<std::string> kFuzzyPolicyKeys = {
+    "type", "sigma", "error_state", "rate_state", "error_universe", "rate_universe",
+    "consequent"};
+inline const std::vector<std::string> kPmmhKeys = {
+    "type", "iterations", "particles", "resampling", "ess_threshold", "proposal_cov",
+    "prior_mean", "prior_cov", "initial_theta"};
+inline const std::vector<std::string> kGradientKeys = {
+    "type", "iterations", "episodes", "learning_rate", "eps", "baseline", "initial_theta"};
 
 /// A CartPoleParameters field and its JSON key (the field's name), for reading and writing.
 struct CartPoleField {
@@ -45,9 +57,20 @@ inline constexpr double kDefaultQuadraticFailure = -1e8;    // SPEC.md 5, eq. (5
 inline constexpr int kDefaultIterations = 5000;
 /// One particle: the thesis' PMMH setting for the cart-pole (5.2) and the hardware (Alg. 11).
 inline constexpr int kDefaultParticles = 1;
-/// Prior N(0, 1000 I) of thesis 5.2, used for every plant: weakly informative for gains of
-/// order 10-100.
+/// Prior N(0, 1000 I) of thesis 5.2, used for every plant and policy: weakly informative for
+/// gains of order 10-100 (and for the fuzzy controller's k_e, k_d of order 1-10).
 inline constexpr double kDefaultPriorVariance = 1000.0;
+
+/// Policy-gradient defaults: thesis 5.2's 500 iterations x 100 episodes, the optimal baseline,
+/// and, when a file gives neither learning_rate nor eps, the normalised step
+/// alpha = sqrt(eps / g^T g) with eps = 0.1: theta moves sqrt(0.1) = 0.32 per iteration
+/// whatever the gradient's scale (which differs by orders of magnitude between rewards and
+/// methods). 0.1 is what the thesis presets use where a method learns (GPOMDP on the cart-pole
+/// with the interval reward learned with 0.01-10; on the fuzzy controller 0.1 was the most
+/// reliable); parameters of another scale want another eps.
+inline constexpr int kDefaultGradientIterations = 500;
+inline constexpr int kDefaultEpisodes = 100;
+inline constexpr double kDefaultEps = 0.1;
 
 /// Q = diag(12, 1.25, 2, 0.25), eq. (5.13) with the 5.2 weights.
 Eigen::MatrixXd CartPoleQ();
@@ -64,5 +87,7 @@ std::vector<double> CartPoleStateWeights();
 std::vector<double> CartPoleActionWeights();
 /// Sigma_q = diag(10, 1, 1, 1) of thesis 5.2.
 Eigen::MatrixXd CartPoleProposalCov();
+/// Sigma_q = diag(1, 0.1) for the fuzzy controller's (k_e, k_d) on the cart-pole (see the .cpp).
+Eigen::MatrixXd FuzzyProposalCov();
 
 }  // namespace bps::internal

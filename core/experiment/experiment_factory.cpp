@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "policies/fuzzy_pd_policy.h"
 #include "policies/linear_gaussian_policy.h"
 #include "rewards/absolute_reward.h"
 #include "rewards/interval_reward.h"
@@ -22,6 +23,17 @@ int ActionDim(const PlantSpec& spec) {
   return 0;
 }
 
+int ParameterDim(const PlantSpec& plant, const PolicySpec& policy) {
+  if (policy.type == "fuzzy_pd") return 2;
+  return StateDim(plant) * ActionDim(plant);
+}
+
+int StateIndex(const Plant& plant, const std::string& name) {
+  const std::vector<std::string> names = plant.state_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
 std::unique_ptr<Plant> MakePlant(const PlantSpec& spec) {
   if (spec.type == "cart_pole") return std::make_unique<CartPole>(spec.cart_pole);
   if (spec.type == "linear_gaussian") {
@@ -31,18 +43,38 @@ std::unique_ptr<Plant> MakePlant(const PlantSpec& spec) {
 }
 
 std::unique_ptr<Policy> MakePolicy(const PolicySpec& spec, const Plant& plant) {
-  // Named gains (k_phi, k_phi_dot, ...) for CSV headers and plots.
-  return std::make_unique<LinearGaussianPolicy>(plant.state_dim(), plant.action_dim(),
-                                                spec.sigma, plant.state_names());
+  if (spec.type == "fuzzy_pd") {
+    FuzzyPdParameters parameters;
+    parameters.state_dim = plant.state_dim();
+    parameters.action_dim = plant.action_dim();
+    parameters.error_index = StateIndex(plant, spec.error_state);
+    parameters.rate_index = StateIndex(plant, spec.rate_state);
+    if (parameters.error_index < 0 || parameters.rate_index < 0) {
+      throw std::invalid_argument("unknown state '" +
+                                  (parameters.error_index < 0 ? spec.error_state
+                                                              : spec.rate_state) +
+                                  "'");
+    }
+    parameters.sigma = spec.sigma;
+    parameters.error_universe = spec.error_universe;
+    parameters.rate_universe = spec.rate_universe;
+    parameters.consequent = spec.consequent;
+    return std::make_unique<FuzzyPdPolicy>(parameters);
+  }
+  if (spec.type == "linear_gaussian") {
+    // Named gains (k_phi, k_phi_dot, ...) for CSV headers and plots.
+    return std::make_unique<LinearGaussianPolicy>(plant.state_dim(), plant.action_dim(),
+                                                  spec.sigma, plant.state_names());
+  }
+  throw std::invalid_argument("unknown policy type '" + spec.type + "'");
 }
 
 StateBox MakeStateBox(const std::vector<BoxBoundSpec>& box, const Plant& plant) {
-  const std::vector<std::string> names = plant.state_names();
   StateBox result;
   for (const BoxBoundSpec& bound : box) {
-    const auto it = std::find(names.begin(), names.end(), bound.state);
-    if (it == names.end()) throw std::invalid_argument("unknown state '" + bound.state + "'");
-    result.bounds.push_back({static_cast<int>(it - names.begin()), bound.lower, bound.upper});
+    const int index = StateIndex(plant, bound.state);
+    if (index < 0) throw std::invalid_argument("unknown state '" + bound.state + "'");
+    result.bounds.push_back({index, bound.lower, bound.upper});
   }
   return result;
 }

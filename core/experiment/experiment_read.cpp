@@ -86,21 +86,30 @@ PolicySpec ReadPolicy(const Json& json) {
   const ObjectFields fields(json, "policy");
   PolicySpec spec;
   spec.type = ReadType(fields, spec.type, internal::kPolicyTypes, "policy type");
-  fields.RejectUnknownKeys({"type", "sigma"});
-  if (const Json* value = fields.Find("sigma")) {
-    spec.sigma = ReadNumber(*value, fields.PathOf("sigma"));
+  const bool fuzzy = spec.type == "fuzzy_pd";
+  fields.RejectUnknownKeys(fuzzy ? internal::kFuzzyPolicyKeys : internal::kLinearPolicyKeys,
+                           "for type '" + spec.type + "'");
+  // Each reads the key if present and otherwise keeps `target` (its default).
+  const auto read = [&fields](const char* key, auto& target, auto reader) {
+    if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
+  };
+  read("sigma", spec.sigma, ReadNumber);
+  if (fuzzy) {
+    read("error_state", spec.error_state, ReadString);
+    read("rate_state", spec.rate_state, ReadString);
+    read("error_universe", spec.error_universe, ReadNumber);
+    read("rate_universe", spec.rate_universe, ReadNumber);
+    read("consequent", spec.consequent, ReadNumber);
   }
   return spec;
 }
 
-AlgorithmSpec ReadAlgorithm(const Json& json, const PlantSpec& plant) {
-  const ObjectFields fields(json, "algorithm");
-  AlgorithmSpec spec;
-  spec.type = ReadType(fields, spec.type, internal::kAlgorithmTypes, "algorithm type");
-  fields.RejectUnknownKeys({"type", "iterations", "particles", "resampling", "ess_threshold",
-                            "proposal_cov", "prior_mean", "prior_cov", "initial_theta"});
-  // Each reads the key if present and otherwise keeps `target` (its default).
-  const auto read = [&fields](const char* key, auto& target, auto reader) {
+// The PMMH options; for a gradient experiment (`active` false) the same defaults, unread, so
+// that switching the type in code gives a usable experiment where the plant has defaults.
+void ReadPmmh(const ObjectFields& fields, bool active, const PlantSpec& plant,
+              const PolicySpec& policy, AlgorithmSpec& spec) {
+  const auto read = [&fields, active](const char* key, auto& target, auto reader) {
+    if (!active) return;
     if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
   };
   MetropolisHastingsOptions& mh = spec.mh;
@@ -116,10 +125,11 @@ AlgorithmSpec ReadAlgorithm(const Json& json, const PlantSpec& plant) {
   filter.resampling = *ParseResampling(resampling);
   read("ess_threshold", filter.ess_threshold, ReadNumber);
 
-  const int d = internal::StateDim(plant) * internal::ActionDim(plant);
+  const int d = internal::ParameterDim(plant, policy);
   if (plant.type == "cart_pole") {
-    mh.proposal_cov = internal::CartPoleProposalCov();
-  } else if (fields.Find("proposal_cov") == nullptr) {
+    mh.proposal_cov = policy.type == "fuzzy_pd" ? internal::FuzzyProposalCov()
+                                                : internal::CartPoleProposalCov();
+  } else if (active && fields.Find("proposal_cov") == nullptr) {
     fields.Require("proposal_cov", "required for a " + plant.type + " plant (no default)");
   }
   read("proposal_cov", mh.proposal_cov, ReadMatrix);
@@ -129,7 +139,64 @@ AlgorithmSpec ReadAlgorithm(const Json& json, const PlantSpec& plant) {
   read("prior_cov", mh.prior_cov, ReadMatrix);
   mh.initial_theta = Eigen::VectorXd::Zero(d);
   read("initial_theta", mh.initial_theta, ReadVector);
+}
+
+// The policy-gradient options; for a PMMH experiment (`active` false) their defaults, unread.
+void ReadGradient(const ObjectFields& fields, bool active, const std::string& type, int d,
+                  PolicyGradientOptions& options) {
+  const auto read = [&fields, active](const char* key, auto& target, auto reader) {
+    if (!active) return;
+    if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
+  };
+  options.method = ParseGradientMethod(type).value_or(GradientMethod::kEnac);
+  options.iterations = internal::kDefaultGradientIterations;
+  read("iterations", options.iterations, ReadInt);
+  options.episodes = internal::kDefaultEpisodes;
+  read("episodes", options.episodes, ReadInt);
+  const bool fixed = active && fields.Find("learning_rate") != nullptr;
+  if (fixed && fields.Find("eps") != nullptr) {
+    throw ExperimentError(fields.path(),
+                          "learning_rate (a fixed step alpha) and eps (the normalised step "
+                          "alpha = sqrt(eps / g^T g)) are both given; give one of them");
+  }
+  options.step_rule = fixed ? StepRule::kFixed : StepRule::kNormalised;
+  options.learning_rate = PolicyGradientOptions{}.learning_rate;
+  read("learning_rate", options.learning_rate, ReadNumber);
+  options.eps = internal::kDefaultEps;
+  read("eps", options.eps, ReadNumber);
+  std::string baseline = BaselineName(Baseline::kOptimal);
+  read("baseline", baseline, ReadString);
+  internal::CheckKnownType(baseline, internal::kBaselineNames, "baseline",
+                           fields.PathOf("baseline"));
+  options.baseline = *ParseBaseline(baseline);
+  options.initial_theta = Eigen::VectorXd::Zero(d);
+  read("initial_theta", options.initial_theta, ReadVector);
+}
+
+AlgorithmSpec ReadAlgorithm(const Json& json, const PlantSpec& plant, const PolicySpec& policy) {
+  const ObjectFields fields(json, "algorithm");
+  AlgorithmSpec spec;
+  spec.type = ReadType(fields, spec.type, internal::kAlgorithmTypes, "algorithm type");
+  const bool gradient = spec.is_gradient();
+  fields.RejectUnknownKeys(gradient ? internal::kGradientKeys : internal::kPmmhKeys,
+                           "for type '" + spec.type + "'");
+  ReadPmmh(fields, !gradient, plant, policy, spec);
+  ReadGradient(fields, gradient, spec.type, internal::ParameterDim(plant, policy),
+               spec.gradient);
   return spec;
+}
+
+// "groups": ["thesis-5.2-quadratic", ...]; the validator checks the names.
+std::vector<std::string> ReadGroups(const Json& json) {
+  if (!json.is_array()) {
+    throw ExperimentError("groups", "expected an array of group names (strings), got " +
+                                        internal::Describe(json));
+  }
+  std::vector<std::string> groups;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    groups.push_back(ReadString(json[i], internal::IndexPath("groups", i)));
+  }
+  return groups;
 }
 
 Experiment ReadExperiment(const Json& document) {
@@ -138,14 +205,15 @@ Experiment ReadExperiment(const Json& document) {
                               "got " + internal::Describe(document));
   }
   const ObjectFields fields(document, "");
-  fields.RejectUnknownKeys({"name", "description", "plant", "policy", "reward", "horizon",
-                            "gamma", "kappa", "seed", "algorithm"});
+  fields.RejectUnknownKeys({"name", "description", "groups", "plant", "policy", "reward",
+                            "horizon", "gamma", "kappa", "seed", "algorithm"});
   Experiment experiment;
   const Json* value = nullptr;
   if ((value = fields.Find("name"))) experiment.name = ReadString(*value, "name");
   if ((value = fields.Find("description"))) {
     experiment.description = ReadString(*value, "description");
   }
+  if ((value = fields.Find("groups"))) experiment.groups = ReadGroups(*value);
   experiment.plant =
       ReadPlant(fields.Require("plant", "required, e.g. {\"type\": \"cart_pole\"}"));
   experiment.policy = ReadPolicy(ObjectOrEmpty(fields, "policy"));
@@ -154,7 +222,8 @@ Experiment ReadExperiment(const Json& document) {
   if ((value = fields.Find("gamma"))) experiment.gamma = ReadNumber(*value, "gamma");
   if ((value = fields.Find("kappa"))) experiment.kappa = ReadNumber(*value, "kappa");
   if ((value = fields.Find("seed"))) experiment.seed = internal::ReadUnsigned(*value, "seed");
-  experiment.algorithm = ReadAlgorithm(ObjectOrEmpty(fields, "algorithm"), experiment.plant);
+  experiment.algorithm = ReadAlgorithm(ObjectOrEmpty(fields, "algorithm"), experiment.plant,
+                                       experiment.policy);
   return experiment;
 }
 

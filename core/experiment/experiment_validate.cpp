@@ -82,9 +82,31 @@ void CheckPlant(const PlantSpec& plant) {
   }
 }
 
-void CheckPolicy(const PolicySpec& policy) {
+std::string StateList(const Plant& plant) {
+  std::string list;
+  for (const std::string& name : plant.state_names()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+void CheckStateName(const std::string& name, const Plant& plant, const std::string& path) {
+  if (internal::StateIndex(plant, name) < 0) {
+    throw ExperimentError(path, "unknown state '" + name + "' (states: " + StateList(plant) + ")");
+  }
+}
+
+void CheckPolicy(const PolicySpec& policy, const Plant& plant) {
   CheckKnownType(policy.type, internal::kPolicyTypes, "policy type", "policy.type");
   CheckPositive(policy.sigma, "policy.sigma");
+  if (policy.type != "fuzzy_pd") return;
+  if (plant.action_dim() != 1) {
+    throw ExperimentError("policy.type", "a fuzzy_pd policy drives one action, but the plant has " +
+                                             std::to_string(plant.action_dim()) + " actions");
+  }
+  CheckStateName(policy.error_state, plant, "policy.error_state");
+  CheckStateName(policy.rate_state, plant, "policy.rate_state");
+  CheckPositive(policy.error_universe, "policy.error_universe");
+  CheckPositive(policy.rate_universe, "policy.rate_universe");
+  CheckPositive(policy.consequent, "policy.consequent");
 }
 
 void CheckWeights(const std::vector<double>& weights, int size, const std::string& path) {
@@ -106,14 +128,9 @@ void CheckBox(const std::vector<BoxBoundSpec>& box, bool required, const Plant& 
                                     " reward needs at least one bound, e.g. {\"" +
                                     plant.state_names().front() + "\": [-1, 1]}");
   }
-  const std::vector<std::string> names = plant.state_names();
   for (std::size_t i = 0; i < box.size(); ++i) {
     const BoxBoundSpec& bound = box[i];
-    if (std::find(names.begin(), names.end(), bound.state) == names.end()) {
-      std::string list;
-      for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
-      throw ExperimentError(path, "unknown state '" + bound.state + "' (states: " + list + ")");
-    }
+    CheckStateName(bound.state, plant, path);
     for (std::size_t j = 0; j < i; ++j) {
       if (box[j].state == bound.state) {
         throw ExperimentError(path, "state '" + bound.state + "' is bounded twice");
@@ -156,8 +173,7 @@ void CheckReward(const RewardSpec& reward, const Plant& plant) {
   CheckFiniteNumber(reward.failure, "reward.failure");
 }
 
-void CheckAlgorithm(const AlgorithmSpec& algorithm, int dimension) {
-  CheckKnownType(algorithm.type, internal::kAlgorithmTypes, "algorithm type", "algorithm.type");
+void CheckPmmh(const AlgorithmSpec& algorithm, int dimension) {
   const MetropolisHastingsOptions& mh = algorithm.mh;
   CheckAtLeast(mh.iterations, 1, "algorithm.iterations");
   CheckAtLeast(algorithm.filter.particles, 1, "algorithm.particles");
@@ -177,6 +193,55 @@ void CheckAlgorithm(const AlgorithmSpec& algorithm, int dimension) {
   }
 }
 
+void CheckGradient(const AlgorithmSpec& algorithm, int dimension) {
+  // gradient.method is not checked against the type: the type decides (MakePolicyGradient).
+  const PolicyGradientOptions& options = algorithm.gradient;
+  CheckAtLeast(options.iterations, 1, "algorithm.iterations");
+  CheckAtLeast(options.episodes, 1, "algorithm.episodes");
+  if (options.step_rule == StepRule::kFixed) {
+    CheckPositive(options.learning_rate, "algorithm.learning_rate");
+  } else {
+    CheckPositive(options.eps, "algorithm.eps");
+  }
+  CheckSize(options.initial_theta, dimension, "algorithm.initial_theta");
+  CheckFinite(options.initial_theta, "algorithm.initial_theta");
+  std::string error;
+  PolicyGradientOptions checked = options;
+  checked.method = *ParseGradientMethod(algorithm.type);
+  if (!checked.IsValid(&error)) throw ExperimentError("algorithm", error);
+}
+
+void CheckAlgorithm(const AlgorithmSpec& algorithm, int dimension) {
+  CheckKnownType(algorithm.type, internal::kAlgorithmTypes, "algorithm type", "algorithm.type");
+  if (algorithm.is_gradient()) {
+    CheckGradient(algorithm, dimension);
+  } else {
+    CheckPmmh(algorithm, dimension);
+  }
+}
+
+void CheckGroups(const std::vector<std::string>& groups) {
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const std::string path = IndexPath("groups", i);
+    const std::string& group = groups[i];
+    // Group names are command-line arguments (`bps compare GROUP`) and directory names.
+    if (group.empty()) throw ExperimentError(path, "a group name must not be empty");
+    for (const char c : group) {
+      const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                           (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+      if (!allowed) {
+        throw ExperimentError(path, "group name '" + group +
+                                        "' may hold only letters, digits, '-', '_' and '.'");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (groups[j] == group) {
+        throw ExperimentError(path, "group '" + group + "' is listed twice");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void ValidateExperiment(const Experiment& experiment) {
@@ -188,12 +253,14 @@ void ValidateExperiment(const Experiment& experiment) {
     // Not expected: CheckPlant is stricter than the plants' own guards.
     throw ExperimentError("plant", error.what());
   }
-  CheckPolicy(experiment.policy);
+  CheckGroups(experiment.groups);
+  CheckPolicy(experiment.policy, *plant);
   CheckReward(experiment.reward, *plant);
   CheckAtLeast(experiment.horizon, 1, "horizon");
   CheckUnitInterval(experiment.gamma, "gamma");
   CheckPositive(experiment.kappa, "kappa");
-  CheckAlgorithm(experiment.algorithm, plant->state_dim() * plant->action_dim());
+  CheckAlgorithm(experiment.algorithm,
+                 internal::ParameterDim(experiment.plant, experiment.policy));
 }
 
 }  // namespace bps

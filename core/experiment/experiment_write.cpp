@@ -57,9 +57,35 @@ Json RewardToJson(const RewardSpec& reward) {
   return json;
 }
 
+Json PolicyToJson(const PolicySpec& policy) {
+  Json json = {{"type", policy.type}, {"sigma", policy.sigma}};
+  if (policy.type == "fuzzy_pd") {
+    json["error_state"] = policy.error_state;
+    json["rate_state"] = policy.rate_state;
+    json["error_universe"] = policy.error_universe;
+    json["rate_universe"] = policy.rate_universe;
+    json["consequent"] = policy.consequent;
+  }
+  return json;
+}
+
 Json AlgorithmToJson(const AlgorithmSpec& algorithm) {
-  const MetropolisHastingsOptions& mh = algorithm.mh;
   Json json = {{"type", algorithm.type}};
+  if (algorithm.is_gradient()) {
+    // Only the active step rule's number: the file must give exactly one of them.
+    const PolicyGradientOptions& options = algorithm.gradient;
+    json["iterations"] = options.iterations;
+    json["episodes"] = options.episodes;
+    if (options.step_rule == StepRule::kFixed) {
+      json["learning_rate"] = options.learning_rate;
+    } else {
+      json["eps"] = options.eps;
+    }
+    json["baseline"] = BaselineName(options.baseline);
+    json["initial_theta"] = VectorToJson(options.initial_theta);
+    return json;
+  }
+  const MetropolisHastingsOptions& mh = algorithm.mh;
   json["iterations"] = mh.iterations;
   json["particles"] = algorithm.filter.particles;
   json["resampling"] = ResamplingName(algorithm.filter.resampling);
@@ -77,8 +103,9 @@ std::string ExperimentToJson(const Experiment& experiment) {
   Json json = Json::object();
   json["name"] = experiment.name;
   json["description"] = experiment.description;
+  json["groups"] = experiment.groups;
   json["plant"] = PlantToJson(experiment.plant);
-  json["policy"] = {{"type", experiment.policy.type}, {"sigma", experiment.policy.sigma}};
+  json["policy"] = PolicyToJson(experiment.policy);
   json["reward"] = RewardToJson(experiment.reward);
   json["horizon"] = experiment.horizon;
   json["gamma"] = experiment.gamma;

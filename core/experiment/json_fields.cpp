@@ -67,14 +67,16 @@ const Json& ObjectFields::Require(const std::string& key, const std::string& why
   return *value;
 }
 
-void ObjectFields::RejectUnknownKeys(const std::vector<std::string>& allowed) const {
+void ObjectFields::RejectUnknownKeys(const std::vector<std::string>& allowed,
+                                     const std::string& context) const {
   for (const auto& [key, value] : json_.items()) {
     bool known = false;
     for (const std::string& name : allowed) known = known || key == name;
     if (known) continue;
     std::string list;
     for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
-    Fail(path_, "unknown key '" + key + "' (allowed: " + list + ")");
+    Fail(path_, "unknown key '" + key + "'" + (context.empty() ? "" : " " + context) +
+                    " (allowed: " + list + ")");
   }
 }
 

@@ -26,7 +26,10 @@ class ObjectFields {
   const Json* Find(const std::string& key) const;
   /// The value of `key`; throws (path.key, "required ...") when absent.
   const Json& Require(const std::string& key, const std::string& why = "required") const;
-  void RejectUnknownKeys(const std::vector<std::string>& allowed) const;
+  /// `context`, when given, follows the key in the message: "unknown key 'particles' for type
+  /// 'enac' (allowed: ...)".
+  void RejectUnknownKeys(const std::vector<std::string>& allowed,
+                         const std::string& context = "") const;
   /// The path of a member: path.key.
   std::string PathOf(const std::string& key) const { return JoinPath(path_, key); }
   const std::string& path() const { return path_; }

@@ -12,7 +12,8 @@
 namespace bps {
 
 /// The returned sampler keeps a reference to `model`, which must outlive it. Uses
-/// experiment.seed unless `seed_override` is given.
+/// experiment.seed unless `seed_override` is given. Throws ExperimentError ("algorithm.type",
+/// ...) for a policy-gradient experiment (see gradient_run.h).
 std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model,
                                                     std::optional<std::uint64_t> seed_override = {});
 

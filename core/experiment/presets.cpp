@@ -1,6 +1,7 @@
 #include "experiment/presets.h"
 
 #include <algorithm>
+#include <set>
 
 #include "experiment/json_document.h"
 #include "experiment/preset_data.h"
@@ -14,13 +15,25 @@ namespace {
 // not (see its description).
 constexpr const char* kDefaultPreset = "cartpole-quadratic-default";
 
-// The preset's one-line description, or "" when its file has none (the tests parse every
-// preset fully, so this stays lenient and never throws).
-std::string DescriptionOf(const char* json_text) {
-  const internal::Json json = internal::Json::parse(json_text, nullptr, false);
-  if (!json.is_object()) return {};
-  const auto it = json.find("description");
-  return it != json.end() && it->is_string() ? it->get<std::string>() : std::string();
+// The preset's one-line description and groups, empty when its file has none (the tests
+// parse every preset fully, so this stays lenient and never throws).
+PresetInfo InfoOf(const internal::PresetFile& file) {
+  PresetInfo info;
+  info.name = file.name;
+  info.is_default = info.name == DefaultPresetName();
+  const internal::Json json = internal::Json::parse(file.json, nullptr, false);
+  if (!json.is_object()) return info;
+  const auto description = json.find("description");
+  if (description != json.end() && description->is_string()) {
+    info.description = description->get<std::string>();
+  }
+  const auto groups = json.find("groups");
+  if (groups != json.end() && groups->is_array()) {
+    for (const internal::Json& group : *groups) {
+      if (group.is_string()) info.groups.push_back(group.get<std::string>());
+    }
+  }
+  return info;
 }
 
 }  // namespace
@@ -28,7 +41,7 @@ std::string DescriptionOf(const char* json_text) {
 std::vector<PresetInfo> ListPresets() {
   std::vector<PresetInfo> presets;
   for (const internal::PresetFile& file : internal::PresetFiles()) {
-    presets.push_back({file.name, DescriptionOf(file.json), file.name == DefaultPresetName()});
+    presets.push_back(InfoOf(file));
   }
   std::sort(presets.begin(), presets.end(),
             [](const PresetInfo& a, const PresetInfo& b) { return a.name < b.name; });
@@ -43,5 +56,23 @@ std::optional<std::string> PresetJson(const std::string& name) {
 }
 
 std::string DefaultPresetName() { return kDefaultPreset; }
+
+std::vector<std::string> PresetGroups() {
+  std::set<std::string> groups;
+  for (const PresetInfo& info : ListPresets()) {
+    groups.insert(info.groups.begin(), info.groups.end());
+  }
+  return {groups.begin(), groups.end()};
+}
+
+std::vector<std::string> PresetsInGroup(const std::string& group) {
+  std::vector<std::string> names;  // ListPresets is sorted by name
+  for (const PresetInfo& info : ListPresets()) {
+    if (std::find(info.groups.begin(), info.groups.end(), group) != info.groups.end()) {
+      names.push_back(info.name);
+    }
+  }
+  return names;
+}
 
 }  // namespace bps

@@ -42,6 +42,25 @@ const char* const kLinearGaussian = R"({"plant": {"type": "linear_gaussian", "A"
                "proposal_cov": [[0.1, 0], [0, 0.1]], "prior_mean": [0, 0],
                "prior_cov": [[100, 0], [0, 100]], "initial_theta": [-1.0, -1.0]}})";
 
+// A valid eNAC experiment on the cart-pole, and one of the fuzzy controller under GPOMDP.
+const char* const kEnac = R"({"name": "enac", "groups": ["g1", "g2"],
+ "plant": {"type": "cart_pole"},
+ "policy": {"type": "linear_gaussian", "sigma": 2.0},
+ "algorithm": {"type": "enac", "iterations": 500, "episodes": 100, "eps": 0.1,
+               "baseline": "optimal", "initial_theta": [0, 0, 0, 0]}})";
+const char* const kFuzzy = R"({"plant": {"type": "cart_pole"},
+ "policy": {"type": "fuzzy_pd", "sigma": 2.0, "error_state": "phi", "rate_state": "phi_dot",
+            "error_universe": 1.5708, "rate_universe": 0.7854, "consequent": 10},
+ "reward": {"type": "interval", "box": {"phi": [-0.14, 0.14]}}, "gamma": 0.9,
+ "algorithm": {"type": "gpomdp", "iterations": 200, "episodes": 100, "learning_rate": 0.01,
+               "initial_theta": [0, 0]}})";
+// A two-action linear-Gaussian plant (states s1, s2) with the fuzzy controller.
+const char* const kFuzzyTwoActions = R"({"plant": {"type": "linear_gaussian", "A": [[1.0, 0.05], [0.0, 0.98]], "B": [[0.0, 1.0], [0.05, 0.0]],
+           "W": [[1e-4, 0], [0, 4e-4]], "m0": [0.3, 0.0], "S0": [[0.01, 0], [0, 0.01]]},
+ "policy": {"type": "fuzzy_pd", "error_state": "s1", "rate_state": "s2"},
+ "reward": {"type": "quadratic", "Q": [[1.0, 0], [0, 0.1]], "C": [[0.01, 0], [0, 0.01]]},
+ "horizon": 50, "algorithm": {"type": "enac", "initial_theta": [0, 0]}})";
+
 // The error ParseExperiment throws, or nullopt when it accepts the text. Any other exception
 // escapes and fails the test.
 std::optional<ExperimentError> ParseError(const std::string& text) {
@@ -81,6 +100,15 @@ class ExperimentErrorsTest : public QObject {
   void BaseDocumentsAreValid() {
     QVERIFY(!ParseError(kCartPole).has_value());
     QVERIFY(!ParseError(kLinearGaussian).has_value());
+    QVERIFY(!ParseError(kEnac).has_value());
+    QVERIFY(!ParseError(kFuzzy).has_value());
+    // The two-action base is valid once its policy is linear (and theta has 2 x 2 entries).
+    const QString two_actions_linear =
+        QString(kFuzzyTwoActions)
+            .replace(R"({"type": "fuzzy_pd", "error_state": "s1", "rate_state": "s2"})",
+                     R"({"type": "linear_gaussian"})")
+            .replace(R"("initial_theta": [0, 0])", R"("initial_theta": [0, 0, 0, 0])");
+    QVERIFY(!ParseError(two_actions_linear.toStdString()).has_value());
   }
 
   void BadDocument_data() {
@@ -139,12 +167,12 @@ class ExperimentErrorsTest : public QObject {
     row("plant type not a string", cart, R"("type": "cart_pole")", R"("type": 5)", "plant.type",
         "expected a string, got 5");
     row("unknown policy type", cart, R"("type": "linear_gaussian")", R"("type": "fuzzy")",
-        "policy.type", "unknown policy type 'fuzzy' (known: linear_gaussian)");
+        "policy.type", "unknown policy type 'fuzzy' (known: linear_gaussian, fuzzy_pd)");
     row("unknown reward type", cart, R"("type": "quadratic")", R"("type": "cubic")",
         "reward.type", "unknown reward type 'cubic' (known: interval, absolute, quadratic, "
         "bounded_quadratic)");
     row("unknown algorithm type", cart, R"("type": "pmmh")", R"("type": "mh")", "algorithm.type",
-        "unknown algorithm type 'mh' (known: pmmh)");
+        "unknown algorithm type 'mh' (known: pmmh, reinforce, gpomdp, enac)");
     row("unknown resampling", cart, R"("multinomial")", R"("bogus")", "algorithm.resampling",
         "unknown resampling scheme 'bogus' (known: multinomial, systematic, stratified, "
         "residual)");
@@ -318,6 +346,101 @@ class ExperimentErrorsTest : public QObject {
         "must be a finite number >= 0, got -0.1");
     row("failure not a number", cart, R"("failure": -1e8)", R"("failure": "-1e8")",
         "reward.failure", "expected a finite number");
+
+    // Policy-gradient algorithms.
+    const QString enac = kEnac;
+    const QString fuzzy = kFuzzy;
+    row("learning_rate and eps", enac, R"("eps": 0.1)", R"("eps": 0.1, "learning_rate": 0.01)",
+        "algorithm", "learning_rate (a fixed step alpha) and eps (the normalised step alpha = "
+        "sqrt(eps / g^T g)) are both given; give one of them");
+    row("eps negative", enac, R"("eps": 0.1)", R"("eps": -0.1)", "algorithm.eps",
+        "must be a finite number > 0, got -0.1");
+    row("eps 0", enac, R"("eps": 0.1)", R"("eps": 0)", "algorithm.eps",
+        "must be a finite number > 0, got 0");
+    row("eps not a number", enac, R"("eps": 0.1)", R"("eps": "big")", "algorithm.eps",
+        "expected a finite number, got the string \"big\"");
+    row("learning_rate negative", fuzzy, R"("learning_rate": 0.01)", R"("learning_rate": -1)",
+        "algorithm.learning_rate", "must be a finite number > 0, got -1");
+    row("learning_rate 0", fuzzy, R"("learning_rate": 0.01)", R"("learning_rate": 0)",
+        "algorithm.learning_rate", "must be a finite number > 0, got 0");
+    row("episodes 0", enac, R"("episodes": 100)", R"("episodes": 0)", "algorithm.episodes",
+        "must be an integer >= 1, got 0");
+    row("episodes fractional", enac, R"("episodes": 100)", R"("episodes": 10.5)",
+        "algorithm.episodes", "must be an integer, got 10.5");
+    row("gradient iterations 0", enac, R"("iterations": 500)", R"("iterations": 0)",
+        "algorithm.iterations", "must be an integer >= 1, got 0");
+    row("unknown baseline", enac, R"("baseline": "optimal")", R"("baseline": "mean")",
+        "algorithm.baseline", "unknown baseline 'mean' (known: optimal, none)");
+    row("baseline not a string", enac, R"("baseline": "optimal")", R"("baseline": 0)",
+        "algorithm.baseline", "expected a string, got 0");
+    row("particles on enac", enac, R"("episodes": 100)", R"("episodes": 100, "particles": 1)",
+        "algorithm", "unknown key 'particles' for type 'enac' (allowed: type, iterations, "
+        "episodes, learning_rate, eps, baseline, initial_theta)");
+    row("proposal_cov on gpomdp", fuzzy, R"("episodes": 100)",
+        R"("episodes": 100, "proposal_cov": [[1, 0], [0, 1]])", "algorithm",
+        "unknown key 'proposal_cov' for type 'gpomdp'");
+    row("resampling on reinforce", enac, R"("type": "enac")",
+        R"("type": "reinforce", "resampling": "multinomial")", "algorithm",
+        "unknown key 'resampling' for type 'reinforce'");
+    row("episodes on pmmh", cart, R"("particles": 1)", R"("particles": 1, "episodes": 100)",
+        "algorithm", "unknown key 'episodes' for type 'pmmh' (allowed: type, iterations, "
+        "particles, resampling, ess_threshold, proposal_cov, prior_mean, prior_cov, "
+        "initial_theta)");
+    row("eps on pmmh", cart, R"("particles": 1)", R"("particles": 1, "eps": 0.1)", "algorithm",
+        "unknown key 'eps' for type 'pmmh'");
+    row("gradient theta length", enac, R"("initial_theta": [0, 0, 0, 0])",
+        R"("initial_theta": [0, 0, 0])", "algorithm.initial_theta", "expected 4 numbers, got 3");
+    row("gradient theta not numbers", enac, R"("initial_theta": [0, 0, 0, 0])",
+        R"("initial_theta": [0, null, 0, 0])", "algorithm.initial_theta[1]",
+        "expected a finite number, got null");
+
+    // The fuzzy controller.
+    row("fuzzy theta length", fuzzy, R"("initial_theta": [0, 0])",
+        R"("initial_theta": [0, 0, 0, 0])", "algorithm.initial_theta", "expected 2 numbers, got 4");
+    row("fuzzy pmmh proposal size", cart, R"("type": "linear_gaussian", "sigma": 2.0)",
+        R"("type": "fuzzy_pd", "sigma": 2.0)", "algorithm.proposal_cov",
+        "expected a 2x2 matrix, got 4x4");
+    row("fuzzy unknown error state", fuzzy, R"("error_state": "phi")", R"("error_state": "theta")",
+        "policy.error_state", "unknown state 'theta' (states: phi, phi_dot, p, p_dot)");
+    row("fuzzy unknown rate state", fuzzy, R"("rate_state": "phi_dot")",
+        R"("rate_state": "phidot")", "policy.rate_state", "unknown state 'phidot' (states: phi, phi_dot, p, p_dot)");
+    row("fuzzy state not a string", fuzzy, R"("error_state": "phi")", R"("error_state": 0)",
+        "policy.error_state", "expected a string, got 0");
+    row("fuzzy error universe 0", fuzzy, R"("error_universe": 1.5708)", R"("error_universe": 0)",
+        "policy.error_universe", "must be a finite number > 0, got 0");
+    row("fuzzy rate universe negative", fuzzy, R"("rate_universe": 0.7854)",
+        R"("rate_universe": -0.7854)", "policy.rate_universe",
+        "must be a finite number > 0, got -0.7854");
+    row("fuzzy consequent negative", fuzzy, R"("consequent": 10)", R"("consequent": -10)",
+        "policy.consequent", "must be a finite number > 0, got -10");
+    row("fuzzy sigma 0", fuzzy, R"("sigma": 2.0, "error_state")", R"("sigma": 0, "error_state")",
+        "policy.sigma", "must be a finite number > 0, got 0");
+    row("fuzzy key on linear policy", cart, R"("sigma": 2.0)",
+        R"("sigma": 2.0, "error_state": "phi")", "policy",
+        "unknown key 'error_state' for type 'linear_gaussian' (allowed: type, sigma)");
+    row("unknown fuzzy key", fuzzy, R"("consequent": 10)", R"("consequent": 10, "gain": 1)",
+        "policy", "unknown key 'gain' for type 'fuzzy_pd' (allowed: type, sigma, error_state, "
+        "rate_state, error_universe, rate_universe, consequent)");
+    row("fuzzy two actions", QString(kFuzzyTwoActions), R"("rate_state": "s2")",
+        R"("rate_state": "s2")", "policy.type",
+        "a fuzzy_pd policy drives one action, but the plant has 2 actions");
+    row("fuzzy default states on lg", lg, R"("type": "linear_gaussian", "sigma": 0.5)",
+        R"("type": "fuzzy_pd", "sigma": 0.5)", "policy.error_state",
+        "unknown state 'phi' (states: s1, s2)");
+
+    // Groups.
+    row("group not a string", enac, R"(["g1", "g2"])", R"(["g1", 3])", "groups[1]",
+        "expected a string, got 3");
+    row("groups not an array", enac, R"(["g1", "g2"])", R"("g1")", "groups",
+        "expected an array of group names (strings), got the string \"g1\"");
+    row("group empty", enac, R"(["g1", "g2"])", R"(["g1", ""])", "groups[1]",
+        "a group name must not be empty");
+    row("group twice", enac, R"(["g1", "g2"])", R"(["g1", "g1"])", "groups[1]",
+        "group 'g1' is listed twice");
+    row("group with a space", enac, R"(["g1", "g2"])", R"(["my group"])", "groups[0]",
+        "group name 'my group' may hold only letters, digits, '-', '_' and '.'");
+    row("group with a slash", enac, R"(["g1", "g2"])", R"(["a/b"])", "groups[0]",
+        "may hold only letters");
   }
 
   void BadDocument() {

@@ -9,6 +9,9 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
+#include "experiment/gradient_run.h"
+#include "experiment/pmmh_run.h"
+#include "policies/fuzzy_pd_policy.h"
 
 namespace bps {
 namespace {
@@ -81,8 +84,14 @@ void CompareExperiments(const Experiment& a, const Experiment& b) {
   QVERIFY(Same(p.A, q.A) && Same(p.B, q.B) && Same(p.W, q.W) && Same(p.m0, q.m0) &&
           Same(p.S0, q.S0));
   QCOMPARE(p.dt, q.dt);
+  QVERIFY(a.groups == b.groups);
   QCOMPARE(a.policy.type, b.policy.type);
   QCOMPARE(a.policy.sigma, b.policy.sigma);
+  QCOMPARE(a.policy.error_state, b.policy.error_state);
+  QCOMPARE(a.policy.rate_state, b.policy.rate_state);
+  QCOMPARE(a.policy.error_universe, b.policy.error_universe);
+  QCOMPARE(a.policy.rate_universe, b.policy.rate_universe);
+  QCOMPARE(a.policy.consequent, b.policy.consequent);
   QCOMPARE(a.reward.type, b.reward.type);
   QVERIFY(Same(a.reward.Q, b.reward.Q));
   QVERIFY(Same(a.reward.C, b.reward.C));
@@ -106,6 +115,16 @@ void CompareExperiments(const Experiment& a, const Experiment& b) {
   QCOMPARE(a.algorithm.filter.particles, b.algorithm.filter.particles);
   QVERIFY(a.algorithm.filter.resampling == b.algorithm.filter.resampling);
   QCOMPARE(a.algorithm.filter.ess_threshold, b.algorithm.filter.ess_threshold);
+  const PolicyGradientOptions& g = a.algorithm.gradient;
+  const PolicyGradientOptions& h = b.algorithm.gradient;
+  QVERIFY(g.method == h.method);
+  QVERIFY(g.baseline == h.baseline);
+  QVERIFY(g.step_rule == h.step_rule);
+  QCOMPARE(g.iterations, h.iterations);
+  QCOMPARE(g.episodes, h.episodes);
+  QCOMPARE(g.learning_rate, h.learning_rate);
+  QCOMPARE(g.eps, h.eps);
+  QVERIFY(Same(g.initial_theta, h.initial_theta));
 }
 
 }  // namespace
@@ -278,6 +297,27 @@ class ExperimentTest : public QObject {
                       "ess_threshold": 0.3333333333333333,
                       "proposal_cov": [[2, 0.5, 0, 0], [0.5, 1, 0, 0], [0, 0, 1e-6, 0], [0, 0, 0, 1e6]],
                       "prior_mean": [1, -2, 3.5, 0.1], "initial_theta": [73.8, 15.8, 10.9, 12.7]}})");
+    // Policy-gradient algorithms, both step rules, both baselines; the fuzzy controller under
+    // PMMH and under a gradient method; groups.
+    QTest::newRow("enac eps") << QString(R"({"plant": {"type": "cart_pole"},
+        "algorithm": {"type": "enac", "iterations": 7, "episodes": 3, "eps": 0.30000000000000004,
+                      "initial_theta": [1, 2, 3, 4.5]}})");
+    QTest::newRow("gpomdp fixed") << QString(R"({"plant": {"type": "cart_pole"},
+        "algorithm": {"type": "gpomdp", "learning_rate": 1e-5, "baseline": "none"}})");
+    QTest::newRow("reinforce defaults") << QString(R"({"plant": {"type": "cart_pole"},
+        "algorithm": {"type": "reinforce"}})");
+    QTest::newRow("gradient on linear-gaussian") << QString(R"({"plant": {"type": "linear_gaussian",
+        "A": [[0.9]], "B": [[1]], "W": [[0.01]], "m0": [1], "S0": [[0.1]]},
+        "reward": {"type": "quadratic", "Q": [[1]], "C": [[0.1]]},
+        "algorithm": {"type": "enac", "learning_rate": 0.1, "initial_theta": [-0.5]}})");
+    QTest::newRow("fuzzy pmmh") << QString(R"({"plant": {"type": "cart_pole"},
+        "policy": {"type": "fuzzy_pd", "sigma": 0.001, "error_state": "p", "rate_state": "p_dot",
+                   "error_universe": 1, "rate_universe": 0.1, "consequent": 2.5},
+        "algorithm": {"type": "pmmh", "iterations": 10, "initial_theta": [1.5, 0.25]}})");
+    QTest::newRow("fuzzy enac with groups") << QString(R"({"groups": ["g-1", "thesis.5_1"],
+        "plant": {"type": "cart_pole"}, "policy": {"type": "fuzzy_pd"},
+        "reward": {"type": "interval", "box": {"phi": [-0.14, 0.14]}}, "gamma": 0.9,
+        "algorithm": {"type": "enac", "iterations": 200, "eps": 0.5}})");
   }
 
   void RoundTrip() {
@@ -423,6 +463,261 @@ class ExperimentTest : public QObject {
       QCOMPARE(error.field(), std::string("reward.Q[1][1]"));
       QVERIFY(std::string(error.what()).find("finite") != std::string::npos);
     }
+  }
+  void FuzzyPolicyParses() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"},
+        "policy": {"type": "fuzzy_pd", "sigma": 0.5, "error_state": "p", "rate_state": "p_dot",
+                   "error_universe": 1.25, "rate_universe": 0.5, "consequent": 20}})");
+    QCOMPARE(e.policy.type, std::string("fuzzy_pd"));
+    QCOMPARE(e.policy.sigma, 0.5);
+    QCOMPARE(e.policy.error_state, std::string("p"));
+    QCOMPARE(e.policy.rate_state, std::string("p_dot"));
+    QCOMPARE(e.policy.error_universe, 1.25);
+    QCOMPARE(e.policy.rate_universe, 0.5);
+    QCOMPARE(e.policy.consequent, 20.0);
+    const ExperimentModel model(e);
+    const auto* fuzzy = dynamic_cast<const FuzzyPdPolicy*>(&model.policy());
+    QVERIFY(fuzzy != nullptr);
+    QCOMPARE(fuzzy->parameters().state_dim, 4);
+    QCOMPARE(fuzzy->parameters().error_index, 2);
+    QCOMPARE(fuzzy->parameters().rate_index, 3);
+    QCOMPARE(fuzzy->parameters().sigma, 0.5);
+    QCOMPARE(fuzzy->parameters().error_universe, 1.25);
+    QCOMPARE(fuzzy->parameters().rate_universe, 0.5);
+    QCOMPARE(fuzzy->parameters().consequent, 20.0);
+  }
+
+  void FuzzyPolicyDefaults() {
+    // Thesis 5.1 / SPEC.md 4: the pole angle and its rate, E = pi/2, D = pi/4, C = 10, sigma
+    // 2; theta = (k_e, k_d), so every vector of the algorithm has 2 entries.
+    const Experiment e = ParseExperiment(
+        R"({"plant": {"type": "cart_pole"}, "policy": {"type": "fuzzy_pd"}})");
+    QCOMPARE(e.policy.sigma, 2.0);
+    QCOMPARE(e.policy.error_state, std::string("phi"));
+    QCOMPARE(e.policy.rate_state, std::string("phi_dot"));
+    QCOMPARE(e.policy.error_universe, M_PI / 2);
+    QCOMPARE(e.policy.rate_universe, M_PI / 4);
+    QCOMPARE(e.policy.consequent, 10.0);
+    QCOMPARE(e.algorithm.type, std::string("pmmh"));
+    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({1.0, 0.1})));
+    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::VectorXd::Zero(2)));
+    QVERIFY(Same(e.algorithm.mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(2, 2)));
+    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::VectorXd::Zero(2)));
+    QVERIFY(Same(e.algorithm.gradient.initial_theta, Eigen::VectorXd::Zero(2)));
+    const ExperimentModel model(e);
+    QCOMPARE(model.policy().parameter_dim(), 2);
+    QCOMPARE(model.policy().noise_sd(), 2.0);
+    QVERIFY(model.policy().parameter_names() == std::vector<std::string>({"k_e", "k_d"}));
+    const auto* fuzzy = dynamic_cast<const FuzzyPdPolicy*>(&model.policy());
+    QVERIFY(fuzzy != nullptr);
+    QCOMPARE(fuzzy->parameters().error_index, 0);
+    QCOMPARE(fuzzy->parameters().rate_index, 1);
+    // A pole leaning toward +p (phi > 0) pushes the cart toward +p.
+    const double theta[2] = {3.0, 0.3};
+    const double s[4] = {0.05, 0.0, 0.0, 0.0};
+    double a = 0.0;
+    model.policy().Mean(theta, s, &a);
+    QVERIFY(a > 0.0);
+  }
+
+  void FuzzyPolicyOnALinearGaussianPlant() {
+    // State names s1, s2 there; one action; PMMH needs its proposal_cov as for any policy.
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "linear_gaussian",
+        "A": [[1.0, 0.05], [0.0, 0.98]], "B": [[0.0], [0.05]], "W": [[1e-4, 0], [0, 4e-4]],
+        "m0": [0.3, 0.0], "S0": [[0.01, 0], [0, 0.01]]},
+        "policy": {"type": "fuzzy_pd", "error_state": "s1", "rate_state": "s2"},
+        "reward": {"type": "quadratic", "Q": [[1.0, 0], [0, 0.1]], "C": [[0.01]]},
+        "horizon": 50, "algorithm": {"proposal_cov": [[0.1, 0], [0, 0.01]]}})");
+    const ExperimentModel model(e);
+    QCOMPARE(model.policy().parameter_dim(), 2);
+    const auto* fuzzy = dynamic_cast<const FuzzyPdPolicy*>(&model.policy());
+    QVERIFY(fuzzy != nullptr);
+    QCOMPARE(fuzzy->parameters().state_dim, 2);
+    QCOMPARE(fuzzy->parameters().error_index, 0);
+    QCOMPARE(fuzzy->parameters().rate_index, 1);
+  }
+
+  void GradientAlgorithmsParse_data() {
+    QTest::addColumn<QString>("type");
+    QTest::addColumn<int>("method");
+    QTest::newRow("reinforce") << "reinforce" << static_cast<int>(GradientMethod::kReinforce);
+    QTest::newRow("gpomdp") << "gpomdp" << static_cast<int>(GradientMethod::kGpomdp);
+    QTest::newRow("enac") << "enac" << static_cast<int>(GradientMethod::kEnac);
+  }
+
+  void GradientAlgorithmsParse() {
+    QFETCH(QString, type);
+    QFETCH(int, method);
+    const std::string head =
+        "{\"plant\": {\"type\": \"cart_pole\"}, \"algorithm\": {\"type\": \"" + type.toStdString() +
+        "\", ";
+    const Experiment normalised = ParseExperiment(
+        head + "\"iterations\": 300, \"episodes\": 20, \"eps\": 0.25, \"baseline\": \"none\", "
+               "\"initial_theta\": [1, 2, 3, 4]}}");
+    const AlgorithmSpec& a = normalised.algorithm;
+    QCOMPARE(a.type, type.toStdString());
+    QVERIFY(a.is_gradient());
+    QCOMPARE(static_cast<int>(a.gradient.method), method);
+    QCOMPARE(a.gradient.iterations, 300);
+    QCOMPARE(a.gradient.episodes, 20);
+    QVERIFY(a.gradient.step_rule == StepRule::kNormalised);
+    QCOMPARE(a.gradient.eps, 0.25);
+    QVERIFY(a.gradient.baseline == Baseline::kNone);
+    QVERIFY(Same(a.gradient.initial_theta, Eigen::Vector4d(1, 2, 3, 4)));
+
+    const Experiment fixed =
+        ParseExperiment(head + "\"learning_rate\": 0.002, \"baseline\": \"optimal\"}}");
+    QVERIFY(fixed.algorithm.gradient.step_rule == StepRule::kFixed);
+    QCOMPARE(fixed.algorithm.gradient.learning_rate, 0.002);
+    QVERIFY(fixed.algorithm.gradient.baseline == Baseline::kOptimal);
+  }
+
+  void GradientDefaults() {
+    // Thesis 5.2's 500 iterations x 100 episodes, the optimal baseline, theta from 0; with
+    // neither learning_rate nor eps, the normalised step with eps = 0.1.
+    const Experiment e =
+        ParseExperiment(R"({"plant": {"type": "cart_pole"}, "algorithm": {"type": "gpomdp"}})");
+    const PolicyGradientOptions& g = e.algorithm.gradient;
+    QVERIFY(g.method == GradientMethod::kGpomdp);
+    QCOMPARE(g.iterations, 500);
+    QCOMPARE(g.episodes, 100);
+    QVERIFY(g.step_rule == StepRule::kNormalised);
+    QCOMPARE(g.eps, 0.1);
+    QVERIFY(g.baseline == Baseline::kOptimal);
+    QVERIFY(Same(g.initial_theta, Eigen::VectorXd::Zero(4)));
+    // The PMMH options keep their defaults, so switching the type in code gives a valid run.
+    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
+    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    Experiment switched = e;
+    switched.algorithm.type = "pmmh";
+    ValidateExperiment(switched);
+    // The written file names the step rule's number only.
+    const std::string text = ExperimentToJson(e);
+    QVERIFY(text.find("\"eps\": 0.1") != std::string::npos);
+    QVERIFY(text.find("learning_rate") == std::string::npos);
+    QVERIFY(text.find("particles") == std::string::npos);
+    QVERIFY(text.find("\"baseline\": \"optimal\"") != std::string::npos);
+  }
+
+  void GradientOnLinearGaussianNeedsNoProposal() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "linear_gaussian",
+        "A": [[0.9]], "B": [[1]], "W": [[0.01]], "m0": [1], "S0": [[0.1]]},
+        "reward": {"type": "quadratic", "Q": [[1]], "C": [[0.1]]}, "horizon": 20,
+        "algorithm": {"type": "reinforce", "iterations": 2, "episodes": 5}})");
+    QVERIFY(Same(e.algorithm.gradient.initial_theta, Eigen::VectorXd::Zero(1)));
+    QCOMPARE(e.algorithm.mh.proposal_cov.size(), Eigen::Index{0});  // no default to fill
+  }
+
+  void GroupsParse() {
+    QVERIFY(ParseExperiment(R"({"plant": {"type": "cart_pole"}})").groups.empty());
+    const Experiment e = ParseExperiment(
+        R"({"groups": ["thesis-5.2-quadratic", "mine_2"], "plant": {"type": "cart_pole"}})");
+    QVERIFY(e.groups == std::vector<std::string>({"thesis-5.2-quadratic", "mine_2"}));
+    QVERIFY(ExperimentToJson(e).find("\"groups\": [\"thesis-5.2-quadratic\", \"mine_2\"]") !=
+            std::string::npos);
+    QVERIFY(ParseExperiment(R"({"groups": [], "plant": {"type": "cart_pole"}})").groups.empty());
+  }
+
+  void MakePolicyGradientRunsTheExperiment() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}, "horizon": 30,
+        "seed": 5, "algorithm": {"type": "gpomdp", "iterations": 3, "episodes": 4, "eps": 0.04}})");
+    const ExperimentModel model(e);
+    const std::unique_ptr<PolicyGradient> learner = MakePolicyGradient(model);
+    QVERIFY(learner->options().method == GradientMethod::kGpomdp);
+    QCOMPARE(learner->options().episodes, 4);
+    learner->Initialize();
+    while (!learner->done()) learner->Step();
+    QCOMPARE(learner->iterations_done(), 3);
+    // Normalised step: theta moves sqrt(eps) = 0.2 per iteration.
+    QVERIFY(std::abs(learner->history()[1].theta.norm() - 0.2) < 1e-9);
+    // Same seed, same run; the seed override gives another.
+    const std::unique_ptr<PolicyGradient> again = MakePolicyGradient(model);
+    again->Initialize();
+    while (!again->done()) again->Step();
+    QVERIFY(again->theta() == learner->theta());
+    const std::unique_ptr<PolicyGradient> other = MakePolicyGradient(model, 6);
+    other->Initialize();
+    while (!other->done()) other->Step();
+    QVERIFY(other->theta() != learner->theta());
+  }
+
+  void TheTypeDecidesTheGradientMethod() {
+    Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}, "horizon": 10,
+        "algorithm": {"type": "enac", "iterations": 1, "episodes": 2}})");
+    e.algorithm.gradient.method = GradientMethod::kReinforce;  // stale, as code might leave it
+    const ExperimentModel model(e);
+    QVERIFY(MakePolicyGradient(model)->options().method == GradientMethod::kEnac);
+  }
+
+  void RunnersRefuseTheOtherFamily() {
+    const ExperimentModel pmmh(ParseExperiment(R"({"plant": {"type": "cart_pole"}})"));
+    try {
+      MakePolicyGradient(pmmh);
+      QFAIL("a pmmh experiment made a policy gradient");
+    } catch (const ExperimentError& error) {
+      QCOMPARE(error.field(), std::string("algorithm.type"));
+      QVERIFY(std::string(error.what()).find("not a policy-gradient method") != std::string::npos);
+    }
+    const ExperimentModel enac(
+        ParseExperiment(R"({"plant": {"type": "cart_pole"}, "algorithm": {"type": "enac"}})"));
+    try {
+      MakePmmhSampler(enac);
+      QFAIL("an enac experiment made a PMMH sampler");
+    } catch (const ExperimentError& error) {
+      QCOMPARE(error.field(), std::string("algorithm.type"));
+    }
+  }
+
+  void PmmhRunsTheFuzzyController() {
+    const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}, "horizon": 50,
+        "policy": {"type": "fuzzy_pd"}, "kappa": 0.01,
+        "algorithm": {"iterations": 20, "initial_theta": [3, 0.3]}})");
+    const ExperimentModel model(e);
+    const std::unique_ptr<MetropolisHastings> sampler = MakePmmhSampler(model);
+    sampler->Initialize();
+    while (!sampler->done()) sampler->Step();
+    QCOMPARE(sampler->samples().size(), std::size_t{21});
+    QCOMPARE(sampler->samples().back().theta.size(), Eigen::Index{2});
+    QVERIFY(std::isfinite(sampler->samples().back().log_j_hat));
+  }
+
+  void ModelValidatesGradientAndFuzzyFieldsBuiltInCode() {
+    Experiment e =
+        ParseExperiment(R"({"plant": {"type": "cart_pole"}, "algorithm": {"type": "enac"}})");
+    const auto field_of = [](const Experiment& experiment) {
+      try {
+        ValidateExperiment(experiment);
+      } catch (const ExperimentError& error) {
+        return error.field();
+      }
+      return std::string("(accepted)");
+    };
+    Experiment bad = e;
+    bad.algorithm.gradient.eps = -1.0;
+    QCOMPARE(field_of(bad), std::string("algorithm.eps"));
+    bad = e;
+    bad.algorithm.gradient.step_rule = StepRule::kFixed;
+    bad.algorithm.gradient.learning_rate = 0.0;
+    QCOMPARE(field_of(bad), std::string("algorithm.learning_rate"));
+    bad = e;
+    bad.algorithm.gradient.episodes = 0;
+    QCOMPARE(field_of(bad), std::string("algorithm.episodes"));
+    bad = e;
+    bad.algorithm.gradient.initial_theta[2] = std::nan("");
+    QCOMPARE(field_of(bad), std::string("algorithm.initial_theta[2]"));
+    bad = e;
+    bad.policy.type = "fuzzy_pd";  // theta must shrink to (k_e, k_d)
+    QCOMPARE(field_of(bad), std::string("algorithm.initial_theta"));
+    bad.algorithm.gradient.initial_theta = Eigen::Vector2d(1, 0.1);
+    QCOMPARE(field_of(bad), std::string("(accepted)"));
+    bad.policy.consequent = std::nan("");
+    QCOMPARE(field_of(bad), std::string("policy.consequent"));
+    bad.policy.consequent = 10.0;
+    bad.policy.rate_state = "omega";
+    QCOMPARE(field_of(bad), std::string("policy.rate_state"));
+    bad = e;
+    bad.groups = {"ok", ""};
+    QCOMPARE(field_of(bad), std::string("groups[1]"));
   }
 };
 

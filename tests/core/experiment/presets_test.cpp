@@ -1,11 +1,15 @@
-// The presets that ship with the program (issue 2 point 5, SPEC.md 7): each parses, carries its
-// own name, and has the thesis' 5.2 settings; exactly one is the default.
+// The presets that ship with the program (issue 2 point 5, issue 3 point 4, SPEC.md 7): each
+// parses, carries its own name and builds its model and algorithm; they have the thesis' 5.1
+// and 5.2 settings; the comparison groups hold the expected members at equal computational
+// load; exactly one is the default.
 #include <set>
 #include <string>
 
 #include <QtTest>
 
 #include "experiment/experiment.h"
+#include "experiment/gradient_run.h"
+#include "experiment/pmmh_run.h"
 #include "experiment/presets.h"
 
 namespace bps {
@@ -15,6 +19,19 @@ Experiment Preset(const std::string& name) {
   const std::optional<std::string> json = PresetJson(name);
   if (!json) throw std::runtime_error("no preset " + name);
   return ParseExperiment(*json);
+}
+
+// The experiment with its algorithm, name, description and groups reset: what the members of a
+// comparison group must share.
+Experiment WithoutAlgorithm(Experiment e) {
+  e.algorithm = AlgorithmSpec{};
+  e.algorithm.mh.initial_theta = Eigen::VectorXd::Zero(4);
+  e.algorithm.mh.proposal_cov = e.algorithm.mh.prior_cov = Eigen::MatrixXd::Identity(4, 4);
+  e.algorithm.mh.prior_mean = Eigen::VectorXd::Zero(4);
+  e.name.clear();
+  e.description.clear();
+  e.groups.clear();
+  return e;
 }
 
 Eigen::MatrixXd Diagonal(double a, double b, double c, double d) {
@@ -67,9 +84,17 @@ class PresetsTest : public QObject {
       QCOMPARE(experiment.description, info.description);
       QVERIFY2(!info.description.empty(), info.name.c_str());
       QVERIFY2(info.description.find('\n') == std::string::npos, info.name.c_str());
-      // The model builds, and the written-out preset reads back the same.
+      QVERIFY(info.groups == experiment.groups);
+      // The model and the algorithm build, and the written-out preset reads back the same.
       const ExperimentModel model(experiment);
-      QCOMPARE(model.policy().parameter_dim(), experiment.algorithm.mh.dimension());
+      if (experiment.algorithm.is_gradient()) {
+        QCOMPARE(model.policy().parameter_dim(),
+                 static_cast<int>(experiment.algorithm.gradient.initial_theta.size()));
+        QVERIFY(MakePolicyGradient(model) != nullptr);
+      } else {
+        QCOMPARE(model.policy().parameter_dim(), experiment.algorithm.mh.dimension());
+        QVERIFY(MakePmmhSampler(model) != nullptr);
+      }
       const std::string text = ExperimentToJson(experiment);
       QCOMPARE(ExperimentToJson(ParseExperiment(text)), text);
     }
@@ -148,6 +173,109 @@ class PresetsTest : public QObject {
     QCOMPARE(e.policy.sigma, 2.0);
     QVERIFY(e.algorithm.mh.proposal_cov == Diagonal(10, 1, 1, 1));
     QVERIFY(e.description.find("kappa = 0.05") != std::string::npos);
+  }
+
+  void GroupsListTheirMembers() {
+    QVERIFY(PresetGroups() ==
+            std::vector<std::string>({"thesis-5.1-absolute", "thesis-5.1-interval",
+                                      "thesis-5.2-interval", "thesis-5.2-quadratic"}));
+    QVERIFY(PresetsInGroup("thesis-5.2-quadratic") ==
+            std::vector<std::string>({"cartpole-quadratic-enac", "cartpole-quadratic-gpomdp",
+                                      "cartpole-quadratic-n1", "cartpole-quadratic-reinforce"}));
+    QVERIFY(PresetsInGroup("thesis-5.2-interval") ==
+            std::vector<std::string>({"cartpole-interval-enac", "cartpole-interval-gpomdp",
+                                      "cartpole-interval-n1", "cartpole-interval-reinforce"}));
+    QVERIFY(PresetsInGroup("thesis-5.1-interval") ==
+            std::vector<std::string>({"cartpole-fuzzy-interval-enac",
+                                      "cartpole-fuzzy-interval-gpomdp",
+                                      "cartpole-fuzzy-interval-reinforce"}));
+    QVERIFY(PresetsInGroup("thesis-5.1-absolute") ==
+            std::vector<std::string>({"cartpole-fuzzy-absolute-enac",
+                                      "cartpole-fuzzy-absolute-gpomdp",
+                                      "cartpole-fuzzy-absolute-reinforce"}));
+    QVERIFY(PresetsInGroup("no-such-group").empty());
+    QVERIFY(PresetsInGroup("").empty());
+  }
+
+  void ThesisFiveTwoComparisonsHaveEqualLoad() {
+    // Thesis 5.2.2: 500 iterations x 100 episodes against 50,000 PMMH iterations with N = 1,
+    // the same plant, policy, reward, horizon and gamma; the gradient methods start at 0.
+    for (const char* group : {"thesis-5.2-quadratic", "thesis-5.2-interval"}) {
+      const std::vector<std::string> members = PresetsInGroup(group);
+      QCOMPARE(members.size(), std::size_t{4});
+      const Experiment first = Preset(members.front());
+      std::set<std::string> types;
+      for (const std::string& name : members) {
+        const Experiment e = Preset(name);
+        types.insert(e.algorithm.type);
+        long rollouts = 0;
+        if (e.algorithm.is_gradient()) {
+          const PolicyGradientOptions& g = e.algorithm.gradient;
+          rollouts = static_cast<long>(g.iterations) * g.episodes;
+          QCOMPARE(g.iterations, 500);
+          QCOMPARE(g.episodes, 100);
+          QVERIFY2(g.initial_theta == Eigen::VectorXd::Zero(4), name.c_str());
+          QVERIFY2(g.method == *ParseGradientMethod(e.algorithm.type), name.c_str());
+        } else {
+          rollouts = static_cast<long>(e.algorithm.mh.iterations) * e.algorithm.filter.particles;
+        }
+        QCOMPARE(rollouts, 50000L);
+        // The same problem in every member.
+        QCOMPARE(ExperimentToJson(WithoutAlgorithm(e)), ExperimentToJson(WithoutAlgorithm(first)));
+        QCOMPARE(e.policy.type, std::string("linear_gaussian"));
+        QCOMPARE(e.policy.sigma, 2.0);
+        QCOMPARE(e.gamma, 0.99);
+        QCOMPARE(e.horizon, 1000);
+        QCOMPARE(e.plant.cart_pole.dt, 0.01);
+      }
+      QVERIFY(types == std::set<std::string>({"pmmh", "reinforce", "gpomdp", "enac"}));
+    }
+    QCOMPARE(Preset("cartpole-quadratic-enac").reward.type, std::string("quadratic"));
+    QCOMPARE(Preset("cartpole-interval-enac").reward.type, std::string("interval"));
+  }
+
+  void ThesisFiveOneSettings() {
+    // Thesis 5.1 / SPEC.md 7: the fuzzy PD controller on the cart-pole angle, gamma 0.9, 100
+    // episodes, 10 s at dt = 0.01, sigma 2 (REINFORCE with the absolute reward: 0.001).
+    const double eight_degrees = 8.0 * std::numbers::pi / 180.0;
+    for (const char* group : {"thesis-5.1-interval", "thesis-5.1-absolute"}) {
+      std::set<std::string> types;
+      for (const std::string& name : PresetsInGroup(group)) {
+        const Experiment e = Preset(name);
+        types.insert(e.algorithm.type);
+        QVERIFY2(e.algorithm.is_gradient(), name.c_str());
+        QCOMPARE(e.policy.type, std::string("fuzzy_pd"));
+        QCOMPARE(e.policy.error_state, std::string("phi"));
+        QCOMPARE(e.policy.rate_state, std::string("phi_dot"));
+        QCOMPARE(e.policy.error_universe, std::numbers::pi / 2);
+        QCOMPARE(e.policy.rate_universe, std::numbers::pi / 4);
+        QCOMPARE(e.policy.consequent, 10.0);
+        const bool tiny_noise =
+            std::string(group) == "thesis-5.1-absolute" && e.algorithm.type == "reinforce";
+        QCOMPARE(e.policy.sigma, tiny_noise ? 0.001 : 2.0);
+        QCOMPARE(e.gamma, 0.9);
+        QCOMPARE(e.horizon, 1000);
+        QCOMPARE(e.plant.cart_pole.dt, 0.01);
+        QCOMPARE(e.algorithm.gradient.episodes, 100);
+        QVERIFY(e.algorithm.gradient.iterations >= 100 && e.algorithm.gradient.iterations <= 300);
+        QVERIFY2(e.algorithm.gradient.initial_theta == Eigen::VectorXd::Zero(2), name.c_str());
+        if (std::string(group) == "thesis-5.1-interval") {
+          // |phi| <= 8 deg only: the controller does not regulate the cart.
+          QCOMPARE(e.reward.type, std::string("interval"));
+          QCOMPARE(e.reward.box.size(), std::size_t{1});
+          QCOMPARE(e.reward.box[0].state, std::string("phi"));
+          QCOMPARE(e.reward.box[0].lower, -eight_degrees);
+          QCOMPARE(e.reward.box[0].upper, eight_degrees);
+          QCOMPARE(e.reward.outside, -10.0);
+        } else {
+          QCOMPARE(e.reward.type, std::string("absolute"));
+          QVERIFY(e.reward.state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
+          QVERIFY(e.reward.action_weights == std::vector<double>({0.1}));
+          QCOMPARE(e.reward.failure, -1000.0);
+        }
+      }
+      QVERIFY(types == std::set<std::string>({"reinforce", "gpomdp", "enac"}));
+    }
   }
 
   void PureQuadraticKappaVariantIsKept() {
