@@ -254,9 +254,11 @@ int BenchCommand(const Arguments& arguments) {
 
   // (d) the policy-gradient batch against as many plain rollouts, interleaved.
   Rng gradient_rng(5), plain_rng(6);
+  // The batch's storage is reused from one batch to the next, as PolicyGradient::Step does:
+  // that is the learning loop's real cost (a fresh 4 MB batch pays first-touch page faults).
+  std::vector<GradientEpisode> batch;
   auto gradient_batch = [&] {
-    const std::vector<GradientEpisode> batch =
-        CollectEpisodes(model, kLqrGain, kGradientBatch, gradient_rng);
+    CollectEpisodes(model, kLqrGain, kGradientBatch, gradient_rng, batch);
     for (const GradientEpisode& episode : batch) return_sum += episode.discounted_return;
     return static_cast<long long>(batch.size());
   };
