@@ -51,10 +51,11 @@ const char kCompareUsage[] =
     "                   up to and including that iteration, for plots at equal computational\n"
     "                   load; mean and sd (n - 1; nan for one run) over the K runs\n"
     "  test_runs.csv    one row per run: its noise-free test run (below)\n"
-    "  comparison.csv   one row per preset: mean and sd over the runs of each test-run figure,\n"
-    "                   balanced runs, and the thesis' table 5.3 value where it has one (the\n"
-    "                   cart-pole with the linear policy, n = 1000, interval or quadratic\n"
-    "                   reward)\n"
+    "  comparison.csv   one row per preset: mean and sd over the runs of each test-run figure\n"
+    "                   (over the runs whose test run stayed finite; 'diverged' counts the\n"
+    "                   others), balanced runs, and the thesis' table 5.3 value where it has\n"
+    "                   one (the cart-pole with the linear policy, n = 1000, interval or\n"
+    "                   quadratic reward)\n"
     "and prints the comparison table.\n"
     "\n"
     "The test run: the run's point estimate (PMMH: the posterior mean over the last quarter of\n"
@@ -105,6 +106,7 @@ struct RunOutcome {
   Trajectory test;
   std::vector<SignalIae> figures;  // the reported signals, then their total
   bool balanced = false;
+  bool diverged = false;  // a non-finite test-run figure: the state or action blew up
 };
 
 struct PresetOutcome {
@@ -206,6 +208,7 @@ void ScoreTestRun(const ExperimentModel& model, const std::vector<double>& initi
   }
   SignalIae total = CombinedIae(all, signals);
   outcome.figures.push_back(total);
+  outcome.diverged = !std::isfinite(total.step_sum);
   const int horizon = model.experiment().horizon;
   outcome.balanced = outcome.test.failed_at == 0 && outcome.test.steps() == horizon;
   if (IsCartPole(model.experiment())) {
@@ -216,11 +219,14 @@ void ScoreTestRun(const ExperimentModel& model, const std::vector<double>& initi
 
 struct MeanSd {
   double mean = NAN;
-  double sd = NAN;  // n - 1; NaN for fewer than two values
+  double sd = NAN;   // n - 1; NaN for fewer than two values
+  int excluded = 0;  // non-finite values left out (FiniteMoments)
+  int count = 0;     // values given
 };
 
 MeanSd Moments(const std::vector<double>& values) {
   MeanSd moments;
+  moments.count = static_cast<int>(values.size());
   if (values.empty()) return moments;
   double sum = 0.0;
   for (double value : values) sum += value;
@@ -230,6 +236,19 @@ MeanSd Moments(const std::vector<double>& values) {
     for (double value : values) squares += (value - moments.mean) * (value - moments.mean);
     moments.sd = std::sqrt(squares / (values.size() - 1));
   }
+  return moments;
+}
+
+// Moments of the finite values: a test run that diverged (a non-finite state) has no
+// meaningful IAE, and one such run must not hide the others' figures. `excluded` counts it.
+MeanSd FiniteMoments(const std::vector<double>& values) {
+  std::vector<double> finite;
+  for (double value : values) {
+    if (std::isfinite(value)) finite.push_back(value);
+  }
+  MeanSd moments = Moments(finite);
+  moments.count = static_cast<int>(values.size());
+  moments.excluded = moments.count - static_cast<int>(finite.size());
   return moments;
 }
 
@@ -246,6 +265,12 @@ std::vector<double> FigureOverRuns(const PresetOutcome& preset, int index, bool 
 int BalancedCount(const PresetOutcome& preset) {
   int count = 0;
   for (const RunOutcome& run : preset.runs) count += run.balanced ? 1 : 0;
+  return count;
+}
+
+int DivergedCount(const PresetOutcome& preset) {
+  int count = 0;
+  for (const RunOutcome& run : preset.runs) count += run.diverged ? 1 : 0;
   return count;
 }
 
@@ -297,7 +322,7 @@ void WriteTestRuns(std::FILE* file, const std::vector<PresetOutcome>& presets) {
   CsvWriter csv(file);
   const std::vector<std::string> names = FigureNames(presets.front());
   std::vector<std::string> header = {"preset", "algorithm", "run", "seed", "seconds",
-                                     "failed_at", "balanced"};
+                                     "failed_at", "balanced", "diverged"};
   for (std::size_t i = 0; i < names.size(); ++i) {
     header.push_back("iae_" + (i + 1 == names.size() ? std::string("total") : names[i]));
   }
@@ -310,7 +335,7 @@ void WriteTestRuns(std::FILE* file, const std::vector<PresetOutcome>& presets) {
     for (const RunOutcome& run : preset.runs) {
       csv.Text(preset.plan->name).Text(run.result.algorithm).Int(run.run);
       csv.Int(static_cast<long long>(run.seed)).Double(run.result.seconds);
-      csv.Int(run.test.failed_at).Int(run.balanced ? 1 : 0);
+      csv.Int(run.test.failed_at).Int(run.balanced ? 1 : 0).Int(run.diverged ? 1 : 0);
       for (const SignalIae& figure : run.figures) csv.Double(figure.iae);
       for (const SignalIae& figure : run.figures) csv.Double(figure.step_sum);
       csv.Double(run.result.curve.empty() ? NAN : run.result.curve.back());
@@ -324,7 +349,7 @@ void WriteComparison(std::FILE* file, const std::vector<PresetOutcome>& presets)
   CsvWriter csv(file);
   const std::vector<std::string> names = FigureNames(presets.front());
   const int count = static_cast<int>(names.size());
-  std::vector<std::string> header = {"preset", "algorithm", "runs", "balanced"};
+  std::vector<std::string> header = {"preset", "algorithm", "runs", "balanced", "diverged"};
   for (const char* prefix : {"iae_", "sum_"}) {
     for (int i = 0; i < count; ++i) {
       const std::string name = prefix + (i + 1 == count ? std::string("total") : names[i]);
@@ -337,9 +362,10 @@ void WriteComparison(std::FILE* file, const std::vector<PresetOutcome>& presets)
   for (const PresetOutcome& preset : presets) {
     csv.Text(preset.plan->name).Text(preset.runs.front().result.algorithm);
     csv.Int(static_cast<long long>(preset.runs.size())).Int(BalancedCount(preset));
+    csv.Int(DivergedCount(preset));
     for (const bool with_dt : {true, false}) {
       for (int i = 0; i < count; ++i) {
-        const MeanSd moments = Moments(FigureOverRuns(preset, i, with_dt));
+        const MeanSd moments = FiniteMoments(FigureOverRuns(preset, i, with_dt));
         csv.Double(moments.mean).Double(moments.sd);
       }
     }
@@ -365,13 +391,17 @@ std::string TableNumber(double value, int decimals) {
   return buffer;
 }
 
-// "mean +- sd", the sd to the mean's decimals (or %g when it would round to 0).
+// "mean +- sd", the sd to the mean's decimals (or %g when it would round to 0); "*" when
+// some runs were left out as diverged, "diverged" when all were.
 std::string MeanSdText(const MeanSd& moments) {
+  if (moments.count > 0 && moments.excluded == moments.count) return "diverged";
+  const std::string mark = moments.excluded > 0 ? "*" : "";
   const int decimals = TableDecimals(moments.mean);
   const std::string mean = TableNumber(moments.mean, decimals);
-  if (std::isnan(moments.sd)) return mean;
+  if (std::isnan(moments.sd)) return mean + mark;
   const bool visible = decimals >= 0 && moments.sd >= 0.5 * std::pow(10.0, -decimals);
-  return mean + " +- " + TableNumber(moments.sd, visible || moments.sd == 0.0 ? decimals : -1);
+  return mean + " +- " + TableNumber(moments.sd, visible || moments.sd == 0.0 ? decimals : -1) +
+         mark;
 }
 
 void PrintBlock(const std::vector<PresetOutcome>& presets, bool with_dt, int name_width) {
@@ -384,7 +414,8 @@ void PrintBlock(const std::vector<PresetOutcome>& presets, bool with_dt, int nam
     std::printf("  %-9s  %-*s", preset.runs.front().result.algorithm.c_str(), name_width,
                 preset.plan->name.c_str());
     for (int i = 0; i < count; ++i) {
-      std::printf("  %18s", MeanSdText(Moments(FigureOverRuns(preset, i, with_dt))).c_str());
+      std::printf("  %18s",
+                  MeanSdText(FiniteMoments(FigureOverRuns(preset, i, with_dt))).c_str());
     }
     char balanced[32];
     std::snprintf(balanced, sizeof balanced, "%d/%zu", BalancedCount(preset),
@@ -423,6 +454,13 @@ void PrintTable(const std::string& group, const std::vector<PresetOutcome>& pres
   PrintBlock(presets, false, width);
   std::printf("\nIAE = sum_t |x_t| dt:\n");
   PrintBlock(presets, true, width);
+  int diverged = 0;
+  for (const PresetOutcome& preset : presets) diverged += DivergedCount(preset);
+  if (diverged > 0) {
+    std::printf("\n* over the runs whose test run stayed finite; %d test run%s diverged (a\n"
+                "non-finite state), 'diverged' where all of a preset's did\n",
+                diverged, diverged == 1 ? "" : "s");
+  }
 }
 
 std::string RunDetail(int preset_index, int presets, const std::string& algorithm, int run,

@@ -129,9 +129,9 @@ int GradientCommand(const Arguments& arguments) {
   ProgressReporter progress("bps gradient", repeats, "estimates", !args.Has("--quiet"));
   InstallInterruptHandler();
   const auto start = std::chrono::steady_clock::now();
+  std::vector<GradientEpisode> batch;  // reused: no allocation after the first estimate
   while (done < repeats && !InterruptRequested()) {
-    const std::vector<GradientEpisode> batch =
-        CollectEpisodes(episode, theta.data(), episodes, rng);
+    CollectEpisodes(episode, theta.data(), episodes, rng, batch);
     for (const GradientEpisode& e : batch) return_sum += e.discounted_return;
     estimates.row(done) = EstimateGradient(method, baseline, batch, d).transpose();
     progress.Update(++done);
