@@ -134,7 +134,7 @@ struct Experiment {
   double gamma = 0.99;  ///< discount, in (0, 1]
   /// Inverse temperature of the pseudo-posterior mu(theta) E[exp(kappa R)], > 0 (SPEC.md 2).
   /// With returns of order -1e3 per episode, kappa = 1 makes the target so peaked that a
-  /// random-walk chain rarely moves; kappa = 0.01 tempers it (the default preset).
+  /// random-walk chain rarely moves; the default preset tempers it with kappa = 0.05.
   double kappa = 1.0;
   std::uint64_t seed = 1;  ///< seeds the sampler's generator: same seed, same chain
   AlgorithmSpec algorithm;
