@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include <QDir>
-#include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -18,6 +17,8 @@
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
+
+#include "support/cli_runner.h"
 
 namespace {
 
@@ -90,11 +91,7 @@ class BpsCliTest : public QObject {
   void benchQuickPrintsItsFigures();
 
  private:
-  struct Result {
-    int exit_code = -1;
-    QString out;
-    QString err;
-  };
+  using Result = bps::testing::CliResult;
 
   // Runs bps with `arguments` in the temporary directory; fails the test on a timeout or crash.
   Result Bps(const QStringList& arguments, int timeout_ms = 60000);
@@ -108,25 +105,7 @@ class BpsCliTest : public QObject {
 };
 
 BpsCliTest::Result BpsCliTest::Bps(const QStringList& arguments, int timeout_ms) {
-  QProcess process;
-  process.setWorkingDirectory(dir_.path());
-  process.start(QStringLiteral(BPS_CLI_PATH), arguments);
-  Result result;
-  if (!process.waitForStarted(10000)) {
-    qWarning("could not start %s", BPS_CLI_PATH);
-    return result;
-  }
-  if (!process.waitForFinished(timeout_ms)) {
-    process.kill();
-    process.waitForFinished();
-    qWarning() << "bps timed out:" << arguments;
-    return result;
-  }
-  result.out = QString::fromUtf8(process.readAllStandardOutput());
-  result.err = QString::fromUtf8(process.readAllStandardError());
-  // A crash (a signal) is never acceptable: report it as -1.
-  result.exit_code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  return result;
+  return bps::testing::RunCli(QStringLiteral(BPS_CLI_PATH), dir_.path(), arguments, timeout_ms);
 }
 
 void BpsCliTest::WriteText(const QString& name, const QByteArray& text) {
@@ -140,11 +119,7 @@ void BpsCliTest::WriteJson(const QString& name, const QJsonObject& object) {
 }
 
 QStringList BpsCliTest::LeftoverTemporaryFiles() const {
-  QStringList found;
-  QDirIterator it(dir_.path(), {"*.tmp-*"}, QDir::Files | QDir::Hidden,
-                  QDirIterator::Subdirectories);
-  while (it.hasNext()) found << it.next();
-  return found;
+  return bps::testing::LeftoverTemporaryFiles(dir_.path());
 }
 
 void BpsCliTest::initTestCase() {

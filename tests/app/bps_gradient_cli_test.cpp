@@ -11,7 +11,6 @@
 #include <cmath>
 
 #include <QDir>
-#include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -22,6 +21,8 @@
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
+
+#include "support/cli_runner.h"
 
 namespace {
 
@@ -96,11 +97,7 @@ class BpsGradientCliTest : public QObject {
   void benchQuickPrintsGradientFigure();
 
  private:
-  struct Result {
-    int exit_code = -1;
-    QString out;
-    QString err;
-  };
+  using Result = bps::testing::CliResult;
 
   Result Bps(const QStringList& arguments, int timeout_ms = 60000);
   QString Path(const QString& name) const { return dir_.filePath(name); }
@@ -112,26 +109,8 @@ class BpsGradientCliTest : public QObject {
   QStringList group_algorithms_;  // their algorithm types, same order
 };
 
-BpsGradientCliTest::Result BpsGradientCliTest::Bps(const QStringList& arguments,
-                                                   int timeout_ms) {
-  QProcess process;
-  process.setWorkingDirectory(dir_.path());
-  process.start(QStringLiteral(BPS_CLI_PATH), arguments);
-  Result result;
-  if (!process.waitForStarted(10000)) {
-    qWarning("could not start %s", BPS_CLI_PATH);
-    return result;
-  }
-  if (!process.waitForFinished(timeout_ms)) {
-    process.kill();
-    process.waitForFinished();
-    qWarning() << "bps timed out:" << arguments;
-    return result;
-  }
-  result.out = QString::fromUtf8(process.readAllStandardOutput());
-  result.err = QString::fromUtf8(process.readAllStandardError());
-  result.exit_code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  return result;
+BpsGradientCliTest::Result BpsGradientCliTest::Bps(const QStringList& arguments, int timeout_ms) {
+  return bps::testing::RunCli(QStringLiteral(BPS_CLI_PATH), dir_.path(), arguments, timeout_ms);
 }
 
 void BpsGradientCliTest::WriteJson(const QString& name, const QJsonObject& object) {
@@ -141,11 +120,7 @@ void BpsGradientCliTest::WriteJson(const QString& name, const QJsonObject& objec
 }
 
 QStringList BpsGradientCliTest::LeftoverTemporaryFiles() const {
-  QStringList found;
-  QDirIterator it(dir_.path(), {"*.tmp-*"}, QDir::Files | QDir::Hidden,
-                  QDirIterator::Subdirectories);
-  while (it.hasNext()) found << it.next();
-  return found;
+  return bps::testing::LeftoverTemporaryFiles(dir_.path());
 }
 
 void BpsGradientCliTest::initTestCase() {
