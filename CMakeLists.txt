@@ -25,7 +25,12 @@ find_package(nlohmann_json 3.11 REQUIRED)
 add_library(bps_warnings INTERFACE)
 target_compile_options(bps_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Qt for the GUI (widgets/, app/workbench) and the tests; core/ never links it.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test LinguistTools)
+qt_standard_project_setup()
+
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(BPS_BUILD_TESTS)

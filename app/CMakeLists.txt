@@ -5,3 +5,5 @@ add_executable(bps ${BPS_CLI_SOURCES})
 # nlohmann-json is a private dependency of bps_core, so bps links it itself (summary.json).
 target_link_libraries(bps PRIVATE bps_core nlohmann_json::nlohmann_json bps_warnings)
 target_compile_definitions(bps PRIVATE BPS_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(workbench)

@@ -1,6 +1,5 @@
 # Every tests/**/*_test.cpp is one QtTest executable run by CTest; the test name is the path
 # below tests/ with '/' replaced by '.', e.g. core.plants.cart_pole_test.
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
 set(CMAKE_AUTOMOC ON)
 
 file(GLOB BPS_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
@@ -16,6 +15,12 @@ foreach(source ${BPS_TEST_SOURCES})
   string(REPLACE "/" "_" target_name ${stem})
   add_executable(${target_name} ${source})
   target_link_libraries(${target_name} PRIVATE bps_test_support bps_warnings)
+  # GUI tests: tests/widgets/** drive the widget library, tests/app/workbench/** the application.
+  if(relative MATCHES "^widgets/")
+    target_link_libraries(${target_name} PRIVATE bps_widgets)
+  elseif(relative MATCHES "^app/workbench/")
+    target_link_libraries(${target_name} PRIVATE bps_workbench_lib)
+  endif()
   # Tests that drive the command line find it here.
   target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>")
   add_test(NAME ${test_name} COMMAND ${target_name})
