@@ -7,7 +7,9 @@
 //     2,000 iterations (target < 10 s);
 // (d) issue 3: rollouts per second of a 100-episode batch with the policy-gradient bookkeeping
 //     (CollectEpisodes: discounted rewards and cumulative grad log h per step) against 100
-//     plain rollouts (RunEpisode), and their ratio (target >= 0.85).
+//     plain rollouts (RunEpisode), and their ratio (target >= 0.85);
+// (e) issue 4: pantograph plant steps per second (dt = 0.001, computed torque) and the wall time
+//     of one 5 s episode (target < 2 ms), bench_pantograph.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -21,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "cli_error.h"
 #include "command_line_args.h"
@@ -50,7 +53,10 @@ const char kBenchUsage[] =
     "  (d) rollouts/s of a 100-episode batch with policy-gradient bookkeeping (CollectEpisodes:\n"
     "      per step the discounted reward and the running sum of grad log h) and of 100 plain\n"
     "      rollouts (RunEpisode), and their ratio (target >= 0.85)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 20 s.\n"
+    "  (e) the pantograph (default plant, computed torque, dt = 0.001 s, task-space PD at\n"
+    "      400,400,40,40): plant steps/s, and the wall time of one 5 s episode (5000 steps\n"
+    "      through RunEpisode; target < 2 ms)\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 25 s.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each (a smoke test; the figures are noisy)\n"
@@ -284,6 +290,14 @@ int BenchCommand(const Arguments& arguments) {
   std::printf("%-39s%8.1f rollouts/s\n", plain_label, plain_rate);
   std::printf("    ratio gradient/plain:              %8.3f    target >= 0.85  %s\n",
               gradient_ratio, Verdict(gradient_ratio >= 0.85));
+  std::fflush(stdout);
+
+  // (e) the pantograph.
+  const PantographBenchFigures pantograph = BenchPantograph(settings.repeats, settings.seconds);
+  std::printf("(e) pantograph plant steps/s (dt = 0.001, computed torque): %8.3f M steps/s\n",
+              pantograph.steps_per_second * 1e-6);
+  std::printf("    one 5 s episode wall time:         %8.3f ms    target < 2 ms   %s\n",
+              pantograph.episode_seconds * 1e3, Verdict(pantograph.episode_seconds < 2e-3));
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

@@ -23,13 +23,14 @@
 #include "csv_writer.h"
 #include "experiment/experiment.h"
 #include "experiment/presets.h"
+#include "metrics/test_run.h"
 #include "experiment_run.h"
 #include "experiment_source.h"
 #include "interrupt.h"
 #include "output_directory.h"
 #include "plants/cart_pole.h"
 #include "progress_reporter.h"
-#include "signal_metrics.h"
+#include "tracking_metrics.h"
 
 namespace bps::cli {
 
@@ -89,9 +90,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kTestPhi = 10.0 * kDegree;      // cart-pole test run: s_1 = (10 deg, 0, 0, 0)
-constexpr double kBalancedPhi = 12.0 * kDegree;  // thesis' interval region (SPEC.md 5)
-constexpr std::uint64_t kTestStateSeed = 1;      // other plants: s_1 drawn once from eta
 
 struct PresetPlan {
   std::string name;
@@ -107,6 +105,7 @@ struct RunOutcome {
   std::vector<SignalIae> figures;  // the reported signals, then their total
   bool balanced = false;
   bool diverged = false;  // a non-finite test-run figure: the state or action blew up
+  TrackingMetrics tracking;  // pantograph only
 };
 
 struct PresetOutcome {
@@ -135,85 +134,25 @@ int ListGroups() {
 }
 
 int AlgorithmRank(const std::string& type) {
-  const char* const order[] = {"pmmh", "enac", "gpomdp", "reinforce"};
-  for (int i = 0; i < 4; ++i) {
+  const char* const order[] = {"pmmh", "enac", "gpomdp", "reinforce", "adaptive_pd"};
+  for (int i = 0; i < 5; ++i) {
     if (type == order[i]) return i;
   }
-  return 4;
+  return 5;
 }
 
-bool IsCartPole(const Experiment& experiment) { return experiment.plant.type == "cart_pole"; }
 
-// The thesis' table 5.3 (5.2: cart-pole, linear policy, n = 1000) for this experiment's reward
-// and algorithm; "" where the thesis has no value.
-std::string ThesisTable53(const Experiment& experiment) {
-  if (!IsCartPole(experiment) || experiment.policy.type != "linear_gaussian" ||
-      experiment.horizon != 1000) {
-    return "";
-  }
-  const std::string& algorithm = experiment.algorithm.type;
-  if (experiment.reward.type == "interval") {
-    if (algorithm == "pmmh") return "1256.1";
-    if (algorithm == "enac") return "821.7";
-    if (algorithm == "gpomdp") return "2210.1";
-    if (algorithm == "reinforce") return "2349.1";
-  } else if (experiment.reward.type == "quadratic") {
-    if (algorithm == "pmmh") return "378.2";
-    if (algorithm == "enac") return "418.8";
-    if (algorithm == "gpomdp") return "454.8";
-    if (algorithm == "reinforce") return "did not converge";
-  }
-  return "";
-}
-
-// The test run's s_1 for this plant (see the usage text).
-std::vector<double> TestInitialState(const ExperimentModel& model) {
-  std::vector<double> s(model.plant().state_dim(), 0.0);
-  if (IsCartPole(model.experiment())) {
-    s[CartPole::kPhi] = kTestPhi;
-  } else {
-    Rng rng(kTestStateSeed);
-    model.plant().SampleInitialState(s.data(), rng);
-  }
-  return s;
-}
-
-// The signals reported: phi, p, a for the cart-pole (thesis table 5.3), otherwise every state
-// and action.
-std::vector<std::string> ReportedSignals(const ExperimentModel& model) {
-  if (IsCartPole(model.experiment())) return {"phi", "p", "a"};
-  std::vector<std::string> names = model.plant().state_names();
-  for (const std::string& name : model.plant().action_names()) names.push_back(name);
-  return names;
-}
-
-// The test run of one run's point estimate, scored.
-void ScoreTestRun(const ExperimentModel& model, const std::vector<double>& initial_state,
-                  const std::vector<std::string>& signals, RunOutcome& outcome) {
-  SimulateOptions options;
-  options.noise_free = true;
-  options.initial_state = initial_state.data();
-  Rng rng(kTestStateSeed);  // unused by a deterministic plant; fixed for a stochastic one
-  outcome.test =
-      SimulateEpisode(model.episode(), outcome.result.point_estimate.data(), rng, options);
-  const std::vector<SignalIae> all =
-      ComputeIae(outcome.test, model.plant().state_names(), model.plant().action_names());
-  outcome.figures.clear();
-  for (const std::string& name : signals) {
-    SignalIae figure{name};
-    for (const SignalIae& signal : all) {
-      if (signal.name == name) figure = signal;
-    }
-    outcome.figures.push_back(figure);
-  }
-  SignalIae total = CombinedIae(all, signals);
-  outcome.figures.push_back(total);
-  outcome.diverged = !std::isfinite(total.step_sum);
-  const int horizon = model.experiment().horizon;
-  outcome.balanced = outcome.test.failed_at == 0 && outcome.test.steps() == horizon;
-  if (IsCartPole(model.experiment())) {
-    outcome.balanced =
-        outcome.balanced && MaxAbsState(outcome.test, CartPole::kPhi) <= kBalancedPhi;
+// The test run of one run's point estimate, scored as the workbench's comparison scores it
+// (metrics/test_run.h), plus the pantograph's tracking figures.
+void ScoreRun(const ExperimentModel& model, const std::vector<double>& initial_state,
+              RunOutcome& outcome) {
+  TestRunScore score = ScoreTestRun(model, outcome.result.point_estimate, initial_state);
+  outcome.test = std::move(score.trajectory);
+  outcome.figures = std::move(score.figures);
+  outcome.balanced = score.balanced;
+  outcome.diverged = score.diverged;
+  if (IsPantograph(model.experiment())) {
+    outcome.tracking = ComputeTracking(outcome.test, model.plant().state_names());
   }
 }
 
@@ -261,6 +200,39 @@ std::vector<double> FigureOverRuns(const PresetOutcome& preset, int index, bool 
   }
   return values;
 }
+
+// Tracking figure `index` (0 RMSE x, 1 RMSE y, 2 IAE x, 3 IAE y) of every run.
+std::vector<double> TrackingOverRuns(const PresetOutcome& preset, int index) {
+  std::vector<double> values;
+  for (const RunOutcome& run : preset.runs) {
+    const TrackingMetrics& m = run.tracking;
+    const double figures[4] = {m.rmse_x_mm, m.rmse_y_mm, m.iae_x_mm_s, m.iae_y_mm_s};
+    values.push_back(figures[index]);
+  }
+  return values;
+}
+
+// The first iteration whose curve value has covered 90% of the way from the first value to the
+// mean of the last quarter (a convergence iteration for the report; PMMH's curve is noisy).
+double SettledIteration(const RunResult& result) {
+  const std::vector<double>& curve = result.curve;
+  if (curve.empty()) return NAN;
+  const std::size_t quarter = std::max<std::size_t>(1, curve.size() / 4);
+  double tail = 0.0;
+  for (std::size_t i = curve.size() - quarter; i < curve.size(); ++i) tail += curve[i];
+  tail /= static_cast<double>(quarter);
+  const double target = curve.front() + 0.9 * (tail - curve.front());
+  const bool rising = tail >= curve.front();
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    if (rising ? curve[i] >= target : curve[i] <= target) {
+      return static_cast<double>(result.curve_first_iteration + static_cast<int>(i));
+    }
+  }
+  return static_cast<double>(result.curve_first_iteration + static_cast<int>(curve.size()) - 1);
+}
+
+// The pantograph's block: tracking RMSE and IAE in mm beside thesis table 5.5.
+void PrintTrackingBlock(const std::vector<PresetOutcome>& presets, int name_width);
 
 int BalancedCount(const PresetOutcome& preset) {
   int count = 0;
@@ -358,6 +330,14 @@ void WriteComparison(std::FILE* file, const std::vector<PresetOutcome>& presets)
     }
   }
   header.push_back("thesis_table_5_3");
+  const bool tracking = IsPantograph(presets.front().plan->experiment);
+  if (tracking) {
+    for (const char* name : {"rmse_x_mm", "rmse_y_mm", "iae_x_mm_s", "iae_y_mm_s"}) {
+      header.push_back(std::string(name) + "_mean");
+      header.push_back(std::string(name) + "_sd");
+    }
+    header.push_back("thesis_table_5_5_iae_mm");
+  }
   csv.Header(header);
   for (const PresetOutcome& preset : presets) {
     csv.Text(preset.plan->name).Text(preset.runs.front().result.algorithm);
@@ -369,7 +349,14 @@ void WriteComparison(std::FILE* file, const std::vector<PresetOutcome>& presets)
         csv.Double(moments.mean).Double(moments.sd);
       }
     }
-    csv.Text(ThesisTable53(preset.plan->experiment));
+    csv.Text(ThesisReferenceFigure(preset.plan->experiment));
+    if (tracking) {
+      for (int figure = 0; figure < 4; ++figure) {
+        const MeanSd moments = FiniteMoments(TrackingOverRuns(preset, figure));
+        csv.Double(moments.mean).Double(moments.sd);
+      }
+      csv.Text(ThesisTable55(preset.plan->experiment.algorithm.type));
+    }
     csv.EndRow();
   }
 }
@@ -407,11 +394,11 @@ std::string MeanSdText(const MeanSd& moments) {
 void PrintBlock(const std::vector<PresetOutcome>& presets, bool with_dt, int name_width) {
   const std::vector<std::string> names = FigureNames(presets.front());
   const int count = static_cast<int>(names.size());
-  std::printf("  %-9s  %-*s", "algorithm", name_width, "preset");
+  std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
   for (int i = 0; i < count; ++i) std::printf("  %18s", names[i].c_str());
   std::printf("  %8s%s\n", "balanced", with_dt ? "" : "  thesis 5.3");
   for (const PresetOutcome& preset : presets) {
-    std::printf("  %-9s  %-*s", preset.runs.front().result.algorithm.c_str(), name_width,
+    std::printf("  %-11s  %-*s", preset.runs.front().result.algorithm.c_str(), name_width,
                 preset.plan->name.c_str());
     for (int i = 0; i < count; ++i) {
       std::printf("  %18s",
@@ -422,10 +409,42 @@ void PrintBlock(const std::vector<PresetOutcome>& presets, bool with_dt, int nam
                   preset.runs.size());
     std::printf("  %8s", balanced);
     if (!with_dt) {
-      const std::string thesis = ThesisTable53(preset.plan->experiment);
+      const std::string thesis = ThesisReferenceFigure(preset.plan->experiment);
       std::printf("  %s", thesis.empty() ? "-" : thesis.c_str());
     }
     std::printf("\n");
+  }
+}
+
+void PrintTrackingBlock(const std::vector<PresetOutcome>& presets, int name_width) {
+  std::printf("\ntracking error of the test run (mm; IAE = sum_t |e_t| dt in mm s), beside the\n"
+              "thesis' table 5.5 IAE (mm):\n");
+  std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
+  for (const char* name : {"RMSE x", "RMSE y", "IAE x", "IAE y"}) std::printf("  %18s", name);
+  std::printf("  %s\n", "thesis 5.5");
+  for (const PresetOutcome& preset : presets) {
+    std::printf("  %-11s  %-*s", preset.runs.front().result.algorithm.c_str(), name_width,
+                preset.plan->name.c_str());
+    for (int figure = 0; figure < 4; ++figure) {
+      std::printf("  %18s", MeanSdText(FiniteMoments(TrackingOverRuns(preset, figure))).c_str());
+    }
+    const std::string thesis = ThesisTable55(preset.plan->experiment.algorithm.type);
+    std::printf("  %s\n", thesis.empty() ? "-" : thesis.c_str());
+  }
+  std::printf("\nlearned gains (kp_x, kp_y, kd_x, kd_y; mean over the runs) and the iteration\n"
+              "at which the learning curve first came within 10%% of its last-quarter mean\n"
+              "(of its rise from the first value; mean over the runs):\n");
+  for (const PresetOutcome& preset : presets) {
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero(preset.runs.front().result.point_estimate.size());
+    double settled = 0.0;
+    for (const RunOutcome& run : preset.runs) {
+      mean += run.result.point_estimate;
+      settled += SettledIteration(run.result);
+    }
+    mean /= static_cast<double>(preset.runs.size());
+    std::printf("  %-*s  theta = (%s), settled at iteration %.0f of %d\n", name_width + 13,
+                preset.plan->name.c_str(), JoinTheta(mean).c_str(),
+                settled / preset.runs.size(), preset.runs.front().result.iterations_done);
   }
 }
 
@@ -454,6 +473,7 @@ void PrintTable(const std::string& group, const std::vector<PresetOutcome>& pres
   PrintBlock(presets, false, width);
   std::printf("\nIAE = sum_t |x_t| dt:\n");
   PrintBlock(presets, true, width);
+  if (IsPantograph(first.plan->experiment)) PrintTrackingBlock(presets, width);
   int diverged = 0;
   for (const PresetOutcome& preset : presets) diverged += DivergedCount(preset);
   if (diverged > 0) {
@@ -466,7 +486,10 @@ void PrintTable(const std::string& group, const std::vector<PresetOutcome>& pres
 std::string RunDetail(int preset_index, int presets, const std::string& algorithm, int run,
                       int runs, const RunProgress& tick) {
   char buffer[160];
-  if (tick.is_gradient) {
+  if (tick.is_adaptive_pd) {
+    std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, mean |e| %.4g mm",
+                  preset_index, presets, algorithm.c_str(), run, runs, tick.mean_abs_error_mm);
+  } else if (tick.is_gradient) {
     std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, return %.4g",
                   preset_index, presets, algorithm.c_str(), run, runs, tick.average_return);
   } else {
@@ -543,8 +566,7 @@ int CompareCommand(const Arguments& arguments) {
   for (std::size_t p = 0; p < plans.size(); ++p) {
     const PresetPlan& plan = plans[p];
     const ExperimentModel model(plan.experiment);
-    const std::vector<std::string> signals = ReportedSignals(model);
-    const std::vector<double> s1 = TestInitialState(model);
+    const std::vector<double> s1 = TestRunInitialState(model);
     if (p == 0) {
       initial_state = s1;
       state_names = model.plant().state_names();
@@ -565,10 +587,10 @@ int CompareCommand(const Arguments& arguments) {
           RunExperiment(experiment, source, run_directory.path(), [&](const RunProgress& tick) {
             // PMMH's initial estimate is one iteration's rollouts before iteration 1.
             const long long done =
-                rollouts_before + static_cast<long long>(tick.iterations_done +
-                                                         (tick.is_gradient ? 0 : 1)) *
-                                      (tick.is_gradient ? experiment.algorithm.gradient.episodes
-                                                        : experiment.algorithm.filter.particles);
+                rollouts_before +
+                static_cast<long long>(tick.iterations_done +
+                                       (experiment.algorithm.is_pmmh() ? 1 : 0)) *
+                    RolloutsPerIteration(experiment);
             rollouts_done = done;
             progress.Update(static_cast<int>(done / scale),
                             RunDetail(static_cast<int>(p + 1), static_cast<int>(plans.size()),
@@ -588,7 +610,7 @@ int CompareCommand(const Arguments& arguments) {
       run.run = k;
       run.seed = experiment.seed;
       run.result = result;
-      ScoreTestRun(model, initial_state.size() == s1.size() ? initial_state : s1, signals, run);
+      ScoreRun(model, initial_state.size() == s1.size() ? initial_state : s1, run);
       char note[256];
       std::snprintf(note, sizeof note,
                     "bps compare: %s run %d/%d (seed %llu) done in %.1f s; final %s %.6g; test "

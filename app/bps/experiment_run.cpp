@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "adaptive_pd_run_outputs.h"
+#include "experiment/adaptive_pd_runner.h"
 #include "experiment/gradient_run.h"
 #include "experiment/pmmh_run.h"
 #include "gradient_run_outputs.h"
@@ -165,28 +167,110 @@ RunResult RunGradient(const Experiment& experiment, const std::string& source,
   return result;
 }
 
+std::string AdaptivePdReport(const AdaptivePd& algorithm, const std::vector<std::string>& names,
+                             double seconds, const std::string& directory) {
+  const std::vector<AdaptivePdIterate>& history = algorithm.history();
+  std::string report = Format(
+      "adaptive_pd: %d runs (stopped: %s), %.2f s; mean |e| %.6g mm in run 1, %.6g mm in run "
+      "%d; cost J %.6g mm^2 s\n",
+      algorithm.iterations_done(), AdaptivePdStopName(algorithm.stop_reason()).c_str(), seconds,
+      history.front().mean_abs_error, history.back().mean_abs_error, history.back().iteration,
+      history.back().cost);
+  if (history.back().failed_at > 0) {
+    report += Format("run %d failed at step %d; the final gains are those that started it\n",
+                     history.back().iteration, history.back().failed_at);
+  }
+  report += Format("  %-14s %14s %14s\n", "parameter", "initial", "final");
+  for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+    report += Format("  %-14s %14.6g %14.6g\n", names[k].c_str(),
+                     algorithm.options().initial_theta[k], algorithm.theta()[k]);
+  }
+  report += Format("wrote %s/{learning.csv,summary.json,experiment.json}\n", directory.c_str());
+  return report;
+}
+
+RunResult RunAdaptivePd(const Experiment& experiment, const std::string& source,
+                        const std::string& directory, const RunObserver& observer) {
+  const ExperimentModel model(experiment);
+  std::unique_ptr<AdaptivePd> algorithm = MakeAdaptivePd(model);
+  AdaptivePdRunOutputs outputs(directory);
+
+  RunResult result;
+  result.algorithm = experiment.algorithm.type;
+  result.parameter_names = model.policy().parameter_names();
+  result.iterations_total = algorithm->options().max_iterations;
+  result.rollouts_per_iteration = 1;
+  result.curve_quantity = "mean_abs_error_mm";
+  result.curve_first_iteration = 1;
+  RunProgress progress;
+  progress.iterations_total = result.iterations_total;
+  progress.is_adaptive_pd = true;
+  const Clock::time_point start = Clock::now();
+  algorithm->Initialize();
+  while (!algorithm->done() && !InterruptRequested()) {
+    const AdaptivePdIterate& iterate = algorithm->Step();
+    if (observer) {
+      progress.iterations_done = algorithm->iterations_done();
+      progress.mean_abs_error_mm = iterate.mean_abs_error;
+      observer(progress);
+    }
+  }
+  result.seconds = SecondsSince(start);
+  result.iterations_done = algorithm->iterations_done();
+  if (!algorithm->done()) return result;
+
+  AdaptivePdRunRecord record;
+  record.experiment = &experiment;
+  record.source = source;
+  record.parameter_names = result.parameter_names;
+  record.algorithm = algorithm.get();
+  record.seconds = result.seconds;
+  outputs.Write(record);
+  result.complete = true;
+  result.point_estimate = algorithm->theta();
+  for (const AdaptivePdIterate& iterate : algorithm->history()) {
+    result.curve.push_back(iterate.mean_abs_error);
+  }
+  result.report = AdaptivePdReport(*algorithm, result.parameter_names, result.seconds, directory);
+  return result;
+}
+
 }  // namespace
 
-long long PlannedRollouts(const Experiment& experiment) {
+int PlannedIterations(const Experiment& experiment) {
   const AlgorithmSpec& algorithm = experiment.algorithm;
-  if (algorithm.is_gradient()) {
-    return static_cast<long long>(algorithm.gradient.iterations) * algorithm.gradient.episodes;
-  }
-  return (static_cast<long long>(algorithm.mh.iterations) + 1) * algorithm.filter.particles;
+  if (algorithm.is_gradient()) return algorithm.gradient.iterations;
+  if (algorithm.is_adaptive_pd()) return algorithm.adaptive_pd.max_iterations;
+  return algorithm.mh.iterations;
+}
+
+int RolloutsPerIteration(const Experiment& experiment) {
+  const AlgorithmSpec& algorithm = experiment.algorithm;
+  if (algorithm.is_gradient()) return algorithm.gradient.episodes;
+  if (algorithm.is_adaptive_pd()) return 1;
+  return algorithm.filter.particles;
+}
+
+long long PlannedRollouts(const Experiment& experiment) {
+  // PMMH also estimates its initial state: K + 1 estimates.
+  const long long estimates =
+      PlannedIterations(experiment) + (experiment.algorithm.is_pmmh() ? 1 : 0);
+  return estimates * RolloutsPerIteration(experiment);
 }
 
 void SetIterations(Experiment& experiment, int iterations) {
-  if (experiment.algorithm.is_gradient()) {
-    experiment.algorithm.gradient.iterations = iterations;
-  } else {
-    experiment.algorithm.mh.iterations = iterations;
-  }
+  experiment.algorithm.set_iterations(iterations);
 }
 
 RunResult RunExperiment(const Experiment& experiment, const std::string& source,
                         const std::string& directory, const RunObserver& observer) {
-  return experiment.algorithm.is_gradient() ? RunGradient(experiment, source, directory, observer)
-                                            : RunPmmh(experiment, source, directory, observer);
+  if (experiment.algorithm.is_gradient()) {
+    return RunGradient(experiment, source, directory, observer);
+  }
+  if (experiment.algorithm.is_adaptive_pd()) {
+    return RunAdaptivePd(experiment, source, directory, observer);
+  }
+  return RunPmmh(experiment, source, directory, observer);
 }
 
 }  // namespace bps::cli

@@ -4,7 +4,8 @@
 ///
 /// PMMH (algorithm.type "pmmh"): samples.csv, summary.json, experiment.json (run_outputs.h).
 /// Policy gradient ("reinforce", "gpomdp", "enac"): learning.csv, summary.json,
-/// experiment.json (gradient_run_outputs.h). The files appear only when the run completed.
+/// experiment.json (gradient_run_outputs.h). Adaptive PD ("adaptive_pd"): the same three
+/// (adaptive_pd_run_outputs.h). The files appear only when the run completed.
 
 #include <functional>
 #include <string>
@@ -22,7 +23,9 @@ struct RunProgress {
   int iterations_total = 0;
   double acceptance = -1.0;      ///< PMMH: accepted / iterations; -1 for a gradient run
   double average_return = 0.0;   ///< gradient: the last batch's mean return; 0 for PMMH
+  double mean_abs_error_mm = 0.0;  ///< adaptive_pd: the last run's mean |e| (mm)
   bool is_gradient = false;
+  bool is_adaptive_pd = false;
 };
 using RunObserver = std::function<void(const RunProgress&)>;
 
@@ -38,8 +41,9 @@ struct RunResult {
   Eigen::VectorXd point_estimate;
   /// The learning curve, one value per iteration: PMMH log_J_hat of the chain's state at
   /// iterations 0..K (0 the initial state), gradient the batch's average return at
-  /// iterations 1..K. `curve_first_iteration` is 0 or 1 accordingly.
-  std::string curve_quantity;  ///< "log_J_hat" or "average_return"
+  /// iterations 1..K, adaptive PD the run's mean |e| in mm at iterations 1..K.
+  /// `curve_first_iteration` is 0 or 1 accordingly.
+  std::string curve_quantity;  ///< "log_J_hat", "average_return" or "mean_abs_error_mm"
   std::vector<double> curve;
   int curve_first_iteration = 0;
   /// Rollouts (episodes) per iteration: PMMH the particle count, gradient the batch size.
@@ -48,8 +52,12 @@ struct RunResult {
 };
 
 /// Rollouts the whole run will simulate (for progress across runs): PMMH (K + 1) N, gradient
-/// K x episodes.
+/// K x episodes, adaptive PD at most K (it may stop earlier).
 long long PlannedRollouts(const Experiment& experiment);
+/// Iterations the run will take (adaptive PD: at most).
+int PlannedIterations(const Experiment& experiment);
+/// Rollouts of one iteration: PMMH N, gradient episodes, adaptive PD 1.
+int RolloutsPerIteration(const Experiment& experiment);
 
 /// Applies `--iterations` to whichever algorithm the experiment has.
 void SetIterations(Experiment& experiment, int iterations);

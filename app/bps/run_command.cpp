@@ -1,6 +1,7 @@
 // bps run: the learning algorithm of an experiment, driven step by step with a stop flag, its
-// outputs written atomically: the PMMH sampler (thesis Alg. 6; run_outputs.h) or a policy
-// gradient, REINFORCE, GPOMDP or eNAC (thesis Alg. 1-3; gradient_run_outputs.h). The run
+// outputs written atomically: the PMMH sampler (thesis Alg. 6; run_outputs.h), a policy
+// gradient, REINFORCE, GPOMDP or eNAC (thesis Alg. 1-3; gradient_run_outputs.h), or adaptive
+// PD (thesis Alg. 9; adaptive_pd_run_outputs.h). The run
 // itself is experiment_run.h, shared with `bps compare`.
 //
 // Ctrl-C: the run stops between two steps, the temporary output files are deleted and nothing
@@ -43,14 +44,20 @@ const char kRunUsage[] =
     "  summary.json     final_theta (after the last update), final_average_return (of the\n"
     "                   last batch), iterations, seconds, method, parameter_names,\n"
     "                   skipped_updates, ...\n"
-    "and for both\n"
+    "for \"adaptive_pd\" (thesis Alg. 9: each iteration one run of the episode during which the\n"
+    "gains adapt at every step by the MIT rule; it stops early when the run's cost or mean\n"
+    "error settles):\n"
+    "  learning.csv     iteration,kp_x,kp_y,kd_x,kd_y (gains at the run's end),cost_mm2s,\n"
+    "                   mean_abs_error_mm,discounted_return,failed_at; one row per run\n"
+    "  summary.json     final_theta, stop_reason, iterations, final cost and mean error, ...\n"
+    "and for all\n"
     "  experiment.json  the experiment actually run, overrides included: rerun it to reproduce\n"
     "Files appear only when the run completed. Progress goes to stderr.\n"
     "\n"
     "Options:\n"
     "  --preset NAME     run a preset instead of a file (see 'bps presets')\n"
-    "  --iterations K    override algorithm.iterations (K >= 1; both kinds)\n"
-    "  --seed S          override the experiment's seed (same seed, same run; both kinds)\n"
+    "  --iterations K    override algorithm.iterations (K >= 1; adaptive_pd: the limit)\n"
+    "  --seed S          override the experiment's seed (same seed, same run)\n"
     "  --particles N     pmmh: override algorithm.particles (N >= 1; 1 is one rollout per\n"
     "                    iteration)\n"
     "  --kappa KAPPA     pmmh: override kappa > 0, the posterior's inverse temperature: the\n"
@@ -71,10 +78,9 @@ namespace {
 
 // An option that only one kind of algorithm has: refused, naming the option, for the other.
 void RejectFor(const CommandLineArgs& args, const std::string& option, const Experiment& experiment,
-               bool applies) {
+               bool applies, const char* kind) {
   if (args.Has(option) && !applies) {
-    throw UsageError(option, std::string("only for ") +
-                                 (experiment.algorithm.is_gradient() ? "pmmh" : "policy-gradient") +
+    throw UsageError(option, std::string("only for ") + kind +
                                  " experiments; this one's algorithm.type is '" +
                                  experiment.algorithm.type + "'");
   }
@@ -101,9 +107,10 @@ int RunCommand(const Arguments& arguments) {
   const std::string out = args.RequiredValue("--out");
   Experiment experiment = LoadExperimentSource(args);
   const bool gradient = experiment.algorithm.is_gradient();
-  RejectFor(args, "--particles", experiment, !gradient);
-  RejectFor(args, "--kappa", experiment, !gradient);
-  RejectFor(args, "--episodes", experiment, gradient);
+  const bool pmmh = experiment.algorithm.is_pmmh();
+  RejectFor(args, "--particles", experiment, pmmh, "pmmh");
+  RejectFor(args, "--kappa", experiment, pmmh, "pmmh");
+  RejectFor(args, "--episodes", experiment, gradient, "policy-gradient");
   if (const auto iterations = args.PositiveInt("--iterations")) {
     SetIterations(experiment, *iterations);
   }
@@ -120,28 +127,33 @@ int RunCommand(const Arguments& arguments) {
       args.Has("--preset") ? "preset " + *args.Value("--preset") : args.positional().front();
 
   OutputDirectory directory(out);
-  const int total = gradient ? experiment.algorithm.gradient.iterations
-                             : experiment.algorithm.mh.iterations;
+  const int total = PlannedIterations(experiment);
   ProgressReporter progress("bps run", total, "it", !args.Has("--quiet"));
   const auto detail = [](const RunProgress& tick) {
-    if (!tick.is_gradient) return std::string();
     char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "average return %.6g", tick.average_return);
+    if (tick.is_adaptive_pd) {
+      std::snprintf(buffer, sizeof buffer, "mean |e| %.4g mm", tick.mean_abs_error_mm);
+    } else if (tick.is_gradient) {
+      std::snprintf(buffer, sizeof buffer, "average return %.6g", tick.average_return);
+    } else {
+      return std::string();
+    }
     return std::string(buffer);
   };
   RunProgress last;
   last.is_gradient = gradient;
+  last.is_adaptive_pd = experiment.algorithm.is_adaptive_pd();
   InstallInterruptHandler();
   const RunResult result =
       RunExperiment(experiment, source, directory.path(), [&](const RunProgress& tick) {
         last = tick;
-        if (tick.is_gradient) {
+        if (tick.is_gradient || tick.is_adaptive_pd) {
           progress.Update(tick.iterations_done, detail(tick));
         } else {
           progress.Update(tick.iterations_done, tick.acceptance);
         }
       });
-  if (last.is_gradient) {
+  if (last.is_gradient || last.is_adaptive_pd) {
     progress.Finish(result.iterations_done, detail(last));
   } else {
     progress.Finish(result.iterations_done, result.iterations_done > 0 ? last.acceptance : 0.0);

@@ -16,7 +16,9 @@
 #include "experiment/experiment.h"
 #include "experiment_source.h"
 #include "plants/cart_pole.h"
-#include "signal_metrics.h"
+#include "plants/pantograph.h"
+#include "metrics/test_run.h"
+#include "tracking_metrics.h"
 
 namespace bps::cli {
 
@@ -27,7 +29,10 @@ const char kSimulateUsage[] =
     "Runs one episode of the experiment's plant under the policy with parameters theta and\n"
     "writes its time response: columns t (s, = (step - 1) dt), each state by name (phi,\n"
     "phi_dot, p, p_dot for the cart-pole; SI units: rad, rad/s, m, m/s), each action (a, N),\n"
-    "and the reward r. An episode ended by a failure stops at the failed step. Prints the IAE\n"
+    "and the reward r; for the pantograph also the joint torques tau1, tau2 (N m, after\n"
+    "saturation) and the end effector and reference positions x, y, x_ref, y_ref (m), and it\n"
+    "prints the tracking RMSE (mm) and IAE (mm s) in x and y (thesis table 5.5).\n"
+    "An episode ended by a failure stops at the failed step. Prints the IAE\n"
     "of every signal, sum |x_t| dt, and the same sum without dt (the thesis' table 5.3 seems to\n"
     "use that), for the cart-pole also phi + p + a; the failure step and the discounted return.\n"
     "\n"
@@ -59,22 +64,36 @@ bool IsBalanced(const Trajectory& trajectory, int horizon) {
          MaxAbsState(trajectory, CartPole::kP) <= kBalancedP;
 }
 
+// `pantograph` (may be null) adds its torques, end effector and reference columns.
 void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
                      const std::vector<std::string>& state_names,
-                     const std::vector<std::string>& action_names) {
+                     const std::vector<std::string>& action_names,
+                     const PantographPlant* pantograph) {
   CsvWriter csv(file);
   std::vector<std::string> header = {"t"};
   header.insert(header.end(), state_names.begin(), state_names.end());
   header.insert(header.end(), action_names.begin(), action_names.end());
   header.push_back("r");
+  if (pantograph != nullptr) {
+    header.insert(header.end(), {"tau1", "tau2", "x", "y", "x_ref", "y_ref"});
+  }
   csv.Header(header);
   const int ds = trajectory.state_dim;
   const int da = trajectory.action_dim;
   for (int i = 0; i < trajectory.steps(); ++i) {
     csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
-    for (int k = 0; k < ds; ++k) csv.Double(trajectory.states[i * ds + k]);
-    for (int j = 0; j < da; ++j) csv.Double(trajectory.actions[i * da + j]);
+    const double* s = &trajectory.states[i * ds];
+    const double* a = &trajectory.actions[i * da];
+    for (int k = 0; k < ds; ++k) csv.Double(s[k]);
+    for (int j = 0; j < da; ++j) csv.Double(a[j]);
     csv.Double(trajectory.rewards[i]);
+    if (pantograph != nullptr) {
+      const Eigen::Vector2d tau = pantograph->JointTorque(s, a);
+      const Eigen::Vector2d x = pantograph->EndEffector(s);
+      const Eigen::Vector2d x_ref = pantograph->Reference(s[PantographPlant::kTime]).position;
+      csv.Double(tau[0]).Double(tau[1]).Double(x[0]).Double(x[1]);
+      csv.Double(x_ref[0]).Double(x_ref[1]);
+    }
     csv.EndRow();
   }
 }
@@ -132,7 +151,8 @@ int SimulateCommand(const Arguments& arguments) {
   const Trajectory trajectory = SimulateEpisode(episode, theta.data(), rng, options);
 
   AtomicOutputFile file(out);
-  WriteTrajectory(file.file(), trajectory, state_names, action_names);
+  const auto* pantograph = dynamic_cast<const PantographPlant*>(&model.plant());
+  WriteTrajectory(file.file(), trajectory, state_names, action_names, pantograph);
   file.Commit();
 
   const double dt = trajectory.dt;
@@ -152,6 +172,7 @@ int SimulateCommand(const Arguments& arguments) {
   std::vector<SignalIae> signals = ComputeIae(trajectory, state_names, action_names);
   if (is_cart_pole) signals.push_back(CombinedIae(signals, {"phi", "p", "a"}));
   PrintIae(signals);
+  if (pantograph != nullptr) PrintTracking(stdout, ComputeTracking(trajectory, state_names));
 
   if (episodes > 1) {
     int failed = trajectory.failed_at > 0 ? 1 : 0;

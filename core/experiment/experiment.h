@@ -3,13 +3,20 @@
 /// algorithm, seed), read from and written to JSON. The command line, the tests and (later) the
 /// GUI forms are all views of these structs.
 ///
-/// JSON keys (all SI units; for the cart-pole every key but "plant.type" has a default):
+/// JSON keys (all SI units; for the cart-pole and the pantograph every plant key but "type" has
+/// a default):
 ///   {"name": "...", "description": "...", "groups": ["thesis-5.2-quadratic", ...],
 ///    "plant": {"type": "cart_pole", ...CartPoleParameters by field name...}
-///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"},
+///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"}
+///           | {"type": "pantograph", "l1", "l2", "l3", "l4", "base" (the geometry),
+///              ...every other numeric PantographParameters field by name (masses, inertia,
+///              friction, torque_limit, workspace_*, reference_*, singularity_margin, dt,
+///              model_mass_scale, model_friction_scale)..., "control_law": "computed_torque" |
+///              "plain_pd"},
 ///    "policy": {"type": "linear_gaussian", "sigma"}
 ///            | {"type": "fuzzy_pd", "sigma", "error_state", "rate_state", "error_universe",
-///               "rate_universe", "consequent"},
+///               "rate_universe", "consequent"}
+///            | {"type": "task_space_pd", "sigma"},
 ///    "reward": {"type": "interval", "box", "outside"}
 ///            | {"type": "absolute", "state_weights", "action_weights", "box", "failure"}
 ///            | {"type": "quadratic", "Q", "C", "failure"}
@@ -18,27 +25,40 @@
 ///    "algorithm": {"type": "pmmh", "iterations", "particles", "resampling", "ess_threshold",
 ///                  "proposal_cov", "prior_mean", "prior_cov", "initial_theta"}
 ///               | {"type": "reinforce" | "gpomdp" | "enac", "iterations", "episodes",
-///                  "learning_rate" or "eps", "baseline", "initial_theta"}}
+///                  "learning_rate" or "eps", "baseline", "initial_theta"}
+///               | {"type": "adaptive_pd", "iterations", "eta", "error_unit", "epsilon",
+///                  "delta", "gain_floor", "initial_theta"}}
 /// "box" maps state names to [lower, upper], e.g. {"phi": [-0.2094, 0.2094], "p": [-1.5, 1.5]}.
 /// Matrices are arrays of rows; a vector is an array of numbers. Unknown keys are errors at
-/// every level, and so are duplicate keys; each policy and algorithm type allows only its own
-/// keys ("particles" with "enac" is an error, and so is "episodes" with "pmmh").
+/// every level, and so are duplicate keys; each plant, policy and algorithm type allows only
+/// its own keys ("particles" with "enac" is an error, and so is "episodes" with "pmmh" or
+/// "eta" with "pmmh").
 ///
 /// Defaults. Top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description "", groups
 /// []. policy: type "linear_gaussian", sigma 2 (variance 4, thesis 5.2); fuzzy_pd: error_state
 /// "phi", rate_state "phi_dot", error_universe pi/2, rate_universe pi/4, consequent 10 (thesis 5.1,
-/// SPEC.md 4). reward: type "quadratic". algorithm: type "pmmh", 5000 iterations, 1 particle,
+/// SPEC.md 4). task_space_pd: theta = (kp_x, kp_y, kd_x, kd_y) on the plant's states e_x, e_y,
+/// e_x_dot, e_y_dot (the pantograph's), sigma in the action's unit (computed torque: m/s^2).
+/// reward: type "quadratic". algorithm: type "pmmh", 5000 iterations, 1 particle,
 /// multinomial resampling, ess_threshold 1, prior N(0, 1000 I), initial_theta 0 (d = state_dim *
-/// action_dim for the linear policy, 2 for fuzzy_pd). Gradient types: 500 iterations, 100 episodes
+/// action_dim for the linear policy, 2 for fuzzy_pd, 4 for task_space_pd). Gradient types: 500
+/// iterations, 100 episodes
 /// (thesis 5.2), baseline "optimal" (eNAC accepts and ignores it: its v plays the baseline's role),
 /// initial_theta 0, and the step: "learning_rate" gives the fixed step theta += alpha g, "eps" the
 /// normalised step alpha = sqrt(eps / g^T g) (theta moves sqrt(eps) per iteration); give at most
 /// one; with neither the step is normalised with eps = 0.1 (the presets' choice, see presets.h).
+/// adaptive_pd (thesis Alg. 9, algorithms/adaptive_pd.h; needs a task_space_pd policy):
+/// "iterations" is the limit on runs (default 200), eta 0.001 per time step with the error in
+/// error_unit = 1e-4 m (0.1 mm; the header says why), epsilon 1e-4 (mm^2 s, on J = 1/2 sum
+/// |e|^2 dt) and delta 1e-3 (mm, on the mean |e|) for the stopping rules, gain_floor 0,
+/// initial_theta 0 (each >= gain_floor).
 /// For the cart-pole (SPEC.md 3.1, 5; thesis 5.2): CartPoleParameters' values; Q = diag(12, 1.25,
 /// 2, 0.25), C = [[0.01]], failure -1e8 (quadratic, bounded_quadratic); box |phi| <= 12 deg and |p|
 /// <= 1.5 m (interval, bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval);
 /// state_weights (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
-/// diag(10, 1, 1, 1), or diag(1, 0.1) for the fuzzy_pd policy's (k_e, k_d). The linear-Gaussian
+/// diag(10, 1, 1, 1), or diag(1, 0.1) for the fuzzy_pd policy's (k_e, k_d). The pantograph's
+/// plant keys default to PantographParameters' values (plants/pantograph.h); like the
+/// linear-Gaussian plant it has no reward or proposal defaults. The linear-Gaussian
 /// plant has no physical defaults: A, B, W, m0, S0 are required (dt defaults to 1), and so are the
 /// reward's Q and C, weights and box where its type uses them, and algorithm.proposal_cov. Its
 /// states are named "s1", "s2", ...; a fuzzy_pd policy on it must name its error_state and
@@ -53,10 +73,12 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/adaptive_pd.h"
 #include "filters/particle_filter.h"
 #include "gradients/policy_gradient.h"
 #include "plants/cart_pole.h"
 #include "plants/linear_gaussian.h"
+#include "plants/pantograph.h"
 #include "rollout/episode.h"
 #include "samplers/metropolis_hastings.h"
 
@@ -75,14 +97,17 @@ class ExperimentError : public std::runtime_error {
 };
 
 struct PlantSpec {
-  std::string type = "cart_pole";  ///< "cart_pole" | "linear_gaussian"
+  std::string type = "cart_pole";  ///< "cart_pole" | "linear_gaussian" | "pantograph"
   CartPoleParameters cart_pole;
   LinearGaussianParameters linear_gaussian;
+  PantographParameters pantograph;
 };
 
 struct PolicySpec {
-  std::string type = "linear_gaussian";  ///< "linear_gaussian" | "fuzzy_pd"
-  double sigma = 2.0;  ///< exploration noise sd (N for the cart-pole; variance 4 in thesis 5.2)
+  std::string type = "linear_gaussian";  ///< "linear_gaussian" | "fuzzy_pd" | "task_space_pd"
+  /// Exploration noise sd in the action's unit (N for the cart-pole, variance 4 in thesis 5.2;
+  /// m/s^2 or N for the pantograph's task_space_pd, by its control law).
+  double sigma = 2.0;
   /// fuzzy_pd only (FuzzyPdParameters): the state names whose negatives are e and e_dot (names
   /// of the plant's states), and the universes E, D (> 0) and consequent magnitude (> 0).
   /// Defaults: "phi", "phi_dot", pi/2, pi/4, 10. The plant must have one action.
@@ -114,14 +139,34 @@ struct RewardSpec {
 /// validated; ParseExperiment fills the other family with its defaults (where the plant has
 /// them), so that code switching the type gets a usable experiment.
 struct AlgorithmSpec {
-  std::string type = "pmmh";  ///< "pmmh" | "reinforce" | "gpomdp" | "enac"
+  std::string type = "pmmh";  ///< "pmmh" | "reinforce" | "gpomdp" | "enac" | "adaptive_pd"
   MetropolisHastingsOptions mh;    ///< pmmh
   ParticleFilterOptions filter;    ///< pmmh
   /// reinforce, gpomdp, enac. The type decides the method: ParseExperiment sets
   /// gradient.method from it and MakePolicyGradient overrides a stale one. step_rule is
   /// kFixed when the file gives "learning_rate", kNormalised otherwise.
   PolicyGradientOptions gradient;
-  bool is_gradient() const { return type != "pmmh"; }
+  AdaptivePdOptions adaptive_pd;  ///< adaptive_pd
+  bool is_pmmh() const { return type == "pmmh"; }
+  /// A policy-gradient method (reinforce, gpomdp, enac); not adaptive_pd.
+  bool is_gradient() const { return type == "reinforce" || type == "gpomdp" || type == "enac"; }
+  bool is_adaptive_pd() const { return type == "adaptive_pd"; }
+  /// The iteration count of the type's own options (PMMH proposals, gradient batches,
+  /// adaptive-PD runs at most); what `--iterations` and the GUI's override change.
+  int iterations() const {
+    if (is_gradient()) return gradient.iterations;
+    if (is_adaptive_pd()) return adaptive_pd.max_iterations;
+    return mh.iterations;
+  }
+  void set_iterations(int count) {
+    if (is_gradient()) {
+      gradient.iterations = count;
+    } else if (is_adaptive_pd()) {
+      adaptive_pd.max_iterations = count;
+    } else {
+      mh.iterations = count;
+    }
+  }
 };
 
 struct Experiment {

@@ -29,6 +29,45 @@ const std::vector<CartPoleField>& CartPoleFields() {
   return fields;
 }
 
+const std::vector<PantographField>& PantographFields() {
+  using P = PantographParameters;
+  using G = FiveBarGeometry;
+  static const std::vector<PantographField> fields = {
+      {"l1", nullptr, &G::l1},
+      {"l2", nullptr, &G::l2},
+      {"l3", nullptr, &G::l3},
+      {"l4", nullptr, &G::l4},
+      {"base", nullptr, &G::base},
+      {"proximal_mass_left", &P::proximal_mass_left},
+      {"proximal_mass_right", &P::proximal_mass_right},
+      {"distal_mass_left", &P::distal_mass_left},
+      {"distal_mass_right", &P::distal_mass_right},
+      {"end_effector_mass", &P::end_effector_mass},
+      {"motor_inertia", &P::motor_inertia},
+      {"joint_friction", &P::joint_friction},
+      {"torque_limit", &P::torque_limit},
+      {"workspace_x_min", &P::workspace_x_min},
+      {"workspace_x_max", &P::workspace_x_max},
+      {"workspace_y_min", &P::workspace_y_min},
+      {"workspace_y_max", &P::workspace_y_max},
+      {"reference_center_x", &P::reference_center_x},
+      {"reference_center_y", &P::reference_center_y},
+      {"reference_radius", &P::reference_radius},
+      {"reference_period", &P::reference_period},
+      {"reference_ramp_time", &P::reference_ramp_time},
+      {"reference_phase", &P::reference_phase},
+      {"singularity_margin", &P::singularity_margin},
+      {"dt", &P::dt},
+      {"model_mass_scale", &P::model_mass_scale},
+      {"model_friction_scale", &P::model_friction_scale},
+  };
+  return fields;
+}
+
+std::string ControlLawName(PantographControlLaw law) {
+  return law == PantographControlLaw::kPlainPd ? "plain_pd" : "computed_torque";
+}
+
 Eigen::MatrixXd CartPoleQ() {
   return Eigen::Vector4d(12.0, 1.25, 2.0, 0.25).asDiagonal();
 }

@@ -13,11 +13,14 @@
 
 namespace bps::internal {
 
-inline const std::vector<std::string> kPlantTypes = {"cart_pole", "linear_gaussian"};
-inline const std::vector<std::string> kPolicyTypes = {"linear_gaussian", "fuzzy_pd"};
+inline const std::vector<std::string> kPlantTypes = {"cart_pole", "linear_gaussian",
+                                                     "pantograph"};
+inline const std::vector<std::string> kPolicyTypes = {"linear_gaussian", "fuzzy_pd",
+                                                      "task_space_pd"};
 inline const std::vector<std::string> kRewardTypes = {"interval", "absolute", "quadratic",
                                                       "bounded_quadratic"};
-inline const std::vector<std::string> kAlgorithmTypes = {"pmmh", "reinforce", "gpomdp", "enac"};
+inline const std::vector<std::string> kAlgorithmTypes = {"pmmh", "reinforce", "gpomdp", "enac",
+                                                         "adaptive_pd"};
 inline const std::vector<std::string> kResamplingNames = {"multinomial", "systematic",
                                                           "stratified", "residual"};
 inline const std::vector<std::string> kBaselineNames = {"optimal", "none"};
@@ -32,6 +35,15 @@ inline const std::vector<std::string> kPmmhKeys = {
     "prior_mean", "prior_cov", "initial_theta"};
 inline const std::vector<std::string> kGradientKeys = {
     "type", "iterations", "episodes", "learning_rate", "eps", "baseline", "initial_theta"};
+inline const std::vector<std::string> kAdaptivePdKeys = {
+    "type", "iterations", "eta", "error_unit", "epsilon", "delta", "gain_floor",
+    "initial_theta"};
+/// The task-space PD policy's keys (its error states are the plant's e_x, e_y, e_x_dot,
+/// e_y_dot, found by name).
+inline const std::vector<std::string> kTaskSpacePdPolicyKeys = {"type", "sigma"};
+/// The state names a task_space_pd policy reads, in the order of TaskSpacePdParameters.
+inline const std::vector<std::string> kTaskSpaceErrorStates = {"e_x", "e_y", "e_x_dot",
+                                                               "e_y_dot"};
 
 /// A CartPoleParameters field and its JSON key (the field's name), for reading and writing.
 struct CartPoleField {
@@ -40,6 +52,27 @@ struct CartPoleField {
 };
 /// Every field of CartPoleParameters, in declaration order.
 const std::vector<CartPoleField>& CartPoleFields();
+
+/// A numeric PantographParameters field and its JSON key: a member of the parameters or of
+/// their geometry (exactly one of the two pointers is set). Keys are the field names, the
+/// geometry's l1, l2, l3, l4 and base flattened into the plant object.
+struct PantographField {
+  const char* key;
+  double PantographParameters::*member = nullptr;
+  double FiveBarGeometry::*geometry_member = nullptr;
+
+  double& Of(PantographParameters& p) const {
+    return member != nullptr ? p.*member : p.geometry.*geometry_member;
+  }
+  double Of(const PantographParameters& p) const {
+    return member != nullptr ? p.*member : p.geometry.*geometry_member;
+  }
+};
+/// Every numeric field of PantographParameters, in declaration order; control_law is the
+/// string key "control_law" ("computed_torque" | "plain_pd").
+const std::vector<PantographField>& PantographFields();
+inline const std::vector<std::string> kControlLawNames = {"computed_torque", "plain_pd"};
+std::string ControlLawName(PantographControlLaw law);
 
 /// Throws (path, "unknown WHAT type 'foo' (known: a, b)") unless `type` is in `known`.
 void CheckKnownType(const std::string& type, const std::vector<std::string>& known,

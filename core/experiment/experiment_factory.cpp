@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "experiment/experiment_defaults.h"
+
 #include "policies/fuzzy_pd_policy.h"
 #include "policies/linear_gaussian_policy.h"
+#include "policies/task_space_pd_policy.h"
 #include "rewards/absolute_reward.h"
 #include "rewards/interval_reward.h"
 #include "rewards/quadratic_reward.h"
@@ -14,17 +17,20 @@ namespace bps::internal {
 int StateDim(const PlantSpec& spec) {
   if (spec.type == "cart_pole") return CartPole::kStateDim;
   if (spec.type == "linear_gaussian") return static_cast<int>(spec.linear_gaussian.A.rows());
+  if (spec.type == "pantograph") return PantographPlant::kStateDim;
   return 0;
 }
 
 int ActionDim(const PlantSpec& spec) {
   if (spec.type == "cart_pole") return 1;
   if (spec.type == "linear_gaussian") return static_cast<int>(spec.linear_gaussian.B.cols());
+  if (spec.type == "pantograph") return PantographPlant::kActionDim;
   return 0;
 }
 
 int ParameterDim(const PlantSpec& plant, const PolicySpec& policy) {
   if (policy.type == "fuzzy_pd") return 2;
+  if (policy.type == "task_space_pd") return 4;
   return StateDim(plant) * ActionDim(plant);
 }
 
@@ -39,6 +45,7 @@ std::unique_ptr<Plant> MakePlant(const PlantSpec& spec) {
   if (spec.type == "linear_gaussian") {
     return std::make_unique<LinearGaussianPlant>(spec.linear_gaussian);
   }
+  if (spec.type == "pantograph") return std::make_unique<PantographPlant>(spec.pantograph);
   throw std::invalid_argument("unknown plant type '" + spec.type + "'");
 }
 
@@ -60,6 +67,19 @@ std::unique_ptr<Policy> MakePolicy(const PolicySpec& spec, const Plant& plant) {
     parameters.rate_universe = spec.rate_universe;
     parameters.consequent = spec.consequent;
     return std::make_unique<FuzzyPdPolicy>(parameters);
+  }
+  if (spec.type == "task_space_pd") {
+    TaskSpacePdParameters parameters;
+    parameters.state_dim = plant.state_dim();
+    parameters.sigma = spec.sigma;
+    for (std::size_t k = 0; k < internal::kTaskSpaceErrorStates.size(); ++k) {
+      const int index = StateIndex(plant, internal::kTaskSpaceErrorStates[k]);
+      if (index < 0) {
+        throw std::invalid_argument("unknown state '" + internal::kTaskSpaceErrorStates[k] + "'");
+      }
+      parameters.error_indices[k] = index;
+    }
+    return std::make_unique<TaskSpacePdPolicy>(parameters);
   }
   if (spec.type == "linear_gaussian") {
     // Named gains (k_phi, k_phi_dot, ...) for CSV headers and plots.

@@ -70,6 +70,26 @@ PlantSpec ReadPlant(const Json& json) {
     }
     return spec;
   }
+  if (spec.type == "pantograph") {
+    std::vector<std::string> keys = {"type", "control_law"};
+    for (const internal::PantographField& field : internal::PantographFields()) {
+      keys.push_back(field.key);
+    }
+    fields.RejectUnknownKeys(keys);
+    for (const internal::PantographField& field : internal::PantographFields()) {
+      if (const Json* value = fields.Find(field.key)) {
+        field.Of(spec.pantograph) = ReadNumber(*value, fields.PathOf(field.key));
+      }
+    }
+    if (const Json* value = fields.Find("control_law")) {
+      const std::string law = ReadString(*value, fields.PathOf("control_law"));
+      internal::CheckKnownType(law, internal::kControlLawNames, "control law",
+                               fields.PathOf("control_law"));
+      spec.pantograph.control_law = law == "plain_pd" ? PantographControlLaw::kPlainPd
+                                                      : PantographControlLaw::kComputedTorque;
+    }
+    return spec;
+  }
   fields.RejectUnknownKeys({"type", "A", "B", "W", "m0", "S0", "dt"});
   const std::string required = "required for a linear_gaussian plant";
   LinearGaussianParameters& p = spec.linear_gaussian;
@@ -87,7 +107,9 @@ PolicySpec ReadPolicy(const Json& json) {
   PolicySpec spec;
   spec.type = ReadType(fields, spec.type, internal::kPolicyTypes, "policy type");
   const bool fuzzy = spec.type == "fuzzy_pd";
-  fields.RejectUnknownKeys(fuzzy ? internal::kFuzzyPolicyKeys : internal::kLinearPolicyKeys,
+  fields.RejectUnknownKeys(fuzzy                             ? internal::kFuzzyPolicyKeys
+                           : spec.type == "task_space_pd" ? internal::kTaskSpacePdPolicyKeys
+                                                             : internal::kLinearPolicyKeys,
                            "for type '" + spec.type + "'");
   // Each reads the key if present and otherwise keeps `target` (its default).
   const auto read = [&fields](const char* key, auto& target, auto reader) {
@@ -173,16 +195,37 @@ void ReadGradient(const ObjectFields& fields, bool active, const std::string& ty
   read("initial_theta", options.initial_theta, ReadVector);
 }
 
+// The adaptive-PD options (Alg. 9); for other algorithms their defaults, unread.
+void ReadAdaptivePd(const ObjectFields& fields, bool active, int d, AdaptivePdOptions& options) {
+  const auto read = [&fields, active](const char* key, auto& target, auto reader) {
+    if (!active) return;
+    if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
+  };
+  options = AdaptivePdOptions{};
+  read("iterations", options.max_iterations, ReadInt);
+  read("eta", options.eta, ReadNumber);
+  read("error_unit", options.error_unit, ReadNumber);
+  read("epsilon", options.epsilon, ReadNumber);
+  read("delta", options.delta, ReadNumber);
+  read("gain_floor", options.gain_floor, ReadNumber);
+  options.initial_theta = Eigen::VectorXd::Zero(d);
+  read("initial_theta", options.initial_theta, ReadVector);
+}
+
 AlgorithmSpec ReadAlgorithm(const Json& json, const PlantSpec& plant, const PolicySpec& policy) {
   const ObjectFields fields(json, "algorithm");
   AlgorithmSpec spec;
   spec.type = ReadType(fields, spec.type, internal::kAlgorithmTypes, "algorithm type");
   const bool gradient = spec.is_gradient();
-  fields.RejectUnknownKeys(gradient ? internal::kGradientKeys : internal::kPmmhKeys,
+  const bool adaptive_pd = spec.is_adaptive_pd();
+  fields.RejectUnknownKeys(gradient      ? internal::kGradientKeys
+                           : adaptive_pd ? internal::kAdaptivePdKeys
+                                         : internal::kPmmhKeys,
                            "for type '" + spec.type + "'");
-  ReadPmmh(fields, !gradient, plant, policy, spec);
-  ReadGradient(fields, gradient, spec.type, internal::ParameterDim(plant, policy),
-               spec.gradient);
+  const int d = internal::ParameterDim(plant, policy);
+  ReadPmmh(fields, spec.is_pmmh(), plant, policy, spec);
+  ReadGradient(fields, gradient, spec.type, d, spec.gradient);
+  ReadAdaptivePd(fields, adaptive_pd, d, spec.adaptive_pd);
   return spec;
 }
 

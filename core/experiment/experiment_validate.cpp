@@ -73,10 +73,39 @@ void CheckLinearGaussian(const LinearGaussianParameters& parameters) {
   CheckPositive(parameters.dt, "plant.dt");
 }
 
+void CheckPantograph(const PantographParameters& parameters) {
+  for (const internal::PantographField& field : internal::PantographFields()) {
+    CheckFiniteNumber(field.Of(parameters), std::string("plant.") + field.key);
+  }
+  if (parameters.control_law != PantographControlLaw::kComputedTorque &&
+      parameters.control_law != PantographControlLaw::kPlainPd) {
+    throw ExperimentError("plant.control_law", "must be computed_torque or plain_pd");
+  }
+  std::string error;
+  if (parameters.IsValid(&error)) return;
+  // IsValid's message starts with the field's name where it names one ("dt: must be > 0").
+  std::string path = "plant";
+  const std::size_t colon = error.find(':');
+  if (colon != std::string::npos) {
+    const std::string key = error.substr(0, colon);
+    for (const internal::PantographField& field : internal::PantographFields()) {
+      if (key == field.key || key == std::string("geometry.") + field.key) {
+        path += "." + std::string(field.key);
+        error = error.substr(colon + 1);
+        if (!error.empty() && error.front() == ' ') error.erase(0, 1);
+        break;
+      }
+    }
+  }
+  throw ExperimentError(path, error);
+}
+
 void CheckPlant(const PlantSpec& plant) {
   CheckKnownType(plant.type, internal::kPlantTypes, "plant type", "plant.type");
   if (plant.type == "cart_pole") {
     CheckCartPole(plant.cart_pole);
+  } else if (plant.type == "pantograph") {
+    CheckPantograph(plant.pantograph);
   } else {
     CheckLinearGaussian(plant.linear_gaussian);
   }
@@ -97,6 +126,20 @@ void CheckStateName(const std::string& name, const Plant& plant, const std::stri
 void CheckPolicy(const PolicySpec& policy, const Plant& plant) {
   CheckKnownType(policy.type, internal::kPolicyTypes, "policy type", "policy.type");
   CheckPositive(policy.sigma, "policy.sigma");
+  if (policy.type == "task_space_pd") {
+    if (plant.action_dim() != 2) {
+      throw ExperimentError("policy.type", "a task_space_pd policy drives two actions, but the "
+                                           "plant has " + std::to_string(plant.action_dim()));
+    }
+    for (const std::string& name : internal::kTaskSpaceErrorStates) {
+      if (internal::StateIndex(plant, name) < 0) {
+        throw ExperimentError("policy.type", "a task_space_pd policy reads the state '" + name +
+                                                 "', which the plant lacks (states: " +
+                                                 StateList(plant) + ")");
+      }
+    }
+    return;
+  }
   if (policy.type != "fuzzy_pd") return;
   if (plant.action_dim() != 1) {
     throw ExperimentError("policy.type", "a fuzzy_pd policy drives one action, but the plant has " +
@@ -211,10 +254,37 @@ void CheckGradient(const AlgorithmSpec& algorithm, int dimension) {
   if (!checked.IsValid(&error)) throw ExperimentError("algorithm", error);
 }
 
-void CheckAlgorithm(const AlgorithmSpec& algorithm, int dimension) {
+void CheckAdaptivePd(const AlgorithmSpec& algorithm, const PolicySpec& policy, int dimension) {
+  if (policy.type != "task_space_pd") {
+    throw ExperimentError("algorithm.type", "adaptive_pd adapts the gains of a task_space_pd "
+                                            "policy, but the policy is '" + policy.type + "'");
+  }
+  const AdaptivePdOptions& options = algorithm.adaptive_pd;
+  CheckAtLeast(options.max_iterations, 1, "algorithm.iterations");
+  CheckPositive(options.eta, "algorithm.eta");
+  CheckPositive(options.error_unit, "algorithm.error_unit");
+  CheckNonNegative(options.epsilon, "algorithm.epsilon");
+  CheckNonNegative(options.delta, "algorithm.delta");
+  CheckFiniteNumber(options.gain_floor, "algorithm.gain_floor");
+  CheckSize(options.initial_theta, dimension, "algorithm.initial_theta");
+  CheckFinite(options.initial_theta, "algorithm.initial_theta");
+  for (Eigen::Index k = 0; k < options.initial_theta.size(); ++k) {
+    if (options.initial_theta[k] < options.gain_floor) {
+      throw ExperimentError(IndexPath("algorithm.initial_theta", static_cast<std::size_t>(k)),
+                            "must be >= gain_floor " + FormatNumber(options.gain_floor) +
+                                ", got " + FormatNumber(options.initial_theta[k]));
+    }
+  }
+  std::string error;
+  if (!options.IsValid(&error)) throw ExperimentError("algorithm", error);
+}
+
+void CheckAlgorithm(const AlgorithmSpec& algorithm, const PolicySpec& policy, int dimension) {
   CheckKnownType(algorithm.type, internal::kAlgorithmTypes, "algorithm type", "algorithm.type");
   if (algorithm.is_gradient()) {
     CheckGradient(algorithm, dimension);
+  } else if (algorithm.is_adaptive_pd()) {
+    CheckAdaptivePd(algorithm, policy, dimension);
   } else {
     CheckPmmh(algorithm, dimension);
   }
@@ -259,7 +329,7 @@ void ValidateExperiment(const Experiment& experiment) {
   CheckAtLeast(experiment.horizon, 1, "horizon");
   CheckUnitInterval(experiment.gamma, "gamma");
   CheckPositive(experiment.kappa, "kappa");
-  CheckAlgorithm(experiment.algorithm,
+  CheckAlgorithm(experiment.algorithm, experiment.policy,
                  internal::ParameterDim(experiment.plant, experiment.policy));
 }
 

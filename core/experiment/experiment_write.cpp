@@ -19,6 +19,11 @@ Json PlantToJson(const PlantSpec& plant) {
     for (const internal::CartPoleField& field : internal::CartPoleFields()) {
       json[field.key] = plant.cart_pole.*field.member;
     }
+  } else if (plant.type == "pantograph") {
+    for (const internal::PantographField& field : internal::PantographFields()) {
+      json[field.key] = field.Of(plant.pantograph);
+    }
+    json["control_law"] = internal::ControlLawName(plant.pantograph.control_law);
   } else if (plant.type == "linear_gaussian") {
     const LinearGaussianParameters& p = plant.linear_gaussian;
     json["A"] = MatrixToJson(p.A);
@@ -71,6 +76,17 @@ Json PolicyToJson(const PolicySpec& policy) {
 
 Json AlgorithmToJson(const AlgorithmSpec& algorithm) {
   Json json = {{"type", algorithm.type}};
+  if (algorithm.is_adaptive_pd()) {
+    const AdaptivePdOptions& options = algorithm.adaptive_pd;
+    json["iterations"] = options.max_iterations;
+    json["eta"] = options.eta;
+    json["error_unit"] = options.error_unit;
+    json["epsilon"] = options.epsilon;
+    json["delta"] = options.delta;
+    json["gain_floor"] = options.gain_floor;
+    json["initial_theta"] = VectorToJson(options.initial_theta);
+    return json;
+  }
   if (algorithm.is_gradient()) {
     // Only the active step rule's number: the file must give exactly one of them.
     const PolicyGradientOptions& options = algorithm.gradient;

@@ -9,9 +9,8 @@ namespace bps {
 std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model,
                                                     std::optional<std::uint64_t> seed_override) {
   const Experiment& experiment = model.experiment();
-  if (experiment.algorithm.is_gradient()) {
-    throw ExperimentError("algorithm.type", "'" + experiment.algorithm.type +
-                                                "' is a policy-gradient method, not pmmh");
+  if (!experiment.algorithm.is_pmmh()) {
+    throw ExperimentError("algorithm.type", "'" + experiment.algorithm.type + "' is not pmmh");
   }
   // The filter owns mutable workspace; the sampler's callback owns the filter, so the sampler
   // (one chain, one thread) is self-contained apart from the shared immutable model.

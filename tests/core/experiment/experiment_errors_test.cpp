@@ -61,6 +61,18 @@ const char* const kFuzzyTwoActions = R"({"plant": {"type": "linear_gaussian", "A
  "reward": {"type": "quadratic", "Q": [[1.0, 0], [0, 0.1]], "C": [[0.01, 0], [0, 0.01]]},
  "horizon": 50, "algorithm": {"type": "enac", "initial_theta": [0, 0]}})";
 
+// A valid adaptive-PD experiment on the pantograph (issue 4), with a few plant keys given.
+const char* const kPantograph = R"({"plant": {"type": "pantograph", "l1": 0.22514, "dt": 0.001,
+           "model_mass_scale": 0.8, "control_law": "computed_torque"},
+ "policy": {"type": "task_space_pd", "sigma": 0.03},
+ "reward": {"type": "quadratic", "Q": [[1, 0, 0, 0, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0, 0, 0, 0, 0],
+   [0, 0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0, 0, 0, 0],
+   [0, 0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0, 0, 0, 0],
+   [0, 0, 0, 0, 0, 0, 0, 0, 0]], "C": [[0, 0], [0, 0]]},
+ "horizon": 5000,
+ "algorithm": {"type": "adaptive_pd", "iterations": 20, "eta": 0.001, "error_unit": 1e-4,
+               "initial_theta": [100, 100, 20, 20]}})";
+
 // The error ParseExperiment throws, or nullopt when it accepts the text. Any other exception
 // escapes and fails the test.
 std::optional<ExperimentError> ParseError(const std::string& text) {
@@ -102,6 +114,7 @@ class ExperimentErrorsTest : public QObject {
     QVERIFY(!ParseError(kLinearGaussian).has_value());
     QVERIFY(!ParseError(kEnac).has_value());
     QVERIFY(!ParseError(kFuzzy).has_value());
+    QVERIFY(!ParseError(kPantograph).has_value());
     // The two-action base is valid once its policy is linear (and theta has 2 x 2 entries).
     const QString two_actions_linear =
         QString(kFuzzyTwoActions)
@@ -157,9 +170,46 @@ class ExperimentErrorsTest : public QObject {
     row("duplicate nested key", cart, R"("particles": 1,)", R"("particles": 1, "particles": 2,)",
         "algorithm", "duplicate key 'particles'");
 
+    // The pantograph, its policy and adaptive PD (issue 4).
+    const QString panto = kPantograph;
+    row("unknown pantograph key", panto, R"("l1": 0.22514)", R"("link1": 0.22514)", "plant",
+        "unknown key 'link1'");
+    row("pantograph key not a number", panto, R"("dt": 0.001)", R"("dt": "fast")", "plant.dt",
+        "expected a finite number");
+    row("unknown control law", panto, R"("computed_torque")", R"("torque")", "plant.control_law",
+        "unknown control law 'torque' (known: computed_torque, plain_pd)");
+    row("pantograph dt zero", panto, R"("dt": 0.001)", R"("dt": 0)", "plant.dt", "");
+    row("pantograph negative link", panto, R"("l1": 0.22514)", R"("l1": -0.2)", "plant.l1", "");
+    row("task_space_pd policy key", panto, R"("sigma": 0.03})", R"("sigma": 0.03, "k": 1})",
+        "policy", "unknown key 'k' for type 'task_space_pd'");
+    row("task_space_pd sigma", panto, R"("sigma": 0.03})", R"("sigma": 0})", "policy.sigma",
+        "must be a finite number > 0");
+    row("task_space_pd on the cart-pole", cart, R"({"type": "linear_gaussian", "sigma": 2.0})",
+        R"({"type": "task_space_pd"})", "policy.type", "drives two actions");
+    row("adaptive_pd with a linear policy", panto, R"({"type": "task_space_pd", "sigma": 0.03})",
+        R"({"type": "linear_gaussian", "sigma": 0.03})", "algorithm.type",
+        "adapts the gains of a task_space_pd policy");
+    row("pmmh key with adaptive_pd", panto, R"("eta": 0.001,)", R"("eta": 0.001, "particles": 1,)",
+        "algorithm", "unknown key 'particles' for type 'adaptive_pd'");
+    row("adaptive_pd key with pmmh", cart, R"("particles": 1,)", R"("particles": 1, "eta": 1,)",
+        "algorithm", "unknown key 'eta' for type 'pmmh'");
+    row("adaptive_pd eta zero", panto, R"("eta": 0.001)", R"("eta": 0)", "algorithm.eta",
+        "must be a finite number > 0");
+    row("adaptive_pd error_unit", panto, R"("error_unit": 1e-4)", R"("error_unit": -1)",
+        "algorithm.error_unit", "must be a finite number > 0");
+    row("adaptive_pd iterations", panto, R"("iterations": 20)", R"("iterations": 0)",
+        "algorithm.iterations", "must be an integer >= 1");
+    row("adaptive_pd negative epsilon", panto, R"("eta": 0.001,)",
+        R"("eta": 0.001, "epsilon": -1,)", "algorithm.epsilon", "must be a finite number >= 0");
+    row("adaptive_pd theta length", panto, R"([100, 100, 20, 20])", R"([100, 100, 20])",
+        "algorithm.initial_theta", "expected 4 numbers, got 3");
+    row("adaptive_pd theta below floor", panto, R"("eta": 0.001,)",
+        R"("eta": 0.001, "gain_floor": 50,)", "algorithm.initial_theta[2]",
+        "must be >= gain_floor 50, got 20");
+
     // Unknown or missing types.
     row("unknown plant type", cart, R"("type": "cart_pole")", R"("type": "foo")", "plant.type",
-        "unknown plant type 'foo' (known: cart_pole, linear_gaussian)");
+        "unknown plant type 'foo' (known: cart_pole, linear_gaussian, pantograph)");
     row("missing plant type", cart, R"("type": "cart_pole", )", "", "plant.type", "required");
     row("missing plant", cart,
         R"("plant": {"type": "cart_pole", "pole_mass": 0.5, "dt": 0.01, "gravity": 9.81},)", "",
@@ -167,12 +217,13 @@ class ExperimentErrorsTest : public QObject {
     row("plant type not a string", cart, R"("type": "cart_pole")", R"("type": 5)", "plant.type",
         "expected a string, got 5");
     row("unknown policy type", cart, R"("type": "linear_gaussian")", R"("type": "fuzzy")",
-        "policy.type", "unknown policy type 'fuzzy' (known: linear_gaussian, fuzzy_pd)");
+        "policy.type", "unknown policy type 'fuzzy' (known: linear_gaussian, fuzzy_pd, "
+        "task_space_pd)");
     row("unknown reward type", cart, R"("type": "quadratic")", R"("type": "cubic")",
         "reward.type", "unknown reward type 'cubic' (known: interval, absolute, quadratic, "
         "bounded_quadratic)");
     row("unknown algorithm type", cart, R"("type": "pmmh")", R"("type": "mh")", "algorithm.type",
-        "unknown algorithm type 'mh' (known: pmmh, reinforce, gpomdp, enac)");
+        "unknown algorithm type 'mh' (known: pmmh, reinforce, gpomdp, enac, adaptive_pd)");
     row("unknown resampling", cart, R"("multinomial")", R"("bogus")", "algorithm.resampling",
         "unknown resampling scheme 'bogus' (known: multinomial, systematic, stratified, "
         "residual)");

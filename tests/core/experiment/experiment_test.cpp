@@ -9,6 +9,7 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
+#include "experiment/adaptive_pd_runner.h"
 #include "experiment/gradient_run.h"
 #include "experiment/pmmh_run.h"
 #include "policies/fuzzy_pd_policy.h"
@@ -128,6 +129,16 @@ void CompareExperiments(const Experiment& a, const Experiment& b) {
 }
 
 }  // namespace
+
+// An n x n zero matrix as JSON.
+std::string Zeros(int n) {
+  std::string row = "[";
+  for (int j = 0; j < n; ++j) row += j == 0 ? "0" : ", 0";
+  row += "]";
+  std::string matrix = "[";
+  for (int i = 0; i < n; ++i) matrix += (i == 0 ? "" : ", ") + row;
+  return matrix + "]";
+}
 
 class ExperimentTest : public QObject {
   Q_OBJECT
@@ -718,6 +729,54 @@ class ExperimentTest : public QObject {
     bad = e;
     bad.groups = {"ok", ""};
     QCOMPARE(field_of(bad), std::string("groups[1]"));
+  }
+
+  void PantographKeysRoundTrip() {
+    // Every PantographParameters field is a plant key: unset keys take the struct's defaults,
+    // given ones are read, and the written file reads back the same experiment.
+    const Experiment e = ParseExperiment(
+        "{\"plant\": {\"type\": \"pantograph\", \"base\": 0.05, \"torque_limit\": 2.5, "
+        "\"model_friction_scale\": 0, \"control_law\": \"plain_pd\"}, "
+        "\"policy\": {\"type\": \"task_space_pd\", \"sigma\": 0.5}, "
+        "\"reward\": {\"type\": \"quadratic\", \"Q\": " + Zeros(9) + ", \"C\": " + Zeros(2) +
+        "}, \"horizon\": 100, \"algorithm\": {\"type\": \"adaptive_pd\", \"iterations\": 7, "
+        "\"delta\": 0.01, \"initial_theta\": [1, 2, 3, 4]}}");
+    const PantographParameters defaults;
+    const PantographParameters& p = e.plant.pantograph;
+    QCOMPARE(p.geometry.base, 0.05);
+    QCOMPARE(p.geometry.l3, defaults.geometry.l3);
+    QCOMPARE(p.torque_limit, 2.5);
+    QCOMPARE(p.model_friction_scale, 0.0);
+    QCOMPARE(p.dt, defaults.dt);
+    QCOMPARE(p.reference_radius, defaults.reference_radius);
+    QVERIFY(p.control_law == PantographControlLaw::kPlainPd);
+    // adaptive_pd is neither PMMH nor a policy gradient.
+    QVERIFY(e.algorithm.is_adaptive_pd());
+    QVERIFY(!e.algorithm.is_gradient());
+    QVERIFY(!e.algorithm.is_pmmh());
+    const AdaptivePdOptions& a = e.algorithm.adaptive_pd;
+    QCOMPARE(a.max_iterations, 7);
+    QCOMPARE(a.delta, 0.01);
+    QCOMPARE(a.eta, AdaptivePdOptions{}.eta);
+    QVERIFY(Same(a.initial_theta, Eigen::Vector4d(1, 2, 3, 4)));
+    const std::string text = ExperimentToJson(e);
+    for (const char* key : {"\"l1\"", "\"base\"", "\"proximal_mass_left\"", "\"motor_inertia\"",
+                            "\"workspace_y_max\"", "\"reference_ramp_time\"",
+                            "\"singularity_margin\"", "\"model_mass_scale\"", "\"control_law\"",
+                            "\"eta\"", "\"error_unit\"", "\"gain_floor\""}) {
+      QVERIFY2(text.find(key) != std::string::npos, key);
+    }
+    QVERIFY(text.find("particles") == std::string::npos);
+    QCOMPARE(ExperimentToJson(ParseExperiment(text)), text);
+    // The model builds the task-space PD policy on the plant's error states, and the runner.
+    const ExperimentModel model(e);
+    QCOMPARE(model.policy().parameter_dim(), 4);
+    QCOMPARE(model.policy().parameter_names().front(), std::string("kp_x"));
+    const AdaptivePdRunner runner(model, std::nullopt);
+    QCOMPARE(runner.objective_name(), std::string("mean_abs_error_mm"));
+    QCOMPARE(runner.iterations_total(), 7);
+    QVERIFY_THROWS_EXCEPTION(ExperimentError, MakePmmhSampler(model));
+    QVERIFY_THROWS_EXCEPTION(ExperimentError, MakePolicyGradient(model));
   }
 };
 

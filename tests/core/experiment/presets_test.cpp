@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
+#include "experiment/adaptive_pd_runner.h"
 #include "experiment/gradient_run.h"
 #include "experiment/pmmh_run.h"
 #include "experiment/presets.h"
@@ -91,6 +92,10 @@ class PresetsTest : public QObject {
         QCOMPARE(model.policy().parameter_dim(),
                  static_cast<int>(experiment.algorithm.gradient.initial_theta.size()));
         QVERIFY(MakePolicyGradient(model) != nullptr);
+      } else if (experiment.algorithm.is_adaptive_pd()) {
+        QCOMPARE(model.policy().parameter_dim(),
+                 static_cast<int>(experiment.algorithm.adaptive_pd.initial_theta.size()));
+        QVERIFY(MakeAdaptivePd(model) != nullptr);
       } else {
         QCOMPARE(model.policy().parameter_dim(), experiment.algorithm.mh.dimension());
         QVERIFY(MakePmmhSampler(model) != nullptr);
@@ -178,7 +183,8 @@ class PresetsTest : public QObject {
   void GroupsListTheirMembers() {
     QVERIFY(PresetGroups() ==
             std::vector<std::string>({"thesis-5.1-absolute", "thesis-5.1-interval",
-                                      "thesis-5.2-interval", "thesis-5.2-quadratic"}));
+                                      "thesis-5.2-interval", "thesis-5.2-quadratic",
+                                      "thesis-5.3", "thesis-6"}));
     QVERIFY(PresetsInGroup("thesis-5.2-quadratic") ==
             std::vector<std::string>({"cartpole-quadratic-enac", "cartpole-quadratic-gpomdp",
                                       "cartpole-quadratic-n1", "cartpole-quadratic-reinforce"}));
@@ -276,6 +282,51 @@ class PresetsTest : public QObject {
       }
       QVERIFY(types == std::set<std::string>({"reinforce", "gpomdp", "enac"}));
     }
+  }
+
+  void ThesisFiveThreeSettings() {
+    // Thesis 5.3 / SPEC.md 7: PMMH (5000 iterations, N = 1), eNAC (3000 x 15) and adaptive PD
+    // on the same pantograph problem: 5 s at dt = 0.001, the task-space PD policy.
+    const std::vector<std::string> members = PresetsInGroup("thesis-5.3");
+    QCOMPARE(members.size(), std::size_t{3});
+    std::set<std::string> types;
+    const Experiment first = Preset(members.front());
+    for (const std::string& name : members) {
+      const Experiment e = Preset(name);
+      types.insert(e.algorithm.type);
+      QCOMPARE(e.plant.type, std::string("pantograph"));
+      QCOMPARE(e.policy.type, std::string("task_space_pd"));
+      QCOMPARE(e.horizon, 5000);
+      QCOMPARE(e.plant.pantograph.dt, 0.001);
+      QCOMPARE(e.reward.type, std::string("bounded_quadratic"));
+      QCOMPARE(ExperimentToJson(WithoutAlgorithm(e)), ExperimentToJson(WithoutAlgorithm(first)));
+      if (e.algorithm.is_pmmh()) {
+        QCOMPARE(e.algorithm.mh.iterations, 5000);
+        QCOMPARE(e.algorithm.filter.particles, 1);
+        // The thesis' diag(1, 20, 1, 20) and prior diag(500, 1e4, 500, 1e4) on (kd_x, kp_x,
+        // kd_y, kp_y), in this policy's order (kp_x, kp_y, kd_x, kd_y).
+        QVERIFY(e.algorithm.mh.proposal_cov.isApprox(
+            Eigen::Vector4d(20, 20, 1, 1).asDiagonal().toDenseMatrix()));
+        QVERIFY(e.algorithm.mh.prior_cov.isApprox(
+            Eigen::Vector4d(1e4, 1e4, 500, 500).asDiagonal().toDenseMatrix()));
+      } else if (e.algorithm.is_gradient()) {
+        QCOMPARE(e.algorithm.gradient.iterations, 3000);
+        QCOMPARE(e.algorithm.gradient.episodes, 15);
+      } else {
+        QVERIFY(e.algorithm.is_adaptive_pd());
+        QCOMPARE(e.algorithm.adaptive_pd.eta, 0.001);  // Alg. 9
+      }
+    }
+    QVERIFY(types == std::set<std::string>({"pmmh", "enac", "adaptive_pd"}));
+    // Chapter 6 on the simulated plant: 900 iterations of 5 s at 1 kHz, Q = diag(50, 50, 0.5,
+    // 0.5) per mm^2 (1e6 per m^2), the 6.1 box as the plant's workspace.
+    const Experiment six = Preset("pantograph-ch6-pmmh");
+    QCOMPARE(six.algorithm.mh.iterations, 900);
+    QCOMPARE(six.horizon, 5000);
+    QCOMPARE(six.reward.Q(0, 0), 50e6);
+    QCOMPARE(six.reward.Q(2, 2), 0.5e6);
+    QCOMPARE(six.plant.pantograph.workspace_x_max, 0.110);
+    QVERIFY(six.plant.pantograph.control_law == PantographControlLaw::kPlainPd);
   }
 
   void PureQuadraticKappaVariantIsKept() {

@@ -1,0 +1,155 @@
+#include "metrics/test_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "plants/cart_pole.h"
+#include "plants/pantograph.h"
+#include "rollout/random.h"
+
+namespace bps {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kTestPhi = 10.0 * kDegree;      // cart-pole test run: s_1 = (10 deg, 0, 0, 0)
+constexpr double kBalancedPhi = 12.0 * kDegree;  // the thesis' interval region (SPEC.md 5)
+constexpr std::uint64_t kTestStateSeed = 1;      // other plants: s_1 drawn once from eta
+
+bool IsCartPole(const Experiment& experiment) { return experiment.plant.type == "cart_pole"; }
+
+void Accumulate(const std::vector<double>& series, int width, int column, double dt,
+                SignalIae& signal) {
+  for (std::size_t i = column; i < series.size(); i += width) {
+    signal.step_sum += std::abs(series[i]);
+  }
+  signal.iae = signal.step_sum * dt;
+}
+
+}  // namespace
+
+std::vector<SignalIae> ComputeIae(const Trajectory& trajectory,
+                                  const std::vector<std::string>& state_names,
+                                  const std::vector<std::string>& action_names) {
+  std::vector<SignalIae> signals;
+  for (int k = 0; k < trajectory.state_dim; ++k) {
+    SignalIae signal{state_names.at(k)};
+    Accumulate(trajectory.states, trajectory.state_dim, k, trajectory.dt, signal);
+    signals.push_back(signal);
+  }
+  for (int j = 0; j < trajectory.action_dim; ++j) {
+    SignalIae signal{action_names.at(j)};
+    Accumulate(trajectory.actions, trajectory.action_dim, j, trajectory.dt, signal);
+    signals.push_back(signal);
+  }
+  return signals;
+}
+
+SignalIae CombinedIae(const std::vector<SignalIae>& all, const std::vector<std::string>& names) {
+  SignalIae combined;
+  for (const std::string& name : names) {
+    if (!combined.name.empty()) combined.name += "+";
+    combined.name += name;
+    for (const SignalIae& signal : all) {
+      if (signal.name != name) continue;
+      combined.iae += signal.iae;
+      combined.step_sum += signal.step_sum;
+    }
+  }
+  return combined;
+}
+
+double MaxAbsState(const Trajectory& trajectory, int index) {
+  double largest = 0.0;
+  for (std::size_t i = index; i < trajectory.states.size(); i += trajectory.state_dim) {
+    const double value = std::abs(trajectory.states[i]);
+    if (std::isnan(value)) return value;  // a diverged state: say so, do not hide it
+    largest = std::max(largest, value);
+  }
+  return largest;
+}
+
+std::vector<double> TestRunInitialState(const ExperimentModel& model) {
+  std::vector<double> s(model.plant().state_dim(), 0.0);
+  if (IsCartPole(model.experiment())) {
+    s[CartPole::kPhi] = kTestPhi;
+  } else {
+    Rng rng(kTestStateSeed);
+    model.plant().SampleInitialState(s.data(), rng);
+  }
+  return s;
+}
+
+std::vector<std::string> ReportedSignals(const ExperimentModel& model) {
+  const Experiment& experiment = model.experiment();
+  if (IsCartPole(experiment)) return {"phi", "p", "a"};
+  if (experiment.plant.type == "pantograph") return {"e_x", "e_y"};
+  std::vector<std::string> names = model.plant().state_names();
+  for (const std::string& name : model.plant().action_names()) names.push_back(name);
+  return names;
+}
+
+TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta) {
+  return ScoreTestRun(model, theta, TestRunInitialState(model));
+}
+
+TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta,
+                          const std::vector<double>& initial_state) {
+  TestRunScore score;
+  SimulateOptions options;
+  options.noise_free = true;
+  options.initial_state = initial_state.data();
+  Rng rng(kTestStateSeed);  // unused by a deterministic plant; fixed for a stochastic one
+  score.trajectory = SimulateEpisode(model.episode(), theta.data(), rng, options);
+  const std::vector<SignalIae> all = ComputeIae(score.trajectory, model.plant().state_names(),
+                                                model.plant().action_names());
+  const std::vector<std::string> reported = ReportedSignals(model);
+  for (const std::string& name : reported) {
+    SignalIae figure{name};
+    for (const SignalIae& signal : all) {
+      if (signal.name == name) figure = signal;
+    }
+    score.figures.push_back(figure);
+  }
+  const SignalIae total = CombinedIae(all, reported);
+  score.figures.push_back(total);
+  score.diverged = !std::isfinite(total.step_sum);
+  score.balanced = score.trajectory.failed_at == 0 &&
+                   score.trajectory.steps() == model.experiment().horizon;
+  if (IsCartPole(model.experiment())) {
+    score.balanced =
+        score.balanced && MaxAbsState(score.trajectory, CartPole::kPhi) <= kBalancedPhi;
+  }
+  return score;
+}
+
+std::string ThesisReferenceFigure(const Experiment& experiment) {
+  const std::string& type = experiment.algorithm.type;
+  if (experiment.plant.type == "pantograph" &&
+      experiment.plant.pantograph.control_law == PantographControlLaw::kComputedTorque) {
+    // Table 5.5 (the thesis' IAE, in its own unstated normalisation).
+    if (type == "pmmh") return "0.2457 mm";
+    if (type == "enac") return "0.7454 mm";
+    if (type == "adaptive_pd") return "0.2842 mm";
+    return "";
+  }
+  if (!IsCartPole(experiment) || experiment.policy.type != "linear_gaussian" ||
+      experiment.horizon != 1000) {
+    return "";
+  }
+  const std::string& algorithm = experiment.algorithm.type;
+  if (experiment.reward.type == "interval") {
+    if (algorithm == "pmmh") return "1256.1";
+    if (algorithm == "enac") return "821.7";
+    if (algorithm == "gpomdp") return "2210.1";
+    if (algorithm == "reinforce") return "2349.1";
+  } else if (experiment.reward.type == "quadratic") {
+    if (algorithm == "pmmh") return "378.2";
+    if (algorithm == "enac") return "418.8";
+    if (algorithm == "gpomdp") return "454.8";
+    if (algorithm == "reinforce") return "did not converge";
+  }
+  return "";
+}
+
+}  // namespace bps

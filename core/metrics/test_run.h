@@ -1,0 +1,65 @@
+#pragma once
+/// The test run that scores a learned policy (thesis 5.2, 5.3; SPEC.md 5): one noise-free
+/// episode of the point estimate from a fixed initial state, and its integral absolute errors.
+/// `bps compare` and the workbench's comparison view report the same figures from here.
+///
+/// IAE = sum_t |x_t| dt per named signal (s times the signal's unit), the thesis' eq. (5.14) with
+/// the reference at zero. The thesis' IAE magnitudes (hundreds for 10 s cart-pole runs at
+/// dt = 0.01) suggest it summed |x_t| over steps without dt, so that sum is kept too.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "experiment/experiment.h"
+#include "rollout/episode.h"
+
+namespace bps {
+
+struct SignalIae {
+  std::string name;
+  double iae = 0.0;       ///< sum_t |x_t| dt
+  double step_sum = 0.0;  ///< sum_t |x_t|, without dt
+};
+
+/// One entry per state, then per action, in the trajectory's order.
+std::vector<SignalIae> ComputeIae(const Trajectory& trajectory,
+                                  const std::vector<std::string>& state_names,
+                                  const std::vector<std::string>& action_names);
+
+/// The sum of the named entries (e.g. "phi", "p", "a": the thesis' combined cart-pole figure of
+/// table 5.3), named "phi+p+a"; names not found are skipped.
+SignalIae CombinedIae(const std::vector<SignalIae>& all, const std::vector<std::string>& names);
+
+/// Largest |x_t| of state component `index` over the trajectory; NaN if the state diverged.
+double MaxAbsState(const Trajectory& trajectory, int index);
+
+/// s_1 of the test run: the cart-pole starts at phi = 10 deg, everything else 0 (thesis 5.2's
+/// figures); other plants draw s_1 once from their eta with a fixed seed (deterministic plants
+/// such as the pantograph start at home).
+std::vector<double> TestRunInitialState(const ExperimentModel& model);
+
+/// The signals a comparison reports: phi, p, a for the cart-pole (table 5.3), e_x, e_y for the
+/// pantograph (table 5.5), otherwise every state and action.
+std::vector<std::string> ReportedSignals(const ExperimentModel& model);
+
+struct TestRunScore {
+  Trajectory trajectory;
+  std::vector<SignalIae> figures;  ///< the reported signals, then their total (last)
+  bool balanced = false;   ///< ran the whole horizon without failure (cart-pole: |phi| <= 12 deg)
+  bool diverged = false;   ///< a non-finite figure: the state or action blew up
+};
+
+/// Runs the test episode of `theta` from TestRunInitialState(model) and scores it.
+TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta);
+/// The same from the state `initial_state` (state_dim entries).
+TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta,
+                          const std::vector<double>& initial_state);
+
+/// The thesis' figure for this experiment where it reports one (table 5.3 for the cart-pole with
+/// the linear policy and n = 1000, keyed by reward and algorithm; table 5.5 for the pantograph
+/// with computed torque), otherwise "".
+std::string ThesisReferenceFigure(const Experiment& experiment);
+
+}  // namespace bps
