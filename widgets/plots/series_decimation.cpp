@@ -44,6 +44,17 @@ std::vector<QPointF> Decimate(XAt x_at, const double* y, int count, int columns)
     }
     i = j;
   }
+  // The first and last finite points stay, so the line spans the data's full x range and a
+  // running statistic ends at its final value.
+  int first_finite = 0;
+  while (first_finite < count && !std::isfinite(y[first_finite])) ++first_finite;
+  int last_finite = count - 1;
+  while (last_finite >= 0 && !std::isfinite(y[last_finite])) --last_finite;
+  if (last_finite < 0) return out;
+  const QPointF first_point(x_at(first_finite), y[first_finite]);
+  const QPointF last_point(x_at(last_finite), y[last_finite]);
+  if (out.front() != first_point) out.insert(out.begin(), first_point);
+  if (out.back() != last_point) out.push_back(last_point);
   return out;
 }
 

@@ -2,8 +2,9 @@
 /// Min/max decimation of a long series for a plot a few hundred pixels wide (STYLE.md, "Live
 /// data"): the x range is cut into `columns` equal bins and each bin keeps the two points with
 /// its minimum and maximum y, at their own x and in the order they occur, so a line drawn
-/// through the result covers the pixels the full series would and at most 2 * columns points
-/// reach the series. Non-finite y values are skipped (a diverged run must not blank the plot).
+/// through the result covers the pixels the full series would. The first and last finite
+/// points are kept too, so at most 2 * columns + 2 points reach the series. Non-finite y values
+/// are skipped (a diverged run must not blank the plot).
 
 #include <vector>
 

@@ -1,0 +1,139 @@
+// The option schema's lookups over its table (option_schema_table.cpp): a row
+// "section[type].key" applies to that type only and wins over "section.key".
+#include "experiment/option_schema.h"
+
+#include <algorithm>
+
+#include "experiment/experiment_defaults.h"
+#include "experiment/option_schema_table.h"
+
+namespace bps {
+
+namespace {
+
+using internal::OptionEntry;
+using internal::TypeEntry;
+
+// The types the experiment reader accepts, per section.
+const std::vector<std::string>* CoreTypes(const std::string& section) {
+  if (section == "plant") return &internal::kPlantTypes;
+  if (section == "policy") return &internal::kPolicyTypes;
+  if (section == "reward") return &internal::kRewardTypes;
+  if (section == "algorithm") return &internal::kAlgorithmTypes;
+  return nullptr;
+}
+
+bool IsSection(const std::string& name) {
+  const std::vector<std::string>& sections = OptionSections();
+  return std::find(sections.begin(), sections.end(), name) != sections.end();
+}
+
+OptionInfo FromEntry(const OptionEntry& entry, int order) {
+  OptionInfo info;
+  info.label = entry.label;
+  info.unit = entry.unit;
+  info.tooltip = entry.tooltip;
+  info.kind = entry.kind;
+  info.minimum = entry.minimum;
+  info.maximum = entry.maximum;
+  info.symmetric = entry.symmetric;
+  info.known = true;
+  info.order = order;
+  const std::string key = entry.path;
+  if (key == "algorithm.resampling") info.choices = internal::kResamplingNames;
+  if (key == "algorithm.baseline") info.choices = internal::kBaselineNames;
+  if (key == "plant[pantograph].control_law") info.choices = internal::kControlLawNames;
+  const std::size_t dot = key.find('.');
+  if (key.compare(dot + 1, std::string::npos, "type") == 0) {
+    for (const TypeInfo& type : SectionTypes(key.substr(0, dot))) info.choices.push_back(type.name);
+  }
+  return info;
+}
+
+const OptionEntry* FindEntry(const std::string& pattern, int* order) {
+  const std::vector<OptionEntry>& entries = internal::OptionEntries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (pattern == entries[i].path) {
+      *order = static_cast<int>(i);
+      return &entries[i];
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const std::vector<std::string>& OptionSections() {
+  static const std::vector<std::string> sections = {"plant", "policy", "reward", "algorithm"};
+  return sections;
+}
+
+std::string OptionPathOf(const std::string& field) {
+  const std::string plain = field.substr(0, field.find('['));
+  const std::size_t dot = plain.find('.');
+  if (dot == std::string::npos || !IsSection(plain.substr(0, dot))) {
+    return plain.substr(0, dot);
+  }
+  return plain.substr(0, plain.find('.', dot + 1));
+}
+
+OptionInfo DescribeOption(const std::string& path, const std::string& section_type) {
+  const std::string option = OptionPathOf(path);
+  const std::size_t dot = option.find('.');
+  int order = 0;
+  const OptionEntry* entry = nullptr;
+  if (dot != std::string::npos && !section_type.empty()) {
+    entry = FindEntry(option.substr(0, dot) + "[" + section_type + "]" + option.substr(dot),
+                      &order);
+  }
+  if (entry == nullptr) entry = FindEntry(option, &order);
+  if (entry != nullptr) return FromEntry(*entry, order);
+  OptionInfo generic;
+  generic.label = dot == std::string::npos ? option : option.substr(dot + 1);
+  return generic;
+}
+
+std::vector<TypeInfo> DescribedTypes(const std::string& section) {
+  std::vector<TypeInfo> types;
+  for (const TypeEntry& entry : internal::TypeEntries()) {
+    if (section == entry.section) types.push_back(entry.info);
+  }
+  return types;
+}
+
+std::vector<TypeInfo> SectionTypes(const std::string& section) {
+  const std::vector<std::string>* core = CoreTypes(section);
+  if (core == nullptr) return {};
+  const auto is_core = [core](const std::string& name) {
+    return std::find(core->begin(), core->end(), name) != core->end();
+  };
+  std::vector<TypeInfo> types;
+  for (const TypeInfo& type : DescribedTypes(section)) {
+    if (is_core(type.name)) types.push_back(type);
+  }
+  for (const std::string& name : *core) {
+    const bool described = std::any_of(types.begin(), types.end(),
+                                       [&name](const TypeInfo& type) { return type.name == name; });
+    if (!described) types.push_back({name, name, ""});
+  }
+  return types;
+}
+
+std::string StateUnit(const std::string& plant_type, const std::string& state) {
+  if (plant_type == "pantograph") {
+    if (state == "e_x" || state == "e_y") return "m";
+    if (state == "e_x_dot" || state == "e_y_dot") return "m/s";
+    if (state == "q1" || state == "q2") return "rad";
+    if (state == "q1_dot" || state == "q2_dot") return "rad/s";
+    if (state == "t") return "s";
+    return "";
+  }
+  if (plant_type != "cart_pole") return "";
+  if (state == "phi") return "rad";
+  if (state == "phi_dot") return "rad/s";
+  if (state == "p") return "m";
+  if (state == "p_dot") return "m/s";
+  return "";
+}
+
+}  // namespace bps

@@ -1,0 +1,49 @@
+#include "plots/parameter_histogram_panel.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "plots/histogram_plot.h"
+
+namespace bps::widgets {
+
+ParameterHistogramPanel::ParameterHistogramPanel(QWidget* parent) : PlotGrid(parent) {}
+
+void ParameterHistogramPanel::SetParameters(const QStringList& names, const QStringList& units) {
+  std::vector<QWidget*> plots;
+  for (int i = 0; i < names.size(); ++i) {
+    auto* histogram = new HistogramPlot();
+    histogram->SetParameter(names[i], i < units.size() ? units[i] : QString());
+    histogram->SetBurnIn(burn_in_);
+    if (bins_ > 0) histogram->SetBinCount(bins_);
+    plots.push_back(histogram);
+  }
+  SetPlots(std::move(plots));
+}
+
+void ParameterHistogramPanel::SetSamples(const double* samples, int count, int dimension,
+                                         int first_iteration) {
+  std::vector<double> column(static_cast<std::size_t>(std::max(count, 0)));
+  const int plots = std::min(dimension, plot_count());
+  for (int k = 0; k < plots; ++k) {
+    for (int i = 0; i < count; ++i)
+      column[i] = samples[static_cast<std::size_t>(i) * dimension + k];
+    plot(k)->SetData(column.data(), count, first_iteration);
+  }
+}
+
+void ParameterHistogramPanel::SetBurnIn(int burn_in_iterations) {
+  burn_in_ = burn_in_iterations;
+  for (int k = 0; k < plot_count(); ++k) plot(k)->SetBurnIn(burn_in_iterations);
+}
+
+void ParameterHistogramPanel::SetBinCount(int bins) {
+  bins_ = bins;
+  for (int k = 0; k < plot_count(); ++k) plot(k)->SetBinCount(bins);
+}
+
+HistogramPlot* ParameterHistogramPanel::plot(int index) const {
+  return static_cast<HistogramPlot*>(plot_widget(index));
+}
+
+}  // namespace bps::widgets

@@ -1,0 +1,35 @@
+#pragma once
+/// One HistogramPlot per parameter in a grid (thesis figures 5.4 and 5.10).
+
+#include <QStringList>
+
+#include "plots/plot_grid.h"
+
+namespace bps::widgets {
+
+class HistogramPlot;
+
+class ParameterHistogramPanel : public PlotGrid {
+  Q_OBJECT
+
+ public:
+  explicit ParameterHistogramPanel(QWidget* parent = nullptr);
+
+  /// One plot per name; units[i], if given, labels plot i's x axis. Replaces the old plots;
+  /// burn-in and bin count carry over.
+  void SetParameters(const QStringList& names, const QStringList& units = QStringList());
+
+  /// samples is count x dimension, row-major (row i = iteration first_iteration + i).
+  void SetSamples(const double* samples, int count, int dimension, int first_iteration);
+
+  void SetBurnIn(int burn_in_iterations);
+  /// The same bin count for every plot (each plot's spin box still changes its own).
+  void SetBinCount(int bins);
+  HistogramPlot* plot(int index) const;
+
+ private:
+  int burn_in_ = 0;
+  int bins_ = 0;  // 0: each plot's default
+};
+
+}  // namespace bps::widgets

@@ -1,0 +1,43 @@
+#include "plots/parameter_trace_panel.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "plots/trace_plot.h"
+
+namespace bps::widgets {
+
+ParameterTracePanel::ParameterTracePanel(QWidget* parent) : PlotGrid(parent) {}
+
+void ParameterTracePanel::SetParameters(const QStringList& names, const QStringList& units) {
+  std::vector<QWidget*> plots;
+  for (int i = 0; i < names.size(); ++i) {
+    auto* trace = new TracePlot();
+    trace->SetParameter(names[i], i < units.size() ? units[i] : QString());
+    trace->SetBurnIn(burn_in_);
+    plots.push_back(trace);
+  }
+  SetPlots(std::move(plots));
+}
+
+void ParameterTracePanel::SetSamples(const double* samples, int count, int dimension,
+                                     int first_iteration) {
+  std::vector<double> column(static_cast<std::size_t>(std::max(count, 0)));
+  const int plots = std::min(dimension, plot_count());
+  for (int k = 0; k < plots; ++k) {
+    for (int i = 0; i < count; ++i)
+      column[i] = samples[static_cast<std::size_t>(i) * dimension + k];
+    plot(k)->SetData(column.data(), count, first_iteration);
+  }
+}
+
+void ParameterTracePanel::SetBurnIn(int burn_in_iterations) {
+  burn_in_ = burn_in_iterations;
+  for (int k = 0; k < plot_count(); ++k) plot(k)->SetBurnIn(burn_in_iterations);
+}
+
+TracePlot* ParameterTracePanel::plot(int index) const {
+  return static_cast<TracePlot*>(plot_widget(index));
+}
+
+}  // namespace bps::widgets

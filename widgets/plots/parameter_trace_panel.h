@@ -1,0 +1,33 @@
+#pragma once
+/// One TracePlot per parameter in a grid (thesis figures 5.3 and 5.9).
+
+#include <QStringList>
+
+#include "plots/plot_grid.h"
+
+namespace bps::widgets {
+
+class TracePlot;
+
+class ParameterTracePanel : public PlotGrid {
+  Q_OBJECT
+
+ public:
+  explicit ParameterTracePanel(QWidget* parent = nullptr);
+
+  /// One plot per name (e.g. "k_phi"); units[i], if given, labels plot i's y axis. Replaces the
+  /// previous plots; the burn-in carries over.
+  void SetParameters(const QStringList& names, const QStringList& units = QStringList());
+
+  /// samples is count x dimension, row-major (row i = iteration first_iteration + i), with
+  /// dimension == plot_count(); each plot gets its column. Read during the call only.
+  void SetSamples(const double* samples, int count, int dimension, int first_iteration);
+
+  void SetBurnIn(int burn_in_iterations);
+  TracePlot* plot(int index) const;
+
+ private:
+  int burn_in_ = 0;
+};
+
+}  // namespace bps::widgets

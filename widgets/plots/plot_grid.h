@@ -1,0 +1,37 @@
+#pragma once
+/// A grid of equal plots, one per parameter, `columns` wide (the thesis shows its traces and
+/// histograms this way). Base of ParameterTracePanel and ParameterHistogramPanel.
+
+#include <vector>
+
+#include <QWidget>
+
+class QGridLayout;
+
+namespace bps::widgets {
+
+class PlotGrid : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PlotGrid(QWidget* parent = nullptr);
+
+  /// Plots per row, at least 1; the plots are laid out again.
+  void SetColumns(int columns);
+  int columns() const { return columns_; }
+  int plot_count() const { return static_cast<int>(plots_.size()); }
+
+ protected:
+  /// Replaces the plots by `plots` (the grid takes ownership; the old ones are deleted).
+  void SetPlots(std::vector<QWidget*> plots);
+  QWidget* plot_widget(int index) const { return plots_.at(static_cast<std::size_t>(index)); }
+
+ private:
+  void Relayout();
+
+  QGridLayout* grid_ = nullptr;
+  std::vector<QWidget*> plots_;
+  int columns_ = 2;
+};
+
+}  // namespace bps::widgets

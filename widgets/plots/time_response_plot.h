@@ -1,0 +1,60 @@
+#pragma once
+/// The time response of one (noise-free) test run of the current policy: its states, actions
+/// and reward against time, each signal checkable in a list beside the chart. The title says
+/// which policy it is (iteration and theta). Signals are labelled with their units
+/// (widgets/export/signal_units.h).
+
+#include <vector>
+
+#include <QList>
+#include <QPointF>
+#include <QStringList>
+
+#include "plots/chart_plot.h"
+#include "rollout/episode.h"
+
+class QLineSeries;
+class QListWidget;
+class QListWidgetItem;
+
+namespace bps::widgets {
+
+class TimeResponsePlot : public ChartPlot {
+  Q_OBJECT
+
+ public:
+  explicit TimeResponsePlot(QWidget* parent = nullptr);
+
+  /// Shows `trajectory`: step i (0-based) at t = i * dt, signals state_names..., action_names...,
+  /// "reward". Names must match the trajectory's dimensions (missing names become "s1", "a1", ...).
+  /// Which signals are shown carries over when the names stay the same; the reward starts
+  /// hidden (a failure reward of -1e8 would flatten every other signal).
+  void SetTrajectory(const bps::Trajectory& trajectory, const QStringList& state_names,
+                     const QStringList& action_names);
+
+  /// Names the policy in the title: "Test run at iteration k, theta = (...)".
+  void SetSource(int iteration, const std::vector<double>& theta);
+
+  int signal_count() const { return static_cast<int>(series_.size()); }
+  QStringList signal_names() const { return names_; }
+  QLineSeries* signal_series(int index) const {
+    return series_.at(static_cast<std::size_t>(index));
+  }
+  /// Shows or hides one signal (the same as ticking it in the list) and refits the y axis.
+  void SetSignalVisible(int index, bool visible);
+  bool signal_visible(int index) const;
+  QListWidget* signal_list() const { return list_; }
+
+ private:
+  void OnItemChanged(QListWidgetItem* item);
+  void FitVisible();
+
+  QListWidget* list_ = nullptr;
+  QStringList names_;
+  std::vector<QLineSeries*> series_;
+  std::vector<double> low_;  // finite range of each signal
+  std::vector<double> high_;
+  double duration_ = 0.0;
+};
+
+}  // namespace bps::widgets
