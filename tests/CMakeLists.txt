@@ -20,6 +20,10 @@ foreach(source ${BPS_TEST_SOURCES})
     target_link_libraries(${target_name} PRIVATE bps_widgets)
   elseif(relative MATCHES "^app/workbench/")
     target_link_libraries(${target_name} PRIVATE bps_workbench_lib)
+    # The scripted-mode test runs the real executable.
+    add_dependencies(${target_name} bps-workbench)
+    target_compile_definitions(${target_name} PRIVATE
+                               BPS_WORKBENCH_PATH="$<TARGET_FILE:bps-workbench>")
   endif()
   # Tests that drive the command line find it here.
   target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>")

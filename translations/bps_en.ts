@@ -1,4 +1,1698 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en_GB">
+<context>
+    <name>CsvTable</name>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sample table&apos;s columns have different lengths.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A sample has %1 parameters, the header %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The trajectory does not match its state and action names.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>OptionSchema</name>
+    <message>
+        <source>Left proximal link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l1, driven by motor 1 (thesis 5.3.2: 225.14 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right proximal link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l2, driven by motor 2 (thesis 5.3.2: 225.14 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left distal link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l3 (thesis 5.3.2: 225.14 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right distal link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l4 (thesis 5.3.2: 225.14 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Base length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance between the motor axes (the thesis neglects it: 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left proximal mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uniform bar (not in the thesis: 0.10 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right proximal mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left distal mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uniform bar (not in the thesis: 0.06 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right distal mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End-effector mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Point mass of the handle and bearing at Q (0.02 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motor inertia</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rotor and capstan reflected to each joint (1.35e-3 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint friction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Viscous friction at each motor joint (0.002; the setup of 6.1 is built for low friction).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Torque limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each motor&apos;s torque saturates at +-this (1 N m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspace x min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leaving the workspace box is a failure (eq. 5.18: -150 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspace x max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 150 mm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspace y min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 25 mm below cw.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspace y max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 70 mm above cw.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle centre x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cw, the circle&apos;s centre (0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle centre y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cw (225.14 mm, the home point).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thesis 5.3.2: 20 mm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle period</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One revolution per 2.5 s (thesis 5.3.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radius ramp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The radius grows over this time so the run starts at cw at rest (0.5 s; 0 = none).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle phase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start angle on the circle, counter-clockwise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Singularity margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failure when the five-bar&apos;s condition sine drops below this (0.1: about 5.7 deg from a singularity).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller period: 1 kHz (thesis 5.3.3, 6.3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model mass scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The computed-torque model&apos;s masses and inertias are the plant&apos;s times this (1: the exact model).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model friction scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model&apos;s friction is the plant&apos;s times this (0: no friction compensation).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Control law</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed_torque: the action is a task acceleration fed through the model (chapter 6); plain_pd: the action is a task force, tau = J^T a.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exploration noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sigma of the Gaussian noise on the task-space command (m/s² with computed torque, N with plain PD); test runs are noise-free.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest number of runs of Algorithm 9 (200).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adaptation rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eta of the MIT rule theta += eta e de/dtheta per time step (Alg. 9: 0.001).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The errors enter the update in this unit (1e-4 m = 0.1 mm), which sets eta&apos;s scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cost tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop when J = 1/2 sum |e|^2 dt changes by less than this between runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop when the mean |e| changes by less than this between runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gain floor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every gain is kept &gt;= this (the projection of adaptive control).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The experiment&apos;s name (a preset&apos;s file stem).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One line saying what the experiment shows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comparison groups</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comma-separated groups this experiment belongs to; the comparison view runs every member of a group side by side.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>n, time steps per episode (thesis 5.2: n = 1000 at dt = 0.01 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discount</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gamma in the return R = sum_t gamma^(t-1) r_t, in (0, 1] (thesis 5.2: 0.99; 5.1: 0.9).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inverse temperature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa &gt; 0 of the pseudo-posterior pi(theta) ~ mu(theta) E[exp(kappa R)] (SPEC.md 2; the thesis fixes 1). A smaller kappa flattens the target so that the chain moves.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seeds the run&apos;s random generator: same seed, same chain.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The system to control.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pole mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m in table 5.2 (0.5 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cart mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>M in table 5.2 (0.5 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pole length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l in table 5.2: the full length of a uniform rod (0.6 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cart friction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>b in table 5.2: viscous friction on the cart velocity (0.1 N s/m; SPEC.md 3.1 puts it on p_dot, where its unit belongs).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>g in table 5.2 (9.81 m/s²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling time of the RK4 integration, the action held over a step (thesis 5.2: 0.01 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial angle spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phi_1 ~ U(-w, w) (SPEC.md 3.1: 10 deg = 0.1745 rad; the thesis says only &quot;a given random state&quot;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial position spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>p_1 ~ U(-w, w) (SPEC.md 3.1: 0.5 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial angular-rate spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phi_dot_1 ~ U(-w, w) (0: the pole starts at rest).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial velocity spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>p_dot_1 ~ U(-w, w) (0: the cart starts at rest).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State matrix of s_{t+1} = A s_t + B a_t + w_t (SPEC.md 3.4), ds x ds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Input matrix, ds x da.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process-noise covariance, w_t ~ N(0, W), positive semi-definite.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial mean, s_1 ~ N(m0, S0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial covariance, positive semi-definite.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seconds per step, for time axes only (the model is discrete).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Policy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How theta maps a state to an action.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sigma, standard deviation of the Gaussian action noise, in the action&apos;s unit (N for the cart-pole; thesis 5.2: variance 4, sigma 2; test runs are noise-free).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The state whose negative is the error e (thesis 5.1: the pole angle).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error-rate state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The state whose negative is the error rate e_dot (thesis 5.1: phi_dot).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error universe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E: the error&apos;s membership functions span [-E, E], in the error state&apos;s unit (thesis 5.1: pi/2 rad).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error-rate universe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>D: the error rate&apos;s membership functions span [-D, D] (thesis 5.1: pi/4 rad/s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output singleton</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>C: the rules&apos; output singletons are -2C, -C, 0, C, 2C in the action&apos;s unit (thesis 5.1: 10, i.e. -20 ... 20 N).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The per-step reward r(s, a).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State weight of r = -(s^T Q s + a^T C a), eq. (5.13); ds x ds, positive semi-definite (thesis 5.2: diag(12, 1.25, 2, 0.25)).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action weight of eq. (5.13); da x da (thesis 5.2: c = 0.01).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State weights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>w of r = -(sum_i w_i |s_i| + sum_j v_j |a_j|), eq. (5.9), one per state (thesis 5.1: 3, 0.85 on phi, phi_dot).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action weights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v of eq. (5.9), one per action (thesis 5.1: 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allowed region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>[lower, upper] per state; leave a row empty for no bound. Interval reward: 0 inside, the outside reward elsewhere (eq. 5.12: |phi| &lt;= 12 deg, |p| &lt;= 1.5 m); absolute and bounded quadratic: leaving it ends the episode with the failure reward.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reward outside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The interval reward outside the region, eq. (5.12): -10.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failure reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reward of the step that fails (leaves the region or the plant&apos;s limits); the episode then ends (eq. 5.18: -1e8).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reward of the step that leaves the region; the episode then ends (thesis 5.1: -1000).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Algorithm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How theta is searched for.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC iterations of Algorithm 6, one proposal each (thesis 5.2: 50,000).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gradient steps (thesis 5.2: 500; 5.1: 200).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Particles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N of Algorithm 7: particles per estimate of J(theta) (thesis 5.2: 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resampling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The particle filter&apos;s resampling scheme (Algorithm 7: multinomial).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ESS threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resample when the effective sample size falls below this fraction of N; 1 resamples at every step as Algorithm 7 does.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Proposal covariance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sigma_q, random-walk proposal covariance: theta&apos; ~ N(theta, Sigma_q) (Alg. 6; thesis 5.2: diag(10, 1, 1, 1)); positive definite.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prior mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) (thesis 5.2: 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prior covariance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial theta</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>theta^(0), where the chain or the gradient ascent starts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episodes per iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>H, episodes per gradient estimate (thesis 5.2: 100).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Learning rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha of the fixed step theta += alpha g (Algorithms 1-3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normalised step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eps of the step alpha = sqrt(eps / g^T g): theta moves sqrt(eps) per iteration whatever the gradient&apos;s scale (SPEC.md 6).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>optimal: the per-component optimal baseline (Algorithms 1, 2); none: plain returns. eNAC ignores it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cart-pole</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inverted pendulum on a cart, thesis 5.2.1 (table 5.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Linear-Gaussian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s&apos; = A s + B a + w, where J has a closed form: the plant that proves the estimators right (SPEC.md 3.4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pantograph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planar five-bar manipulator tracking a circle, thesis 5.3.2 and chapter 6.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Linear Gaussian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a ~ N(K s, sigma^2 I), theta = K row by row (eq. 5.11).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fuzzy PD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PD-type fuzzy controller, theta = the scaling gains (k_e, k_d), thesis 5.1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task-space PD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computed-torque PD on the end-effector error, theta = (kp_x, kp_y, kd_x, kd_y), thesis 5.3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>0 inside the region, a penalty outside, eq. (5.12).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Absolute value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weighted absolute states and actions, eq. (5.9).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quadratic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>-(s^T Q s + a^T C a), eq. (5.13).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bounded quadratic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quadratic inside a box, the failure reward and the end of the episode outside, eqs. (5.18), (5.19).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudo-marginal Metropolis-Hastings with a particle filter&apos;s estimate of J (Algorithms 6, 7).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episodic likelihood-ratio gradient (Algorithm 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per-time-step likelihood-ratio gradient (Algorithm 2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episodic natural actor-critic (Algorithm 3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adaptive PD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Online gradient adaptation of PD gains by the MIT rule (Algorithm 9).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>PlotExport</name>
+    <message>
+        <source>Exported by the Bayesian policy search workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plot to export.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export to &quot;%1&quot;: the file name must end in .png, .svg or .pdf.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rendering the plot to &quot;%1&quot; failed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>WorkbenchOptions</name>
+    <message>
+        <source>Bayesian policy search workbench: learn controller gains by MCMC.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the preset &lt;name&gt;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run &lt;k&gt; iterations instead of the preset&apos;s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>When the run ends, write all plots and CSV files to &lt;dir&gt;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start the run at once.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exit when the run (and export) is done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure event-loop latency, plot refresh rate and run speed, print them and exit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User-interface language (en, tr).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An experiment file to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--preset: unknown preset &apos;%1&apos; (bps presets lists them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most one file, got %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --preset or a file, not both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--iterations: expected an integer &gt;= 1, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--language: expected en or tr, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AcceptancePlot</name>
+    <message numerus="yes">
+        <source>last %n proposals</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cumulative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Acceptance rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acceptance rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AnimationView</name>
+    <message>
+        <source>%1x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Playback speed relative to real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag to move through the test run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause the animation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play the test run, looping at the end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No drawing for this plant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This run failed at step %1 (t = %2 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No drawing for this plant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No test run to show yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::BoxEditor</name>
+    <message>
+        <source>lower</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>upper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: give both bounds as numbers or leave both empty, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::CartPoleDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>limit %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ = %1°    p = %2 m    a = %3 N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cart-pole: pole %1 m drawn to scale, angle φ from upright; red posts: track limits; green arrow: force on the cart (longest = %2 N).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::ExperimentForm</name>
+    <message>
+        <source>Experiment</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::FiveBarDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite or the linkage cannot close.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracking error %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>motors q1 (left), q2 (right)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zoom on the circle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pantograph (five-bar): blue proximal links turned by the motors, orange distal links; dashed blue: the reference (%1 mm circle); purple: the path traced so far; dashed red: the workspace box. The inset magnifies the circle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::HistogramPlot</name>
+    <message>
+        <source>samples after burn-in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of equal-width bins between the smallest and largest sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bins:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::MatrixEditor</name>
+    <message>
+        <source>%1: not a number: &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::NumberEditor</name>
+    <message>
+        <source>not a number: &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PathPlot</name>
+    <message>
+        <source>reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End-effector path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PlantDrawing</name>
+    <message>
+        <source>t = %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PresetPicker</name>
+    <message>
+        <source>%1 (default)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load one of the experiments that ship with the program</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::ReturnCurvePlot</name>
+    <message>
+        <source>run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log J_hat</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (mean ± 1 sd)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TextEditor</name>
+    <message>
+        <source>expected a whole number from 0 to %1, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TimeResponsePlot</name>
+    <message>
+        <source>Tick the signals to show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value (SI units)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test run at iteration %1, θ = (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TracePlot</name>
+    <message>
+        <source>burn-in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::CompareWindow</name>
+    <message>
+        <source>Compare algorithms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The presets sharing a comparison group: one plant and reward, several algorithms with equal rollout budgets.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Independent runs per algorithm (seeds seed, seed + 1, ...); the thesis averages over 5.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>as in the preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iterations per run; fewer make a quick classroom comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Group:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iterations:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Return per iteration (mean ± one standard deviation over runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>return R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the comparison to a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running %1 algorithms × %2 runs…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped after %1 runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done: %1 runs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>algorithm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IAE %1 (Σ|x|)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>balanced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>thesis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::CompareWorker</name>
+    <message>
+        <source>A comparison is already running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose at least one experiment and one run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::MainWindow</name>
+    <message>
+        <source>Bayesian Policy Search Workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new experiment from the default preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export Everything…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write every plot (PNG, SVG, PDF) and the CSV files of the run into a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;tep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One iteration, then pause (for teaching)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>St&amp;op</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shift+F5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Compare Algorithms…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Full speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 iterations/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slow the run down for a demonstration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language (applies on restart)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About the workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Bayesian Policy Search Workbench&lt;/b&gt; %1&lt;p&gt;Learns the gains of a controller by sampling them from a posterior with pseudo-marginal Metropolis–Hastings (a particle filter estimates J(θ) = E[exp(κR)]), beside REINFORCE, GPOMDP and eNAC.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load one of the thesis&apos; experiments or the default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Experiment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>preset %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open experiment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save experiment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not save %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — Bayesian Policy Search Workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2 iterations · %3 it/s · %4 left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start learning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Experiment files (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Experiment files (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export everything to a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language will change when the workbench is restarted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ResultsView</name>
+    <message>
+        <source>Samples discarded as burn-in, as a share of the iterations so far. 75 % keeps the last quarter, the thesis&apos; point estimate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histogram bins per parameter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Burn-in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bins:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Traces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Return</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Acceptance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time response</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Animation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log Ĵ of the chain&apos;s state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Average return of the batch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log Ĵ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>average return R</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::RunController</name>
+    <message>
+        <source>no experiment to run</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ScriptedRun</name>
+    <message>
+        <source>the run was stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export to %1 failed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
 </TS>

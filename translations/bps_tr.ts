@@ -1,4 +1,1699 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="tr_TR">
+<context>
+    <name>CsvTable</name>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation>&quot;%1&quot; yazılamıyor: %2</translation>
+    </message>
+    <message>
+        <source>The sample table&apos;s columns have different lengths.</source>
+        <translation>Örnek tablosunun sütunlarının uzunlukları farklı.</translation>
+    </message>
+    <message>
+        <source>A sample has %1 parameters, the header %2.</source>
+        <translation>Bir örnekte %1 parametre var, başlıkta ise %2.</translation>
+    </message>
+    <message>
+        <source>The trajectory does not match its state and action names.</source>
+        <translation>Yörünge, durum ve eylem adlarıyla uyuşmuyor.</translation>
+    </message>
+</context>
+<context>
+    <name>OptionSchema</name>
+    <message>
+        <source>Left proximal link</source>
+        <translation>Sol proksimal uzuv</translation>
+    </message>
+    <message>
+        <source>l1, driven by motor 1 (thesis 5.3.2: 225.14 mm).</source>
+        <translation>l1, 1. motor tarafından sürülür (tez 5.3.2: 225.14 mm).</translation>
+    </message>
+    <message>
+        <source>Right proximal link</source>
+        <translation>Sağ proksimal uzuv</translation>
+    </message>
+    <message>
+        <source>l2, driven by motor 2 (thesis 5.3.2: 225.14 mm).</source>
+        <translation>l2, 2. motor tarafından sürülür (tez 5.3.2: 225.14 mm).</translation>
+    </message>
+    <message>
+        <source>Left distal link</source>
+        <translation>Sol distal uzuv</translation>
+    </message>
+    <message>
+        <source>l3 (thesis 5.3.2: 225.14 mm).</source>
+        <translation>l3 (tez 5.3.2: 225.14 mm).</translation>
+    </message>
+    <message>
+        <source>Right distal link</source>
+        <translation>Sağ distal uzuv</translation>
+    </message>
+    <message>
+        <source>l4 (thesis 5.3.2: 225.14 mm).</source>
+        <translation>l4 (tez 5.3.2: 225.14 mm).</translation>
+    </message>
+    <message>
+        <source>Base length</source>
+        <translation>Taban uzunluğu</translation>
+    </message>
+    <message>
+        <source>Distance between the motor axes (the thesis neglects it: 0).</source>
+        <translation>Motor eksenleri arasındaki uzaklık (tez bunu ihmal eder: 0).</translation>
+    </message>
+    <message>
+        <source>Left proximal mass</source>
+        <translation>Sol proksimal uzuv kütlesi</translation>
+    </message>
+    <message>
+        <source>Uniform bar (not in the thesis: 0.10 kg).</source>
+        <translation>Düzgün çubuk (tezde yok: 0.10 kg).</translation>
+    </message>
+    <message>
+        <source>Right proximal mass</source>
+        <translation>Sağ proksimal uzuv kütlesi</translation>
+    </message>
+    <message>
+        <source>Left distal mass</source>
+        <translation>Sol distal uzuv kütlesi</translation>
+    </message>
+    <message>
+        <source>Uniform bar (not in the thesis: 0.06 kg).</source>
+        <translation>Düzgün çubuk (tezde yok: 0.06 kg).</translation>
+    </message>
+    <message>
+        <source>Right distal mass</source>
+        <translation>Sağ distal uzuv kütlesi</translation>
+    </message>
+    <message>
+        <source>End-effector mass</source>
+        <translation>Uç işlevci kütlesi</translation>
+    </message>
+    <message>
+        <source>Point mass of the handle and bearing at Q (0.02 kg).</source>
+        <translation>Q noktasındaki tutamak ve yatağın noktasal kütlesi (0.02 kg).</translation>
+    </message>
+    <message>
+        <source>Motor inertia</source>
+        <translation>Motor ataleti</translation>
+    </message>
+    <message>
+        <source>Rotor and capstan reflected to each joint (1.35e-3 kg m²).</source>
+        <translation>Her ekleme yansıtılan rotor ve kabestan ataleti (1.35e-3 kg m²).</translation>
+    </message>
+    <message>
+        <source>Joint friction</source>
+        <translation>Eklem sürtünmesi</translation>
+    </message>
+    <message>
+        <source>Viscous friction at each motor joint (0.002; the setup of 6.1 is built for low friction).</source>
+        <translation>Her motor eklemindeki viskoz sürtünme (0.002; 6.1 bölümündeki düzenek düşük sürtünme için kurulmuştur).</translation>
+    </message>
+    <message>
+        <source>Torque limit</source>
+        <translation>Tork sınırı</translation>
+    </message>
+    <message>
+        <source>Each motor&apos;s torque saturates at +-this (1 N m).</source>
+        <translation>Her motorun torku ± bu değerde doyuma girer (1 N m).</translation>
+    </message>
+    <message>
+        <source>Workspace x min</source>
+        <translation>Çalışma alanı x min</translation>
+    </message>
+    <message>
+        <source>Leaving the workspace box is a failure (eq. 5.18: -150 mm).</source>
+        <translation>Çalışma alanı kutusunun dışına çıkmak başarısızlıktır (denk. 5.18: -150 mm).</translation>
+    </message>
+    <message>
+        <source>Workspace x max</source>
+        <translation>Çalışma alanı x maks</translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 150 mm.</source>
+        <translation>Denk. (5.18): 150 mm.</translation>
+    </message>
+    <message>
+        <source>Workspace y min</source>
+        <translation>Çalışma alanı y min</translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 25 mm below cw.</source>
+        <translation>Denk. (5.18): cw noktasının 25 mm altı.</translation>
+    </message>
+    <message>
+        <source>Workspace y max</source>
+        <translation>Çalışma alanı y maks</translation>
+    </message>
+    <message>
+        <source>Eq. (5.18): 70 mm above cw.</source>
+        <translation>Denk. (5.18): cw noktasının 70 mm üstü.</translation>
+    </message>
+    <message>
+        <source>Circle centre x</source>
+        <translation>Çember merkezi x</translation>
+    </message>
+    <message>
+        <source>cw, the circle&apos;s centre (0).</source>
+        <translation>cw, çemberin merkezi (0).</translation>
+    </message>
+    <message>
+        <source>Circle centre y</source>
+        <translation>Çember merkezi y</translation>
+    </message>
+    <message>
+        <source>cw (225.14 mm, the home point).</source>
+        <translation>cw (225.14 mm, ev konumu).</translation>
+    </message>
+    <message>
+        <source>Circle radius</source>
+        <translation>Çember yarıçapı</translation>
+    </message>
+    <message>
+        <source>Thesis 5.3.2: 20 mm.</source>
+        <translation>Tez 5.3.2: 20 mm.</translation>
+    </message>
+    <message>
+        <source>Circle period</source>
+        <translation>Çember periyodu</translation>
+    </message>
+    <message>
+        <source>One revolution per 2.5 s (thesis 5.3.2).</source>
+        <translation>Her 2.5 s içinde bir tur (tez 5.3.2).</translation>
+    </message>
+    <message>
+        <source>Radius ramp</source>
+        <translation>Yarıçap rampası</translation>
+    </message>
+    <message>
+        <source>The radius grows over this time so the run starts at cw at rest (0.5 s; 0 = none).</source>
+        <translation>Yarıçap bu süre boyunca büyür; böylece koşu cw noktasında durgun hâlde başlar (0.5 s; 0 = rampa yok).</translation>
+    </message>
+    <message>
+        <source>Circle phase</source>
+        <translation>Çember fazı</translation>
+    </message>
+    <message>
+        <source>Start angle on the circle, counter-clockwise.</source>
+        <translation>Çember üzerindeki başlangıç açısı, saat yönünün tersine.</translation>
+    </message>
+    <message>
+        <source>Singularity margin</source>
+        <translation>Tekillik payı</translation>
+    </message>
+    <message>
+        <source>Failure when the five-bar&apos;s condition sine drops below this (0.1: about 5.7 deg from a singularity).</source>
+        <translation>Beş çubuk mekanizmasının koşul sinüsü bu değerin altına düşerse başarısızlık sayılır (0.1: bir tekilliğe yaklaşık 5.7 derece).</translation>
+    </message>
+    <message>
+        <source>Time step</source>
+        <translation>Zaman adımı</translation>
+    </message>
+    <message>
+        <source>Controller period: 1 kHz (thesis 5.3.3, 6.3).</source>
+        <translation>Denetleyici periyodu: 1 kHz (tez 5.3.3, 6.3).</translation>
+    </message>
+    <message>
+        <source>Model mass scale</source>
+        <translation>Model kütle ölçeği</translation>
+    </message>
+    <message>
+        <source>The computed-torque model&apos;s masses and inertias are the plant&apos;s times this (1: the exact model).</source>
+        <translation>Hesaplanmış tork modelindeki kütle ve ataletler, sistemdekilerin bu katsayıyla çarpımıdır (1: tam model).</translation>
+    </message>
+    <message>
+        <source>Model friction scale</source>
+        <translation>Model sürtünme ölçeği</translation>
+    </message>
+    <message>
+        <source>The model&apos;s friction is the plant&apos;s times this (0: no friction compensation).</source>
+        <translation>Modeldeki sürtünme, sistemdekinin bu katsayıyla çarpımıdır (0: sürtünme kompanzasyonu yok).</translation>
+    </message>
+    <message>
+        <source>Control law</source>
+        <translation>Kontrol yasası</translation>
+    </message>
+    <message>
+        <source>computed_torque: the action is a task acceleration fed through the model (chapter 6); plain_pd: the action is a task force, tau = J^T a.</source>
+        <translation>computed_torque: eylem, model üzerinden uygulanan bir görev uzayı ivmesidir (6. bölüm); plain_pd: eylem bir görev uzayı kuvvetidir, tau = J^T a.</translation>
+    </message>
+    <message>
+        <source>Exploration noise</source>
+        <translation>Keşif gürültüsü</translation>
+    </message>
+    <message>
+        <source>sigma of the Gaussian noise on the task-space command (m/s² with computed torque, N with plain PD); test runs are noise-free.</source>
+        <translation>Görev uzayı komutuna eklenen Gauss gürültüsünün sigma değeri (hesaplanmış tork ile m/s², yalın PD ile N); test koşuları gürültüsüzdür.</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Koşu sayısı</translation>
+    </message>
+    <message>
+        <source>Largest number of runs of Algorithm 9 (200).</source>
+        <translation>Algoritma 9 için en fazla koşu sayısı (200).</translation>
+    </message>
+    <message>
+        <source>Adaptation rate</source>
+        <translation>Uyarlama oranı</translation>
+    </message>
+    <message>
+        <source>eta of the MIT rule theta += eta e de/dtheta per time step (Alg. 9: 0.001).</source>
+        <translation>Her zaman adımında uygulanan MIT kuralı theta += eta e de/dtheta içindeki eta (Alg. 9: 0.001).</translation>
+    </message>
+    <message>
+        <source>Error unit</source>
+        <translation>Hata birimi</translation>
+    </message>
+    <message>
+        <source>The errors enter the update in this unit (1e-4 m = 0.1 mm), which sets eta&apos;s scale.</source>
+        <translation>Hatalar güncellemeye bu birimde girer (1e-4 m = 0.1 mm); eta ölçeğini bu belirler.</translation>
+    </message>
+    <message>
+        <source>Cost tolerance</source>
+        <translation>Maliyet toleransı</translation>
+    </message>
+    <message>
+        <source>Stop when J = 1/2 sum |e|^2 dt changes by less than this between runs.</source>
+        <translation>J = 1/2 sum |e|^2 dt iki koşu arasında bu değerden daha az değişirse durulur.</translation>
+    </message>
+    <message>
+        <source>Error tolerance</source>
+        <translation>Hata toleransı</translation>
+    </message>
+    <message>
+        <source>Stop when the mean |e| changes by less than this between runs.</source>
+        <translation>Ortalama |e| iki koşu arasında bu değerden daha az değişirse durulur.</translation>
+    </message>
+    <message>
+        <source>Gain floor</source>
+        <translation>Kazanç alt sınırı</translation>
+    </message>
+    <message>
+        <source>Every gain is kept &gt;= this (the projection of adaptive control).</source>
+        <translation>Her kazanç &gt;= bu değerde tutulur (uyarlamalı kontroldeki izdüşüm).</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Ad</translation>
+    </message>
+    <message>
+        <source>The experiment&apos;s name (a preset&apos;s file stem).</source>
+        <translation>Deneyin adı (bir hazır ayarın uzantısız dosya adı).</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Açıklama</translation>
+    </message>
+    <message>
+        <source>One line saying what the experiment shows.</source>
+        <translation>Deneyin ne gösterdiğini anlatan tek satır.</translation>
+    </message>
+    <message>
+        <source>Comparison groups</source>
+        <translation>Karşılaştırma grupları</translation>
+    </message>
+    <message>
+        <source>Comma-separated groups this experiment belongs to; the comparison view runs every member of a group side by side.</source>
+        <translation>Bu deneyin ait olduğu, virgülle ayrılmış gruplar; karşılaştırma görünümü bir grubun tüm üyelerini yan yana çalıştırır.</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Ufuk</translation>
+    </message>
+    <message>
+        <source>steps</source>
+        <translation>adım</translation>
+    </message>
+    <message>
+        <source>n, time steps per episode (thesis 5.2: n = 1000 at dt = 0.01 s).</source>
+        <translation>n, epizot başına zaman adımı sayısı (tez 5.2: dt = 0.01 s için n = 1000).</translation>
+    </message>
+    <message>
+        <source>Discount</source>
+        <translation>İndirim faktörü</translation>
+    </message>
+    <message>
+        <source>gamma in the return R = sum_t gamma^(t-1) r_t, in (0, 1] (thesis 5.2: 0.99; 5.1: 0.9).</source>
+        <translation>R = sum_t gamma^(t-1) r_t getirisindeki gamma, (0, 1] aralığında (tez 5.2: 0.99; 5.1: 0.9).</translation>
+    </message>
+    <message>
+        <source>Inverse temperature</source>
+        <translation>Ters sıcaklık</translation>
+    </message>
+    <message>
+        <source>kappa &gt; 0 of the pseudo-posterior pi(theta) ~ mu(theta) E[exp(kappa R)] (SPEC.md 2; the thesis fixes 1). A smaller kappa flattens the target so that the chain moves.</source>
+        <translation>pi(theta) ~ mu(theta) E[exp(kappa R)] sözde sonsal dağılımındaki kappa &gt; 0 (SPEC.md 2; tez bunu 1 alır). Daha küçük bir kappa hedef dağılımı düzleştirir; böylece zincir hareket edebilir.</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Tohum</translation>
+    </message>
+    <message>
+        <source>Seeds the run&apos;s random generator: same seed, same chain.</source>
+        <translation>Koşunun rastgele sayı üretecini başlatır: aynı tohum, aynı zincir.</translation>
+    </message>
+    <message>
+        <source>Plant</source>
+        <translation>Sistem</translation>
+    </message>
+    <message>
+        <source>The system to control.</source>
+        <translation>Kontrol edilecek sistem.</translation>
+    </message>
+    <message>
+        <source>Pole mass</source>
+        <translation>Sarkaç kütlesi</translation>
+    </message>
+    <message>
+        <source>m in table 5.2 (0.5 kg).</source>
+        <translation>Tablo 5.2 içindeki m (0.5 kg).</translation>
+    </message>
+    <message>
+        <source>Cart mass</source>
+        <translation>Araba kütlesi</translation>
+    </message>
+    <message>
+        <source>M in table 5.2 (0.5 kg).</source>
+        <translation>Tablo 5.2 içindeki M (0.5 kg).</translation>
+    </message>
+    <message>
+        <source>Pole length</source>
+        <translation>Sarkaç uzunluğu</translation>
+    </message>
+    <message>
+        <source>l in table 5.2: the full length of a uniform rod (0.6 m).</source>
+        <translation>Tablo 5.2 içindeki l: düzgün bir çubuğun tam uzunluğu (0.6 m).</translation>
+    </message>
+    <message>
+        <source>Cart friction</source>
+        <translation>Araba sürtünmesi</translation>
+    </message>
+    <message>
+        <source>b in table 5.2: viscous friction on the cart velocity (0.1 N s/m; SPEC.md 3.1 puts it on p_dot, where its unit belongs).</source>
+        <translation>Tablo 5.2 içindeki b: araba hızına etkiyen viskoz sürtünme (0.1 N s/m; SPEC.md 3.1 bunu, biriminin de gerektirdiği gibi p_dot üzerine koyar).</translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation>Yerçekimi</translation>
+    </message>
+    <message>
+        <source>g in table 5.2 (9.81 m/s²).</source>
+        <translation>Tablo 5.2 içindeki g (9.81 m/s²).</translation>
+    </message>
+    <message>
+        <source>Sampling time of the RK4 integration, the action held over a step (thesis 5.2: 0.01 s).</source>
+        <translation>RK4 integrasyonunun örnekleme zamanı; eylem bir adım boyunca sabit tutulur (tez 5.2: 0.01 s).</translation>
+    </message>
+    <message>
+        <source>Initial angle spread</source>
+        <translation>Başlangıç açısı yayılımı</translation>
+    </message>
+    <message>
+        <source>phi_1 ~ U(-w, w) (SPEC.md 3.1: 10 deg = 0.1745 rad; the thesis says only &quot;a given random state&quot;).</source>
+        <translation>phi_1 ~ U(-w, w) (SPEC.md 3.1: 10 derece = 0.1745 rad; tez yalnızca &quot;verilen rastgele bir durum&quot; der).</translation>
+    </message>
+    <message>
+        <source>Initial position spread</source>
+        <translation>Başlangıç konumu yayılımı</translation>
+    </message>
+    <message>
+        <source>p_1 ~ U(-w, w) (SPEC.md 3.1: 0.5 m).</source>
+        <translation>p_1 ~ U(-w, w) (SPEC.md 3.1: 0.5 m).</translation>
+    </message>
+    <message>
+        <source>Initial angular-rate spread</source>
+        <translation>Başlangıç açısal hız yayılımı</translation>
+    </message>
+    <message>
+        <source>phi_dot_1 ~ U(-w, w) (0: the pole starts at rest).</source>
+        <translation>phi_dot_1 ~ U(-w, w) (0: sarkaç durgun başlar).</translation>
+    </message>
+    <message>
+        <source>Initial velocity spread</source>
+        <translation>Başlangıç hızı yayılımı</translation>
+    </message>
+    <message>
+        <source>p_dot_1 ~ U(-w, w) (0: the cart starts at rest).</source>
+        <translation>p_dot_1 ~ U(-w, w) (0: araba durgun başlar).</translation>
+    </message>
+    <message>
+        <source>State matrix of s_{t+1} = A s_t + B a_t + w_t (SPEC.md 3.4), ds x ds.</source>
+        <translation>s_{t+1} = A s_t + B a_t + w_t modelinin durum matrisi (SPEC.md 3.4), ds x ds.</translation>
+    </message>
+    <message>
+        <source>Input matrix, ds x da.</source>
+        <translation>Giriş matrisi, ds x da.</translation>
+    </message>
+    <message>
+        <source>Process-noise covariance, w_t ~ N(0, W), positive semi-definite.</source>
+        <translation>Süreç gürültüsü kovaryansı, w_t ~ N(0, W), pozitif yarı tanımlı.</translation>
+    </message>
+    <message>
+        <source>Initial mean, s_1 ~ N(m0, S0).</source>
+        <translation>Başlangıç ortalaması, s_1 ~ N(m0, S0).</translation>
+    </message>
+    <message>
+        <source>Initial covariance, positive semi-definite.</source>
+        <translation>Başlangıç kovaryansı, pozitif yarı tanımlı.</translation>
+    </message>
+    <message>
+        <source>Seconds per step, for time axes only (the model is discrete).</source>
+        <translation>Adım başına saniye; yalnızca zaman eksenleri için kullanılır (model ayrık zamanlıdır).</translation>
+    </message>
+    <message>
+        <source>Policy</source>
+        <translation>Politika</translation>
+    </message>
+    <message>
+        <source>How theta maps a state to an action.</source>
+        <translation>theta parametresinin bir durumu bir eyleme nasıl eşlediği.</translation>
+    </message>
+    <message>
+        <source>sigma, standard deviation of the Gaussian action noise, in the action&apos;s unit (N for the cart-pole; thesis 5.2: variance 4, sigma 2; test runs are noise-free).</source>
+        <translation>sigma, Gauss eylem gürültüsünün standart sapması, eylemin biriminde (araba-sarkaç için N; tez 5.2: varyans 4, sigma 2; test koşuları gürültüsüzdür).</translation>
+    </message>
+    <message>
+        <source>Error state</source>
+        <translation>Hata durum değişkeni</translation>
+    </message>
+    <message>
+        <source>The state whose negative is the error e (thesis 5.1: the pole angle).</source>
+        <translation>Negatifi e hatasını veren durum değişkeni (tez 5.1: sarkaç açısı).</translation>
+    </message>
+    <message>
+        <source>Error-rate state</source>
+        <translation>Hata hızı durum değişkeni</translation>
+    </message>
+    <message>
+        <source>The state whose negative is the error rate e_dot (thesis 5.1: phi_dot).</source>
+        <translation>Negatifi e_dot hata hızını veren durum değişkeni (tez 5.1: phi_dot).</translation>
+    </message>
+    <message>
+        <source>Error universe</source>
+        <translation>Hata tanım aralığı</translation>
+    </message>
+    <message>
+        <source>E: the error&apos;s membership functions span [-E, E], in the error state&apos;s unit (thesis 5.1: pi/2 rad).</source>
+        <translation>E: hatanın üyelik fonksiyonları, hata durum değişkeninin biriminde [-E, E] aralığını kaplar (tez 5.1: pi/2 rad).</translation>
+    </message>
+    <message>
+        <source>Error-rate universe</source>
+        <translation>Hata hızı tanım aralığı</translation>
+    </message>
+    <message>
+        <source>D: the error rate&apos;s membership functions span [-D, D] (thesis 5.1: pi/4 rad/s).</source>
+        <translation>D: hata hızının üyelik fonksiyonları [-D, D] aralığını kaplar (tez 5.1: pi/4 rad/s).</translation>
+    </message>
+    <message>
+        <source>Output singleton</source>
+        <translation>Çıkış tekil değeri</translation>
+    </message>
+    <message>
+        <source>C: the rules&apos; output singletons are -2C, -C, 0, C, 2C in the action&apos;s unit (thesis 5.1: 10, i.e. -20 ... 20 N).</source>
+        <translation>C: kuralların çıkış tekil değerleri, eylemin biriminde -2C, -C, 0, C, 2C olur (tez 5.1: 10, yani -20 ... 20 N).</translation>
+    </message>
+    <message>
+        <source>Reward</source>
+        <translation>Ödül</translation>
+    </message>
+    <message>
+        <source>The per-step reward r(s, a).</source>
+        <translation>Adım başına ödül r(s, a).</translation>
+    </message>
+    <message>
+        <source>State weight of r = -(s^T Q s + a^T C a), eq. (5.13); ds x ds, positive semi-definite (thesis 5.2: diag(12, 1.25, 2, 0.25)).</source>
+        <translation>r = -(s^T Q s + a^T C a) ödülündeki durum ağırlığı, denk. (5.13); ds x ds, pozitif yarı tanımlı (tez 5.2: diag(12, 1.25, 2, 0.25)).</translation>
+    </message>
+    <message>
+        <source>Action weight of eq. (5.13); da x da (thesis 5.2: c = 0.01).</source>
+        <translation>Denk. (5.13) içindeki eylem ağırlığı; da x da (tez 5.2: c = 0.01).</translation>
+    </message>
+    <message>
+        <source>State weights</source>
+        <translation>Durum ağırlıkları</translation>
+    </message>
+    <message>
+        <source>w of r = -(sum_i w_i |s_i| + sum_j v_j |a_j|), eq. (5.9), one per state (thesis 5.1: 3, 0.85 on phi, phi_dot).</source>
+        <translation>r = -(sum_i w_i |s_i| + sum_j v_j |a_j|) ödülündeki w, denk. (5.9); her durum için bir tane (tez 5.1: phi, phi_dot için 3, 0.85).</translation>
+    </message>
+    <message>
+        <source>Action weights</source>
+        <translation>Eylem ağırlıkları</translation>
+    </message>
+    <message>
+        <source>v of eq. (5.9), one per action (thesis 5.1: 0.1).</source>
+        <translation>Denk. (5.9) içindeki v; her eylem için bir tane (tez 5.1: 0.1).</translation>
+    </message>
+    <message>
+        <source>Allowed region</source>
+        <translation>İzin verilen bölge</translation>
+    </message>
+    <message>
+        <source>[lower, upper] per state; leave a row empty for no bound. Interval reward: 0 inside, the outside reward elsewhere (eq. 5.12: |phi| &lt;= 12 deg, |p| &lt;= 1.5 m); absolute and bounded quadratic: leaving it ends the episode with the failure reward.</source>
+        <translation>Her durum için [alt, üst]; sınır istemiyorsanız satırı boş bırakın. Aralık ödülü: bölge içinde 0, başka her yerde bölge dışı ödülü (denk. 5.12: |phi| &lt;= 12 derece, |p| &lt;= 1.5 m); mutlak değer ve sınırlı karesel ödül: bölgeden çıkmak epizodu başarısızlık ödülüyle sonlandırır.</translation>
+    </message>
+    <message>
+        <source>Reward outside</source>
+        <translation>Bölge dışı ödülü</translation>
+    </message>
+    <message>
+        <source>The interval reward outside the region, eq. (5.12): -10.</source>
+        <translation>Aralık ödülünün bölge dışındaki değeri, denk. (5.12): -10.</translation>
+    </message>
+    <message>
+        <source>Failure reward</source>
+        <translation>Başarısızlık ödülü</translation>
+    </message>
+    <message>
+        <source>Reward of the step that fails (leaves the region or the plant&apos;s limits); the episode then ends (eq. 5.18: -1e8).</source>
+        <translation>Başarısız olan adımın ödülü (bölgenin ya da sistem sınırlarının dışına çıkılan adım); ardından epizot sona erer (denk. 5.18: -1e8).</translation>
+    </message>
+    <message>
+        <source>Reward of the step that leaves the region; the episode then ends (thesis 5.1: -1000).</source>
+        <translation>Bölgenin dışına çıkılan adımın ödülü; ardından epizot sona erer (tez 5.1: -1000).</translation>
+    </message>
+    <message>
+        <source>Algorithm</source>
+        <translation>Algoritma</translation>
+    </message>
+    <message>
+        <source>How theta is searched for.</source>
+        <translation>theta parametresinin nasıl arandığı.</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>İterasyon sayısı</translation>
+    </message>
+    <message>
+        <source>MCMC iterations of Algorithm 6, one proposal each (thesis 5.2: 50,000).</source>
+        <translation>Algoritma 6 için MCMC iterasyon sayısı, her iterasyonda bir öneri (tez 5.2: 50 000).</translation>
+    </message>
+    <message>
+        <source>Gradient steps (thesis 5.2: 500; 5.1: 200).</source>
+        <translation>Gradyan adımı sayısı (tez 5.2: 500; 5.1: 200).</translation>
+    </message>
+    <message>
+        <source>Particles</source>
+        <translation>Parçacık sayısı</translation>
+    </message>
+    <message>
+        <source>N of Algorithm 7: particles per estimate of J(theta) (thesis 5.2: 1).</source>
+        <translation>Algoritma 7 içindeki N: J(theta) için yapılan her kestirimdeki parçacık sayısı (tez 5.2: 1).</translation>
+    </message>
+    <message>
+        <source>Resampling</source>
+        <translation>Yeniden örnekleme</translation>
+    </message>
+    <message>
+        <source>The particle filter&apos;s resampling scheme (Algorithm 7: multinomial).</source>
+        <translation>Parçacık filtresinin yeniden örnekleme yöntemi (Algoritma 7: multinomial).</translation>
+    </message>
+    <message>
+        <source>ESS threshold</source>
+        <translation>ESS eşiği</translation>
+    </message>
+    <message>
+        <source>Resample when the effective sample size falls below this fraction of N; 1 resamples at every step as Algorithm 7 does.</source>
+        <translation>Etkin örneklem büyüklüğü (ESS), N değerinin bu oranının altına düştüğünde yeniden örnekleme yapılır; 1 değeri, Algoritma 7 gibi her adımda yeniden örnekler.</translation>
+    </message>
+    <message>
+        <source>Proposal covariance</source>
+        <translation>Öneri kovaryansı</translation>
+    </message>
+    <message>
+        <source>Sigma_q, random-walk proposal covariance: theta&apos; ~ N(theta, Sigma_q) (Alg. 6; thesis 5.2: diag(10, 1, 1, 1)); positive definite.</source>
+        <translation>Sigma_q, rastgele yürüyüş öneri kovaryansı: theta&apos; ~ N(theta, Sigma_q) (Alg. 6; tez 5.2: diag(10, 1, 1, 1)); pozitif tanımlı.</translation>
+    </message>
+    <message>
+        <source>Prior mean</source>
+        <translation>Önsel ortalama</translation>
+    </message>
+    <message>
+        <source>m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) (thesis 5.2: 0).</source>
+        <translation>mu(theta) = N(m_mu, Sigma_mu) önsel dağılımının m_mu değeri (tez 5.2: 0).</translation>
+    </message>
+    <message>
+        <source>Prior covariance</source>
+        <translation>Önsel kovaryans</translation>
+    </message>
+    <message>
+        <source>Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I).</source>
+        <translation>Önsel dağılımın Sigma_mu değeri, pozitif tanımlı (tez 5.2: 1000 I).</translation>
+    </message>
+    <message>
+        <source>Initial theta</source>
+        <translation>Başlangıç theta değeri</translation>
+    </message>
+    <message>
+        <source>theta^(0), where the chain or the gradient ascent starts.</source>
+        <translation>theta^(0): zincirin ya da gradyan yükselişinin başladığı nokta.</translation>
+    </message>
+    <message>
+        <source>Episodes per iteration</source>
+        <translation>İterasyon başına epizot</translation>
+    </message>
+    <message>
+        <source>H, episodes per gradient estimate (thesis 5.2: 100).</source>
+        <translation>H, gradyan kestirimi başına epizot sayısı (tez 5.2: 100).</translation>
+    </message>
+    <message>
+        <source>Learning rate</source>
+        <translation>Öğrenme oranı</translation>
+    </message>
+    <message>
+        <source>alpha of the fixed step theta += alpha g (Algorithms 1-3).</source>
+        <translation>Sabit adımlı theta += alpha g güncellemesindeki alpha (Algoritma 1-3).</translation>
+    </message>
+    <message>
+        <source>Normalised step</source>
+        <translation>Normalize adım</translation>
+    </message>
+    <message>
+        <source>eps of the step alpha = sqrt(eps / g^T g): theta moves sqrt(eps) per iteration whatever the gradient&apos;s scale (SPEC.md 6).</source>
+        <translation>alpha = sqrt(eps / g^T g) adımındaki eps: gradyanın ölçeği ne olursa olsun theta her iterasyonda sqrt(eps) kadar ilerler (SPEC.md 6).</translation>
+    </message>
+    <message>
+        <source>Baseline</source>
+        <translation>Taban değer (baseline)</translation>
+    </message>
+    <message>
+        <source>optimal: the per-component optimal baseline (Algorithms 1, 2); none: plain returns. eNAC ignores it.</source>
+        <translation>optimal: bileşen başına optimal taban değer (Algoritma 1, 2); none: yalın getiriler. eNAC bunu dikkate almaz.</translation>
+    </message>
+    <message>
+        <source>Cart-pole</source>
+        <translation>Araba-sarkaç</translation>
+    </message>
+    <message>
+        <source>Inverted pendulum on a cart, thesis 5.2.1 (table 5.2).</source>
+        <translation>Araba üzerinde ters sarkaç, tez 5.2.1 (tablo 5.2).</translation>
+    </message>
+    <message>
+        <source>Linear-Gaussian</source>
+        <translation>Doğrusal-Gauss</translation>
+    </message>
+    <message>
+        <source>s&apos; = A s + B a + w, where J has a closed form: the plant that proves the estimators right (SPEC.md 3.4).</source>
+        <translation>s&apos; = A s + B a + w; burada J kapalı biçimde hesaplanabilir: kestiricilerin doğruluğunu kanıtlayan sistem (SPEC.md 3.4).</translation>
+    </message>
+    <message>
+        <source>Pantograph</source>
+        <translation>Pantograf</translation>
+    </message>
+    <message>
+        <source>Planar five-bar manipulator tracking a circle, thesis 5.3.2 and chapter 6.</source>
+        <translation>Bir çemberi izleyen düzlemsel beş çubuklu manipülatör, tez 5.3.2 ve 6. bölüm.</translation>
+    </message>
+    <message>
+        <source>Linear Gaussian</source>
+        <translation>Doğrusal Gauss</translation>
+    </message>
+    <message>
+        <source>a ~ N(K s, sigma^2 I), theta = K row by row (eq. 5.11).</source>
+        <translation>a ~ N(K s, sigma^2 I), theta = satır satır K (denk. 5.11).</translation>
+    </message>
+    <message>
+        <source>Fuzzy PD</source>
+        <translation>Bulanık PD</translation>
+    </message>
+    <message>
+        <source>PD-type fuzzy controller, theta = the scaling gains (k_e, k_d), thesis 5.1.</source>
+        <translation>PD tipi bulanık denetleyici, theta = ölçekleme kazançları (k_e, k_d), tez 5.1.</translation>
+    </message>
+    <message>
+        <source>Task-space PD</source>
+        <translation>Görev uzayı PD</translation>
+    </message>
+    <message>
+        <source>Computed-torque PD on the end-effector error, theta = (kp_x, kp_y, kd_x, kd_y), thesis 5.3.</source>
+        <translation>Uç işlevci hatası üzerinde hesaplanmış tork PD, theta = (kp_x, kp_y, kd_x, kd_y), tez 5.3.</translation>
+    </message>
+    <message>
+        <source>Interval</source>
+        <translation>Aralık</translation>
+    </message>
+    <message>
+        <source>0 inside the region, a penalty outside, eq. (5.12).</source>
+        <translation>Bölge içinde 0, dışında ceza, denk. (5.12).</translation>
+    </message>
+    <message>
+        <source>Absolute value</source>
+        <translation>Mutlak değer</translation>
+    </message>
+    <message>
+        <source>Weighted absolute states and actions, eq. (5.9).</source>
+        <translation>Durumların ve eylemlerin ağırlıklı mutlak değerleri, denk. (5.9).</translation>
+    </message>
+    <message>
+        <source>Quadratic</source>
+        <translation>Karesel</translation>
+    </message>
+    <message>
+        <source>-(s^T Q s + a^T C a), eq. (5.13).</source>
+        <translation>-(s^T Q s + a^T C a), denk. (5.13).</translation>
+    </message>
+    <message>
+        <source>Bounded quadratic</source>
+        <translation>Sınırlı karesel</translation>
+    </message>
+    <message>
+        <source>Quadratic inside a box, the failure reward and the end of the episode outside, eqs. (5.18), (5.19).</source>
+        <translation>Bir kutunun içinde karesel; dışında başarısızlık ödülü ve epizodun sonu, denk. (5.18), (5.19).</translation>
+    </message>
+    <message>
+        <source>Pseudo-marginal Metropolis-Hastings with a particle filter&apos;s estimate of J (Algorithms 6, 7).</source>
+        <translation>J değerinin parçacık filtresiyle kestirildiği sözde marjinal Metropolis-Hastings (Algoritma 6, 7).</translation>
+    </message>
+    <message>
+        <source>Episodic likelihood-ratio gradient (Algorithm 1).</source>
+        <translation>Epizodik olabilirlik oranı gradyanı (Algoritma 1).</translation>
+    </message>
+    <message>
+        <source>Per-time-step likelihood-ratio gradient (Algorithm 2).</source>
+        <translation>Zaman adımı başına olabilirlik oranı gradyanı (Algoritma 2).</translation>
+    </message>
+    <message>
+        <source>Episodic natural actor-critic (Algorithm 3).</source>
+        <translation>Epizodik doğal aktör-kritik (Algoritma 3).</translation>
+    </message>
+    <message>
+        <source>Adaptive PD</source>
+        <translation>Uyarlamalı PD</translation>
+    </message>
+    <message>
+        <source>Online gradient adaptation of PD gains by the MIT rule (Algorithm 9).</source>
+        <translation>PD kazançlarının MIT kuralıyla çevrim içi gradyan tabanlı uyarlanması (Algoritma 9).</translation>
+    </message>
+</context>
+<context>
+    <name>PlotExport</name>
+    <message>
+        <source>Exported by the Bayesian policy search workbench</source>
+        <translation>Bayesçi politika arama çalışma ortamı tarafından dışa aktarıldı</translation>
+    </message>
+    <message>
+        <source>There is no plot to export.</source>
+        <translation>Dışa aktarılacak grafik yok.</translation>
+    </message>
+    <message>
+        <source>Cannot export to &quot;%1&quot;: the file name must end in .png, .svg or .pdf.</source>
+        <translation>&quot;%1&quot; dosyasına dışa aktarılamıyor: dosya adı .png, .svg ya da .pdf ile bitmelidir.</translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation>&quot;%1&quot; yazılamıyor: %2</translation>
+    </message>
+    <message>
+        <source>Rendering the plot to &quot;%1&quot; failed.</source>
+        <translation>Grafiğin &quot;%1&quot; dosyasına çizilmesi başarısız oldu.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 dk %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 sa %2 dk</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>%1 klasörü oluşturulamıyor</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>%1 yazılamıyor</translation>
+    </message>
+</context>
+<context>
+    <name>WorkbenchOptions</name>
+    <message>
+        <source>Bayesian policy search workbench: learn controller gains by MCMC.</source>
+        <translation>Bayesçi politika arama çalışma ortamı: denetleyici kazançlarını MCMC ile öğrenin.</translation>
+    </message>
+    <message>
+        <source>Open the preset &lt;name&gt;.</source>
+        <translation>&lt;name&gt; hazır ayarını aç.</translation>
+    </message>
+    <message>
+        <source>Run &lt;k&gt; iterations instead of the preset&apos;s.</source>
+        <translation>Hazır ayardaki iterasyon sayısı yerine &lt;k&gt; iterasyon çalıştır.</translation>
+    </message>
+    <message>
+        <source>When the run ends, write all plots and CSV files to &lt;dir&gt;.</source>
+        <translation>Koşu bitince tüm grafikleri ve CSV dosyalarını &lt;dir&gt; klasörüne yaz.</translation>
+    </message>
+    <message>
+        <source>Start the run at once.</source>
+        <translation>Koşuyu hemen başlat.</translation>
+    </message>
+    <message>
+        <source>Exit when the run (and export) is done.</source>
+        <translation>Koşu (ve dışa aktarma) bitince çık.</translation>
+    </message>
+    <message>
+        <source>Measure event-loop latency, plot refresh rate and run speed, print them and exit.</source>
+        <translation>Olay döngüsü gecikmesini, grafik yenileme hızını ve koşu hızını ölç, yazdır ve çık.</translation>
+    </message>
+    <message>
+        <source>User-interface language (en, tr).</source>
+        <translation>Kullanıcı arayüzü dili (en, tr).</translation>
+    </message>
+    <message>
+        <source>An experiment file to open.</source>
+        <translation>Açılacak bir deney dosyası.</translation>
+    </message>
+    <message>
+        <source>--preset: unknown preset &apos;%1&apos; (bps presets lists them)</source>
+        <translation>--preset: bilinmeyen hazır ayar &apos;%1&apos; (liste için: bps presets)</translation>
+    </message>
+    <message>
+        <source>expected at most one file, got %1</source>
+        <translation>en fazla bir dosya bekleniyordu, %1 verildi</translation>
+    </message>
+    <message>
+        <source>give either --preset or a file, not both</source>
+        <translation>ya --preset ya da bir dosya verin, ikisini birden değil</translation>
+    </message>
+    <message>
+        <source>--iterations: expected an integer &gt;= 1, got &apos;%1&apos;</source>
+        <translation>--iterations: 1 veya daha büyük bir tamsayı bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
+    <message>
+        <source>--language: expected en or tr, got &apos;%1&apos;</source>
+        <translation>--language: en ya da tr bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AcceptancePlot</name>
+    <message numerus="yes">
+        <source>last %n proposals</source>
+        <translation>
+            <numerusform>son %n öneri</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cumulative</source>
+        <translation>birikimli</translation>
+    </message>
+    <message>
+        <source>Acceptance rate</source>
+        <translation>Kabul oranı</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>acceptance rate</source>
+        <translation>kabul oranı</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AnimationView</name>
+    <message>
+        <source>%1x</source>
+        <translation>%1x</translation>
+    </message>
+    <message>
+        <source>Playback speed relative to real time</source>
+        <translation>Gerçek zamana göre oynatma hızı</translation>
+    </message>
+    <message>
+        <source>Drag to move through the test run</source>
+        <translation>Test koşusunda ilerlemek için sürükleyin</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Hız:</translation>
+    </message>
+    <message>
+        <source>%1 / %2 s</source>
+        <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Duraklat</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Oynat</translation>
+    </message>
+    <message>
+        <source>Pause the animation</source>
+        <translation>Animasyonu duraklat</translation>
+    </message>
+    <message>
+        <source>Play the test run, looping at the end</source>
+        <translation>Test koşusunu oynat; sona gelince başa döner</translation>
+    </message>
+    <message>
+        <source>No drawing for this plant.</source>
+        <translation>Bu sistem için çizim yok.</translation>
+    </message>
+    <message>
+        <source>This run failed at step %1 (t = %2 s).</source>
+        <translation>Bu koşu %1. adımda başarısız oldu (t = %2 s).</translation>
+    </message>
+    <message>
+        <source>No drawing for this plant</source>
+        <translation>Bu sistem için çizim yok</translation>
+    </message>
+    <message>
+        <source>No test run to show yet</source>
+        <translation>Henüz gösterilecek test koşusu yok</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::BoxEditor</name>
+    <message>
+        <source>lower</source>
+        <translation>alt</translation>
+    </message>
+    <message>
+        <source>upper</source>
+        <translation>üst</translation>
+    </message>
+    <message>
+        <source>%1: give both bounds as numbers or leave both empty, got &apos;%2&apos;</source>
+        <translation>%1: iki sınırı da sayı olarak girin ya da ikisini de boş bırakın; girilen: &apos;%2&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::CartPoleDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite.</source>
+        <translation>Koşu burada ıraksadı: durum sonlu değil.</translation>
+    </message>
+    <message>
+        <source>limit %1 m</source>
+        <translation>sınır %1 m</translation>
+    </message>
+    <message>
+        <source>φ = %1°    p = %2 m    a = %3 N</source>
+        <translation>φ = %1°    p = %2 m    a = %3 N</translation>
+    </message>
+    <message>
+        <source>Cart-pole: pole %1 m drawn to scale, angle φ from upright; red posts: track limits; green arrow: force on the cart (longest = %2 N).</source>
+        <translation>Araba-sarkaç: sarkaç (%1 m) ölçekli çizilmiştir, φ açısı dik konumdan ölçülür; kırmızı direkler: ray sınırları; yeşil ok: arabaya uygulanan kuvvet (en uzun = %2 N).</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::ExperimentForm</name>
+    <message>
+        <source>Experiment</source>
+        <translation>Deney</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::FiveBarDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite or the linkage cannot close.</source>
+        <translation>Koşu burada ıraksadı: durum sonlu değil ya da mekanizma kapanamıyor.</translation>
+    </message>
+    <message>
+        <source>tracking error %1 mm</source>
+        <translation>izleme hatası %1 mm</translation>
+    </message>
+    <message>
+        <source>motors q1 (left), q2 (right)</source>
+        <translation>motorlar q1 (sol), q2 (sağ)</translation>
+    </message>
+    <message>
+        <source>zoom on the circle</source>
+        <translation>çembere yakınlaştırma</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Pantograph (five-bar): blue proximal links turned by the motors, orange distal links; dashed blue: the reference (%1 mm circle); purple: the path traced so far; dashed red: the workspace box. The inset magnifies the circle.</source>
+        <translation>Pantograf (beş çubuk): mavi, motorların döndürdüğü proksimal uzuvlar; turuncu, distal uzuvlar; kesikli mavi: referans (%1 mm çember); mor: şimdiye kadar çizilen yol; kesikli kırmızı: çalışma alanı kutusu. İç pencere çemberi büyütür.</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::HistogramPlot</name>
+    <message>
+        <source>samples after burn-in</source>
+        <translation>ısınma sonrası örnekler</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>ortalama</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>değer</translation>
+    </message>
+    <message>
+        <source>count</source>
+        <translation>sayı</translation>
+    </message>
+    <message>
+        <source>Number of equal-width bins between the smallest and largest sample</source>
+        <translation>En küçük ve en büyük örnek arasındaki eşit genişlikli kutu sayısı</translation>
+    </message>
+    <message>
+        <source>Bins:</source>
+        <translation>Kutu sayısı:</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::MatrixEditor</name>
+    <message>
+        <source>%1: not a number: &apos;%2&apos;</source>
+        <translation>%1: sayı değil: &apos;%2&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::NumberEditor</name>
+    <message>
+        <source>not a number: &apos;%1&apos;</source>
+        <translation>sayı değil: &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PathPlot</name>
+    <message>
+        <source>reference</source>
+        <translation>referans</translation>
+    </message>
+    <message>
+        <source>actual</source>
+        <translation>gerçekleşen</translation>
+    </message>
+    <message>
+        <source>End-effector path</source>
+        <translation>Uç işlevci yörüngesi</translation>
+    </message>
+    <message>
+        <source>x [mm]</source>
+        <translation>x [mm]</translation>
+    </message>
+    <message>
+        <source>y [mm]</source>
+        <translation>y [mm]</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PlantDrawing</name>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::PresetPicker</name>
+    <message>
+        <source>%1 (default)</source>
+        <translation>%1 (varsayılan)</translation>
+    </message>
+    <message>
+        <source>Load one of the experiments that ship with the program</source>
+        <translation>Programla birlikte gelen deneylerden birini yükle</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::ReturnCurvePlot</name>
+    <message>
+        <source>run</source>
+        <translation>koşu</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>log J_hat</source>
+        <translation>log J_hat</translation>
+    </message>
+    <message>
+        <source>%1 (mean ± 1 sd)</source>
+        <translation>%1 (ortalama ± 1 ss)</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TextEditor</name>
+    <message>
+        <source>expected a whole number from 0 to %1, got &apos;%2&apos;</source>
+        <translation>0 ile %1 arasında bir tamsayı bekleniyordu, &apos;%2&apos; verildi</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TimeResponsePlot</name>
+    <message>
+        <source>Tick the signals to show</source>
+        <translation>Gösterilecek sinyalleri işaretleyin</translation>
+    </message>
+    <message>
+        <source>Test run</source>
+        <translation>Test koşusu</translation>
+    </message>
+    <message>
+        <source>time [s]</source>
+        <translation>zaman [s]</translation>
+    </message>
+    <message>
+        <source>value (SI units)</source>
+        <translation>değer (SI birimleri)</translation>
+    </message>
+    <message>
+        <source>reward</source>
+        <translation>ödül</translation>
+    </message>
+    <message>
+        <source>Test run at iteration %1, θ = (%2)</source>
+        <translation>%1. iterasyondaki test koşusu, θ = (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TracePlot</name>
+    <message>
+        <source>burn-in</source>
+        <translation>ısınma</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>örnekler</translation>
+    </message>
+    <message>
+        <source>running mean</source>
+        <translation>birikimli ortalama</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>değer</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::CompareWindow</name>
+    <message>
+        <source>Compare algorithms</source>
+        <translation>Algoritmaları karşılaştır</translation>
+    </message>
+    <message>
+        <source>The presets sharing a comparison group: one plant and reward, several algorithms with equal rollout budgets.</source>
+        <translation>Aynı karşılaştırma grubunu paylaşan hazır ayarlar: tek bir sistem ve ödül, eşit benzetim (rollout) bütçeli birkaç algoritma.</translation>
+    </message>
+    <message>
+        <source>Independent runs per algorithm (seeds seed, seed + 1, ...); the thesis averages over 5.</source>
+        <translation>Algoritma başına bağımsız koşu sayısı (tohumlar: seed, seed + 1, ...); tez 5 koşunun ortalamasını alır.</translation>
+    </message>
+    <message>
+        <source>as in the preset</source>
+        <translation>hazır ayardaki gibi</translation>
+    </message>
+    <message>
+        <source>Iterations per run; fewer make a quick classroom comparison.</source>
+        <translation>Koşu başına iterasyon sayısı; daha az iterasyon, derste hızlı bir karşılaştırma sağlar.</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Başlat</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Durdur</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Dışa aktar…</translation>
+    </message>
+    <message>
+        <source>Group:</source>
+        <translation>Grup:</translation>
+    </message>
+    <message>
+        <source>Runs:</source>
+        <translation>Koşu sayısı:</translation>
+    </message>
+    <message>
+        <source>Iterations:</source>
+        <translation>İterasyon sayısı:</translation>
+    </message>
+    <message>
+        <source>Return per iteration (mean ± one standard deviation over runs)</source>
+        <translation>İterasyon başına getiri (koşular üzerinden ortalama ± bir standart sapma)</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>return R</source>
+        <translation>getiri R</translation>
+    </message>
+    <message>
+        <source>Export the comparison to a folder</source>
+        <translation>Karşılaştırmayı bir klasöre dışa aktar</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Dışa aktarma başarısız oldu</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>%1 klasörüne dışa aktarıldı</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Hata: %1</translation>
+    </message>
+    <message>
+        <source>Running %1 algorithms × %2 runs…</source>
+        <translation>%1 algoritma × %2 koşu çalıştırılıyor…</translation>
+    </message>
+    <message>
+        <source>Stopped after %1 runs.</source>
+        <translation>%1 koşudan sonra durduruldu.</translation>
+    </message>
+    <message>
+        <source>Done: %1 runs.</source>
+        <translation>Tamamlandı: %1 koşu.</translation>
+    </message>
+    <message>
+        <source>algorithm</source>
+        <translation>algoritma</translation>
+    </message>
+    <message>
+        <source>preset</source>
+        <translation>hazır ayar</translation>
+    </message>
+    <message>
+        <source>IAE %1 (Σ|x|)</source>
+        <translation>IAE %1 (Σ|x|)</translation>
+    </message>
+    <message>
+        <source>balanced</source>
+        <translation>dengelenen</translation>
+    </message>
+    <message>
+        <source>thesis</source>
+        <translation>tez</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>%1 klasörü oluşturulamıyor</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::CompareWorker</name>
+    <message>
+        <source>A comparison is already running.</source>
+        <translation>Zaten çalışan bir karşılaştırma var.</translation>
+    </message>
+    <message>
+        <source>Choose at least one experiment and one run.</source>
+        <translation>En az bir deney ve bir koşu seçin.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::MainWindow</name>
+    <message>
+        <source>Bayesian Policy Search Workbench</source>
+        <translation>Bayesçi Politika Arama Çalışma Ortamı</translation>
+    </message>
+    <message>
+        <source>Run failed: %1</source>
+        <translation>Koşu başarısız oldu: %1</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Yeni</translation>
+    </message>
+    <message>
+        <source>A new experiment from the default preset</source>
+        <translation>Varsayılan hazır ayardan yeni bir deney</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Aç…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>Kay&amp;det</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>&amp;Farklı Kaydet…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Everything…</source>
+        <translation>&amp;Tümünü Dışa Aktar…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Write every plot (PNG, SVG, PDF) and the CSV files of the run into a folder</source>
+        <translation>Koşunun tüm grafiklerini (PNG, SVG, PDF) ve CSV dosyalarını bir klasöre yaz</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>Çı&amp;kış</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Başlat</translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation>F5</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>D&amp;uraklat</translation>
+    </message>
+    <message>
+        <source>F6</source>
+        <translation>F6</translation>
+    </message>
+    <message>
+        <source>S&amp;tep</source>
+        <translation>&amp;Adım</translation>
+    </message>
+    <message>
+        <source>F10</source>
+        <translation>F10</translation>
+    </message>
+    <message>
+        <source>One iteration, then pause (for teaching)</source>
+        <translation>Bir iterasyon yap, sonra duraklat (ders anlatımı için)</translation>
+    </message>
+    <message>
+        <source>St&amp;op</source>
+        <translation>&amp;Durdur</translation>
+    </message>
+    <message>
+        <source>Shift+F5</source>
+        <translation>Shift+F5</translation>
+    </message>
+    <message>
+        <source>&amp;Compare Algorithms…</source>
+        <translation>Algoritmaları &amp;Karşılaştır…</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Koşu</translation>
+    </message>
+    <message>
+        <source>Speed: </source>
+        <translation>Hız: </translation>
+    </message>
+    <message>
+        <source>Full speed</source>
+        <translation>Tam hız</translation>
+    </message>
+    <message>
+        <source>%1 iterations/s</source>
+        <translation>%1 iterasyon/s</translation>
+    </message>
+    <message>
+        <source>Slow the run down for a demonstration</source>
+        <translation>Gösterim için koşuyu yavaşlat</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Dosya</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Son Açılanlar</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Koşu</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Görünüm</translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation>&amp;Ayarlar</translation>
+    </message>
+    <message>
+        <source>&amp;Language (applies on restart)</source>
+        <translation>&amp;Dil (yeniden başlatınca geçerli olur)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Yardım</translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation>&amp;Hakkında</translation>
+    </message>
+    <message>
+        <source>About the workbench</source>
+        <translation>Çalışma ortamı hakkında</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Bayesian Policy Search Workbench&lt;/b&gt; %1&lt;p&gt;Learns the gains of a controller by sampling them from a posterior with pseudo-marginal Metropolis–Hastings (a particle filter estimates J(θ) = E[exp(κR)]), beside REINFORCE, GPOMDP and eNAC.</source>
+        <translation>&lt;b&gt;Bayesçi Politika Arama Çalışma Ortamı&lt;/b&gt; %1&lt;p&gt;Bir denetleyicinin kazançlarını, sözde marjinal Metropolis–Hastings yöntemiyle sonsal dağılımdan örnekleyerek öğrenir (J(θ) = E[exp(κR)] bir parçacık filtresiyle kestirilir); karşılaştırma için REINFORCE, GPOMDP ve eNAC da sunulur.</translation>
+    </message>
+    <message>
+        <source>Load one of the thesis&apos; experiments or the default</source>
+        <translation>Tezdeki deneylerden birini ya da varsayılanı yükle</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>Hazır ayar:</translation>
+    </message>
+    <message>
+        <source>Experiment</source>
+        <translation>Deney</translation>
+    </message>
+    <message>
+        <source>preset %1</source>
+        <translation>hazır ayar %1</translation>
+    </message>
+    <message>
+        <source>Could not open %1:
+%2</source>
+        <translation>%1 açılamadı:
+%2</translation>
+    </message>
+    <message>
+        <source>Open experiment</source>
+        <translation>Deney aç</translation>
+    </message>
+    <message>
+        <source>Save experiment</source>
+        <translation>Deneyi kaydet</translation>
+    </message>
+    <message>
+        <source>Could not save %1:
+%2</source>
+        <translation>%1 kaydedilemedi:
+%2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 kaydedildi</translation>
+    </message>
+    <message>
+        <source>%1 — Bayesian Policy Search Workbench</source>
+        <translation>%1 — Bayesçi Politika Arama Çalışma Ortamı</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>Başlatılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Hazır</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Çalışıyor</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Duraklatıldı</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Tamamlandı</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Durduruldu</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>Başarısız</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>&amp;Sürdür</translation>
+    </message>
+    <message>
+        <source>%1 / %2 iterations · %3 it/s · %4 left</source>
+        <translation>%1 / %2 iterasyon · %3 iter/s · %4 kaldı</translation>
+    </message>
+    <message>
+        <source>Start learning</source>
+        <translation>Öğrenmeyi başlat</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(yok)</translation>
+    </message>
+    <message>
+        <source>Experiment files (*.json);;All files (*)</source>
+        <translation>Deney dosyaları (*.json);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>Experiment files (*.json)</source>
+        <translation>Deney dosyaları (*.json)</translation>
+    </message>
+    <message>
+        <source>Export everything to a folder</source>
+        <translation>Her şeyi bir klasöre dışa aktar</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Dışa aktar</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Dışa aktarma başarısız oldu: %1</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>%1 klasörüne dışa aktarıldı</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Dil</translation>
+    </message>
+    <message>
+        <source>The language will change when the workbench is restarted.</source>
+        <translation>Dil, çalışma ortamı yeniden başlatıldığında değişecek.</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ResultsView</name>
+    <message>
+        <source>Samples discarded as burn-in, as a share of the iterations so far. 75 % keeps the last quarter, the thesis&apos; point estimate.</source>
+        <translation>Isınma (burn-in) olarak atılan örneklerin, şimdiye kadarki iterasyonlara oranı. Yüzde 75, tezdeki nokta kestirimi olan son çeyreği tutar.</translation>
+    </message>
+    <message>
+        <source>Histogram bins per parameter.</source>
+        <translation>Parametre başına histogram kutu sayısı.</translation>
+    </message>
+    <message>
+        <source>Burn-in:</source>
+        <translation>Isınma:</translation>
+    </message>
+    <message>
+        <source>Bins:</source>
+        <translation>Kutu sayısı:</translation>
+    </message>
+    <message>
+        <source>Traces</source>
+        <translation>İzler</translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation>Histogramlar</translation>
+    </message>
+    <message>
+        <source>Return</source>
+        <translation>Getiri</translation>
+    </message>
+    <message>
+        <source>Acceptance</source>
+        <translation>Kabul</translation>
+    </message>
+    <message>
+        <source>Time response</source>
+        <translation>Zaman yanıtı</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Yörünge</translation>
+    </message>
+    <message>
+        <source>Animation</source>
+        <translation>Animasyon</translation>
+    </message>
+    <message>
+        <source>log Ĵ of the chain&apos;s state</source>
+        <translation>Zincirin mevcut durumunun log Ĵ değeri</translation>
+    </message>
+    <message>
+        <source>Average return of the batch</source>
+        <translation>Yığının ortalama getirisi</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>log Ĵ</source>
+        <translation>log Ĵ</translation>
+    </message>
+    <message>
+        <source>average return R</source>
+        <translation>ortalama getiri R</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::RunController</name>
+    <message>
+        <source>no experiment to run</source>
+        <translation>çalıştırılacak deney yok</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ScriptedRun</name>
+    <message>
+        <source>the run was stopped</source>
+        <translation>koşu durduruldu</translation>
+    </message>
+    <message>
+        <source>export to %1 failed: %2</source>
+        <translation>%1 klasörüne dışa aktarma başarısız oldu: %2</translation>
+    </message>
+    <message>
+        <source>exported to %1</source>
+        <translation>%1 klasörüne dışa aktarıldı</translation>
+    </message>
+</context>
 </TS>

@@ -1,0 +1,306 @@
+#include "compare_window.h"
+
+#include <cmath>
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "experiment/presets.h"
+#include "export/csv_table.h"
+#include "export/plot_export.h"
+#include "plots/return_curve_plot.h"
+
+namespace bps::workbench {
+namespace {
+
+struct MeanSd {
+  double mean = NAN;
+  double sd = NAN;
+  int count = 0;
+};
+
+// Mean and sample sd of the finite values (a diverged run is left out and counted apart).
+MeanSd FiniteMoments(const std::vector<double>& values) {
+  MeanSd moments;
+  double sum = 0.0;
+  for (double value : values) {
+    if (!std::isfinite(value)) continue;
+    sum += value;
+    ++moments.count;
+  }
+  if (moments.count == 0) return moments;
+  moments.mean = sum / moments.count;
+  if (moments.count > 1) {
+    double squares = 0.0;
+    for (double value : values) {
+      if (std::isfinite(value)) squares += (value - moments.mean) * (value - moments.mean);
+    }
+    moments.sd = std::sqrt(squares / (moments.count - 1));
+  }
+  return moments;
+}
+
+QString FormatMeanSd(const MeanSd& moments) {
+  if (moments.count == 0) return QStringLiteral("—");
+  if (moments.count == 1) return QString::number(moments.mean, 'g', 5);
+  return QStringLiteral("%1 ± %2").arg(moments.mean, 0, 'g', 5).arg(moments.sd, 0, 'g', 3);
+}
+
+}  // namespace
+
+CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
+  setWindowTitle(tr("Compare algorithms"));
+  group_ = new QComboBox(this);
+  for (const std::string& group : bps::PresetGroups()) {
+    group_->addItem(QString::fromStdString(group));
+  }
+  group_->setToolTip(tr("The presets sharing a comparison group: one plant and reward, "
+                        "several algorithms with equal rollout budgets."));
+  runs_ = new QSpinBox(this);
+  runs_->setRange(1, 100);
+  runs_->setValue(5);
+  runs_->setToolTip(tr("Independent runs per algorithm (seeds seed, seed + 1, ...); the thesis "
+                       "averages over 5."));
+  iterations_ = new QSpinBox(this);
+  iterations_->setRange(0, 1000000);
+  iterations_->setSpecialValueText(tr("as in the preset"));
+  iterations_->setToolTip(tr("Iterations per run; fewer make a quick classroom comparison."));
+  start_ = new QPushButton(tr("Start"), this);
+  stop_ = new QPushButton(tr("Stop"), this);
+  export_ = new QPushButton(tr("Export…"), this);
+  progress_ = new QProgressBar(this);
+  status_ = new QLabel(this);
+
+  auto* controls = new QFormLayout;
+  controls->addRow(tr("Group:"), group_);
+  controls->addRow(tr("Runs:"), runs_);
+  controls->addRow(tr("Iterations:"), iterations_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(stop_);
+  buttons->addWidget(export_);
+  buttons->addWidget(progress_, 1);
+
+  curves_ = new bps::widgets::ReturnCurvePlot(this);
+  curves_->SetTitle(tr("Return per iteration (mean ± one standard deviation over runs)"));
+  curves_->SetAxisTitles(tr("iteration"), tr("return R"));
+  table_ = new QTableWidget(this);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->addWidget(curves_);
+  splitter->addWidget(table_);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(controls);
+  layout->addLayout(buttons);
+  layout->addWidget(splitter, 1);
+  layout->addWidget(status_);
+
+  connect(start_, &QPushButton::clicked, this, &CompareWindow::StartComparison);
+  connect(stop_, &QPushButton::clicked, this, &CompareWindow::StopComparison);
+  connect(export_, &QPushButton::clicked, this, [this] {
+    const QString directory =
+        QFileDialog::getExistingDirectory(this, tr("Export the comparison to a folder"));
+    if (directory.isEmpty()) return;
+    QString error;
+    if (!ExportTo(directory, &error)) {
+      QMessageBox::warning(this, tr("Export failed"), error);
+    } else {
+      status_->setText(tr("Exported to %1").arg(directory));
+    }
+  });
+  connect(&worker_, &CompareWorker::progress, this, [this](long long done, long long total) {
+    // Scaled to the progress bar's int range.
+    progress_->setRange(0, 1000);
+    progress_->setValue(total > 0 ? static_cast<int>(1000 * done / total) : 0);
+  });
+  connect(&worker_, &CompareWorker::runFinished, this, &CompareWindow::OnRunFinished);
+  connect(&worker_, &CompareWorker::finished, this, &CompareWindow::OnFinished);
+  connect(&worker_, &CompareWorker::failed, this, [this](const QString& message) {
+    status_->setText(tr("Error: %1").arg(message));
+    UpdateButtons();
+  });
+  resize(1000, 750);
+  UpdateButtons();
+}
+
+bool CompareWindow::SelectGroup(const QString& group) {
+  const int index = group_->findText(group);
+  if (index < 0) return false;
+  group_->setCurrentIndex(index);
+  return true;
+}
+
+void CompareWindow::SetRuns(int runs) { runs_->setValue(runs); }
+void CompareWindow::SetIterations(int iterations) { iterations_->setValue(iterations); }
+bool CompareWindow::running() const { return worker_.running(); }
+
+void CompareWindow::StartComparison() {
+  if (worker_.running()) return;
+  experiments_.clear();
+  results_.clear();
+  for (const std::string& name : bps::PresetsInGroup(group_->currentText().toStdString())) {
+    experiments_.push_back(bps::ParseExperiment(*bps::PresetJson(name)));
+  }
+  RefreshCurves();
+  RefreshTable();
+  if (worker_.Start(experiments_, runs_->value(), iterations_->value())) {
+    status_->setText(tr("Running %1 algorithms × %2 runs…").arg(experiments_.size()).arg(runs_->value()));
+  }
+  UpdateButtons();
+}
+
+void CompareWindow::StopComparison() { worker_.Stop(); }
+
+void CompareWindow::OnRunFinished(const CompareRunResult& result) {
+  results_.push_back(result);
+  RefreshCurves();
+  RefreshTable();
+}
+
+void CompareWindow::OnFinished(bool stopped) {
+  status_->setText(stopped ? tr("Stopped after %1 runs.").arg(results_.size())
+                           : tr("Done: %1 runs.").arg(results_.size()));
+  UpdateButtons();
+  emit comparisonFinished(stopped);
+}
+
+void CompareWindow::RefreshCurves() {
+  std::vector<bps::widgets::CurveRuns> curves(experiments_.size());
+  for (std::size_t i = 0; i < experiments_.size(); ++i) {
+    curves[i].name = QString::fromStdString(experiments_[i].algorithm.type);
+    curves[i].first_iteration = experiments_[i].algorithm.type == "pmmh" ? 0 : 1;
+  }
+  for (const CompareRunResult& result : results_) {
+    if (!result.curve.empty()) curves.at(result.experiment_index).runs.push_back(result.curve);
+  }
+  std::vector<bps::widgets::CurveRuns> shown;
+  for (auto& curve : curves) {
+    if (!curve.runs.empty()) shown.push_back(std::move(curve));
+  }
+  curves_->SetComparison(shown);
+}
+
+void CompareWindow::RefreshTable() {
+  // Columns: algorithm, preset, one per reported figure (the last is the total), balanced,
+  // the thesis' figure.
+  QStringList figure_names;
+  for (const CompareRunResult& result : results_) {
+    if (!result.score.figures.empty()) {
+      for (const bps::SignalIae& figure : result.score.figures) {
+        figure_names.append(QString::fromStdString(figure.name));
+      }
+      break;
+    }
+  }
+  // The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps without dt);
+  // the pantograph's as IAE = sum |e| dt in mm s (table 5.5).
+  const bool pantograph = !experiments_.empty() && experiments_.front().plant.type == "pantograph";
+  QStringList headers{tr("algorithm"), tr("preset")};
+  for (const QString& name : figure_names) {
+    headers.append(pantograph ? tr("IAE %1 (mm·s)").arg(name) : tr("IAE %1 (Σ|x|)").arg(name));
+  }
+  headers.append({tr("balanced"), tr("thesis")});
+  table_->clear();
+  table_->setColumnCount(headers.size());
+  table_->setHorizontalHeaderLabels(headers);
+  table_->setRowCount(static_cast<int>(experiments_.size()));
+  for (int row = 0; row < static_cast<int>(experiments_.size()); ++row) {
+    const bps::Experiment& experiment = experiments_[row];
+    std::vector<std::vector<double>> per_figure(figure_names.size());
+    int balanced = 0;
+    int runs = 0;
+    for (const CompareRunResult& result : results_) {
+      if (result.experiment_index != row) continue;
+      ++runs;
+      if (result.score.balanced) ++balanced;
+      for (int k = 0; k < figure_names.size() &&
+                      k < static_cast<int>(result.score.figures.size());
+           ++k) {
+        const bps::SignalIae& figure = result.score.figures[k];
+        per_figure[k].push_back(pantograph ? 1000.0 * figure.iae : figure.step_sum);
+      }
+    }
+    int column = 0;
+    table_->setItem(row, column++,
+                    new QTableWidgetItem(QString::fromStdString(experiment.algorithm.type)));
+    table_->setItem(row, column++, new QTableWidgetItem(QString::fromStdString(experiment.name)));
+    for (const std::vector<double>& values : per_figure) {
+      table_->setItem(row, column++, new QTableWidgetItem(FormatMeanSd(FiniteMoments(values))));
+    }
+    table_->setItem(row, column++,
+                    new QTableWidgetItem(tr("%1 of %2").arg(balanced).arg(runs)));
+    table_->setItem(row, column++, new QTableWidgetItem(QString::fromStdString(
+                                       bps::ThesisReferenceFigure(experiment))));
+  }
+}
+
+bool CompareWindow::ExportTo(const QString& directory, QString* error) const {
+  if (!QDir().mkpath(directory)) {
+    *error = tr("cannot create the folder %1").arg(directory);
+    return false;
+  }
+  const QDir dir(directory);
+  for (const QString& format : bps::widgets::ExportFormats()) {
+    if (!bps::widgets::ExportChart(curves_, dir.filePath(QStringLiteral("compare_curves.") + format),
+                                   error)) {
+      return false;
+    }
+  }
+  // The table as shown, and every run's curve (one column per experiment and run).
+  QStringList header;
+  for (int column = 0; column < table_->columnCount(); ++column) {
+    header.append(table_->horizontalHeaderItem(column)->text());
+  }
+  std::vector<QStringList> rows;
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    QStringList fields;
+    for (int column = 0; column < table_->columnCount(); ++column) {
+      const QTableWidgetItem* item = table_->item(row, column);
+      fields.append(item != nullptr ? item->text() : QString());
+    }
+    rows.push_back(fields);
+  }
+  if (!bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("compare_table.csv")), header, rows,
+                                   error)) {
+    return false;
+  }
+  std::vector<bps::widgets::NamedCurve> curves;
+  for (const CompareRunResult& result : results_) {
+    const bps::Experiment& experiment = experiments_.at(result.experiment_index);
+    curves.push_back({QStringLiteral("%1_run%2_return")
+                          .arg(QString::fromStdString(experiment.name))
+                          .arg(result.run),
+                      result.curve, experiment.algorithm.type == "pmmh" ? 0 : 1});
+  }
+  return bps::widgets::WriteCurvesCsv(dir.filePath(QStringLiteral("compare_curves.csv")),
+                                      QStringLiteral("iteration"), curves, error);
+}
+
+void CompareWindow::UpdateButtons() {
+  const bool busy = worker_.running();
+  start_->setEnabled(!busy && group_->count() > 0);
+  stop_->setEnabled(busy);
+  group_->setEnabled(!busy);
+  runs_->setEnabled(!busy);
+  iterations_->setEnabled(!busy);
+  export_->setEnabled(!results_.empty());
+}
+
+}  // namespace bps::workbench

@@ -1,0 +1,66 @@
+// bps-workbench: the Qt desktop application. See workbench_options.h for the command line.
+#include <cstdio>
+
+#include <QApplication>
+#include <QIcon>
+
+#include "language.h"
+#include "main_window.h"
+#include "scripted_run.h"
+#include "workbench_benchmark.h"
+#include "workbench_info.h"
+#include "workbench_options.h"
+
+namespace {
+
+// --language must be known before any string is translated, so it is read before the parser.
+QString RequestedLanguage(const QStringList& arguments) {
+  for (int i = 0; i + 1 < arguments.size(); ++i) {
+    if (arguments[i] == QLatin1String("--language")) return arguments[i + 1];
+  }
+  for (const QString& argument : arguments) {
+    if (argument.startsWith(QLatin1String("--language="))) return argument.mid(11);
+  }
+  return QString();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication application(argc, argv);
+  QCoreApplication::setOrganizationName(bps::workbench::kOrganisationName);
+  QCoreApplication::setApplicationName(bps::workbench::kApplicationName);
+  QCoreApplication::setApplicationVersion(QStringLiteral(BPS_VERSION));
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/bps-workbench.svg")));
+
+  const QStringList arguments = QCoreApplication::arguments();
+  bps::workbench::InstallTranslations(
+      application, bps::workbench::ResolveLanguage(RequestedLanguage(arguments)));
+
+  const bps::workbench::ParsedOptions parsed = bps::workbench::ParseWorkbenchOptions(arguments);
+  if (!parsed.options) {
+    std::fprintf(parsed.exit_code == 0 ? stdout : stderr, "%s\n", qPrintable(parsed.message));
+    return parsed.exit_code;
+  }
+  const bps::workbench::WorkbenchOptions& options = *parsed.options;
+
+  bps::workbench::MainWindow window;
+  if (!options.preset.isEmpty()) window.LoadPreset(options.preset);
+  if (!options.experiment_file.isEmpty() &&
+      !window.OpenExperimentFile(options.experiment_file, options.quit_when_done)) {
+    if (options.quit_when_done) {
+      std::fprintf(stderr, "bps-workbench: error: %s\n", qPrintable(window.last_open_error()));
+      return 1;
+    }
+  }
+  window.show();
+
+  if (options.benchmark) {
+    bps::workbench::WorkbenchBenchmark benchmark(window, options.benchmark_iterations);
+    benchmark.Begin();
+    return application.exec();
+  }
+  bps::workbench::ScriptedRun script(window, options);
+  if (options.start && !script.Begin() && options.quit_when_done) return 1;
+  return application.exec();
+}

@@ -1,0 +1,133 @@
+#pragma once
+/// The workbench's main window: the experiment form on the left (preset picker and the options
+/// of plant, policy, reward and algorithm), the live results in the middle (results_view.h), the
+/// run controls in the tool bar and the progress in the status bar. One RunController owns the
+/// run; the window only shows it. Layout, recent files and language persist in QSettings.
+
+#include <memory>
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include "experiment/experiment.h"
+#include "run_buffer.h"
+#include "run_controller.h"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+
+namespace bps::widgets {
+class ExperimentForm;
+}
+
+namespace bps::workbench {
+
+class CompareWindow;
+class ResultsView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Loads a preset into the form (the current experiment is kept if the name is unknown).
+  bool LoadPreset(const QString& name);
+  /// Opens an experiment file; on a malformed file shows the error (a dialog unless
+  /// `quiet`), keeps the current experiment and returns false.
+  bool OpenExperimentFile(const QString& path, bool quiet = false);
+  bool SaveExperimentFile(const QString& path);
+  /// Overrides the iteration count of the experiment in the form.
+  void SetIterations(int iterations);
+
+  const bps::Experiment& experiment() const { return experiment_; }
+  /// The message of the last failed OpenExperimentFile ("" if none).
+  const QString& last_open_error() const { return last_open_error_; }
+  bool experiment_valid() const { return experiment_valid_; }
+  /// Why Start is disabled ("" when it is enabled).
+  const QString& invalid_reason() const { return invalid_reason_; }
+
+  RunController& controller() { return controller_; }
+  ResultsView* results() const { return results_; }
+  bps::widgets::ExperimentForm* form() const { return form_; }
+  CompareWindow* compare_window();
+  QAction* start_action() const { return start_; }
+  QAction* pause_action() const { return pause_; }
+  QAction* step_action() const { return step_; }
+  QAction* stop_action() const { return stop_; }
+
+  /// Starts the experiment in the form (Start's action).
+  void StartRun();
+  /// Writes every plot (PNG, SVG, PDF), the samples, curves, time response and the experiment
+  /// of the current run into `directory` (created if needed).
+  bool ExportAll(const QString& directory, QString* error);
+
+  /// Plot refreshes done so far (the benchmark's refresh rate).
+  long long refresh_count() const { return refresh_count_; }
+  /// Interval of the plot refresh timer (ms).
+  static constexpr int kRefreshIntervalMs = 30;
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void CreateActions();
+  void CreateMenus();
+  void CreateDocks();
+  void SetExperiment(const bps::Experiment& experiment, const QString& source);
+  void OnValidity(bool valid, const QString& message);
+  void OnStateChanged(RunController::State state);
+  void OnProgress(int done, int total, double rate, double seconds_left);
+  void RefreshPlots();
+  void OnTestRun();
+  void UpdateActions();
+  void UpdateRecentMenu();
+  void ChooseThrottle(int index);
+  void OpenWithDialog();
+  void SaveWithDialog();
+  void ExportWithDialog();
+  void ChooseLanguage(const QString& code);
+
+  RunController controller_;
+  bps::Experiment experiment_;
+  bool experiment_valid_ = true;
+  QString invalid_reason_;
+  QString current_file_;
+  QString last_open_error_;
+  bps::Experiment run_experiment_;  // the experiment of the run shown (the form may change)
+  // The GUI's copy of the run's rows, grown from the buffer on the refresh timer.
+  RunRows rows_;
+  RunCursor cursor_;
+  std::uint64_t test_run_serial_ = 0;
+  bool rows_dirty_ = false;
+  long long refresh_count_ = 0;
+  QTimer refresh_timer_;
+
+  bps::widgets::ExperimentForm* form_ = nullptr;
+  QComboBox* preset_box_ = nullptr;
+  ResultsView* results_ = nullptr;
+  CompareWindow* compare_ = nullptr;
+  QAction* new_ = nullptr;
+  QAction* open_ = nullptr;
+  QAction* save_ = nullptr;
+  QAction* save_as_ = nullptr;
+  QAction* export_ = nullptr;
+  QAction* quit_ = nullptr;
+  QAction* start_ = nullptr;
+  QAction* pause_ = nullptr;
+  QAction* step_ = nullptr;
+  QAction* stop_ = nullptr;
+  QAction* compare_action_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QComboBox* throttle_box_ = nullptr;
+  QLabel* state_label_ = nullptr;
+  QLabel* progress_label_ = nullptr;
+  QLabel* reason_label_ = nullptr;
+  QProgressBar* progress_bar_ = nullptr;
+};
+
+}  // namespace bps::workbench

@@ -1,0 +1,187 @@
+#include "results_view.h"
+
+#include <algorithm>
+#include <memory>
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "animation/animation_view.h"
+#include "animation/plant_drawing_registry.h"
+#include "pantograph_path.h"
+#include "plots/acceptance_plot.h"
+#include "plots/parameter_histogram_panel.h"
+#include "plots/parameter_trace_panel.h"
+#include "plots/path_plot.h"
+#include "plots/return_curve_plot.h"
+#include "plots/time_response_plot.h"
+
+namespace bps::workbench {
+namespace {
+
+QStringList ToQStringList(const std::vector<std::string>& names) {
+  QStringList list;
+  for (const std::string& name : names) list.append(QString::fromStdString(name));
+  return list;
+}
+
+// A tab page holding `content` under an optional row of controls.
+QWidget* Page(QWidget* content, QLayout* controls, QWidget* parent) {
+  auto* page = new QWidget(parent);
+  auto* layout = new QVBoxLayout(page);
+  layout->setContentsMargins(4, 4, 4, 4);
+  if (controls != nullptr) layout->addLayout(controls);
+  layout->addWidget(content, 1);
+  return page;
+}
+
+}  // namespace
+
+ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
+  traces_ = new bps::widgets::ParameterTracePanel(this);
+  histograms_ = new bps::widgets::ParameterHistogramPanel(this);
+  return_curve_ = new bps::widgets::ReturnCurvePlot(this);
+  acceptance_ = new bps::widgets::AcceptancePlot(this);
+  time_response_ = new bps::widgets::TimeResponsePlot(this);
+  path_ = new bps::widgets::PathPlot(this);
+  animation_ = new bps::widgets::AnimationView(this);
+
+  burn_in_ = new QSpinBox(this);
+  burn_in_->setRange(0, 99);
+  burn_in_->setValue(75);
+  burn_in_->setSuffix(QStringLiteral(" %"));
+  burn_in_->setToolTip(tr("Samples discarded as burn-in, as a share of the iterations so far. "
+                          "75 % keeps the last quarter, the thesis' point estimate."));
+  bins_ = new QSpinBox(this);
+  bins_->setRange(5, 200);
+  bins_->setValue(30);
+  bins_->setToolTip(tr("Histogram bins per parameter."));
+
+  auto* trace_controls = new QHBoxLayout;
+  trace_controls->addWidget(new QLabel(tr("Burn-in:"), this));
+  trace_controls->addWidget(burn_in_);
+  trace_controls->addWidget(new QLabel(tr("Bins:"), this));
+  trace_controls->addWidget(bins_);
+  trace_controls->addStretch(1);
+
+  tabs_ = new QTabWidget(this);
+  tabs_->addTab(Page(traces_, trace_controls, this), tr("Traces"));
+  tabs_->addTab(histograms_, tr("Histograms"));
+  tabs_->addTab(return_curve_, tr("Return"));
+  acceptance_page_ = acceptance_;
+  tabs_->addTab(acceptance_, tr("Acceptance"));
+  tabs_->addTab(time_response_, tr("Time response"));
+  path_page_ = path_;
+  tabs_->addTab(path_, tr("Path"));
+  tabs_->addTab(animation_, tr("Animation"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(tabs_);
+
+  connect(burn_in_, &QSpinBox::valueChanged, this, [this] { ApplyBurnIn(); });
+  connect(bins_, &QSpinBox::valueChanged, this, [this](int bins) {
+    histograms_->SetBinCount(bins);
+    ApplyBurnIn();
+  });
+  histograms_->SetBinCount(bins_->value());
+}
+
+void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& info) {
+  experiment_ = experiment;
+  rows_ = 0;
+  const QStringList names = ToQStringList(info.parameter_names);
+  traces_->SetParameters(names);
+  histograms_->SetParameters(names);
+  const bool mcmc = info.objective_name == "log_J_hat";
+  first_iteration_ = mcmc ? 0 : 1;
+  return_curve_->SetTitle(mcmc ? tr("log Ĵ of the chain's state") : tr("Average return of the batch"));
+  return_curve_->SetAxisTitles(tr("iteration"), mcmc ? tr("log Ĵ") : tr("average return R"));
+  return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
+  acceptance_->SetData(nullptr, 0, 1);
+  tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
+  tabs_->setTabVisible(tabs_->indexOf(path_page_), experiment.plant.type == "pantograph");
+  animation_->SetDrawing(bps::widgets::MakePlantDrawing(experiment));
+}
+
+void ResultsView::RefreshRows(const RunRows& rows) {
+  rows_ = rows.size();
+  if (rows_ == 0) return;
+  first_iteration_ = rows.iteration.front();
+  const int dimension = static_cast<int>(rows.theta.size());
+  row_major_.resize(static_cast<std::size_t>(rows_) * dimension);
+  for (int k = 0; k < dimension; ++k) {
+    const std::vector<double>& column = rows.theta[k];
+    for (int i = 0; i < rows_; ++i) row_major_[static_cast<std::size_t>(i) * dimension + k] = column[i];
+  }
+  traces_->SetSamples(row_major_.data(), rows_, dimension, first_iteration_);
+  histograms_->SetSamples(row_major_.data(), rows_, dimension, first_iteration_);
+  return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
+  if (tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
+    // Proposals only: PMMH's row 0 is the initial state.
+    const int skip = first_iteration_ == 0 ? 1 : 0;
+    std::vector<char> accepted(rows.accepted.begin() + std::min(skip, rows_), rows.accepted.end());
+    std::unique_ptr<bool[]> flags(new bool[accepted.size() + 1]);
+    for (std::size_t i = 0; i < accepted.size(); ++i) flags[i] = accepted[i] != 0;
+    acceptance_->SetData(flags.get(), static_cast<int>(accepted.size()), first_iteration_ + skip);
+  }
+  ApplyBurnIn();
+}
+
+void ResultsView::ShowTestRun(const TestRun& test_run) {
+  const bps::Trajectory& trajectory = test_run.trajectory;
+  try {
+    const bps::ExperimentModel model(experiment_);
+    time_response_->SetTrajectory(trajectory, ToQStringList(model.plant().state_names()),
+                                  ToQStringList(model.plant().action_names()));
+    if (experiment_.plant.type == "pantograph") {
+      const PantographPath path = ComputePantographPath(model, trajectory);
+      path_->SetPaths(path.reference_xy.data(), static_cast<int>(path.reference_xy.size() / 2),
+                      path.actual_xy.data(), static_cast<int>(path.actual_xy.size() / 2));
+    }
+  } catch (const bps::ExperimentError&) {
+    return;  // the experiment was valid when the run started; nothing to show otherwise
+  }
+  time_response_->SetSource(test_run.iteration,
+                            std::vector<double>(test_run.theta.data(),
+                                                test_run.theta.data() + test_run.theta.size()));
+  animation_->SetTrajectory(trajectory);
+}
+
+void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }
+int ResultsView::burn_in_percent() const { return burn_in_->value(); }
+
+void ResultsView::ApplyBurnIn() {
+  const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
+  traces_->SetBurnIn(burn_in);
+  histograms_->SetBurnIn(burn_in);
+}
+
+void ResultsView::LayOutHiddenPages() const {
+  QSize size = tabs_->currentWidget() != nullptr ? tabs_->currentWidget()->size() : QSize();
+  if (size.width() < 400 || size.height() < 300) size = QSize(1000, 700);
+  for (int index = 0; index < tabs_->count(); ++index) {
+    QWidget* page = tabs_->widget(index);
+    if (page->isVisible()) continue;
+    page->resize(size);
+    if (page->layout() != nullptr) page->layout()->activate();
+  }
+}
+
+std::vector<NamedPlot> ResultsView::plots() const {
+  std::vector<NamedPlot> plots{{QStringLiteral("traces"), traces_},
+                               {QStringLiteral("histograms"), histograms_},
+                               {QStringLiteral("return_curve"), return_curve_}};
+  if (tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
+    plots.push_back({QStringLiteral("acceptance"), acceptance_});
+  }
+  plots.push_back({QStringLiteral("time_response"), time_response_});
+  if (tabs_->isTabVisible(tabs_->indexOf(path_page_))) {
+    plots.push_back({QStringLiteral("path"), path_});
+  }
+  return plots;
+}
+
+}  // namespace bps::workbench

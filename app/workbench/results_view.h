@@ -1,0 +1,91 @@
+#pragma once
+/// The run's live results as tabs: parameter traces (burn-in shaded, running mean), histograms
+/// after burn-in, the return curve, the acceptance rate, the time response of the latest test run,
+/// for the pantograph the end-effector path, and the plant animation. MainWindow feeds it the rows
+/// it read from the RunBuffer on its refresh timer (RefreshRows) and each new test run
+/// (ShowTestRun); every plot is reachable for export (plots()).
+
+#include <vector>
+
+#include <QString>
+#include <QWidget>
+
+#include "experiment/experiment.h"
+#include "run_buffer.h"
+
+class QLabel;
+class QSpinBox;
+class QTabWidget;
+
+namespace bps::widgets {
+class AcceptancePlot;
+class AnimationView;
+class ParameterHistogramPanel;
+class ParameterTracePanel;
+class PathPlot;
+class ReturnCurvePlot;
+class TimeResponsePlot;
+}  // namespace bps::widgets
+
+namespace bps::workbench {
+
+/// A plot and the file stem it is exported under ("traces", "return_curve", ...).
+struct NamedPlot {
+  QString stem;
+  QWidget* widget = nullptr;
+};
+
+class ResultsView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ResultsView(QWidget* parent = nullptr);
+
+  /// A new run of `experiment` begins: clears the plots and sets names, units and axes.
+  void BeginRun(const bps::Experiment& experiment, const RunInfo& info);
+  /// All rows of the run so far (the caller's accumulated copy).
+  void RefreshRows(const RunRows& rows);
+  void ShowTestRun(const TestRun& test_run);
+
+  /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
+  void SetBurnInPercent(int percent);
+  int burn_in_percent() const;
+
+  /// The plots that are meaningful for the current experiment, for export.
+  std::vector<NamedPlot> plots() const;
+  /// Gives every tab page the size of the visible one: a page that was never shown is still
+  /// 100 x 30 pixels, and would export as a stamp.
+  void LayOutHiddenPages() const;
+
+  QTabWidget* tabs() const { return tabs_; }
+  bps::widgets::ParameterTracePanel* traces() const { return traces_; }
+  bps::widgets::ParameterHistogramPanel* histograms() const { return histograms_; }
+  bps::widgets::ReturnCurvePlot* return_curve() const { return return_curve_; }
+  bps::widgets::AcceptancePlot* acceptance() const { return acceptance_; }
+  bps::widgets::TimeResponsePlot* time_response() const { return time_response_; }
+  bps::widgets::PathPlot* path() const { return path_; }
+  bps::widgets::AnimationView* animation() const { return animation_; }
+
+ private:
+  void ApplyBurnIn();
+  void ShowPath(const TestRun& test_run);
+
+  bps::Experiment experiment_;
+  std::vector<double> row_major_;  // theta rows for the panels, reused between refreshes
+  int rows_ = 0;
+  int first_iteration_ = 0;
+  QTabWidget* tabs_ = nullptr;
+  QSpinBox* burn_in_ = nullptr;
+  QSpinBox* bins_ = nullptr;
+  bps::widgets::ParameterTracePanel* traces_ = nullptr;
+  bps::widgets::ParameterHistogramPanel* histograms_ = nullptr;
+  bps::widgets::ReturnCurvePlot* return_curve_ = nullptr;
+  bps::widgets::AcceptancePlot* acceptance_ = nullptr;
+  bps::widgets::TimeResponsePlot* time_response_ = nullptr;
+  bps::widgets::PathPlot* path_ = nullptr;
+  bps::widgets::AnimationView* animation_ = nullptr;
+  QWidget* acceptance_page_ = nullptr;
+  QWidget* path_page_ = nullptr;
+};
+
+}  // namespace bps::workbench

@@ -1,0 +1,108 @@
+#include "run_export.h"
+
+#include <QDir>
+#include <QImage>
+
+#include "animation/animation_view.h"
+#include "experiment_file.h"
+#include "export/csv_table.h"
+#include "export/plot_export.h"
+#include "pantograph_path.h"
+#include "results_view.h"
+
+namespace bps::workbench {
+namespace {
+
+QStringList ToQStringList(const std::vector<std::string>& names) {
+  QStringList list;
+  for (const std::string& name : names) list.append(QString::fromStdString(name));
+  return list;
+}
+
+bool ExportSamples(const RunBuffer& buffer, const QString& path, QString* error) {
+  const RunRows rows = buffer.ReadAll();
+  const RunInfo info = buffer.info();
+  bps::widgets::SampleTable table;
+  table.parameter_names = ToQStringList(info.parameter_names);
+  table.objective_name = QString::fromStdString(info.objective_name);
+  table.iterations = rows.iteration;
+  const int dimension = static_cast<int>(rows.theta.size());
+  table.theta.resize(static_cast<std::size_t>(rows.size()) * dimension);
+  for (int i = 0; i < rows.size(); ++i) {
+    for (int k = 0; k < dimension; ++k) {
+      table.theta[static_cast<std::size_t>(i) * dimension + k] = rows.theta[k][i];
+    }
+  }
+  table.objective = rows.objective;
+  if (info.has_acceptance) table.accepted.assign(rows.accepted.begin(), rows.accepted.end());
+  if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
+  return true;
+}
+
+bool ExportTestRun(const bps::Experiment& experiment, const RunBuffer& buffer, const QDir& dir,
+                   QString* error) {
+  const std::optional<TestRun> test_run = buffer.latest_test_run();
+  if (!test_run) return true;  // nothing ran yet: no time response to write
+  const bps::ExperimentModel model(experiment);
+  if (!bps::widgets::WriteTrajectoryCsv(dir.filePath(QStringLiteral("time_response.csv")),
+                                        test_run->trajectory,
+                                        ToQStringList(model.plant().state_names()),
+                                        ToQStringList(model.plant().action_names()), error)) {
+    return false;
+  }
+  const PantographPath path = ComputePantographPath(model, test_run->trajectory);
+  if (path.actual_xy.empty()) return true;
+  std::vector<QStringList> rows;
+  const bps::Trajectory& trajectory = test_run->trajectory;
+  for (std::size_t i = 0; i < path.actual_xy.size() / 2; ++i) {
+    rows.push_back({bps::widgets::CsvNumber(static_cast<double>(i) * trajectory.dt),
+                    bps::widgets::CsvNumber(path.actual_xy[2 * i]),
+                    bps::widgets::CsvNumber(path.actual_xy[2 * i + 1]),
+                    bps::widgets::CsvNumber(path.reference_xy[2 * i]),
+                    bps::widgets::CsvNumber(path.reference_xy[2 * i + 1])});
+  }
+  return bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("path.csv")),
+                                     {QStringLiteral("t_s"), QStringLiteral("x_m"),
+                                      QStringLiteral("y_m"), QStringLiteral("x_ref_m"),
+                                      QStringLiteral("y_ref_m")},
+                                     rows, error);
+}
+
+}  // namespace
+
+bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
+               const RunBuffer& buffer, const QString& directory, QString* error) {
+  if (!QDir().mkpath(directory)) {
+    *error = QObject::tr("cannot create the folder %1").arg(directory);
+    return false;
+  }
+  const QDir dir(directory);
+  results.LayOutHiddenPages();
+  for (const NamedPlot& plot : results.plots()) {
+    for (const QString& format : bps::widgets::ExportFormats()) {
+      if (!bps::widgets::ExportChart(plot.widget, dir.filePath(plot.stem + QLatin1Char('.') + format),
+                                     error)) {
+        return false;
+      }
+    }
+  }
+  if (results.animation()->has_drawing() && results.animation()->trajectory().steps() > 0) {
+    const QString path = dir.filePath(QStringLiteral("animation.png"));
+    if (!results.animation()->RenderFrame(QSize(900, 600)).save(path)) {
+      *error = QObject::tr("cannot write %1").arg(path);
+      return false;
+    }
+  }
+  if (!ExportSamples(buffer, dir.filePath(QStringLiteral("samples.csv")), error)) return false;
+  const RunRows rows = buffer.ReadAll();
+  const int first = rows.size() > 0 ? rows.iteration.front() : 0;
+  if (!bps::widgets::WriteCurvesCsv(
+          dir.filePath(QStringLiteral("return_curve.csv")), QStringLiteral("iteration"),
+          {{QString::fromStdString(buffer.info().objective_name), rows.objective, first}}, error)) {
+    return false;
+  }
+  if (!ExportTestRun(experiment, buffer, dir, error)) return false;
+  return SaveExperiment(experiment, dir.filePath(QStringLiteral("experiment.json")), error);
+}
+
+}  // namespace bps::workbench

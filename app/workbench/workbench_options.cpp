@@ -1,0 +1,123 @@
+#include "workbench_options.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+
+#include "experiment/presets.h"
+
+namespace bps::workbench {
+namespace {
+
+bool IsPreset(const QString& name) { return bps::PresetJson(name.toStdString()).has_value(); }
+
+}  // namespace
+
+ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QCoreApplication::translate(
+      "WorkbenchOptions", "Bayesian policy search workbench: learn controller gains by MCMC."));
+  const QCommandLineOption help = parser.addHelpOption();
+  const QCommandLineOption version = parser.addVersionOption();
+  const QCommandLineOption preset(
+      QStringLiteral("preset"),
+      QCoreApplication::translate("WorkbenchOptions", "Open the preset <name>."),
+      QStringLiteral("name"));
+  const QCommandLineOption iterations(
+      QStringLiteral("iterations"),
+      QCoreApplication::translate("WorkbenchOptions", "Run <k> iterations instead of the preset's."),
+      QStringLiteral("k"));
+  const QCommandLineOption export_directory(
+      QStringLiteral("export"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "When the run ends, write all plots and CSV files to <dir>."),
+      QStringLiteral("dir"));
+  const QCommandLineOption start(
+      QStringLiteral("start"),
+      QCoreApplication::translate("WorkbenchOptions", "Start the run at once."));
+  const QCommandLineOption quit(
+      QStringLiteral("quit-when-done"),
+      QCoreApplication::translate("WorkbenchOptions", "Exit when the run (and export) is done."));
+  const QCommandLineOption benchmark(
+      QStringLiteral("benchmark"),
+      QCoreApplication::translate(
+          "WorkbenchOptions",
+          "Measure event-loop latency, plot refresh rate and run speed, print them and exit."));
+  const QCommandLineOption language(
+      QStringLiteral("language"),
+      QCoreApplication::translate("WorkbenchOptions", "User-interface language (en, tr)."),
+      QStringLiteral("code"));
+  parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language});
+  parser.addPositionalArgument(
+      QStringLiteral("file"),
+      QCoreApplication::translate("WorkbenchOptions", "An experiment file to open."),
+      QStringLiteral("[file]"));
+
+  ParsedOptions parsed;
+  if (!parser.parse(arguments)) {
+    parsed.message = parser.errorText();
+    parsed.exit_code = 2;
+    return parsed;
+  }
+  if (parser.isSet(help)) {
+    parsed.message = parser.helpText();
+    return parsed;
+  }
+  if (parser.isSet(version)) {
+    parsed.message = QCoreApplication::applicationName() + QLatin1Char(' ') +
+                     QCoreApplication::applicationVersion();
+    return parsed;
+  }
+  WorkbenchOptions options;
+  auto fail = [&parsed](const QString& message) {
+    parsed.message = message;
+    parsed.exit_code = 2;
+    return parsed;
+  };
+  if (parser.isSet(preset)) {
+    options.preset = parser.value(preset);
+    if (!IsPreset(options.preset)) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--preset: unknown preset '%1' (bps presets lists them)")
+                      .arg(options.preset));
+    }
+  }
+  const QStringList positional = parser.positionalArguments();
+  if (positional.size() > 1) {
+    return fail(QCoreApplication::translate("WorkbenchOptions", "expected at most one file, got %1")
+                    .arg(positional.size()));
+  }
+  if (!positional.isEmpty()) {
+    if (!options.preset.isEmpty()) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "give either --preset or a file, not both"));
+    }
+    options.experiment_file = positional.front();
+  }
+  if (parser.isSet(iterations)) {
+    bool ok = false;
+    const int value = parser.value(iterations).toInt(&ok);
+    if (!ok || value < 1) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--iterations: expected an integer >= 1, got '%1'")
+                      .arg(parser.value(iterations)));
+    }
+    options.iterations = value;
+    options.benchmark_iterations = value;
+  }
+  options.export_directory = parser.value(export_directory);
+  options.quit_when_done = parser.isSet(quit);
+  options.start = parser.isSet(start) || options.quit_when_done || !options.export_directory.isEmpty();
+  options.benchmark = parser.isSet(benchmark);
+  if (parser.isSet(language)) {
+    options.language = parser.value(language);
+    if (options.language != QLatin1String("en") && options.language != QLatin1String("tr")) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--language: expected en or tr, got '%1'")
+                      .arg(options.language));
+    }
+  }
+  parsed.options = options;
+  return parsed;
+}
+
+}  // namespace bps::workbench

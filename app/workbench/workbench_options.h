@@ -1,0 +1,37 @@
+#pragma once
+/// The workbench's command line. Without options it opens with the default preset (the cart-pole
+/// with the simulated plant). Scripted mode, for demonstrations and tests:
+///   bps-workbench --preset NAME --iterations K --export DIR --quit-when-done [-platform offscreen]
+/// runs the preset in the live window, writes every plot (PNG, SVG, PDF) and CSV to DIR and exits
+/// 0 (1 if the run or the export failed). `--benchmark` measures the GUI while a run goes at full
+/// speed and prints the figures (benchmark.h).
+
+#include <optional>
+
+#include <QString>
+#include <QStringList>
+
+namespace bps::workbench {
+
+struct WorkbenchOptions {
+  QString preset;              ///< preset to open ("" = the default preset)
+  QString experiment_file;     ///< an experiment file to open instead (positional argument)
+  std::optional<int> iterations;  ///< overrides the algorithm's iteration count
+  QString export_directory;    ///< write everything here when the run ends
+  bool start = false;          ///< start the run at once (implied by --export, --quit-when-done)
+  bool quit_when_done = false;
+  bool benchmark = false;
+  int benchmark_iterations = 50000;
+  QString language;            ///< "en" / "tr" for this session ("" = the stored choice)
+};
+
+struct ParsedOptions {
+  std::optional<WorkbenchOptions> options;  ///< empty: exit with `exit_code` after `message`
+  QString message;                          ///< help/version text or the error
+  int exit_code = 0;                        ///< 0 for --help / --version, 2 for a usage error
+};
+
+/// Parses `arguments` (including argv[0]); checks the preset name and the ranges.
+ParsedOptions ParseWorkbenchOptions(const QStringList& arguments);
+
+}  // namespace bps::workbench
