@@ -391,6 +391,7 @@ void MainWindow::SaveWithDialog() {
 
 bool MainWindow::ExportAll(const QString& directory, QString* error) {
   RefreshPlots();
+  results_->RefreshAllPages();
   OnTestRun();
   return ExportRun(*results_, run_experiment_, controller_.buffer(), directory, error);
 }

@@ -68,7 +68,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   trace_controls->addStretch(1);
 
   tabs_ = new QTabWidget(this);
-  tabs_->addTab(Page(traces_, trace_controls, this), tr("Traces"));
+  traces_page_ = Page(traces_, trace_controls, this);
+  tabs_->addTab(traces_page_, tr("Traces"));
   tabs_->addTab(histograms_, tr("Histograms"));
   tabs_->addTab(return_curve_, tr("Return"));
   acceptance_page_ = acceptance_;
@@ -81,6 +82,7 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
 
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] { RefreshVisiblePage(); });
   connect(burn_in_, &QSpinBox::valueChanged, this, [this] { ApplyBurnIn(); });
   connect(bins_, &QSpinBox::valueChanged, this, [this](int bins) {
     histograms_->SetBinCount(bins);
@@ -91,7 +93,9 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
 
 void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& info) {
   experiment_ = experiment;
+  source_ = nullptr;
   rows_ = 0;
+  stale_pages_ = 0;
   const QStringList names = ToQStringList(info.parameter_names);
   traces_->SetParameters(names);
   histograms_->SetParameters(names);
@@ -107,27 +111,68 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
 }
 
 void ResultsView::RefreshRows(const RunRows& rows) {
+  source_ = &rows;
   rows_ = rows.size();
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
+  row_major_valid_ = false;
+  stale_pages_ = kAllPages;
+  RefreshVisiblePage();
+}
+
+void ResultsView::RefreshAllPages() {
+  for (unsigned page : {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage}) {
+    RefreshPage(page);
+  }
+}
+
+void ResultsView::RefreshVisiblePage() {
+  QWidget* current = tabs_->currentWidget();
+  if (current == traces_page_) RefreshPage(kTracesPage);
+  if (current == histograms_) RefreshPage(kHistogramsPage);
+  if (current == return_curve_) RefreshPage(kReturnPage);
+  if (current == acceptance_page_) RefreshPage(kAcceptancePage);
+}
+
+const std::vector<double>& ResultsView::RowMajorTheta() {
+  if (!row_major_valid_) {
+    const int dimension = static_cast<int>(source_->theta.size());
+    row_major_.resize(static_cast<std::size_t>(rows_) * dimension);
+    for (int k = 0; k < dimension; ++k) {
+      const std::vector<double>& column = source_->theta[k];
+      for (int i = 0; i < rows_; ++i) {
+        row_major_[static_cast<std::size_t>(i) * dimension + k] = column[i];
+      }
+    }
+    row_major_valid_ = true;
+  }
+  return row_major_;
+}
+
+// Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
+// shown (or exported): a 50,000-row run then costs one page's decimation per tick, not four.
+void ResultsView::RefreshPage(unsigned page) {
+  if ((stale_pages_ & page) == 0 || source_ == nullptr || rows_ == 0) return;
+  stale_pages_ &= ~page;
+  const RunRows& rows = *source_;
   const int dimension = static_cast<int>(rows.theta.size());
-  row_major_.resize(static_cast<std::size_t>(rows_) * dimension);
-  for (int k = 0; k < dimension; ++k) {
-    const std::vector<double>& column = rows.theta[k];
-    for (int i = 0; i < rows_; ++i) row_major_[static_cast<std::size_t>(i) * dimension + k] = column[i];
-  }
-  traces_->SetSamples(row_major_.data(), rows_, dimension, first_iteration_);
-  histograms_->SetSamples(row_major_.data(), rows_, dimension, first_iteration_);
-  return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
-  if (tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
+  const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
+  if (page == kTracesPage) {
+    traces_->SetSamples(RowMajorTheta().data(), rows_, dimension, first_iteration_);
+    traces_->SetBurnIn(burn_in);
+  } else if (page == kHistogramsPage) {
+    histograms_->SetSamples(RowMajorTheta().data(), rows_, dimension, first_iteration_);
+    histograms_->SetBurnIn(burn_in);
+  } else if (page == kReturnPage) {
+    return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
+  } else if (page == kAcceptancePage && tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
     // Proposals only: PMMH's row 0 is the initial state.
-    const int skip = first_iteration_ == 0 ? 1 : 0;
-    std::vector<char> accepted(rows.accepted.begin() + std::min(skip, rows_), rows.accepted.end());
-    std::unique_ptr<bool[]> flags(new bool[accepted.size() + 1]);
-    for (std::size_t i = 0; i < accepted.size(); ++i) flags[i] = accepted[i] != 0;
-    acceptance_->SetData(flags.get(), static_cast<int>(accepted.size()), first_iteration_ + skip);
+    const int skip = std::min(first_iteration_ == 0 ? 1 : 0, rows_);
+    const int count = rows_ - skip;
+    std::unique_ptr<bool[]> flags(new bool[count + 1]);
+    for (int i = 0; i < count; ++i) flags[i] = rows.accepted[skip + i] != 0;
+    acceptance_->SetData(flags.get(), count, first_iteration_ + skip);
   }
-  ApplyBurnIn();
 }
 
 void ResultsView::ShowTestRun(const TestRun& test_run) {
@@ -154,9 +199,8 @@ void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }
 int ResultsView::burn_in_percent() const { return burn_in_->value(); }
 
 void ResultsView::ApplyBurnIn() {
-  const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
-  traces_->SetBurnIn(burn_in);
-  histograms_->SetBurnIn(burn_in);
+  stale_pages_ |= kTracesPage | kHistogramsPage;
+  RefreshVisiblePage();
 }
 
 void ResultsView::LayOutHiddenPages() const {

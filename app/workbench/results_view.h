@@ -43,8 +43,11 @@ class ResultsView : public QWidget {
 
   /// A new run of `experiment` begins: clears the plots and sets names, units and axes.
   void BeginRun(const bps::Experiment& experiment, const RunInfo& info);
-  /// All rows of the run so far (the caller's accumulated copy).
+  /// All rows of the run so far (the caller's accumulated copy, which must stay alive until the
+  /// next call or BeginRun). Redraws the page in view; the others when they are shown.
   void RefreshRows(const RunRows& rows);
+  /// Redraws every stale page (before an export).
+  void RefreshAllPages();
   void ShowTestRun(const TestRun& test_run);
 
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
@@ -67,11 +70,20 @@ class ResultsView : public QWidget {
   bps::widgets::AnimationView* animation() const { return animation_; }
 
  private:
+  // Pages whose plots are drawn from the rows (bits of stale_pages_).
+  static constexpr unsigned kTracesPage = 1, kHistogramsPage = 2, kReturnPage = 4,
+                            kAcceptancePage = 8, kAllPages = 15;
   void ApplyBurnIn();
+  void RefreshVisiblePage();
+  void RefreshPage(unsigned page);
+  const std::vector<double>& RowMajorTheta();
   void ShowPath(const TestRun& test_run);
 
   bps::Experiment experiment_;
+  const RunRows* source_ = nullptr;  // the caller's rows (RefreshRows)
+  unsigned stale_pages_ = 0;
   std::vector<double> row_major_;  // theta rows for the panels, reused between refreshes
+  bool row_major_valid_ = false;
   int rows_ = 0;
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
@@ -84,6 +96,7 @@ class ResultsView : public QWidget {
   bps::widgets::TimeResponsePlot* time_response_ = nullptr;
   bps::widgets::PathPlot* path_ = nullptr;
   bps::widgets::AnimationView* animation_ = nullptr;
+  QWidget* traces_page_ = nullptr;
   QWidget* acceptance_page_ = nullptr;
   QWidget* path_page_ = nullptr;
 };

@@ -111,6 +111,7 @@ class MainWindowTest : public QObject {
     window.show();
     QVERIFY(window.LoadPreset(QStringLiteral("cartpole-interval-gpomdp")));
     window.SetIterations(3);
+    window.results()->tabs()->setCurrentWidget(window.results()->return_curve());
     for (int attempt = 0; attempt < 2; ++attempt) {
       window.StartRun();
       QTRY_COMPARE_WITH_TIMEOUT(window.controller().state(), RunController::State::kFinished,
