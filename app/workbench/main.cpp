@@ -4,8 +4,10 @@
 #include <QApplication>
 #include <QIcon>
 
+#include "compare_window.h"
 #include "language.h"
 #include "main_window.h"
+#include "results_view.h"
 #include "scripted_run.h"
 #include "workbench_benchmark.h"
 #include "workbench_info.h"
@@ -62,5 +64,14 @@ int main(int argc, char** argv) {
   }
   bps::workbench::ScriptedRun script(window, options);
   if (options.start && !script.Begin() && options.quit_when_done) return 1;
+  if (!options.view.isEmpty()) window.results()->ShowPage(options.view);
+  if (!options.compare_group.isEmpty()) {
+    bps::workbench::CompareWindow* compare = window.compare_window();
+    compare->SelectGroup(options.compare_group);
+    compare->SetRuns(options.compare_runs);
+    if (options.iterations) compare->SetIterations(*options.iterations);
+    compare->show();
+    compare->StartComparison();
+  }
   return application.exec();
 }

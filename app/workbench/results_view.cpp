@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "animation/animation_view.h"
+#include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
 #include "pantograph_path.h"
 #include "plots/acceptance_plot.h"
@@ -21,12 +22,6 @@
 
 namespace bps::workbench {
 namespace {
-
-QStringList ToQStringList(const std::vector<std::string>& names) {
-  QStringList list;
-  for (const std::string& name : names) list.append(QString::fromStdString(name));
-  return list;
-}
 
 // A tab page holding `content` under an optional row of controls.
 QWidget* Page(QWidget* content, QLayout* controls, QWidget* parent) {
@@ -94,6 +89,7 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
 void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& info) {
   experiment_ = experiment;
   source_ = nullptr;
+  autoplay_ = true;
   rows_ = 0;
   stale_pages_ = 0;
   const QStringList names = ToQStringList(info.parameter_names);
@@ -115,7 +111,6 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   rows_ = rows.size();
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
-  row_major_valid_ = false;
   stale_pages_ = kAllPages;
   RefreshVisiblePage();
 }
@@ -134,34 +129,18 @@ void ResultsView::RefreshVisiblePage() {
   if (current == acceptance_page_) RefreshPage(kAcceptancePage);
 }
 
-const std::vector<double>& ResultsView::RowMajorTheta() {
-  if (!row_major_valid_) {
-    const int dimension = static_cast<int>(source_->theta.size());
-    row_major_.resize(static_cast<std::size_t>(rows_) * dimension);
-    for (int k = 0; k < dimension; ++k) {
-      const std::vector<double>& column = source_->theta[k];
-      for (int i = 0; i < rows_; ++i) {
-        row_major_[static_cast<std::size_t>(i) * dimension + k] = column[i];
-      }
-    }
-    row_major_valid_ = true;
-  }
-  return row_major_;
-}
-
 // Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
 // shown (or exported): a 50,000-row run then costs one page's decimation per tick, not four.
 void ResultsView::RefreshPage(unsigned page) {
   if ((stale_pages_ & page) == 0 || source_ == nullptr || rows_ == 0) return;
   stale_pages_ &= ~page;
   const RunRows& rows = *source_;
-  const int dimension = static_cast<int>(rows.theta.size());
   const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
   if (page == kTracesPage) {
-    traces_->SetSamples(RowMajorTheta().data(), rows_, dimension, first_iteration_);
+    traces_->SetParameterColumns(rows.theta, first_iteration_);
     traces_->SetBurnIn(burn_in);
   } else if (page == kHistogramsPage) {
-    histograms_->SetSamples(RowMajorTheta().data(), rows_, dimension, first_iteration_);
+    histograms_->SetParameterColumns(rows.theta, first_iteration_);
     histograms_->SetBurnIn(burn_in);
   } else if (page == kReturnPage) {
     return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
@@ -193,6 +172,27 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
                             std::vector<double>(test_run.theta.data(),
                                                 test_run.theta.data() + test_run.theta.size()));
   animation_->SetTrajectory(trajectory);
+  // The first test run of a run starts the animation: a teacher should not have to find Play.
+  if (autoplay_) {
+    autoplay_ = false;
+    animation_->Play();
+  }
+}
+
+bool ResultsView::ShowPage(const QString& name) {
+  const std::vector<std::pair<QString, QWidget*>> pages = {
+      {QStringLiteral("traces"), traces_page_},       {QStringLiteral("histograms"), histograms_},
+      {QStringLiteral("return"), return_curve_},      {QStringLiteral("acceptance"), acceptance_page_},
+      {QStringLiteral("time"), time_response_},       {QStringLiteral("path"), path_page_},
+      {QStringLiteral("animation"), animation_}};
+  for (const auto& [page_name, page] : pages) {
+    if (page_name != name) continue;
+    const int index = tabs_->indexOf(page);
+    if (!tabs_->isTabVisible(index)) return false;
+    tabs_->setCurrentIndex(index);
+    return true;
+  }
+  return false;
 }
 
 void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }

@@ -50,6 +50,10 @@ class ResultsView : public QWidget {
   void RefreshAllPages();
   void ShowTestRun(const TestRun& test_run);
 
+  /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
+  /// "animation"; false for another name or a hidden tab.
+  bool ShowPage(const QString& name);
+
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
   void SetBurnInPercent(int percent);
   int burn_in_percent() const;
@@ -76,14 +80,12 @@ class ResultsView : public QWidget {
   void ApplyBurnIn();
   void RefreshVisiblePage();
   void RefreshPage(unsigned page);
-  const std::vector<double>& RowMajorTheta();
   void ShowPath(const TestRun& test_run);
 
   bps::Experiment experiment_;
   const RunRows* source_ = nullptr;  // the caller's rows (RefreshRows)
+  bool autoplay_ = false;  // play the animation when the run's first test run arrives
   unsigned stale_pages_ = 0;
-  std::vector<double> row_major_;  // theta rows for the panels, reused between refreshes
-  bool row_major_valid_ = false;
   int rows_ = 0;
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;

@@ -8,16 +8,11 @@
 #include "export/csv_table.h"
 #include "export/plot_export.h"
 #include "pantograph_path.h"
+#include "qt_strings.h"
 #include "results_view.h"
 
 namespace bps::workbench {
 namespace {
-
-QStringList ToQStringList(const std::vector<std::string>& names) {
-  QStringList list;
-  for (const std::string& name : names) list.append(QString::fromStdString(name));
-  return list;
-}
 
 bool ExportSamples(const RunBuffer& buffer, const QString& path, QString* error) {
   const RunRows rows = buffer.ReadAll();

@@ -1,5 +1,9 @@
 #include "workbench_options.h"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
@@ -46,7 +50,23 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("language"),
       QCoreApplication::translate("WorkbenchOptions", "User-interface language (en, tr)."),
       QStringLiteral("code"));
-  parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language});
+  const QCommandLineOption view(
+      QStringLiteral("view"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Show the results tab <name> (traces, histograms, return, "
+                                  "acceptance, time, path, animation)."),
+      QStringLiteral("name"));
+  const QCommandLineOption compare(
+      QStringLiteral("compare"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Open the Compare window on the preset group <group> and start."),
+      QStringLiteral("group"));
+  const QCommandLineOption runs(
+      QStringLiteral("runs"),
+      QCoreApplication::translate("WorkbenchOptions", "Runs per algorithm for --compare."),
+      QStringLiteral("k"));
+  parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language, view,
+                     compare, runs});
   parser.addPositionalArgument(
       QStringLiteral("file"),
       QCoreApplication::translate("WorkbenchOptions", "An experiment file to open."),
@@ -114,6 +134,32 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       return fail(QCoreApplication::translate("WorkbenchOptions",
                                               "--language: expected en or tr, got '%1'")
                       .arg(options.language));
+    }
+  }
+  options.view = parser.value(view);
+  static const QStringList kViews = {"traces", "histograms", "return", "acceptance",
+                                     "time", "path", "animation"};
+  if (!options.view.isEmpty() && !kViews.contains(options.view)) {
+    return fail(QCoreApplication::translate("WorkbenchOptions", "--view: expected one of %1, got '%2'")
+                    .arg(kViews.join(QStringLiteral(", ")), options.view));
+  }
+  options.compare_group = parser.value(compare);
+  if (!options.compare_group.isEmpty()) {
+    const std::vector<std::string> groups = bps::PresetGroups();
+    if (std::find(groups.begin(), groups.end(), options.compare_group.toStdString()) ==
+        groups.end()) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--compare: unknown group '%1' (bps compare --list)")
+                      .arg(options.compare_group));
+    }
+  }
+  if (parser.isSet(runs)) {
+    bool ok = false;
+    options.compare_runs = parser.value(runs).toInt(&ok);
+    if (!ok || options.compare_runs < 1 || options.compare_runs > 100) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--runs: expected an integer from 1 to 100, got '%1'")
+                      .arg(parser.value(runs)));
     }
   }
   parsed.options = options;

@@ -4,7 +4,9 @@
 ///   bps-workbench --preset NAME --iterations K --export DIR --quit-when-done [-platform offscreen]
 /// runs the preset in the live window, writes every plot (PNG, SVG, PDF) and CSV to DIR and exits
 /// 0 (1 if the run or the export failed). `--benchmark` measures the GUI while a run goes at full
-/// speed and prints the figures (benchmark.h).
+/// speed and prints the figures (workbench_benchmark.h). `--view NAME` opens a results tab
+/// (traces, histograms, return, acceptance, time, path, animation); `--compare GROUP [--runs K]`
+/// opens the Compare window on a preset group and starts it (with --iterations if given).
 
 #include <optional>
 
@@ -23,6 +25,9 @@ struct WorkbenchOptions {
   bool benchmark = false;
   int benchmark_iterations = 50000;
   QString language;            ///< "en" / "tr" for this session ("" = the stored choice)
+  QString view;                ///< results tab to show first (ResultsView::ShowPage names)
+  QString compare_group;       ///< open the Compare window on this group and start it
+  int compare_runs = 5;        ///< --runs for --compare
 };
 
 struct ParsedOptions {

@@ -22,13 +22,14 @@ void ParameterHistogramPanel::SetParameters(const QStringList& names, const QStr
 }
 
 void ParameterHistogramPanel::SetSamples(const double* samples, int count, int dimension,
-                                         int first_iteration) {
-  std::vector<double> column(static_cast<std::size_t>(std::max(count, 0)));
-  const int plots = std::min(dimension, plot_count());
+                                        int first_iteration) {
+  SetParameterColumns(SplitColumns(samples, count, dimension), first_iteration);
+}
+
+void ParameterHistogramPanel::SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration) {
+  const int plots = std::min(static_cast<int>(columns.size()), plot_count());
   for (int k = 0; k < plots; ++k) {
-    for (int i = 0; i < count; ++i)
-      column[i] = samples[static_cast<std::size_t>(i) * dimension + k];
-    plot(k)->SetData(column.data(), count, first_iteration);
+    plot(k)->SetData(columns[k].data(), static_cast<int>(columns[k].size()), first_iteration);
   }
 }
 

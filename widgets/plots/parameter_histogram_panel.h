@@ -1,6 +1,8 @@
 #pragma once
 /// One HistogramPlot per parameter in a grid (thesis figures 5.4 and 5.10).
 
+#include <vector>
+
 #include <QStringList>
 
 #include "plots/plot_grid.h"
@@ -21,6 +23,8 @@ class ParameterHistogramPanel : public PlotGrid {
 
   /// samples is count x dimension, row-major (row i = iteration first_iteration + i).
   void SetSamples(const double* samples, int count, int dimension, int first_iteration);
+  /// The same from columns[k][i] (parameter k, iteration first_iteration + i).
+  void SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration);
 
   void SetBurnIn(int burn_in_iterations);
   /// The same bin count for every plot (each plot's spin box still changes its own).

@@ -1,6 +1,8 @@
 #pragma once
 /// One TracePlot per parameter in a grid (thesis figures 5.3 and 5.9).
 
+#include <vector>
+
 #include <QStringList>
 
 #include "plots/plot_grid.h"
@@ -22,6 +24,8 @@ class ParameterTracePanel : public PlotGrid {
   /// samples is count x dimension, row-major (row i = iteration first_iteration + i), with
   /// dimension == plot_count(); each plot gets its column. Read during the call only.
   void SetSamples(const double* samples, int count, int dimension, int first_iteration);
+  /// The same from columns[k][i] (parameter k, iteration first_iteration + i).
+  void SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration);
 
   void SetBurnIn(int burn_in_iterations);
   TracePlot* plot(int index) const;

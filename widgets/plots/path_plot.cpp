@@ -41,16 +41,18 @@ QList<QPointF> PathPoints(const double* xy, int count, double* x_low, double* x_
 PathPlot::PathPlot(QWidget* parent)
     : ChartPlot(parent), reference_(new QLineSeries(this)), actual_(new QLineSeries(this)) {
   reference_->setName(tr("reference"));
-  QPen reference_pen(QColor(127, 127, 127));
+  // The reference is drawn dashed on top of the path: a good controller tracks within a
+  // fraction of a millimetre, and a reference underneath would vanish.
+  QPen reference_pen(QColor(213, 94, 0));
   reference_pen.setStyle(Qt::DashLine);
   reference_pen.setWidthF(1.5);
   reference_->setPen(reference_pen);
   actual_->setName(tr("actual"));
   QPen actual_pen(QColor(31, 119, 180));
-  actual_pen.setWidthF(2.0);
+  actual_pen.setWidthF(3.0);
   actual_->setPen(actual_pen);
-  AddSeries(reference_);
   AddSeries(actual_);
+  AddSeries(reference_);
   SetTitle(tr("End-effector path"));
   SetAxisTitles(tr("x [mm]"), tr("y [mm]"));
   connect(chart(), &QChart::plotAreaChanged, this, [this] { ApplyEqualAspect(); });

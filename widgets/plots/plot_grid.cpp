@@ -35,4 +35,13 @@ void PlotGrid::Relayout() {
   for (int r = 0; r < grid_->rowCount(); ++r) grid_->setRowStretch(r, 1);
 }
 
+std::vector<std::vector<double>> SplitColumns(const double* samples, int count, int dimension) {
+  std::vector<std::vector<double>> columns(static_cast<std::size_t>(std::max(dimension, 0)));
+  for (int k = 0; k < dimension; ++k) {
+    columns[k].resize(static_cast<std::size_t>(std::max(count, 0)));
+    for (int i = 0; i < count; ++i) columns[k][i] = samples[static_cast<std::size_t>(i) * dimension + k];
+  }
+  return columns;
+}
+
 }  // namespace bps::widgets

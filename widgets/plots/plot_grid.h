@@ -34,4 +34,8 @@ class PlotGrid : public QWidget {
   int columns_ = 2;
 };
 
+/// The columns of a count x dimension row-major array (the panels' SetSamples takes rows; the
+/// GUI's run buffer already holds columns and calls SetParameterColumns).
+std::vector<std::vector<double>> SplitColumns(const double* samples, int count, int dimension);
+
 }  // namespace bps::widgets

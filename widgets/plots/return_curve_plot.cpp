@@ -7,6 +7,8 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QColor>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
 #include <QValueAxis>
@@ -105,6 +107,8 @@ void ReturnCurvePlot::SetComparison(const std::vector<CurveRuns>& curves) {
     area->setColor(fill);
     area->setBorderColor(Qt::transparent);
     AddSeries(area);
+    // One legend entry per algorithm (its mean line); the title says the bands are +- 1 sd.
+    for (QLegendMarker* marker : chart()->legend()->markers(area)) marker->setVisible(false);
 
     auto* mean = new QLineSeries(this);
     mean->setName(curves[c].name);
