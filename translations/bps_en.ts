@@ -891,6 +891,30 @@
         <source>--language: expected en or tr, got &apos;%1&apos;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, time, path, animation).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the Compare window on the preset group &lt;group&gt; and start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs per algorithm for --compare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--view: expected one of %1, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--compare: unknown group &apos;%1&apos; (bps compare --list)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--runs: expected an integer from 1 to 100, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1321,6 +1345,10 @@
         <source>cannot create the folder %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>IAE %1 (mm·s)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::CompareWorker</name>
@@ -1613,18 +1641,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Histogram bins per parameter.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Burn-in:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Bins:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Traces</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1670,6 +1686,10 @@
     </message>
     <message>
         <source>average return R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Burn-in (traces and histograms):</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

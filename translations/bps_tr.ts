@@ -891,6 +891,30 @@
         <source>--language: expected en or tr, got &apos;%1&apos;</source>
         <translation>--language: en ya da tr bekleniyordu, &apos;%1&apos; verildi</translation>
     </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, time, path, animation).</source>
+        <translation>&lt;name&gt; sonuç sekmesini göster (traces, histograms, return, acceptance, time, path, animation).</translation>
+    </message>
+    <message>
+        <source>Open the Compare window on the preset group &lt;group&gt; and start.</source>
+        <translation>Karşılaştırma penceresini &lt;group&gt; hazır ayar grubuyla aç ve başlat.</translation>
+    </message>
+    <message>
+        <source>Runs per algorithm for --compare.</source>
+        <translation>--compare için algoritma başına koşu sayısı.</translation>
+    </message>
+    <message>
+        <source>--view: expected one of %1, got &apos;%2&apos;</source>
+        <translation>--view: %1 değerlerinden biri bekleniyordu, &apos;%2&apos; verildi</translation>
+    </message>
+    <message>
+        <source>--compare: unknown group &apos;%1&apos; (bps compare --list)</source>
+        <translation>--compare: bilinmeyen grup &apos;%1&apos; (bps compare --list)</translation>
+    </message>
+    <message>
+        <source>--runs: expected an integer from 1 to 100, got &apos;%1&apos;</source>
+        <translation>--runs: 1 ile 100 arasında bir tamsayı bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1320,6 +1344,10 @@
         <source>cannot create the folder %1</source>
         <translation>%1 klasörü oluşturulamıyor</translation>
     </message>
+    <message>
+        <source>IAE %1 (mm·s)</source>
+        <translation>IAE %1 (mm·s)</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::CompareWorker</name>
@@ -1614,18 +1642,6 @@
         <translation>Isınma (burn-in) olarak atılan örneklerin, şimdiye kadarki iterasyonlara oranı. Yüzde 75, tezdeki nokta kestirimi olan son çeyreği tutar.</translation>
     </message>
     <message>
-        <source>Histogram bins per parameter.</source>
-        <translation>Parametre başına histogram kutu sayısı.</translation>
-    </message>
-    <message>
-        <source>Burn-in:</source>
-        <translation>Isınma:</translation>
-    </message>
-    <message>
-        <source>Bins:</source>
-        <translation>Kutu sayısı:</translation>
-    </message>
-    <message>
         <source>Traces</source>
         <translation>İzler</translation>
     </message>
@@ -1672,6 +1688,10 @@
     <message>
         <source>average return R</source>
         <translation>ortalama getiri R</translation>
+    </message>
+    <message>
+        <source>Burn-in (traces and histograms):</source>
+        <translation>Isınma (burn-in; izler ve histogramlar):</translation>
     </message>
 </context>
 <context>

@@ -21,19 +21,6 @@
 #include "plots/time_response_plot.h"
 
 namespace bps::workbench {
-namespace {
-
-// A tab page holding `content` under an optional row of controls.
-QWidget* Page(QWidget* content, QLayout* controls, QWidget* parent) {
-  auto* page = new QWidget(parent);
-  auto* layout = new QVBoxLayout(page);
-  layout->setContentsMargins(4, 4, 4, 4);
-  if (controls != nullptr) layout->addLayout(controls);
-  layout->addWidget(content, 1);
-  return page;
-}
-
-}  // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   traces_ = new bps::widgets::ParameterTracePanel(this);
@@ -50,20 +37,14 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   burn_in_->setSuffix(QStringLiteral(" %"));
   burn_in_->setToolTip(tr("Samples discarded as burn-in, as a share of the iterations so far. "
                           "75 % keeps the last quarter, the thesis' point estimate."));
-  bins_ = new QSpinBox(this);
-  bins_->setRange(5, 200);
-  bins_->setValue(30);
-  bins_->setToolTip(tr("Histogram bins per parameter."));
-
-  auto* trace_controls = new QHBoxLayout;
-  trace_controls->addWidget(new QLabel(tr("Burn-in:"), this));
-  trace_controls->addWidget(burn_in_);
-  trace_controls->addWidget(new QLabel(tr("Bins:"), this));
-  trace_controls->addWidget(bins_);
-  trace_controls->addStretch(1);
+  // Above the tabs: the burn-in shades the traces and cuts the histograms alike.
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(new QLabel(tr("Burn-in (traces and histograms):"), this));
+  controls->addWidget(burn_in_);
+  controls->addStretch(1);
 
   tabs_ = new QTabWidget(this);
-  traces_page_ = Page(traces_, trace_controls, this);
+  traces_page_ = traces_;
   tabs_->addTab(traces_page_, tr("Traces"));
   tabs_->addTab(histograms_, tr("Histograms"));
   tabs_->addTab(return_curve_, tr("Return"));
@@ -75,15 +56,11 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(animation_, tr("Animation"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(tabs_);
+  layout->addLayout(controls);
+  layout->addWidget(tabs_, 1);
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this] { RefreshVisiblePage(); });
   connect(burn_in_, &QSpinBox::valueChanged, this, [this] { ApplyBurnIn(); });
-  connect(bins_, &QSpinBox::valueChanged, this, [this](int bins) {
-    histograms_->SetBinCount(bins);
-    ApplyBurnIn();
-  });
-  histograms_->SetBinCount(bins_->value());
 }
 
 void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& info) {

@@ -90,7 +90,6 @@ class ResultsView : public QWidget {
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
   QSpinBox* burn_in_ = nullptr;
-  QSpinBox* bins_ = nullptr;
   bps::widgets::ParameterTracePanel* traces_ = nullptr;
   bps::widgets::ParameterHistogramPanel* histograms_ = nullptr;
   bps::widgets::ReturnCurvePlot* return_curve_ = nullptr;
