@@ -23,7 +23,8 @@ foreach(source ${BPS_TEST_SOURCES})
     # The scripted-mode test runs the real executable.
     add_dependencies(${target_name} bps-workbench)
     target_compile_definitions(${target_name} PRIVATE
-                               BPS_WORKBENCH_PATH="$<TARGET_FILE:bps-workbench>")
+                               BPS_WORKBENCH_PATH="$<TARGET_FILE:bps-workbench>"
+                               BPS_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
   endif()
   # Tests that drive the command line find it here.
   target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>")

@@ -1032,6 +1032,21 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::ChartPlot</name>
+    <message>
+        <source>Export this plot (PNG, SVG, PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::ExperimentForm</name>
     <message>
         <source>Experiment</source>

@@ -1031,6 +1031,21 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::ChartPlot</name>
+    <message>
+        <source>Export this plot (PNG, SVG, PDF)…</source>
+        <translation>Bu grafiği dışa aktar (PNG, SVG, PDF)…</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Grafiği dışa aktar</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG görüntüsü (*.png);;SVG çizimi (*.svg);;PDF belgesi (*.pdf)</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::ExperimentForm</name>
     <message>
         <source>Experiment</source>

@@ -1,6 +1,7 @@
 // bps simulate: one episode's time response at a given theta, its IAE per signal (SPEC.md 5)
 // and its return; optionally more episodes to count failures and balanced runs.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -70,7 +71,11 @@ void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
                      const std::vector<std::string>& action_names,
                      const PantographPlant* pantograph) {
   CsvWriter csv(file);
-  std::vector<std::string> header = {"t"};
+  // A plant whose state carries its time (the pantograph's "t") gets no second "t" column.
+  const bool time_is_state =
+      std::find(state_names.begin(), state_names.end(), "t") != state_names.end();
+  std::vector<std::string> header;
+  if (!time_is_state) header.push_back("t");
   header.insert(header.end(), state_names.begin(), state_names.end());
   header.insert(header.end(), action_names.begin(), action_names.end());
   header.push_back("r");
@@ -81,7 +86,7 @@ void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
   const int ds = trajectory.state_dim;
   const int da = trajectory.action_dim;
   for (int i = 0; i < trajectory.steps(); ++i) {
-    csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
+    if (!time_is_state) csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
     const double* s = &trajectory.states[i * ds];
     const double* a = &trajectory.actions[i * da];
     for (int k = 0; k < ds; ++k) csv.Double(s[k]);

@@ -61,6 +61,7 @@ class BpsPantographCliTest : public QObject {
                                "y_ref"}) {
       QVERIFY2(header.contains(column), column);
     }
+    QCOMPARE(header.count("t"), 1);  // the plant's time state, not a second time column
     // Row 1 is home: x = 0 and y = cw = 225.14 mm, on the reference.
     const QStringList first = lines[1].split(',');
     const int y = header.indexOf("y");

@@ -5,11 +5,16 @@
 #include <vector>
 
 #include <QAbstractSeries>
+#include <QAction>
 #include <QChart>
 #include <QChartView>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <QPainter>
 #include <QValueAxis>
 #include <QVBoxLayout>
+
+#include "export/plot_export.h"
 
 namespace bps::widgets {
 ChartPlot::ChartPlot(QWidget* parent)
@@ -24,6 +29,21 @@ ChartPlot::ChartPlot(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_);
+  // Right click: save this one plot (the main window's "Export everything" saves them all).
+  auto* export_action = new QAction(tr("Export this plot (PNG, SVG, PDF)…"), this);
+  connect(export_action, &QAction::triggered, this, &ChartPlot::ExportWithDialog);
+  view_->addAction(export_action);
+  view_->setContextMenuPolicy(Qt::ActionsContextMenu);
+}
+
+void ChartPlot::ExportWithDialog() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export plot"), chart_->title().isEmpty() ? QStringLiteral("plot.png")
+                                                          : chart_->title() + QStringLiteral(".png"),
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!ExportChart(this, path, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
 void ChartPlot::SetAxisTitles(const QString& x_title, const QString& y_title) {

@@ -39,6 +39,10 @@ class ChartPlot : public QWidget {
 
   static constexpr int kMinimumColumns = 64;
 
+  /// Asks for a file name and saves the plot there (PNG, SVG or PDF by the extension); the
+  /// plot's context menu offers it.
+  void ExportWithDialog();
+
  protected:
   /// Adds `series` to the chart and attaches it to both value axes.
   void AddSeries(QAbstractSeries* series);

@@ -244,6 +244,31 @@ class MainWindowTest : public QObject {
     }
   }
 
+  void EveryTurkishMessageIsTranslated() {
+    // The catalogue the build compiles: no message left unfinished or empty, and every
+    // placeholder of the source kept (a lost %1 would drop a number from the screen).
+    QFile file(QStringLiteral(BPS_TRANSLATIONS_DIR "/bps_tr.ts"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&file);
+    QString source;
+    int messages = 0;
+    while (!xml.atEnd()) {
+      xml.readNext();
+      if (!xml.isStartElement()) continue;
+      if (xml.name() == QLatin1String("source")) source = xml.readElementText();
+      if (xml.name() != QLatin1String("translation")) continue;
+      const bool unfinished = xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
+      const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+      ++messages;
+      QVERIFY2(!unfinished && !text.trimmed().isEmpty(), qPrintable(source));
+      for (const QString& placeholder : {QStringLiteral("%1"), QStringLiteral("%2"), QStringLiteral("%3")}) {
+        QVERIFY2(source.contains(placeholder) == text.contains(placeholder), qPrintable(source));
+      }
+    }
+    QVERIFY(!xml.hasError());
+    QVERIFY(messages > 300);
+  }
+
   void ScriptedModeRunsTheExecutableAndExports() {
     QTemporaryDir directory;
     QProcess process;
