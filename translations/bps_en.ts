@@ -1648,6 +1648,10 @@
         <source>The language will change when the workbench is restarted.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>there is no run to export yet: start one first</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::ResultsView</name>
@@ -1707,6 +1711,18 @@
         <source>Burn-in (traces and histograms):</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Mean tracking error of the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |e| [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::RunController</name>
@@ -1727,6 +1743,10 @@
     </message>
     <message>
         <source>exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the run could not start</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1649,6 +1649,10 @@
         <source>The language will change when the workbench is restarted.</source>
         <translation>Dil, çalışma ortamı yeniden başlatıldığında değişecek.</translation>
     </message>
+    <message>
+        <source>there is no run to export yet: start one first</source>
+        <translation>dışa aktarılacak bir koşu henüz yok: önce bir koşu başlatın</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::ResultsView</name>
@@ -1708,6 +1712,18 @@
         <source>Burn-in (traces and histograms):</source>
         <translation>Isınma (burn-in; izler ve histogramlar):</translation>
     </message>
+    <message>
+        <source>Mean tracking error of the run</source>
+        <translation>Koşunun ortalama izleme hatası</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>koşu</translation>
+    </message>
+    <message>
+        <source>mean |e| [mm]</source>
+        <translation>ortalama |e| [mm]</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::RunController</name>
@@ -1729,6 +1745,10 @@
     <message>
         <source>exported to %1</source>
         <translation>%1 klasörüne dışa aktarıldı</translation>
+    </message>
+    <message>
+        <source>the run could not start</source>
+        <translation>koşu başlatılamadı</translation>
     </message>
 </context>
 </TS>

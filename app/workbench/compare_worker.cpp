@@ -61,12 +61,15 @@ void CompareWorker::Work(std::vector<bps::Experiment> experiments, int runs) {
         const bps::ExperimentModel model(experiment);
         std::unique_ptr<bps::ExperimentRunner> runner = bps::ExperimentRunner::Make(model);
         runner->Initialize();
+        const int planned = runner->iterations_total();
         while (!runner->done() && !stop_) {
           runner->Step();
           ++done;
           if (done % 64 == 0) emit progress(done, total);
         }
         if (stop_) break;
+        // Adaptive PD may stop before its planned count: keep the bar honest.
+        total -= planned - runner->iterations_done();
         CompareRunResult result;
         result.experiment_index = index;
         result.run = run;

@@ -16,9 +16,11 @@ double HeadlessIterationsPerSecond(const Experiment& experiment, int iterations)
   }
   const ExperimentModel model(experiment);
   std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
+  // Timed from Initialize(), as the workbench's run is timed from Start.
+  const auto start = std::chrono::steady_clock::now();
   runner->Initialize();
   const int steps = std::min(iterations, runner->iterations_total());
-  const auto start = std::chrono::steady_clock::now();
+  if (steps < 1) return 0.0;
   for (int i = 0; i < steps; ++i) runner->Step();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

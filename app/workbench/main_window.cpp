@@ -135,6 +135,7 @@ void MainWindow::CreateActions() {
       if (!controller_.Start(experiment_, /*paused=*/true)) return;
       run_experiment_ = experiment_;
       results_->BeginRun(experiment_, controller_.buffer().info());
+      rows_dirty_ = true;
     }
     controller_.StepOnce();
   });
@@ -291,17 +292,21 @@ void MainWindow::OnValidity(bool valid, const QString& message) {
   UpdateActions();
 }
 
-void MainWindow::StartRun() {
-  if (!experiment_valid_) return;
+bool MainWindow::StartRun() {
+  if (!experiment_valid_) return false;
   const RunController::State state = controller_.state();
-  if (state == RunController::State::kRunning || state == RunController::State::kPaused) return;
+  if (state == RunController::State::kRunning || state == RunController::State::kPaused) {
+    return false;
+  }
   rows_ = RunRows();
   cursor_ = RunCursor();
   reason_label_->clear();
-  if (controller_.Start(experiment_)) {
-    run_experiment_ = experiment_;
-    results_->BeginRun(experiment_, controller_.buffer().info());
-  }
+  if (!controller_.Start(experiment_)) return false;
+  run_experiment_ = experiment_;
+  results_->BeginRun(experiment_, controller_.buffer().info());
+  rows_dirty_ = true;  // redraw from the rows read before BeginRun
+  UpdateActions();
+  return true;
 }
 
 void MainWindow::OnStateChanged(RunController::State state) {
@@ -356,6 +361,9 @@ void MainWindow::UpdateActions() {
   pause_->setEnabled(active);
   step_->setEnabled(state != RunController::State::kRunning && (active || experiment_valid_));
   stop_->setEnabled(active);
+  // A running run's rows keep growing: export when it has ended or is paused.
+  export_->setEnabled(state != RunController::State::kRunning &&
+                      controller_.buffer().info().run > 0);
   form_->setEnabled(!active);
   preset_box_->setEnabled(!active);
   for (QAction* action : {new_, open_}) action->setEnabled(!active);
@@ -390,6 +398,10 @@ void MainWindow::SaveWithDialog() {
 }
 
 bool MainWindow::ExportAll(const QString& directory, QString* error) {
+  if (controller_.buffer().info().run == 0) {
+    *error = tr("there is no run to export yet: start one first");
+    return false;
+  }
   RefreshPlots();
   results_->RefreshAllPages();
   OnTestRun();

@@ -60,8 +60,9 @@ class MainWindow : public QMainWindow {
   QAction* step_action() const { return step_; }
   QAction* stop_action() const { return stop_; }
 
-  /// Starts the experiment in the form (Start's action).
-  void StartRun();
+  /// Starts the experiment in the form (Start's action); false if it could not start (invalid,
+  /// already running, or refused by the core: the status bar says why).
+  bool StartRun();
   /// Writes every plot (PNG, SVG, PDF), the samples, curves, time response and the experiment
   /// of the current run into `directory` (created if needed).
   bool ExportAll(const QString& directory, QString* error);

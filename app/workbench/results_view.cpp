@@ -74,13 +74,26 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   histograms_->SetParameters(names);
   const bool mcmc = info.objective_name == "log_J_hat";
   first_iteration_ = mcmc ? 0 : 1;
-  return_curve_->SetTitle(mcmc ? tr("log Ĵ of the chain's state") : tr("Average return of the batch"));
-  return_curve_->SetAxisTitles(tr("iteration"), mcmc ? tr("log Ĵ") : tr("average return R"));
+  if (mcmc) {
+    return_curve_->SetTitle(tr("log Ĵ of the chain's state"));
+    return_curve_->SetAxisTitles(tr("iteration"), tr("log Ĵ"));
+  } else if (info.objective_name == "average_return") {
+    return_curve_->SetTitle(tr("Average return of the batch"));
+    return_curve_->SetAxisTitles(tr("iteration"), tr("average return R"));
+  } else {  // adaptive PD: "mean_abs_error_mm", lower is better
+    return_curve_->SetTitle(tr("Mean tracking error of the run"));
+    return_curve_->SetAxisTitles(tr("run"), tr("mean |e| [mm]"));
+  }
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
   tabs_->setTabVisible(tabs_->indexOf(path_page_), experiment.plant.type == "pantograph");
+  // The previous run's test run belongs to another plant (another state size): drop it before
+  // the new drawing sees it.
+  animation_->SetTrajectory(bps::Trajectory{});
   animation_->SetDrawing(bps::widgets::MakePlantDrawing(experiment));
+  time_response_->SetTrajectory(bps::Trajectory{}, {}, {});
+  path_->SetPaths(nullptr, 0, nullptr, 0);
 }
 
 void ResultsView::RefreshRows(const RunRows& rows) {
@@ -109,8 +122,9 @@ void ResultsView::RefreshVisiblePage() {
 // Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
 // shown (or exported): a 50,000-row run then costs one page's decimation per tick, not four.
 void ResultsView::RefreshPage(unsigned page) {
-  if ((stale_pages_ & page) == 0 || source_ == nullptr || rows_ == 0) return;
+  if ((stale_pages_ & page) == 0 || source_ == nullptr || source_->size() == 0) return;
   stale_pages_ &= ~page;
+  rows_ = source_->size();  // the caller may have cleared its rows since RefreshRows
   const RunRows& rows = *source_;
   const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
   if (page == kTracesPage) {

@@ -14,9 +14,8 @@
 namespace bps::workbench {
 namespace {
 
-bool ExportSamples(const RunBuffer& buffer, const QString& path, QString* error) {
-  const RunRows rows = buffer.ReadAll();
-  const RunInfo info = buffer.info();
+bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path,
+                   QString* error) {
   bps::widgets::SampleTable table;
   table.parameter_names = ToQStringList(info.parameter_names);
   table.objective_name = QString::fromStdString(info.objective_name);
@@ -88,12 +87,14 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
       return false;
     }
   }
-  if (!ExportSamples(buffer, dir.filePath(QStringLiteral("samples.csv")), error)) return false;
+  // One snapshot for both files (a paused run's worker may still finish its step).
   const RunRows rows = buffer.ReadAll();
+  const RunInfo info = buffer.info();
+  if (!ExportSamples(rows, info, dir.filePath(QStringLiteral("samples.csv")), error)) return false;
   const int first = rows.size() > 0 ? rows.iteration.front() : 0;
   if (!bps::widgets::WriteCurvesCsv(
           dir.filePath(QStringLiteral("return_curve.csv")), QStringLiteral("iteration"),
-          {{QString::fromStdString(buffer.info().objective_name), rows.objective, first}}, error)) {
+          {{QString::fromStdString(info.objective_name), rows.objective, first}}, error)) {
     return false;
   }
   if (!ExportTestRun(experiment, buffer, dir, error)) return false;

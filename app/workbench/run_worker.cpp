@@ -170,7 +170,7 @@ void RunWorker::RunSteps() {
       last_progress = now;
     }
   }
-  RunTestRun();  // the final answer's behaviour, whether finished or stopped
+  RunTestRun();  // the final answer's behaviour, whether finished or stopped (one episode)
   progress.done = runner_->iterations_done();
   progress.iterations_per_second = rate.per_second();
   progress.seconds_left = runner_->done() ? 0.0 : -1.0;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <QCoreApplication>
+#include <QMetaObject>
 
 #include "main_window.h"
 
@@ -23,7 +24,11 @@ bool ScriptedRun::Begin() {
     Fail(window_.invalid_reason());
     return false;
   }
-  window_.StartRun();
+  if (!window_.StartRun()) {
+    Fail(window_.controller().last_error().isEmpty() ? tr("the run could not start")
+                                                     : window_.controller().last_error());
+    return false;
+  }
   return true;
 }
 
@@ -42,7 +47,10 @@ void ScriptedRun::OnFinished() {
 
 void ScriptedRun::Fail(const QString& message) {
   std::fprintf(stderr, "bps-workbench: error: %s\n", qPrintable(message));
-  if (options_.quit_when_done) QCoreApplication::exit(1);
+  // Queued: exit() before the event loop has started would be ignored.
+  if (options_.quit_when_done) {
+    QMetaObject::invokeMethod(qApp, [] { QCoreApplication::exit(1); }, Qt::QueuedConnection);
+  }
 }
 
 }  // namespace bps::workbench

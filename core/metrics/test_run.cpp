@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 #include "plants/cart_pole.h"
 #include "plants/pantograph.h"
@@ -95,6 +97,14 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
 
 TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta,
                           const std::vector<double>& initial_state) {
+  if (static_cast<int>(initial_state.size()) != model.plant().state_dim() ||
+      theta.size() != model.policy().parameter_dim()) {
+    throw std::invalid_argument("test run: expected a state of " +
+                                std::to_string(model.plant().state_dim()) + " and a theta of " +
+                                std::to_string(model.policy().parameter_dim()) + " entries, got " +
+                                std::to_string(initial_state.size()) + " and " +
+                                std::to_string(theta.size()));
+  }
   TestRunScore score;
   SimulateOptions options;
   options.noise_free = true;

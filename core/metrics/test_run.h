@@ -53,7 +53,8 @@ struct TestRunScore {
 
 /// Runs the test episode of `theta` from TestRunInitialState(model) and scores it.
 TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta);
-/// The same from the state `initial_state` (state_dim entries).
+/// The same from the state `initial_state`; std::invalid_argument unless it has state_dim and
+/// theta parameter_dim entries.
 TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta,
                           const std::vector<double>& initial_state);
 

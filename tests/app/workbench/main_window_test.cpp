@@ -195,6 +195,16 @@ class MainWindowTest : public QObject {
     QCOMPARE(bps::ExperimentToJson(window.experiment()), before);
   }
 
+  void ExportBeforeAnyRunSaysSoAndWritesNothing() {
+    MainWindow window;
+    QTemporaryDir directory;
+    const QString target = QDir(directory.path()).filePath(QStringLiteral("out"));
+    QString error;
+    QVERIFY(!window.ExportAll(target, &error));
+    QVERIFY2(error.contains(QStringLiteral("no run")), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(target));
+  }
+
   void ClosingDuringARunEndsCleanly() {
     auto* window = new MainWindow;
     window->show();
