@@ -232,6 +232,23 @@ class MainWindowTest : public QObject {
     QString error;
     QVERIFY2(compare->ExportTo(directory.path(), &error), qPrintable(error));
     QVERIFY(IsSvg(QDir(directory.path()).filePath(QStringLiteral("compare_curves.svg"))));
+
+    // The pantograph group (thesis 5.3): adaptive PD has a table row but no return curve, and
+    // the figures are IAE in mm s beside table 5.5.
+    QVERIFY(compare->SelectGroup(QStringLiteral("thesis-5.3")));
+    compare->SetRuns(1);
+    compare->SetIterations(3);
+    done.clear();
+    compare->StartComparison();
+    QVERIFY(done.wait(kRunTimeoutMs));
+    QCOMPARE(compare->table()->rowCount(), 3);
+    QCOMPARE(compare->curve_plot()->curve_count(), 2);
+    QVERIFY(compare->table()->horizontalHeaderItem(2)->text().contains(QStringLiteral("mm")));
+    QStringList thesis;
+    for (int row = 0; row < 3; ++row) {
+      thesis.append(compare->table()->item(row, compare->table()->columnCount() - 1)->text());
+    }
+    QVERIFY2(thesis.contains(QStringLiteral("0.2457 mm")), qPrintable(thesis.join(", ")));
   }
 
   void TheTurkishTranslationChangesWhatIsShown() {
