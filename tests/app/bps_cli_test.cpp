@@ -18,9 +18,13 @@
 #include <QThread>
 #include <QtTest>
 
+#include "support/cli_files.h"
 #include "support/cli_runner.h"
 
 namespace {
+
+using bps::testing::ReadJson;
+using bps::testing::ReadLines;
 
 // A small valid linear-Gaussian experiment (issue 2's example), cheap enough to run in tests.
 QJsonObject BaseExperiment() {
@@ -54,20 +58,6 @@ QJsonArray Matrix(std::initializer_list<std::initializer_list<double>> rows) {
     matrix.append(json_row);
   }
   return matrix;
-}
-
-QStringList ReadLines(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return {};
-  QStringList lines = QString::fromUtf8(file.readAll()).split('\n');
-  if (!lines.isEmpty() && lines.last().isEmpty()) lines.removeLast();
-  return lines;
-}
-
-QJsonObject ReadJson(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return {};
-  return QJsonDocument::fromJson(file.readAll()).object();
 }
 
 }  // namespace
@@ -362,24 +352,11 @@ void BpsCliTest::badInputFailsCleanly() {
   QFETCH(int, exit_code);
   const QString tag = QString::fromUtf8(QTest::currentDataTag())
                           .replace(QRegularExpression("[^A-Za-z0-9]+"), "_");
-  const QString out_base = "bad-" + tag;
-  QStringList outputs;
-  for (QString& argument : arguments) {
-    if (argument.startsWith("@OUT")) {
-      argument.replace("@OUT", out_base);
-      outputs << argument;
-    }
-  }
+  const QStringList outputs = bps::testing::ReplaceOutputPlaceholders(&arguments, "bad-" + tag);
   const Result result = Bps(arguments);
-  QCOMPARE(result.exit_code, exit_code);
-  const QStringList lines = result.err.split('\n', Qt::SkipEmptyParts);
-  QCOMPARE(lines.size(), 1);
-  QVERIFY2(lines[0].startsWith("bps: error: "), qPrintable(lines[0]));
-  QVERIFY2(lines[0].contains(field, Qt::CaseInsensitive), qPrintable(lines[0]));
-  for (const QString& output : outputs) {
-    QVERIFY2(!QFileInfo::exists(Path(output)), qPrintable(output));
-  }
-  QVERIFY(LeftoverTemporaryFiles().isEmpty());
+  const QString problem =
+      bps::testing::CleanRefusalProblem(result, exit_code, field, outputs, dir_.path());
+  QVERIFY2(problem.isEmpty(), qPrintable(problem));
 }
 
 void BpsCliTest::benchQuickPrintsItsFigures() {

@@ -22,9 +22,13 @@
 #include <QThread>
 #include <QtTest>
 
+#include "support/cli_files.h"
 #include "support/cli_runner.h"
 
 namespace {
+
+using bps::testing::ReadJson;
+using bps::testing::ReadLines;
 
 // The comparison group of the thesis' 5.2 quadratic-reward experiment (resources/presets).
 constexpr char kGroup[] = "thesis-5.2-quadratic";
@@ -50,20 +54,6 @@ QJsonObject LinearGaussianExperiment(const QString& algorithm) {
     root["algorithm"] = spec;
   }
   return root;
-}
-
-QStringList ReadLines(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return {};
-  QStringList lines = QString::fromUtf8(file.readAll()).split('\n');
-  if (!lines.isEmpty() && lines.last().isEmpty()) lines.removeLast();
-  return lines;
-}
-
-QJsonObject ReadJson(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return {};
-  return QJsonDocument::fromJson(file.readAll()).object();
 }
 
 // Every field of a CSV data line parses as a finite number.
@@ -270,23 +260,11 @@ void BpsGradientCliTest::badInputFailsCleanly() {
   QFETCH(int, exit_code);
   const QString tag = QString::fromUtf8(QTest::currentDataTag())
                           .replace(QRegularExpression("[^A-Za-z0-9]+"), "_");
-  QStringList outputs;
-  for (QString& argument : arguments) {
-    if (argument.startsWith("@OUT")) {
-      argument.replace("@OUT", "bad-" + tag);
-      outputs << argument;
-    }
-  }
+  const QStringList outputs = bps::testing::ReplaceOutputPlaceholders(&arguments, "bad-" + tag);
   const Result result = Bps(arguments);
-  QCOMPARE(result.exit_code, exit_code);
-  const QStringList lines = result.err.split('\n', Qt::SkipEmptyParts);
-  QCOMPARE(lines.size(), 1);
-  QVERIFY2(lines[0].startsWith("bps: error: "), qPrintable(lines[0]));
-  QVERIFY2(lines[0].contains(field, Qt::CaseInsensitive), qPrintable(lines[0]));
-  for (const QString& output : outputs) {
-    QVERIFY2(!QFileInfo::exists(Path(output)), qPrintable(output));
-  }
-  QVERIFY(LeftoverTemporaryFiles().isEmpty());
+  const QString problem =
+      bps::testing::CleanRefusalProblem(result, exit_code, field, outputs, dir_.path());
+  QVERIFY2(problem.isEmpty(), qPrintable(problem));
 }
 
 void BpsGradientCliTest::runGradientExperimentWritesLearningCurve() {

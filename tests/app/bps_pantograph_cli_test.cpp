@@ -13,15 +13,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "support/cli_files.h"
 #include "support/cli_runner.h"
 
 namespace {
 
-QStringList ReadLines(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return {};
-  return QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
-}
+using bps::testing::ReadLines;
 
 bps::testing::CliResult Bps(const QString& directory, const QStringList& arguments) {
   return bps::testing::RunCli(BPS_CLI_PATH, directory, arguments, 600000);
