@@ -41,3 +41,13 @@ foreach(source ${BPS_APP_TEST_SOURCES})
   add_dependencies(app_${stem} bps)
   set_target_properties(app_${stem} PROPERTIES AUTOMOC ON)
 endforeach()
+
+# The CI check that every CMake package the build found is installed by .ci/install-dependencies
+# (through Depends, not Recommends). It asks dpkg and apt-cache, so it exists on Debian only.
+find_program(BPS_DPKG dpkg)
+find_program(BPS_APT_CACHE apt-cache)
+if(BPS_DPKG AND BPS_APT_CACHE)
+  add_test(NAME ci.check_cmake_packages_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/check_cmake_packages_test.sh
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endif()

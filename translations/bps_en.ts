@@ -1126,6 +1126,17 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::OptionEditor</name>
+    <message>
+        <source>deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deg/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::PathPlot</name>
     <message>
         <source>reference</source>

@@ -1125,6 +1125,17 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::OptionEditor</name>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>deg/s</source>
+        <translation>°/s</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::PathPlot</name>
     <message>
         <source>reference</source>

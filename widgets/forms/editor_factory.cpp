@@ -73,7 +73,8 @@ OptionEditor* MakeOptionEditor(const QString& path, const QJsonValue& value,
   if (kind == Kind::kInteger && !FitsInt(value)) kind = Kind::kNumber;
   switch (kind) {
     case Kind::kNumber:
-      return new NumberEditor(path, tooltip, unit, value.toDouble(), parent);
+      return new NumberEditor(path, tooltip, DisplayUnitFor(info.unit), value.toDouble(),
+                              parent);
     case Kind::kInteger: {
       const int minimum = std::isnan(info.minimum) ? 0 : static_cast<int>(info.minimum);
       return new IntegerEditor(path, tooltip, unit, value.toInt(), minimum, parent);

@@ -16,7 +16,7 @@ namespace bps::widgets {
 /// What the editors need to know about the experiment beyond their own value.
 struct EditorContext {
   QStringList states;       ///< the plant's state names, for boxes and state choices
-  QStringList state_units;  ///< their units ("rad"), same length, "" where unknown
+  QStringList state_units;  ///< their SI units as the schema writes them ("rad"), same length, "" where unknown
 };
 
 /// The editor for `path` holding `value`, described by `info` (DescribeOption(path, type)).

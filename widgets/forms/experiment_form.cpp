@@ -43,7 +43,7 @@ EditorContext ContextOf(const bps::Experiment& experiment) {
   const bps::ExperimentModel model(experiment);
   for (const std::string& state : model.plant().state_names()) {
     context.states << QString::fromStdString(state);
-    context.state_units << TranslateSchema(bps::StateUnit(experiment.plant.type, state));
+    context.state_units << QString::fromStdString(bps::StateUnit(experiment.plant.type, state));
   }
   return context;
 }

@@ -1,5 +1,7 @@
 #include "forms/option_editor.h"
 
+#include "forms/experiment_json.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -27,6 +29,14 @@ QString FormatNumber(double value) {
   return QString::number(value, 'g', QLocale::FloatingPointShortest);
 }
 
+// A converted value at 12 significant digits: 10 deg, not the 10.000000000000002 that pi/18 rad
+// converts to. Only what is shown is rounded; an untouched field gives back the stored value.
+QString FormatConverted(double value) {
+  return QLocale::c().toString(value, 'g', 12);
+}
+
+constexpr double kDegreesPerRadian = 57.295779513082320876798;  // 180 / pi
+
 }  // namespace
 
 OptionEditor::OptionEditor(const QString& path, const QString& tooltip, QWidget* parent)
@@ -40,7 +50,27 @@ void OptionEditor::SetError(const QString& message) {
   if (message == error_) return;
   error_ = message;
   setStyleSheet(QLatin1String(error_.isEmpty() ? kValidStyle : kInvalidStyle));
-  setToolTip(error_.isEmpty() ? tooltip_ : error_ + QStringLiteral("\n\n") + tooltip_);
+  UpdateToolTip();
+}
+
+void OptionEditor::SetValueTip(const QString& value) {
+  if (value == value_tip_) return;
+  value_tip_ = value;
+  UpdateToolTip();
+}
+
+void OptionEditor::UpdateToolTip() {
+  QStringList parts;
+  for (const QString* part : {&error_, &value_tip_, &tooltip_}) {
+    if (!part->isEmpty()) parts << *part;
+  }
+  setToolTip(parts.join(QStringLiteral("\n\n")));
+}
+
+DisplayUnit DisplayUnitFor(const std::string& si_unit) {
+  if (si_unit == "rad") return {OptionEditor::tr("deg"), kDegreesPerRadian};
+  if (si_unit == "rad/s") return {OptionEditor::tr("deg/s"), kDegreesPerRadian};
+  return {TranslateSchema(si_unit), 1.0};
 }
 
 void OptionEditor::SetContent(QWidget* content, const QString& unit) {
@@ -50,25 +80,31 @@ void OptionEditor::SetContent(QWidget* content, const QString& unit) {
   if (!unit.isEmpty()) layout->addWidget(new QLabel(unit, this));
 }
 
-NumberEditor::NumberEditor(const QString& path, const QString& tooltip, const QString& unit,
-                           double value, QWidget* parent)
-    : OptionEditor(path, tooltip, parent), edit_(new QLineEdit(FormatNumber(value), this)) {
+NumberEditor::NumberEditor(const QString& path, const QString& tooltip,
+                           const DisplayUnit& display, double value, QWidget* parent)
+    : OptionEditor(path, tooltip, parent),
+      scale_(display.scale),
+      stored_(value),
+      shown_text_(scale_ == 1.0 ? FormatNumber(value) : FormatConverted(value * scale_)),
+      edit_(new QLineEdit(shown_text_, this)) {
   auto* validator = new QDoubleValidator(edit_);
   validator->setLocale(QLocale::c());
   validator->setNotation(QDoubleValidator::ScientificNotation);
   edit_->setValidator(validator);
-  SetContent(edit_, unit);
+  edit_->setCursorPosition(0);  // a long number shows its first digits
+  SetContent(edit_, display.unit);
   connect(edit_, &QLineEdit::textEdited, this, &OptionEditor::edited);
 }
 
 std::optional<QJsonValue> NumberEditor::Value(QString* problem) const {
+  if (edit_->text() == shown_text_) return QJsonValue(stored_);
   bool ok = false;
-  const double value = QLocale::c().toDouble(edit_->text().trimmed(), &ok);
+  const double shown = QLocale::c().toDouble(edit_->text().trimmed(), &ok);
   if (!ok) {
     *problem = tr("not a number: '%1'").arg(edit_->text());
     return std::nullopt;
   }
-  return QJsonValue(value);
+  return QJsonValue(shown / scale_);
 }
 
 IntegerEditor::IntegerEditor(const QString& path, const QString& tooltip, const QString& unit,
@@ -101,6 +137,12 @@ TextEditor::TextEditor(const QString& path, const QString& tooltip, Mode mode,
         QRegularExpression(QStringLiteral("[0-9]{1,20}")), edit_));
   } else {
     edit_->setText(value.toString());
+  }
+  // A long text (a description) shows its start, and the whole of it in the tooltip.
+  edit_->setCursorPosition(0);
+  if (mode_ != Mode::kUnsigned) {
+    SetValueTip(edit_->text());
+    connect(edit_, &QLineEdit::textChanged, this, &OptionEditor::SetValueTip);
   }
   SetContent(edit_, QString());
   connect(edit_, &QLineEdit::textEdited, this, &OptionEditor::edited);

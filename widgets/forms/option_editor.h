@@ -5,6 +5,7 @@
 /// (editor_factory.h); the tables live in table_editors.h.
 
 #include <optional>
+#include <string>
 
 #include <QFrame>
 #include <QJsonValue>
@@ -34,6 +35,9 @@ class OptionEditor : public QFrame {
   void SetError(const QString& message);
   bool has_error() const { return !error_.isEmpty(); }
   const QString& error() const { return error_; }
+  /// The whole value as text for the tooltip (a long description is cut off in its field);
+  /// empty for none. The tooltip reads: error, value, meaning.
+  void SetValueTip(const QString& value);
 
  signals:
   /// The user changed the value (not emitted for programmatic changes).
@@ -44,22 +48,41 @@ class OptionEditor : public QFrame {
   void SetContent(QWidget* content, const QString& unit);
 
  private:
+  void UpdateToolTip();
+
   QString path_;
   QString tooltip_;
   QString error_;
+  QString value_tip_;
 };
 
-/// A real number: a line edit accepting C-locale numbers ("1e-3", "-0.5").
+/// How a number is shown: in the unit a person thinks in (degrees for an angle), stored in
+/// SI. shown = stored * scale.
+struct DisplayUnit {
+  QString unit;        ///< the label beside the field ("deg"), translated
+  double scale = 1.0;  ///< shown per stored unit (180/pi for rad -> deg)
+};
+
+/// The display unit for a stored SI unit as the option schema writes it: "rad" -> deg,
+/// "rad/s" -> deg/s; any other unit is shown as stored (scale 1, the translated label).
+DisplayUnit DisplayUnitFor(const std::string& si_unit);
+
+/// A real number: a line edit accepting C-locale numbers ("1e-3", "-0.5"), shown in
+/// `display`'s unit (an angle of 0.17453292519943295 rad reads "10" deg) and given back in
+/// the stored unit. An untouched field gives back the stored value exactly.
 class NumberEditor : public OptionEditor {
   Q_OBJECT
 
  public:
-  NumberEditor(const QString& path, const QString& tooltip, const QString& unit, double value,
-               QWidget* parent = nullptr);
+  NumberEditor(const QString& path, const QString& tooltip, const DisplayUnit& display,
+               double value, QWidget* parent = nullptr);
   std::optional<QJsonValue> Value(QString* problem) const override;
   QLineEdit* line_edit() const { return edit_; }
 
  private:
+  double scale_;
+  double stored_;       // the value given, in the stored unit
+  QString shown_text_;  // the text first shown for it
   QLineEdit* edit_;
 };
 

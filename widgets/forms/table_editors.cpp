@@ -1,6 +1,7 @@
 #include "forms/table_editors.h"
 
 #include <algorithm>
+#include <string>
 
 #include <QHeaderView>
 #include <QJsonArray>
@@ -43,6 +44,11 @@ QStringList Indices(int count) {
 
 QString FormatNumber(double value) {
   return QString::number(value, 'g', QLocale::FloatingPointShortest);
+}
+
+// A bound in its row's display unit; converted values at 12 digits (12 deg, not 12.000000000000002).
+QString FormatScaled(double value, double scale) {
+  return scale == 1.0 ? FormatNumber(value) : QLocale::c().toString(value * scale, 'g', 12);
 }
 
 void SetText(QTableWidget* table, int row, int column, const QString& text) {
@@ -126,9 +132,11 @@ std::optional<QJsonValue> MatrixEditor::Value(QString* problem) const {
 
 BoxEditor::BoxEditor(const QString& path, const QString& tooltip, const QJsonValue& value,
                      const QStringList& states, const QStringList& units, QWidget* parent)
-    : OptionEditor(path, tooltip, parent), table_(nullptr), states_(states) {
-  const QJsonObject box = value.toObject();
-  for (auto it = box.begin(); it != box.end(); ++it) {
+    : OptionEditor(path, tooltip, parent),
+      table_(nullptr),
+      states_(states),
+      stored_(value.toObject()) {
+  for (auto it = stored_.begin(); it != stored_.end(); ++it) {
     if (!states_.contains(it.key())) states_ << it.key();
   }
   table_ = MakeTable(static_cast<int>(states_.size()), 2, this);
@@ -136,12 +144,16 @@ BoxEditor::BoxEditor(const QString& path, const QString& tooltip, const QJsonVal
   table_->horizontalHeader()->setDefaultSectionSize(2 * kColumnWidth);
   QStringList row_labels;
   for (qsizetype i = 0; i < states_.size(); ++i) {
-    const QString unit = i < units.size() ? units[i] : QString();
-    row_labels << (unit.isEmpty() ? states_[i] : QStringLiteral("%1 (%2)").arg(states_[i], unit));
-    const QJsonArray bound = box.value(states_[i]).toArray();
+    const DisplayUnit display =
+        DisplayUnitFor(i < units.size() ? units[i].toStdString() : std::string());
+    scales_ << display.scale;
+    row_labels << (display.unit.isEmpty()
+                       ? states_[i]
+                       : QStringLiteral("%1 (%2)").arg(states_[i], display.unit));
+    const QJsonArray bound = stored_.value(states_[i]).toArray();
     for (int j = 0; j < 2; ++j) {
       SetText(table_, static_cast<int>(i), j,
-              j < bound.size() ? FormatNumber(bound[j].toDouble()) : QString());
+              j < bound.size() ? FormatScaled(bound[j].toDouble(), display.scale) : QString());
     }
   }
   table_->setVerticalHeaderLabels(row_labels);
@@ -156,13 +168,20 @@ std::optional<QJsonValue> BoxEditor::Value(QString* problem) const {
     const QString lower = CellText(table_, i, 0);
     const QString upper = CellText(table_, i, 1);
     if (lower.isEmpty() && upper.isEmpty()) continue;  // no bound on this state
+    const QJsonArray stored = stored_.value(states_[i]).toArray();
     double bounds[2] = {0.0, 0.0};
     for (int j = 0; j < 2; ++j) {
+      if (j < stored.size() && CellText(table_, i, j) ==
+                                   FormatScaled(stored[j].toDouble(), scales_[i])) {
+        bounds[j] = stored[j].toDouble();  // untouched: exactly what was given
+        continue;
+      }
       if (!CellNumber(table_, i, j, &bounds[j])) {
         *problem = tr("%1: give both bounds as numbers or leave both empty, got '%2'")
                        .arg(states_[i], CellText(table_, i, j));
         return std::nullopt;
       }
+      bounds[j] /= scales_[i];
     }
     box.insert(states_[i], QJsonArray{bounds[0], bounds[1]});
   }

@@ -4,6 +4,8 @@
 /// headers are the JSON indices (0-based, as in the check's messages "reward.Q[1][0]") or the
 /// state names.
 
+#include <QJsonObject>
+#include <QList>
 #include <QStringList>
 
 #include "forms/option_editor.h"
@@ -33,8 +35,9 @@ class MatrixEditor : public OptionEditor {
   bool symmetric_;
 };
 
-/// {"phi": [lower, upper], ...}: a row per state of the plant (`states`, with `units`
-/// beside the names) plus any other state the value names; an empty row is no bound.
+/// {"phi": [lower, upper], ...}: a row per state of the plant (`states`, with their SI `units`
+/// beside the names, shown in display units: degrees for "rad") plus any other state the value
+/// names; an empty row is no bound. Untouched cells give back the stored bounds exactly.
 class BoxEditor : public OptionEditor {
   Q_OBJECT
 
@@ -49,6 +52,8 @@ class BoxEditor : public OptionEditor {
  private:
   QTableWidget* table_;
   QStringList states_;
+  QList<double> scales_;  // shown per stored unit, per row
+  QJsonObject stored_;    // the bounds given, in SI
 };
 
 }  // namespace bps::widgets

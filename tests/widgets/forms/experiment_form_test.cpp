@@ -3,6 +3,11 @@
 // matrix cell) makes the form invalid with a message naming the field and marks that editor,
 // and fixing it restores validity; choosing another type rebuilds the section from the new
 // type's defaults; the experiment read back from the form equals the preset.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -34,6 +39,14 @@ void Type(QLineEdit* edit, const QString& text) {
   edit->selectAll();
   QTest::keyClick(edit, Qt::Key_Backspace);
   QTest::keyClicks(edit, text);
+}
+
+// The reward box's bound on `state`, if any.
+std::optional<BoxBoundSpec> BoundOf(const Experiment& experiment, const std::string& state) {
+  for (const BoxBoundSpec& bound : experiment.reward.box) {
+    if (bound.state == state) return bound;
+  }
+  return std::nullopt;
 }
 
 // The last validityChanged: (valid, reason).
@@ -273,7 +286,10 @@ class ExperimentFormTest : public QObject {
     auto* box = EditorAs<BoxEditor>(form, "reward.box");
     QVERIFY(box != nullptr);
     QCOMPARE(box->states(), QStringList({"phi", "phi_dot", "p", "p_dot"}));
-    QCOMPARE(box->table()->verticalHeaderItem(0)->text(), QString("phi (rad)"));
+    // Angles in degrees: the preset's |phi| <= 12 deg reads 12, not 0.20943951023931953.
+    QCOMPARE(box->table()->verticalHeaderItem(0)->text(), QString("phi (deg)"));
+    QCOMPARE(box->table()->item(0, 1)->text(), QString("12"));
+    QCOMPARE(box->table()->verticalHeaderItem(2)->text(), QString("p (m)"));
     QVERIFY(box->table()->item(1, 0)->text().isEmpty());  // phi_dot unbounded
     box->table()->item(2, 0)->setText("");
     box->table()->item(2, 1)->setText("");
@@ -284,6 +300,51 @@ class ExperimentFormTest : public QObject {
     QVERIFY(!form.is_valid());
     QVERIFY2(form.problem().startsWith("reward.box.p"), qPrintable(form.problem()));
     QVERIFY(box->has_error());
+    // A bound typed in degrees is stored in radians.
+    box->table()->item(2, 0)->setText("-1");
+    box->table()->item(0, 1)->setText("9");
+    QVERIFY(form.is_valid());
+    const std::optional<BoxBoundSpec> phi = BoundOf(form.experiment(), "phi");
+    QVERIFY(phi.has_value());
+    QCOMPARE(phi->upper, 9.0 * M_PI / 180.0);
+    // Untouched: the stored double itself, not one converted there and back.
+    QVERIFY(phi->lower == BoundOf(Preset("cartpole-interval-n1"), "phi")->lower);
+  }
+
+  void AnglesAreShownInDegreesAndStoredInRadiansExactly() {
+    ExperimentForm form;
+    const Experiment preset = Preset("cartpole-quadratic-n1");
+    form.SetExperiment(preset);
+    auto* spread = EditorAs<NumberEditor>(form, "plant.initial_phi_half_width");
+    QVERIFY(spread != nullptr);
+    // pi/18 rad is shown as a person types it, not as 0.17453292519943295.
+    QCOMPARE(spread->line_edit()->text(), QString("10"));
+    const QList<QLabel*> labels = spread->findChildren<QLabel*>();
+    QVERIFY(std::any_of(labels.begin(), labels.end(),
+                        [](QLabel* label) { return label->text() == "deg"; }));
+    // Untouched, the stored value comes back bit for bit (the display rounds, the file not).
+    QCOMPARE(ExperimentToJson(form.experiment()), ExperimentToJson(preset));
+    Type(spread->line_edit(), "5");
+    QVERIFY(form.is_valid());
+    QCOMPARE(form.document()["plant"].toObject()["initial_phi_half_width"].toDouble(),
+             5.0 * M_PI / 180.0);
+    // Lengths stay in their SI unit, in the shortest form that reads back the same.
+    QCOMPARE(EditorAs<NumberEditor>(form, "plant.initial_p_half_width")->line_edit()->text(),
+             QString("0.5"));
+  }
+
+  void LongTextShowsItsStartAndAllOfItInTheTooltip() {
+    ExperimentForm form;
+    form.SetExperiment(Preset("linear-gaussian-example"));
+    auto* description = EditorAs<TextEditor>(form, "description");
+    QVERIFY(description != nullptr);
+    const QString text = description->line_edit()->text();
+    QVERIFY(text.startsWith("A test bench with an exact answer"));
+    QCOMPARE(description->line_edit()->cursorPosition(), 0);
+    QVERIFY2(description->toolTip().contains(text), qPrintable(description->toolTip()));
+    Type(description->line_edit(), "Short");
+    QVERIFY(description->toolTip().startsWith("Short"));
+    QVERIFY(!description->toolTip().contains(text));
   }
 };
 
