@@ -26,8 +26,9 @@ foreach(source ${BPS_TEST_SOURCES})
                                BPS_WORKBENCH_PATH="$<TARGET_FILE:bps-workbench>"
                                BPS_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
   endif()
-  # Tests that drive the command line find it here.
-  target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>")
+  # Tests that drive the command line find it here; committed test data (tests/data) there.
+  target_compile_definitions(${target_name} PRIVATE BPS_CLI_PATH="$<TARGET_FILE:bps>"
+                             BPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_test(NAME ${test_name} COMMAND ${target_name})
   set_tests_properties(${test_name} PROPERTIES TIMEOUT 900
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
