@@ -10,8 +10,8 @@ string(REPLACE ";" "|" BPS_PRESET_LIST "${BPS_PRESET_FILES}")
 add_custom_command(
   OUTPUT ${BPS_PRESET_SOURCE}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BPS_PRESET_SOURCE} -DINPUTS=${BPS_PRESET_LIST}
-          -P ${PROJECT_SOURCE_DIR}/core/experiment/embed_presets.cmake
-  DEPENDS ${BPS_PRESET_FILES} ${PROJECT_SOURCE_DIR}/core/experiment/embed_presets.cmake
+          -P ${PROJECT_SOURCE_DIR}/core/experiment/presets/embed_presets.cmake
+  DEPENDS ${BPS_PRESET_FILES} ${PROJECT_SOURCE_DIR}/core/experiment/presets/embed_presets.cmake
   COMMENT "Embedding experiment presets"
   VERBATIM)
 

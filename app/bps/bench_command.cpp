@@ -29,7 +29,7 @@
 #include "command_line_args.h"
 #include "commands.h"
 #include "experiment/experiment.h"
-#include "experiment/pmmh_run.h"
+#include "experiment/run/pmmh_run.h"
 #include "filters/particle_filter.h"
 #include "gradients/episode_batch.h"
 #include "plants/cart_pole.h"

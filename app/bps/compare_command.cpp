@@ -20,9 +20,9 @@
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
-#include "csv_writer.h"
+#include "io/csv_writer.h"
 #include "experiment/experiment.h"
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "metrics/test_run.h"
 #include "experiment_run.h"
 #include "experiment_source.h"
@@ -127,7 +127,7 @@ int ListGroups() {
     std::printf("%s\n", group.c_str());
     for (const std::string& preset : PresetsInGroup(group)) {
       const Experiment experiment = LoadPreset(preset);
-      std::printf("  %-40s %s\n", preset.c_str(), experiment.algorithm.type.c_str());
+      std::printf("  %-40s %s\n", preset.c_str(), experiment.algorithm.type().c_str());
     }
   }
   return kExitSuccess;
@@ -355,7 +355,7 @@ void WriteComparison(std::FILE* file, const std::vector<PresetOutcome>& presets)
         const MeanSd moments = FiniteMoments(TrackingOverRuns(preset, figure));
         csv.Double(moments.mean).Double(moments.sd);
       }
-      csv.Text(ThesisTable55(preset.plan->experiment.algorithm.type));
+      csv.Text(ThesisTable55(preset.plan->experiment.algorithm.type()));
     }
     csv.EndRow();
   }
@@ -428,7 +428,7 @@ void PrintTrackingBlock(const std::vector<PresetOutcome>& presets, int name_widt
     for (int figure = 0; figure < 4; ++figure) {
       std::printf("  %18s", MeanSdText(FiniteMoments(TrackingOverRuns(preset, figure))).c_str());
     }
-    const std::string thesis = ThesisTable55(preset.plan->experiment.algorithm.type);
+    const std::string thesis = ThesisTable55(preset.plan->experiment.algorithm.type());
     std::printf("  %s\n", thesis.empty() ? "-" : thesis.c_str());
   }
   std::printf("\nlearned gains (kp_x, kp_y, kd_x, kd_y; mean over the runs) and the iteration\n"
@@ -486,12 +486,9 @@ void PrintTable(const std::string& group, const std::vector<PresetOutcome>& pres
 std::string RunDetail(int preset_index, int presets, const std::string& algorithm, int run,
                       int runs, const RunProgress& tick) {
   char buffer[160];
-  if (tick.is_adaptive_pd) {
-    std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, mean |e| %.4g mm",
-                  preset_index, presets, algorithm.c_str(), run, runs, tick.mean_abs_error_mm);
-  } else if (tick.is_gradient) {
-    std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, return %.4g",
-                  preset_index, presets, algorithm.c_str(), run, runs, tick.average_return);
+  if (tick.acceptance < 0.0) {
+    std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, %s", preset_index,
+                  presets, algorithm.c_str(), run, runs, tick.detail.c_str());
   } else {
     std::snprintf(buffer, sizeof buffer, "preset %d/%d %s, run %d/%d, acceptance %.1f%%",
                   preset_index, presets, algorithm.c_str(), run, runs, 100.0 * tick.acceptance);
@@ -544,7 +541,7 @@ int CompareCommand(const Arguments& arguments) {
   }
   // Table 5.3's order: MCMC, eNAC, GPOMDP, REINFORCE; presets of one algorithm by name.
   std::stable_sort(plans.begin(), plans.end(), [](const PresetPlan& a, const PresetPlan& b) {
-    return AlgorithmRank(a.experiment.algorithm.type) < AlgorithmRank(b.experiment.algorithm.type);
+    return AlgorithmRank(a.experiment.algorithm.type()) < AlgorithmRank(b.experiment.algorithm.type());
   });
   // Progress counts rollouts (episodes), the thesis' measure of equal load; in thousands if
   // the count would overflow the reporter's int.
@@ -588,13 +585,14 @@ int CompareCommand(const Arguments& arguments) {
             // PMMH's initial estimate is one iteration's rollouts before iteration 1.
             const long long done =
                 rollouts_before +
-                static_cast<long long>(tick.iterations_done +
-                                       (experiment.algorithm.is_pmmh() ? 1 : 0)) *
+                static_cast<long long>(
+                    tick.iterations_done +
+                    (DescribeAlgorithm(experiment).evaluates_initial_state ? 1 : 0)) *
                     RolloutsPerIteration(experiment);
             rollouts_done = done;
             progress.Update(static_cast<int>(done / scale),
                             RunDetail(static_cast<int>(p + 1), static_cast<int>(plans.size()),
-                                      experiment.algorithm.type, k, runs, tick));
+                                      experiment.algorithm.type(), k, runs, tick));
           });
       if (!result.complete) {
         progress.Finish(static_cast<int>(rollouts_done / scale), "interrupted");

@@ -11,8 +11,9 @@
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
-#include "csv_writer.h"
+#include "io/csv_writer.h"
 #include "experiment/experiment.h"
+#include "experiment/types/algorithms/pmmh_type.h"
 #include "experiment_source.h"
 #include "filters/particle_filter.h"
 #include "interrupt.h"
@@ -59,7 +60,10 @@ int EstimateCommand(const Arguments& arguments) {
   const std::string out = OutputFileOption(args);
   Experiment experiment = LoadExperimentSource(args);
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
-  ParticleFilterOptions options = experiment.algorithm.filter;
+  // The experiment's own filter when it is a PMMH one; else Alg. 7 with one particle.
+  ParticleFilterOptions options;
+  options.particles = 1;
+  if (experiment.algorithm.Holds<PmmhSpec>()) options = experiment.algorithm.As<PmmhSpec>().filter;
   if (const auto particles = args.PositiveInt("--particles")) options.particles = *particles;
   const int repeats = args.PositiveInt("--repeats").value_or(1);
   const std::uint64_t seed = args.Seed("--seed").value_or(experiment.seed);

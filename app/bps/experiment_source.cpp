@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli_error.h"
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 
 namespace bps::cli {
 

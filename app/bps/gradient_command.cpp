@@ -14,8 +14,9 @@
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
-#include "csv_writer.h"
+#include "io/csv_writer.h"
 #include "experiment/experiment.h"
+#include "gradients/policy_gradient.h"
 #include "experiment_source.h"
 #include "gradients/episode_batch.h"
 #include "gradients/gradient_estimators.h"
@@ -61,11 +62,11 @@ namespace {
 GradientMethod MethodOption(const CommandLineArgs& args, const Experiment& experiment) {
   const std::optional<std::string> given = args.Value("--method");
   if (!given) {
-    if (experiment.algorithm.is_gradient()) {
-      if (const auto method = ParseGradientMethod(experiment.algorithm.type)) return *method;
+    if (experiment.algorithm.Holds<PolicyGradientOptions>()) {
+      return experiment.algorithm.As<PolicyGradientOptions>().method;
     }
     throw UsageError("--method", "required (reinforce, gpomdp or enac; the experiment's "
-                                 "algorithm is '" + experiment.algorithm.type + "')");
+                                 "algorithm is '" + experiment.algorithm.type() + "')");
   }
   const std::optional<GradientMethod> method = ParseGradientMethod(*given);
   if (!method) {
@@ -108,8 +109,11 @@ int GradientCommand(const Arguments& arguments) {
   const Experiment experiment = LoadExperimentSource(args);
   const GradientMethod method = MethodOption(args, experiment);
   const Baseline baseline = BaselineOption(args);
-  const int episodes =
-      args.PositiveInt("--episodes").value_or(experiment.algorithm.gradient.episodes);
+  // The experiment's batch size when it is a gradient experiment, else thesis 5.2's 100.
+  const int episodes = args.PositiveInt("--episodes").value_or(
+      experiment.algorithm.Holds<PolicyGradientOptions>()
+          ? experiment.algorithm.As<PolicyGradientOptions>().episodes
+          : 100);
   const int repeats = args.PositiveInt("--repeats").value_or(1);
   const std::uint64_t seed = args.Seed("--seed").value_or(experiment.seed);
   const ExperimentModel model(experiment);

@@ -8,7 +8,7 @@
 #include "command_line_args.h"
 #include "commands.h"
 #include "experiment/experiment.h"
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "experiment_source.h"
 
 namespace bps::cli {

@@ -76,14 +76,18 @@ const char kRunUsage[] =
 
 namespace {
 
-// An option that only one kind of algorithm has: refused, naming the option, for the other.
-void RejectFor(const CommandLineArgs& args, const std::string& option, const Experiment& experiment,
-               bool applies, const char* kind) {
-  if (args.Has(option) && !applies) {
-    throw UsageError(option, std::string("only for ") + kind +
-                                 " experiments; this one's algorithm.type is '" +
-                                 experiment.algorithm.type + "'");
+// An option that only some algorithms have: refused, naming the option and those algorithms,
+// for the others.
+void RejectUnless(const CommandLineArgs& args, const std::string& option,
+                  const Experiment& experiment, const std::vector<std::string>& types) {
+  if (!args.Has(option)) return;
+  std::string list;
+  for (const std::string& type : types) {
+    if (type == experiment.algorithm.type()) return;
+    list += (list.empty() ? "" : ", ") + type;
   }
+  throw UsageError(option, "only for " + list + " experiments; this one's algorithm.type is '" +
+                               experiment.algorithm.type() + "'");
 }
 
 }  // namespace
@@ -106,21 +110,19 @@ int RunCommand(const Arguments& arguments) {
   // Every check before any file or directory is created.
   const std::string out = args.RequiredValue("--out");
   Experiment experiment = LoadExperimentSource(args);
-  const bool gradient = experiment.algorithm.is_gradient();
-  const bool pmmh = experiment.algorithm.is_pmmh();
-  RejectFor(args, "--particles", experiment, pmmh, "pmmh");
-  RejectFor(args, "--kappa", experiment, pmmh, "pmmh");
-  RejectFor(args, "--episodes", experiment, gradient, "policy-gradient");
+  RejectUnless(args, "--particles", experiment, AlgorithmTypesWithCount("particles"));
+  RejectUnless(args, "--kappa", experiment, AlgorithmTypesUsingKappa());
+  RejectUnless(args, "--episodes", experiment, AlgorithmTypesWithCount("episodes"));
   if (const auto iterations = args.PositiveInt("--iterations")) {
     SetIterations(experiment, *iterations);
   }
   if (const auto seed = args.Seed("--seed")) experiment.seed = *seed;
   if (const auto particles = args.PositiveInt("--particles")) {
-    experiment.algorithm.filter.particles = *particles;
+    SetAlgorithmCount(experiment, "particles", *particles);
   }
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
   if (const auto episodes = args.PositiveInt("--episodes")) {
-    experiment.algorithm.gradient.episodes = *episodes;
+    SetAlgorithmCount(experiment, "episodes", *episodes);
   }
   ValidateExperiment(experiment);
   const std::string source =
@@ -129,34 +131,22 @@ int RunCommand(const Arguments& arguments) {
   OutputDirectory directory(out);
   const int total = PlannedIterations(experiment);
   ProgressReporter progress("bps run", total, "it", !args.Has("--quiet"));
-  const auto detail = [](const RunProgress& tick) {
-    char buffer[64];
-    if (tick.is_adaptive_pd) {
-      std::snprintf(buffer, sizeof buffer, "mean |e| %.4g mm", tick.mean_abs_error_mm);
-    } else if (tick.is_gradient) {
-      std::snprintf(buffer, sizeof buffer, "average return %.6g", tick.average_return);
-    } else {
-      return std::string();
-    }
-    return std::string(buffer);
-  };
   RunProgress last;
-  last.is_gradient = gradient;
-  last.is_adaptive_pd = experiment.algorithm.is_adaptive_pd();
   InstallInterruptHandler();
+  // The acceptance rate for MCMC, the runner's own figure for the others.
   const RunResult result =
       RunExperiment(experiment, source, directory.path(), [&](const RunProgress& tick) {
         last = tick;
-        if (tick.is_gradient || tick.is_adaptive_pd) {
-          progress.Update(tick.iterations_done, detail(tick));
+        if (tick.acceptance < 0.0) {
+          progress.Update(tick.iterations_done, tick.detail);
         } else {
           progress.Update(tick.iterations_done, tick.acceptance);
         }
       });
-  if (last.is_gradient || last.is_adaptive_pd) {
-    progress.Finish(result.iterations_done, detail(last));
+  if (last.acceptance < 0.0) {
+    progress.Finish(result.iterations_done, last.detail);
   } else {
-    progress.Finish(result.iterations_done, result.iterations_done > 0 ? last.acceptance : 0.0);
+    progress.Finish(result.iterations_done, last.acceptance);
   }
   if (!result.complete) {
     std::fprintf(stderr, "bps: interrupted after %d of %d iterations; no output written\n",

@@ -13,7 +13,7 @@
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
-#include "csv_writer.h"
+#include "io/csv_writer.h"
 #include "experiment/experiment.h"
 #include "experiment_source.h"
 #include "plants/cart_pole.h"
@@ -134,7 +134,7 @@ int SimulateCommand(const Arguments& arguments) {
   const Eigen::VectorXd theta = ThetaOption(args, model.policy().parameter_dim());
   const std::vector<std::string> state_names = model.plant().state_names();
   const std::vector<std::string> action_names = model.plant().action_names();
-  const bool is_cart_pole = experiment.plant.type == "cart_pole";
+  const bool is_cart_pole = experiment.plant.type() == "cart_pole";
 
   SimulateOptions options;
   options.noise_free = args.Has("--noise-free");

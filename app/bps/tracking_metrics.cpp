@@ -16,7 +16,7 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-bool IsPantograph(const Experiment& experiment) { return experiment.plant.type == "pantograph"; }
+bool IsPantograph(const Experiment& experiment) { return experiment.plant.type() == "pantograph"; }
 
 TrackingMetrics ComputeTracking(const Trajectory& trajectory,
                                 const std::vector<std::string>& state_names) {

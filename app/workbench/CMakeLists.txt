@@ -22,7 +22,7 @@ file(GLOB_RECURSE BPS_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
      # The option schema's labels and tooltips (QT_TRANSLATE_NOOP("OptionSchema", ...) in core/).
-     ${PROJECT_SOURCE_DIR}/core/experiment/option_schema*.cpp)
+     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp)
 qt_add_translations(bps_workbench_lib
   TS_FILES ${BPS_TS_FILES}
   RESOURCE_PREFIX /i18n

@@ -17,7 +17,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
 #include "plots/return_curve_plot.h"
@@ -184,8 +184,8 @@ void CompareWindow::OnFinished(bool stopped) {
 void CompareWindow::RefreshCurves() {
   std::vector<bps::widgets::CurveRuns> curves(experiments_.size());
   for (std::size_t i = 0; i < experiments_.size(); ++i) {
-    curves[i].name = QString::fromStdString(experiments_[i].algorithm.type);
-    curves[i].first_iteration = experiments_[i].algorithm.type == "pmmh" ? 0 : 1;
+    curves[i].name = QString::fromStdString(experiments_[i].algorithm.type());
+    curves[i].first_iteration = experiments_[i].algorithm.type() == "pmmh" ? 0 : 1;
   }
   for (const CompareRunResult& result : results_) {
     if (!result.curve.empty()) curves.at(result.experiment_index).runs.push_back(result.curve);
@@ -211,7 +211,7 @@ void CompareWindow::RefreshTable() {
   }
   // The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps without dt);
   // the pantograph's as IAE = sum |e| dt in mm s (table 5.5).
-  const bool pantograph = !experiments_.empty() && experiments_.front().plant.type == "pantograph";
+  const bool pantograph = !experiments_.empty() && experiments_.front().plant.type() == "pantograph";
   QStringList headers{tr("algorithm"), tr("preset")};
   for (const QString& name : figure_names) {
     headers.append(pantograph ? tr("IAE %1 (mm·s)").arg(name) : tr("IAE %1 (Σ|x|)").arg(name));
@@ -239,7 +239,7 @@ void CompareWindow::RefreshTable() {
     }
     int column = 0;
     table_->setItem(row, column++,
-                    new QTableWidgetItem(QString::fromStdString(experiment.algorithm.type)));
+                    new QTableWidgetItem(QString::fromStdString(experiment.algorithm.type())));
     table_->setItem(row, column++, new QTableWidgetItem(QString::fromStdString(experiment.name)));
     for (const std::vector<double>& values : per_figure) {
       table_->setItem(row, column++, new QTableWidgetItem(FormatMeanSd(FiniteMoments(values))));
@@ -287,7 +287,7 @@ bool CompareWindow::ExportTo(const QString& directory, QString* error) const {
     curves.push_back({QStringLiteral("%1_run%2_return")
                           .arg(QString::fromStdString(experiment.name))
                           .arg(result.run),
-                      result.curve, experiment.algorithm.type == "pmmh" ? 0 : 1});
+                      result.curve, experiment.algorithm.type() == "pmmh" ? 0 : 1});
   }
   return bps::widgets::WriteCurvesCsv(dir.filePath(QStringLiteral("compare_curves.csv")),
                                       QStringLiteral("iteration"), curves, error);

@@ -5,7 +5,7 @@
 
 #include <QMetaObject>
 
-#include "experiment/experiment_runner.h"
+#include "experiment/run/experiment_runner.h"
 
 namespace bps::workbench {
 

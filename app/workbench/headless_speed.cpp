@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "experiment/experiment_runner.h"
+#include "experiment/run/experiment_runner.h"
 
 namespace bps::workbench {
 

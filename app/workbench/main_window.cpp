@@ -17,7 +17,7 @@
 #include <QVBoxLayout>
 
 #include "compare_window.h"
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "experiment_file.h"
 #include "forms/experiment_form.h"
 #include "language.h"

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "experiment/experiment_runner.h"
+#include "experiment/run/experiment_runner.h"
 #include "rollout/episode.h"
 
 namespace bps::workbench {

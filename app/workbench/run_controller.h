@@ -16,7 +16,7 @@
 #include <QString>
 
 #include "experiment/experiment.h"
-#include "experiment/experiment_runner.h"
+#include "experiment/run/experiment_runner.h"
 #include "run_buffer.h"
 #include "run_worker.h"
 

@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "experiment/experiment.h"
-#include "experiment/experiment_runner.h"
+#include "experiment/run/experiment_runner.h"
 #include "run_buffer.h"
 #include "test_run_simulation.h"
 

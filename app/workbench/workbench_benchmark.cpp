@@ -5,7 +5,7 @@
 
 #include <QCoreApplication>
 
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "headless_speed.h"
 #include "main_window.h"
 

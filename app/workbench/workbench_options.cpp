@@ -7,7 +7,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 
 namespace bps::workbench {
 namespace {

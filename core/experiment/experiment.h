@@ -1,68 +1,26 @@
 #pragma once
 /// The experiment file: everything a run needs (plant, policy, reward, horizon, gamma, kappa,
-/// algorithm, seed), read from and written to JSON. The command line, the tests and (later) the
-/// GUI forms are all views of these structs.
+/// algorithm, seed), read from and written to JSON. The command line, the tests and the GUI
+/// forms are all views of these structs.
 ///
-/// JSON keys (all SI units; for the cart-pole and the pantograph every plant key but "type" has
-/// a default):
+/// JSON keys (all SI units):
 ///   {"name": "...", "description": "...", "groups": ["thesis-5.2-quadratic", ...],
-///    "plant": {"type": "cart_pole", ...CartPoleParameters by field name...}
-///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"}
-///           | {"type": "pantograph", "l1", "l2", "l3", "l4", "base" (the geometry),
-///              ...every other numeric PantographParameters field by name (masses, inertia,
-///              friction, torque_limit, workspace_*, reference_*, singularity_margin, dt,
-///              model_mass_scale, model_friction_scale)..., "control_law": "computed_torque" |
-///              "plain_pd"},
-///    "policy": {"type": "linear_gaussian", "sigma"}
-///            | {"type": "fuzzy_pd", "sigma", "error_state", "rate_state", "error_universe",
-///               "rate_universe", "consequent"}
-///            | {"type": "task_space_pd", "sigma"},
-///    "reward": {"type": "interval", "box", "outside"}
-///            | {"type": "absolute", "state_weights", "action_weights", "box", "failure"}
-///            | {"type": "quadratic", "Q", "C", "failure"}
-///            | {"type": "bounded_quadratic", "Q", "C", "box", "failure"},
-///    "horizon", "gamma", "kappa", "seed",
-///    "algorithm": {"type": "pmmh", "iterations", "particles", "resampling", "ess_threshold",
-///                  "proposal_cov", "prior_mean", "prior_cov", "initial_theta"}
-///               | {"type": "reinforce" | "gpomdp" | "enac", "iterations", "episodes",
-///                  "learning_rate" or "eps", "baseline", "initial_theta"}
-///               | {"type": "adaptive_pd", "iterations", "eta", "error_unit", "epsilon",
-///                  "delta", "gain_floor", "initial_theta"}}
+///    "plant": {"type": ..., the type's keys}, "policy": {"type": ..., ...},
+///    "reward": {"type": ..., ...}, "horizon", "gamma", "kappa", "seed",
+///    "algorithm": {"type": ..., ...}}
+/// Each section's type defines its keys, defaults and rules in one descriptor under
+/// experiment/types/ (e.g. types/plants/cart_pole_type.h, types/algorithms/pmmh_type.h, which
+/// also declare the parameter structs that PlantSpec::As<P>() and friends return); the section
+/// holds only its type's parameters (type_spec.h). "plant.type" is required, every other key
+/// has a default where the plant supplies one (the cart-pole's thesis 5.2 task); the policy
+/// defaults to "linear_gaussian", the reward to "quadratic", the algorithm to "pmmh".
 /// "box" maps state names to [lower, upper], e.g. {"phi": [-0.2094, 0.2094], "p": [-1.5, 1.5]}.
 /// Matrices are arrays of rows; a vector is an array of numbers. Unknown keys are errors at
-/// every level, and so are duplicate keys; each plant, policy and algorithm type allows only
-/// its own keys ("particles" with "enac" is an error, and so is "episodes" with "pmmh" or
-/// "eta" with "pmmh").
+/// every level, and so are duplicate keys; each type allows only its own keys ("particles"
+/// with "enac" is an error, and so is "episodes" with "pmmh").
 ///
-/// Defaults. Top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description "", groups
-/// []. policy: type "linear_gaussian", sigma 2 (variance 4, thesis 5.2); fuzzy_pd: error_state
-/// "phi", rate_state "phi_dot", error_universe pi/2, rate_universe pi/4, consequent 10 (thesis 5.1,
-/// SPEC.md 4). task_space_pd: theta = (kp_x, kp_y, kd_x, kd_y) on the plant's states e_x, e_y,
-/// e_x_dot, e_y_dot (the pantograph's), sigma in the action's unit (computed torque: m/s^2).
-/// reward: type "quadratic". algorithm: type "pmmh", 5000 iterations, 1 particle,
-/// multinomial resampling, ess_threshold 1, prior N(0, 1000 I), initial_theta 0 (d = state_dim *
-/// action_dim for the linear policy, 2 for fuzzy_pd, 4 for task_space_pd). Gradient types: 500
-/// iterations, 100 episodes
-/// (thesis 5.2), baseline "optimal" (eNAC accepts and ignores it: its v plays the baseline's role),
-/// initial_theta 0, and the step: "learning_rate" gives the fixed step theta += alpha g, "eps" the
-/// normalised step alpha = sqrt(eps / g^T g) (theta moves sqrt(eps) per iteration); give at most
-/// one; with neither the step is normalised with eps = 0.1 (the presets' choice, see presets.h).
-/// adaptive_pd (thesis Alg. 9, algorithms/adaptive_pd.h; needs a task_space_pd policy):
-/// "iterations" is the limit on runs (default 200), eta 0.001 per time step with the error in
-/// error_unit = 1e-4 m (0.1 mm; the header says why), epsilon 1e-4 (mm^2 s, on J = 1/2 sum
-/// |e|^2 dt) and delta 1e-3 (mm, on the mean |e|) for the stopping rules, gain_floor 0,
-/// initial_theta 0 (each >= gain_floor).
-/// For the cart-pole (SPEC.md 3.1, 5; thesis 5.2): CartPoleParameters' values; Q = diag(12, 1.25,
-/// 2, 0.25), C = [[0.01]], failure -1e8 (quadratic, bounded_quadratic); box |phi| <= 12 deg and |p|
-/// <= 1.5 m (interval, bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval);
-/// state_weights (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
-/// diag(10, 1, 1, 1), or diag(1, 0.1) for the fuzzy_pd policy's (k_e, k_d). The pantograph's
-/// plant keys default to PantographParameters' values (plants/pantograph.h); like the
-/// linear-Gaussian plant it has no reward or proposal defaults. The linear-Gaussian
-/// plant has no physical defaults: A, B, W, m0, S0 are required (dt defaults to 1), and so are the
-/// reward's Q and C, weights and box where its type uses them, and algorithm.proposal_cov. Its
-/// states are named "s1", "s2", ...; a fuzzy_pd policy on it must name its error_state and
-/// rate_state.
+/// Defaults at the top level: horizon 1000, gamma 0.99, kappa 1, seed 1, name and description
+/// "", groups [].
 
 #include <cstdint>
 #include <memory>
@@ -73,16 +31,15 @@
 
 #include <Eigen/Core>
 
-#include "algorithms/adaptive_pd.h"
-#include "filters/particle_filter.h"
-#include "gradients/policy_gradient.h"
-#include "plants/cart_pole.h"
-#include "plants/linear_gaussian.h"
-#include "plants/pantograph.h"
+#include "experiment/type_spec.h"
+#include "experiment/types/rewards/box_spec.h"
 #include "rollout/episode.h"
-#include "samplers/metropolis_hastings.h"
 
 namespace bps {
+
+class Plant;
+class Policy;
+class Reward;
 
 /// A bad experiment: `field` is the JSON path ("algorithm.proposal_cov", "reward.Q[1][0]"),
 /// what() is the whole message, "algorithm.proposal_cov: expected a 4x4 matrix, got 3x4".
@@ -94,79 +51,6 @@ class ExperimentError : public std::runtime_error {
 
  private:
   std::string field_;
-};
-
-struct PlantSpec {
-  std::string type = "cart_pole";  ///< "cart_pole" | "linear_gaussian" | "pantograph"
-  CartPoleParameters cart_pole;
-  LinearGaussianParameters linear_gaussian;
-  PantographParameters pantograph;
-};
-
-struct PolicySpec {
-  std::string type = "linear_gaussian";  ///< "linear_gaussian" | "fuzzy_pd" | "task_space_pd"
-  /// Exploration noise sd in the action's unit (N for the cart-pole, variance 4 in thesis 5.2;
-  /// m/s^2 or N for the pantograph's task_space_pd, by its control law).
-  double sigma = 2.0;
-  /// fuzzy_pd only (FuzzyPdParameters): the state names whose negatives are e and e_dot (names
-  /// of the plant's states), and the universes E, D (> 0) and consequent magnitude (> 0).
-  /// Defaults: "phi", "phi_dot", pi/2, pi/4, 10. The plant must have one action.
-  std::string error_state = "phi";
-  std::string rate_state = "phi_dot";
-  double error_universe = 1.5707963267948966;
-  double rate_universe = 0.7853981633974483;
-  double consequent = 10.0;
-};
-
-struct BoxBoundSpec {
-  std::string state;  ///< a state name of the plant, e.g. "phi"
-  double lower = 0.0;
-  double upper = 0.0;
-};
-
-struct RewardSpec {
-  std::string type = "quadratic";  ///< "interval" | "absolute" | "quadratic" | "bounded_quadratic"
-  Eigen::MatrixXd Q;               ///< quadratic: ds x ds
-  Eigen::MatrixXd C;               ///< quadratic: da x da
-  std::vector<double> state_weights;   ///< absolute: one per state
-  std::vector<double> action_weights;  ///< absolute: one per action
-  std::vector<BoxBoundSpec> box;       ///< interval, absolute, bounded_quadratic
-  double outside = -10.0;              ///< interval: reward outside the box
-  double failure = -1e8;               ///< absolute (-1000 default), (bounded) quadratic
-};
-
-/// The algorithm and its options. Only the options of the type's family are read, written and
-/// validated; ParseExperiment fills the other family with its defaults (where the plant has
-/// them), so that code switching the type gets a usable experiment.
-struct AlgorithmSpec {
-  std::string type = "pmmh";  ///< "pmmh" | "reinforce" | "gpomdp" | "enac" | "adaptive_pd"
-  MetropolisHastingsOptions mh;    ///< pmmh
-  ParticleFilterOptions filter;    ///< pmmh
-  /// reinforce, gpomdp, enac. The type decides the method: ParseExperiment sets
-  /// gradient.method from it and MakePolicyGradient overrides a stale one. step_rule is
-  /// kFixed when the file gives "learning_rate", kNormalised otherwise.
-  PolicyGradientOptions gradient;
-  AdaptivePdOptions adaptive_pd;  ///< adaptive_pd
-  bool is_pmmh() const { return type == "pmmh"; }
-  /// A policy-gradient method (reinforce, gpomdp, enac); not adaptive_pd.
-  bool is_gradient() const { return type == "reinforce" || type == "gpomdp" || type == "enac"; }
-  bool is_adaptive_pd() const { return type == "adaptive_pd"; }
-  /// The iteration count of the type's own options (PMMH proposals, gradient batches,
-  /// adaptive-PD runs at most); what `--iterations` and the GUI's override change.
-  int iterations() const {
-    if (is_gradient()) return gradient.iterations;
-    if (is_adaptive_pd()) return adaptive_pd.max_iterations;
-    return mh.iterations;
-  }
-  void set_iterations(int count) {
-    if (is_gradient()) {
-      gradient.iterations = count;
-    } else if (is_adaptive_pd()) {
-      adaptive_pd.max_iterations = count;
-    } else {
-      mh.iterations = count;
-    }
-  }
 };
 
 struct Experiment {
@@ -235,6 +119,42 @@ class ExperimentModel {
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<Reward> reward_;
 };
+
+/// Replaces `section` ("plant", "policy", "reward" or "algorithm") by `type` with that type's
+/// defaults for the rest of the experiment (the cart-pole's Sigma_q for "pmmh", say); the other
+/// sections keep their values. Not validated (a switch may leave, e.g., theta of the wrong
+/// length); throws ExperimentError for an unknown section or type, or a type that needs keys
+/// the experiment cannot supply ("required for a linear_gaussian plant (no default)").
+void SetSectionType(Experiment& experiment, const std::string& section, const std::string& type);
+
+/// The cart-pole of thesis 5.2 with every default: ParseExperiment of {"plant": {"type":
+/// "cart_pole"}}.
+Experiment DefaultExperiment();
+
+/// What an experiment's algorithm says of itself (its type's descriptor), for progress,
+/// command-line overrides and comparisons.
+struct AlgorithmFacts {
+  int iterations = 0;              ///< what `--iterations` sets (adaptive PD: at most)
+  int rollouts_per_iteration = 1;  ///< PMMH its particles, a gradient method its batch
+  bool evaluates_initial_state = false;  ///< PMMH also estimates its start (iteration 0)
+  bool uses_kappa = false;         ///< kappa changes the run (MCMC); a gradient method ignores it
+  /// Rollouts the whole run simulates: (iterations + evaluates_initial_state) x rollouts.
+  long long planned_rollouts() const {
+    return (iterations + (evaluates_initial_state ? 1LL : 0LL)) * rollouts_per_iteration;
+  }
+};
+AlgorithmFacts DescribeAlgorithm(const Experiment& experiment);
+/// Sets a count of the algorithm's that a user may override on the command line
+/// ("particles", "episodes"); false, changing nothing, when the algorithm has no such count.
+bool SetAlgorithmCount(Experiment& experiment, const std::string& key, int value);
+/// The algorithm types that have the count `key` ("particles": pmmh), or that use kappa, in
+/// the registry's order: what a refused command-line option names.
+std::vector<std::string> AlgorithmTypesWithCount(const std::string& key);
+std::vector<std::string> AlgorithmTypesUsingKappa();
+/// The reward's box of state bounds (in the plant's state order); empty when its type has none.
+std::vector<BoxBoundSpec> RewardBox(const Experiment& experiment);
+/// d, the length of theta, for the experiment's plant and policy.
+int ParameterDim(const Experiment& experiment);
 
 /// Parses a comma-separated theta ("73.8,15.8,10.9,12.7") of `dimension` numbers; throws
 /// ExperimentError("--theta", ...) when malformed, the wrong length or not finite.

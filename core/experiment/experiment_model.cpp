@@ -1,13 +1,16 @@
 #include "experiment/experiment.h"
-#include "experiment/experiment_factory.h"
+#include "experiment/types/registry.h"
+#include "rollout/plant.h"
+#include "rollout/policy.h"
+#include "rollout/reward.h"
 
 namespace bps {
 
 ExperimentModel::ExperimentModel(const Experiment& experiment) : experiment_(experiment) {
   ValidateExperiment(experiment_);
-  plant_ = internal::MakePlant(experiment_.plant);
-  policy_ = internal::MakePolicy(experiment_.policy, *plant_);
-  reward_ = internal::MakeReward(experiment_.reward, *plant_);
+  plant_ = internal::FindPlantType(experiment_.plant.type()).Make(experiment_.plant);
+  policy_ = internal::FindPolicyType(experiment_.policy.type()).Make(experiment_.policy, *plant_);
+  reward_ = internal::FindRewardType(experiment_.reward.type()).Make(experiment_.reward, *plant_);
 }
 
 ExperimentModel::~ExperimentModel() = default;
@@ -21,6 +24,52 @@ EpisodeModel ExperimentModel::episode() const {
   model.gamma = experiment_.gamma;
   model.kappa = experiment_.kappa;
   return model;
+}
+
+AlgorithmFacts DescribeAlgorithm(const Experiment& experiment) {
+  const AlgorithmType& type = internal::FindAlgorithmType(experiment.algorithm.type());
+  AlgorithmFacts facts;
+  facts.iterations = type.iterations(experiment.algorithm);
+  facts.rollouts_per_iteration = type.rollouts_per_iteration(experiment.algorithm);
+  facts.evaluates_initial_state = type.evaluates_initial_state();
+  facts.uses_kappa = type.uses_kappa();
+  return facts;
+}
+
+bool SetAlgorithmCount(Experiment& experiment, const std::string& key, int value) {
+  return internal::FindAlgorithmType(experiment.algorithm.type())
+      .SetCount(experiment.algorithm, key, value);
+}
+
+std::vector<std::string> AlgorithmTypesWithCount(const std::string& key) {
+  std::vector<std::string> names;
+  for (const AlgorithmType* type : internal::AlgorithmTypes()) {
+    for (const std::string& count : type->counts()) {
+      if (count == key) names.push_back(type->name());
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> AlgorithmTypesUsingKappa() {
+  std::vector<std::string> names;
+  for (const AlgorithmType* type : internal::AlgorithmTypes()) {
+    if (type->uses_kappa()) names.push_back(type->name());
+  }
+  return names;
+}
+
+std::vector<BoxBoundSpec> RewardBox(const Experiment& experiment) {
+  RewardSpec reward = experiment.reward;
+  const std::vector<BoxBoundSpec>* box =
+      internal::FindRewardType(reward.type()).box(reward);
+  return box == nullptr ? std::vector<BoxBoundSpec>{} : *box;
+}
+
+int ParameterDim(const Experiment& experiment) {
+  const PlantType& plant = internal::FindPlantType(experiment.plant.type());
+  return internal::FindPolicyType(experiment.policy.type())
+      .ParameterDim(experiment.policy, plant.Dimensions(experiment.plant));
 }
 
 }  // namespace bps

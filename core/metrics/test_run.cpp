@@ -18,7 +18,7 @@ constexpr double kTestPhi = 10.0 * kDegree;      // cart-pole test run: s_1 = (1
 constexpr double kBalancedPhi = 12.0 * kDegree;  // the thesis' interval region (SPEC.md 5)
 constexpr std::uint64_t kTestStateSeed = 1;      // other plants: s_1 drawn once from eta
 
-bool IsCartPole(const Experiment& experiment) { return experiment.plant.type == "cart_pole"; }
+bool IsCartPole(const Experiment& experiment) { return experiment.plant.type() == "cart_pole"; }
 
 void Accumulate(const std::vector<double>& series, int width, int column, double dt,
                 SignalIae& signal) {
@@ -85,7 +85,7 @@ std::vector<double> TestRunInitialState(const ExperimentModel& model) {
 std::vector<std::string> ReportedSignals(const ExperimentModel& model) {
   const Experiment& experiment = model.experiment();
   if (IsCartPole(experiment)) return {"phi", "p", "a"};
-  if (experiment.plant.type == "pantograph") return {"e_x", "e_y"};
+  if (experiment.plant.type() == "pantograph") return {"e_x", "e_y"};
   std::vector<std::string> names = model.plant().state_names();
   for (const std::string& name : model.plant().action_names()) names.push_back(name);
   return names;
@@ -134,26 +134,26 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
 }
 
 std::string ThesisReferenceFigure(const Experiment& experiment) {
-  const std::string& type = experiment.algorithm.type;
-  if (experiment.plant.type == "pantograph" &&
-      experiment.plant.pantograph.control_law == PantographControlLaw::kComputedTorque) {
+  const std::string& type = experiment.algorithm.type();
+  if (experiment.plant.type() == "pantograph" &&
+      experiment.plant.As<PantographParameters>().control_law == PantographControlLaw::kComputedTorque) {
     // Table 5.5 (the thesis' IAE, in its own unstated normalisation).
     if (type == "pmmh") return "0.2457 mm";
     if (type == "enac") return "0.7454 mm";
     if (type == "adaptive_pd") return "0.2842 mm";
     return "";
   }
-  if (!IsCartPole(experiment) || experiment.policy.type != "linear_gaussian" ||
+  if (!IsCartPole(experiment) || experiment.policy.type() != "linear_gaussian" ||
       experiment.horizon != 1000) {
     return "";
   }
-  const std::string& algorithm = experiment.algorithm.type;
-  if (experiment.reward.type == "interval") {
+  const std::string& algorithm = experiment.algorithm.type();
+  if (experiment.reward.type() == "interval") {
     if (algorithm == "pmmh") return "1256.1";
     if (algorithm == "enac") return "821.7";
     if (algorithm == "gpomdp") return "2210.1";
     if (algorithm == "reinforce") return "2349.1";
-  } else if (experiment.reward.type == "quadratic") {
+  } else if (experiment.reward.type() == "quadratic") {
     if (algorithm == "pmmh") return "378.2";
     if (algorithm == "enac") return "418.8";
     if (algorithm == "gpomdp") return "454.8";

@@ -197,12 +197,13 @@ void BpsCliTest::runWritesSamplesSummaryAndExperiment() {
 
   const QStringList lines = ReadLines(Path("lg-run/samples.csv"));
   QCOMPARE(lines.size(), 1 + 201);
-  QCOMPARE(lines[0], QString("iteration,theta_1,theta_2,log_J_hat,log_prior,accepted"));
+  QCOMPARE(lines[0], QString("iteration,theta_1,theta_2,log_J_hat,log_prior,accepted,chain"));
   for (int i = 1; i < lines.size(); ++i) {
     const QStringList fields = lines[i].split(',');
-    QCOMPARE(fields.size(), 6);
+    QCOMPARE(fields.size(), 7);
     QCOMPARE(fields[0].toInt(), i - 1);
     QVERIFY(fields[5] == "0" || fields[5] == "1");
+    QCOMPARE(fields[6], QString("0"));  // one chain
     bool ok = false;
     fields[3].toDouble(&ok);
     QVERIFY(ok);

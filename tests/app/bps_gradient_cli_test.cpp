@@ -275,7 +275,7 @@ void BpsGradientCliTest::runGradientExperimentWritesLearningCurve() {
   // One row per iteration 1..K: the experiment asks for 10.
   const QStringList lines = ReadLines(Path("lg-gpomdp-run/learning.csv"));
   QCOMPARE(lines.size(), 1 + 10);
-  QCOMPARE(lines[0], QString("iteration,theta_1,theta_2,average_return,step_size"));
+  QCOMPARE(lines[0], QString("iteration,theta_1,theta_2,average_return,step_size,chain"));
   for (int i = 1; i < lines.size(); ++i) {
     QCOMPARE(lines[i].split(',')[0].toInt(), i);
     QVERIFY2(AllFinite(lines[i]), qPrintable(lines[i]));
@@ -303,10 +303,10 @@ void BpsGradientCliTest::runGradientPresetWithIterationsOverride() {
   const QStringList lines = ReadLines(Path("enac-run/learning.csv"));
   QCOMPARE(lines.size(), 1 + 3);
   QCOMPARE(lines[0], QString("iteration,theta_1,theta_2,theta_3,theta_4,average_return,"
-                             "step_size"));
+                             "step_size,chain"));
   for (int i = 1; i <= 3; ++i) {
     QCOMPARE(lines[i].split(',')[0].toInt(), i);
-    QCOMPARE(lines[i].split(',').size(), 7);
+    QCOMPARE(lines[i].split(',').size(), 8);
   }
 
   const QJsonObject summary = ReadJson(Path("enac-run/summary.json"));

@@ -94,7 +94,7 @@ class BpsPantographCliTest : public QObject {
     const QStringList lines = ReadLines(dir.filePath("apd/learning.csv"));
     QCOMPARE(lines.size(), 6);
     QCOMPARE(lines.front(), QString("iteration,kp_x,kp_y,kd_x,kd_y,cost_mm2s,mean_abs_error_mm,"
-                                    "discounted_return,failed_at"));
+                                    "discounted_return,failed_at,chain"));
     // The MIT rule only raises kp (e^2 >= 0): run 5's kp_x exceeds run 1's, which exceeds the
     // preset's 100.
     const double kp_first = lines[1].split(',')[1].toDouble();

@@ -22,7 +22,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "support/cli_files.h"
 #include "support/cli_runner.h"
 

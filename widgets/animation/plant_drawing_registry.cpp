@@ -1,14 +1,20 @@
 #include "animation/plant_drawing_registry.h"
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "animation/cart_pole_drawing.h"
 #include "animation/five_bar_drawing.h"
+#include "plants/cart_pole.h"
+#include "plants/pantograph.h"
 
 namespace bps::widgets {
 namespace {
 
 TrackLimits CartTrackLimits(const bps::Experiment& experiment) {
   TrackLimits limits;
-  for (const BoxBoundSpec& bound : experiment.reward.box) {
+  for (const BoxBoundSpec& bound : bps::RewardBox(experiment)) {
     if (bound.state == "p" && bound.upper > bound.lower) {
       limits.lower = bound.lower;
       limits.upper = bound.upper;
@@ -17,16 +23,35 @@ TrackLimits CartTrackLimits(const bps::Experiment& experiment) {
   return limits;
 }
 
+struct DrawingEntry {
+  const char* plant_type;
+  std::function<std::unique_ptr<PlantDrawing>(const bps::Experiment&)> make;
+};
+
+// One line per plant with a picture; the linear-Gaussian plant has none.
+const std::vector<DrawingEntry>& Drawings() {
+  static const std::vector<DrawingEntry> drawings = {
+      {"cart_pole",
+       [](const bps::Experiment& experiment) {
+         return std::make_unique<CartPoleDrawing>(
+             experiment.plant.As<bps::CartPoleParameters>(), CartTrackLimits(experiment));
+       }},
+      {"pantograph",
+       [](const bps::Experiment& experiment) {
+         return std::make_unique<FiveBarDrawing>(
+             experiment.plant.As<bps::PantographParameters>());
+       }},
+  };
+  return drawings;
+}
+
 }  // namespace
 
 std::unique_ptr<PlantDrawing> MakePlantDrawing(const bps::Experiment& experiment) {
-  const std::string& type = experiment.plant.type;
-  if (type == "cart_pole") {
-    return std::make_unique<CartPoleDrawing>(experiment.plant.cart_pole,
-                                             CartTrackLimits(experiment));
+  for (const DrawingEntry& entry : Drawings()) {
+    if (experiment.plant.type() == entry.plant_type) return entry.make(experiment);
   }
-  if (type == "pantograph") return std::make_unique<FiveBarDrawing>(experiment.plant.pantograph);
-  return nullptr;  // linear_gaussian has no physical picture
+  return nullptr;
 }
 
 }  // namespace bps::widgets

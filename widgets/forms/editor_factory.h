@@ -8,7 +8,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "experiment/option_schema.h"
+#include "experiment/schema/option_schema.h"
 #include "forms/option_editor.h"
 
 namespace bps::widgets {

@@ -8,7 +8,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
-#include "experiment/option_schema.h"
+#include "experiment/schema/option_schema.h"
 #include "forms/experiment_json.h"
 #include "forms/section_type_switch.h"
 
@@ -43,7 +43,7 @@ EditorContext ContextOf(const bps::Experiment& experiment) {
   const bps::ExperimentModel model(experiment);
   for (const std::string& state : model.plant().state_names()) {
     context.states << QString::fromStdString(state);
-    context.state_units << QString::fromStdString(bps::StateUnit(experiment.plant.type, state));
+    context.state_units << QString::fromStdString(bps::StateUnit(experiment.plant.type(), state));
   }
   return context;
 }

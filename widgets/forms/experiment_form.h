@@ -1,7 +1,7 @@
 #pragma once
 /// The experiment form: every key of the experiment's JSON document (ExperimentToJson, every
 /// default written out) as an editor, generated from the document and the option schema
-/// (core/experiment/option_schema.h), so that a new plant, policy, reward or algorithm type
+/// (core/experiment/schema/option_schema.h), so that a new plant, policy, reward or algorithm type
 /// appears here with no GUI work. A group with the top-level keys (name, description, groups,
 /// horizon, gamma, kappa, seed), then one group per section (plant, policy, reward, algorithm)
 /// with its "type" first.

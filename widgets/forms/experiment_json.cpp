@@ -3,7 +3,7 @@
 #include <QCoreApplication>
 #include <QJsonDocument>
 
-#include "experiment/option_schema.h"
+#include "experiment/schema/option_schema.h"
 
 namespace bps::widgets {
 

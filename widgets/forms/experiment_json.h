@@ -18,7 +18,7 @@ QJsonObject ExperimentToObject(const bps::Experiment& experiment);
 /// Parses and validates a document; throws bps::ExperimentError naming the bad field.
 bps::Experiment ParseExperimentObject(const QJsonObject& document);
 
-/// A schema string (label, unit, tooltip of core/experiment/option_schema.h) in the user's
+/// A schema string (label, unit, tooltip of core/experiment/schema/option_schema.h) in the user's
 /// language.
 QString TranslateSchema(const std::string& text);
 

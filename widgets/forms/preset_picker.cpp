@@ -4,7 +4,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "forms/experiment_form.h"
 
 namespace bps::widgets {

@@ -3,8 +3,8 @@
 #include <QJsonDocument>
 #include <QStringList>
 
-#include "experiment/option_schema.h"
-#include "experiment/presets.h"
+#include "experiment/schema/option_schema.h"
+#include "experiment/presets/presets.h"
 #include "forms/experiment_json.h"
 
 namespace bps::widgets {

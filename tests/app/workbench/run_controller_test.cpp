@@ -16,12 +16,16 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/experiment_runner.h"
-#include "experiment/presets.h"
+#include "experiment/run/experiment_runner.h"
+#include "experiment/presets/presets.h"
 #include "headless_speed.h"
 #include "run_buffer.h"
 #include "run_controller.h"
 #include "test_run_simulation.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps::workbench {
 namespace {
@@ -32,7 +36,7 @@ using State = RunController::State;
 // millisecond. `iterations` large keeps a run going for the whole of a test.
 Experiment LinearGaussian(int iterations, std::uint64_t seed = 7) {
   Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
-  experiment.algorithm.mh.iterations = iterations;
+  PmmhOf(experiment).mh.iterations = iterations;
   experiment.seed = seed;
   ValidateExperiment(experiment);
   return experiment;
@@ -71,10 +75,16 @@ class ThrowingRunner final : public ExperimentRunner {
   int iterations_done() const override { return inner_->iterations_done(); }
   int iterations_total() const override { return inner_->iterations_total(); }
   const std::vector<IterationRecord>& records() const override { return inner_->records(); }
-  std::string objective_name() const override { return inner_->objective_name(); }
+  RunObjective objective() const override { return inner_->objective(); }
   double acceptance() const override { return inner_->acceptance(); }
   Eigen::VectorXd PointEstimate() const override { return inner_->PointEstimate(); }
   int rollouts_per_iteration() const override { return inner_->rollouts_per_iteration(); }
+  std::string table_name() const override { return inner_->table_name(); }
+  std::vector<std::string> value_columns() const override { return inner_->value_columns(); }
+  std::string SummaryFields(double seconds) const override {
+    return inner_->SummaryFields(seconds);
+  }
+  std::string Report(double seconds) const override { return inner_->Report(seconds); }
 
  private:
   std::unique_ptr<ExperimentRunner> inner_;
@@ -286,7 +296,7 @@ class RunControllerTest : public QObject {
     RunController controller;
     QSignalSpy failed(&controller, &RunController::failed);
     Experiment bad = LinearGaussian(10);
-    bad.algorithm.mh.proposal_cov = Eigen::MatrixXd::Identity(3, 3);
+    PmmhOf(bad).mh.proposal_cov = Eigen::MatrixXd::Identity(3, 3);
     QVERIFY(!controller.Start(bad));
     QCOMPARE(controller.state(), State::kFailed);
     QCOMPARE(failed.count(), 1);

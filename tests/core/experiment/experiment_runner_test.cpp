@@ -11,10 +11,14 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/experiment_runner.h"
-#include "experiment/gradient_run.h"
-#include "experiment/pmmh_run.h"
-#include "experiment/presets.h"
+#include "experiment/run/experiment_runner.h"
+#include "experiment/run/gradient_run.h"
+#include "experiment/run/pmmh_run.h"
+#include "experiment/presets/presets.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps {
 namespace {
@@ -23,7 +27,7 @@ namespace {
 // proposal_cov 0.1 I accepts often enough that a wrong accept/reject would show in the thetas.
 Experiment ShortPmmh(int iterations) {
   Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
-  experiment.algorithm.mh.iterations = iterations;
+  PmmhOf(experiment).mh.iterations = iterations;
   ValidateExperiment(experiment);
   return experiment;
 }
@@ -31,12 +35,12 @@ Experiment ShortPmmh(int iterations) {
 // The same plant learnt by a policy gradient with small batches.
 Experiment ShortGradient(const std::string& type, int iterations) {
   Experiment experiment = ShortPmmh(10);
-  experiment.algorithm.type = type;
-  experiment.algorithm.gradient.iterations = iterations;
-  experiment.algorithm.gradient.episodes = 8;
-  experiment.algorithm.gradient.step_rule = StepRule::kNormalised;
-  experiment.algorithm.gradient.eps = 0.01;
-  experiment.algorithm.gradient.initial_theta = Eigen::Vector2d(-1.0, -1.0);
+  SetSectionType(experiment, "algorithm", type);
+  GradientOf(experiment).iterations = iterations;
+  GradientOf(experiment).episodes = 8;
+  GradientOf(experiment).step_rule = StepRule::kNormalised;
+  GradientOf(experiment).eps = 0.01;
+  GradientOf(experiment).initial_theta = Eigen::Vector2d(-1.0, -1.0);
   ValidateExperiment(experiment);
   return experiment;
 }
@@ -114,10 +118,10 @@ class ExperimentRunnerTest : public QObject {
     QCOMPARE(static_cast<int>(runner->parameter_names().size()), 2);
     // Before Initialize the answer is the chain's starting point; with no proposal yet the
     // acceptance is 0 rather than 0/0.
-    QVERIFY(runner->PointEstimate() == model.experiment().algorithm.mh.initial_theta);
+    QVERIFY(runner->PointEstimate() == PmmhOf(model.experiment()).mh.initial_theta);
     runner->Initialize();
     QCOMPARE(runner->acceptance(), 0.0);
-    QVERIFY(runner->PointEstimate() == model.experiment().algorithm.mh.initial_theta);
+    QVERIFY(runner->PointEstimate() == PmmhOf(model.experiment()).mh.initial_theta);
   }
 
   void PmmhPointEstimateIsTheLastQuarterMean() {

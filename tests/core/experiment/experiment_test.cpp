@@ -9,10 +9,14 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/adaptive_pd_runner.h"
-#include "experiment/gradient_run.h"
-#include "experiment/pmmh_run.h"
+#include "experiment/run/adaptive_pd_runner.h"
+#include "experiment/run/gradient_run.h"
+#include "experiment/run/pmmh_run.h"
 #include "policies/fuzzy_pd_policy.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps {
 namespace {
@@ -74,58 +78,33 @@ bool SameBox(const std::vector<BoxBoundSpec>& a, const std::vector<BoxBoundSpec>
   return true;
 }
 
-// Every field of two experiments, exactly (doubles must survive the text round trip bit for bit).
+// Every field of two experiments, exactly: the written documents are equal (each double is
+// written in the shortest form that reads back as itself, so equal text is equal values), and
+// so are the typed sections a test reads most.
 void CompareExperiments(const Experiment& a, const Experiment& b) {
-  QCOMPARE(a.name, b.name);
-  QCOMPARE(a.description, b.description);
-  QCOMPARE(a.plant.type, b.plant.type);
-  QVERIFY(SameCartPole(a.plant.cart_pole, b.plant.cart_pole));
-  const LinearGaussianParameters& p = a.plant.linear_gaussian;
-  const LinearGaussianParameters& q = b.plant.linear_gaussian;
-  QVERIFY(Same(p.A, q.A) && Same(p.B, q.B) && Same(p.W, q.W) && Same(p.m0, q.m0) &&
-          Same(p.S0, q.S0));
-  QCOMPARE(p.dt, q.dt);
-  QVERIFY(a.groups == b.groups);
-  QCOMPARE(a.policy.type, b.policy.type);
-  QCOMPARE(a.policy.sigma, b.policy.sigma);
-  QCOMPARE(a.policy.error_state, b.policy.error_state);
-  QCOMPARE(a.policy.rate_state, b.policy.rate_state);
-  QCOMPARE(a.policy.error_universe, b.policy.error_universe);
-  QCOMPARE(a.policy.rate_universe, b.policy.rate_universe);
-  QCOMPARE(a.policy.consequent, b.policy.consequent);
-  QCOMPARE(a.reward.type, b.reward.type);
-  QVERIFY(Same(a.reward.Q, b.reward.Q));
-  QVERIFY(Same(a.reward.C, b.reward.C));
-  QVERIFY(a.reward.state_weights == b.reward.state_weights);
-  QVERIFY(a.reward.action_weights == b.reward.action_weights);
-  QVERIFY(SameBox(a.reward.box, b.reward.box));
-  QCOMPARE(a.reward.outside, b.reward.outside);
-  QCOMPARE(a.reward.failure, b.reward.failure);
+  QCOMPARE(ExperimentToJson(a), ExperimentToJson(b));
+  QCOMPARE(a.plant.type(), b.plant.type());
+  QCOMPARE(a.policy.type(), b.policy.type());
+  QCOMPARE(a.reward.type(), b.reward.type());
+  QCOMPARE(a.algorithm.type(), b.algorithm.type());
+  QVERIFY(SameBox(RewardBox(a), RewardBox(b)));
   QCOMPARE(a.horizon, b.horizon);
   QCOMPARE(a.gamma, b.gamma);
   QCOMPARE(a.kappa, b.kappa);
   QCOMPARE(a.seed, b.seed);
-  QCOMPARE(a.algorithm.type, b.algorithm.type);
-  const MetropolisHastingsOptions& m = a.algorithm.mh;
-  const MetropolisHastingsOptions& n = b.algorithm.mh;
-  QCOMPARE(m.iterations, n.iterations);
-  QVERIFY(Same(m.proposal_cov, n.proposal_cov));
-  QVERIFY(Same(m.prior_mean, n.prior_mean));
-  QVERIFY(Same(m.prior_cov, n.prior_cov));
-  QVERIFY(Same(m.initial_theta, n.initial_theta));
-  QCOMPARE(a.algorithm.filter.particles, b.algorithm.filter.particles);
-  QVERIFY(a.algorithm.filter.resampling == b.algorithm.filter.resampling);
-  QCOMPARE(a.algorithm.filter.ess_threshold, b.algorithm.filter.ess_threshold);
-  const PolicyGradientOptions& g = a.algorithm.gradient;
-  const PolicyGradientOptions& h = b.algorithm.gradient;
-  QVERIFY(g.method == h.method);
-  QVERIFY(g.baseline == h.baseline);
-  QVERIFY(g.step_rule == h.step_rule);
-  QCOMPARE(g.iterations, h.iterations);
-  QCOMPARE(g.episodes, h.episodes);
-  QCOMPARE(g.learning_rate, h.learning_rate);
-  QCOMPARE(g.eps, h.eps);
-  QVERIFY(Same(g.initial_theta, h.initial_theta));
+  QVERIFY(a.groups == b.groups);
+  if (a.plant.Holds<CartPoleParameters>()) {
+    QVERIFY(SameCartPole(CartPoleOf(a), CartPoleOf(b)));
+  }
+  if (a.algorithm.Holds<PmmhSpec>()) {
+    const MetropolisHastingsOptions& m = PmmhOf(a).mh;
+    const MetropolisHastingsOptions& n = PmmhOf(b).mh;
+    QCOMPARE(m.iterations, n.iterations);
+    QVERIFY(Same(m.proposal_cov, n.proposal_cov));
+    QVERIFY(Same(m.prior_mean, n.prior_mean));
+    QVERIFY(Same(m.prior_cov, n.prior_cov));
+    QVERIFY(Same(m.initial_theta, n.initial_theta));
+  }
 }
 
 }  // namespace
@@ -146,61 +125,61 @@ class ExperimentTest : public QObject {
  private slots:
   void IssueExampleParses() {
     const Experiment e = ParseExperiment(kIssueExample);
-    QCOMPARE(e.plant.type, std::string("linear_gaussian"));
-    const LinearGaussianParameters& p = e.plant.linear_gaussian;
+    QCOMPARE(e.plant.type(), std::string("linear_gaussian"));
+    const LinearGaussianParameters& p = LinearGaussianOf(e);
     QVERIFY(Same(p.A, Matrix({{1.0, 0.05}, {0.0, 0.98}})));
     QVERIFY(Same(p.B, Matrix({{0.0}, {0.05}})));
     QVERIFY(Same(p.W, Matrix({{1e-4, 0.0}, {0.0, 4e-4}})));
     QVERIFY(Same(p.m0, Eigen::Vector2d(0.3, 0.0)));
     QVERIFY(Same(p.S0, Matrix({{0.01, 0.0}, {0.0, 0.01}})));
     QCOMPARE(p.dt, 1.0);  // LinearGaussianParameters' default
-    QCOMPARE(e.policy.type, std::string("linear_gaussian"));
-    QCOMPARE(e.policy.sigma, 0.5);
-    QCOMPARE(e.reward.type, std::string("quadratic"));
-    QVERIFY(Same(e.reward.Q, Matrix({{1.0, 0.0}, {0.0, 0.1}})));
-    QVERIFY(Same(e.reward.C, Matrix({{0.01}})));
-    QCOMPARE(e.reward.failure, -1e8);
-    QVERIFY(e.reward.box.empty());
+    QCOMPARE(e.policy.type(), std::string("linear_gaussian"));
+    QCOMPARE(SigmaOf(e), 0.5);
+    QCOMPARE(e.reward.type(), std::string("quadratic"));
+    QVERIFY(Same(RewardQ(e), Matrix({{1.0, 0.0}, {0.0, 0.1}})));
+    QVERIFY(Same(RewardC(e), Matrix({{0.01}})));
+    QCOMPARE(RewardFailure(e), -1e8);
+    QVERIFY(RewardBox(e).empty());
     QCOMPARE(e.horizon, 50);
     QCOMPARE(e.gamma, 0.99);
     QCOMPARE(e.kappa, 1.0);
     QCOMPARE(e.seed, std::uint64_t{7});
-    QCOMPARE(e.algorithm.type, std::string("pmmh"));
-    QCOMPARE(e.algorithm.mh.iterations, 5000);
-    QCOMPARE(e.algorithm.filter.particles, 100);
-    QVERIFY(e.algorithm.filter.resampling == Resampling::kMultinomial);
-    QCOMPARE(e.algorithm.filter.ess_threshold, 1.0);
-    QVERIFY(Same(e.algorithm.mh.proposal_cov, Matrix({{0.1, 0.0}, {0.0, 0.1}})));
-    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::Vector2d(0.0, 0.0)));
-    QVERIFY(Same(e.algorithm.mh.prior_cov, Matrix({{100.0, 0.0}, {0.0, 100.0}})));
-    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::Vector2d(-1.0, -1.0)));
+    QCOMPARE(e.algorithm.type(), std::string("pmmh"));
+    QCOMPARE(PmmhOf(e).mh.iterations, 5000);
+    QCOMPARE(PmmhOf(e).filter.particles, 100);
+    QVERIFY(PmmhOf(e).filter.resampling == Resampling::kMultinomial);
+    QCOMPARE(PmmhOf(e).filter.ess_threshold, 1.0);
+    QVERIFY(Same(PmmhOf(e).mh.proposal_cov, Matrix({{0.1, 0.0}, {0.0, 0.1}})));
+    QVERIFY(Same(PmmhOf(e).mh.prior_mean, Eigen::Vector2d(0.0, 0.0)));
+    QVERIFY(Same(PmmhOf(e).mh.prior_cov, Matrix({{100.0, 0.0}, {0.0, 100.0}})));
+    QVERIFY(Same(PmmhOf(e).mh.initial_theta, Eigen::Vector2d(-1.0, -1.0)));
   }
 
   void CartPoleDefaults() {
     const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}})");
     QCOMPARE(e.name, std::string());
-    QCOMPARE(e.plant.type, std::string("cart_pole"));
-    QVERIFY(SameCartPole(e.plant.cart_pole, CartPoleParameters{}));
-    QCOMPARE(e.plant.cart_pole.dt, 0.01);
-    QCOMPARE(e.policy.sigma, 2.0);  // variance 4, thesis 5.2
-    QCOMPARE(e.reward.type, std::string("quadratic"));
-    QVERIFY(Same(e.reward.Q, Diagonal({12.0, 1.25, 2.0, 0.25})));
-    QVERIFY(Same(e.reward.C, Matrix({{0.01}})));
-    QCOMPARE(e.reward.failure, -1e8);
-    QVERIFY(e.reward.box.empty());
+    QCOMPARE(e.plant.type(), std::string("cart_pole"));
+    QVERIFY(SameCartPole(CartPoleOf(e), CartPoleParameters{}));
+    QCOMPARE(CartPoleOf(e).dt, 0.01);
+    QCOMPARE(SigmaOf(e), 2.0);  // variance 4, thesis 5.2
+    QCOMPARE(e.reward.type(), std::string("quadratic"));
+    QVERIFY(Same(RewardQ(e), Diagonal({12.0, 1.25, 2.0, 0.25})));
+    QVERIFY(Same(RewardC(e), Matrix({{0.01}})));
+    QCOMPARE(RewardFailure(e), -1e8);
+    QVERIFY(RewardBox(e).empty());
     QCOMPARE(e.horizon, 1000);
     QCOMPARE(e.gamma, 0.99);
     QCOMPARE(e.kappa, 1.0);
     QCOMPARE(e.seed, std::uint64_t{1});
-    QCOMPARE(e.algorithm.type, std::string("pmmh"));
-    QCOMPARE(e.algorithm.mh.iterations, 5000);
-    QCOMPARE(e.algorithm.filter.particles, 1);
-    QVERIFY(e.algorithm.filter.resampling == Resampling::kMultinomial);
-    QCOMPARE(e.algorithm.filter.ess_threshold, 1.0);
-    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
-    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::VectorXd::Zero(4)));
-    QVERIFY(Same(e.algorithm.mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(4, 4)));
-    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::VectorXd::Zero(4)));
+    QCOMPARE(e.algorithm.type(), std::string("pmmh"));
+    QCOMPARE(PmmhOf(e).mh.iterations, 5000);
+    QCOMPARE(PmmhOf(e).filter.particles, 1);
+    QVERIFY(PmmhOf(e).filter.resampling == Resampling::kMultinomial);
+    QCOMPARE(PmmhOf(e).filter.ess_threshold, 1.0);
+    QVERIFY(Same(PmmhOf(e).mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
+    QVERIFY(Same(PmmhOf(e).mh.prior_mean, Eigen::VectorXd::Zero(4)));
+    QVERIFY(Same(PmmhOf(e).mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(4, 4)));
+    QVERIFY(Same(PmmhOf(e).mh.initial_theta, Eigen::VectorXd::Zero(4)));
   }
 
   void CartPoleFieldsOverridable() {
@@ -209,7 +188,7 @@ class ExperimentTest : public QObject {
         "gravity": 9.80665, "dt": 0.02, "initial_phi_half_width": 0.05,
         "initial_p_half_width": 0, "initial_phi_dot_half_width": 0.1,
         "initial_p_dot_half_width": 0.2}})");
-    const CartPoleParameters& p = e.plant.cart_pole;
+    const CartPoleParameters& p = CartPoleOf(e);
     QCOMPARE(p.pole_mass, 0.25);
     QCOMPARE(p.cart_mass, 1.5);
     QCOMPARE(p.pole_length, 0.8);
@@ -225,30 +204,30 @@ class ExperimentTest : public QObject {
   void CartPoleRewardDefaults() {
     const Experiment interval =
         ParseExperiment(R"({"plant": {"type": "cart_pole"}, "reward": {"type": "interval"}})");
-    QVERIFY(SameBox(interval.reward.box,
+    QVERIFY(SameBox(BoxOf(interval),
                     {{"phi", -kTwelveDegrees, kTwelveDegrees}, {"p", -1.5, 1.5}}));
-    QCOMPARE(interval.reward.outside, -10.0);
+    QCOMPARE(IntervalOf(interval).outside, -10.0);
 
     const Experiment absolute =
         ParseExperiment(R"({"plant": {"type": "cart_pole"}, "reward": {"type": "absolute"}})");
-    QVERIFY(absolute.reward.state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
-    QVERIFY(absolute.reward.action_weights == std::vector<double>({0.1}));
-    QVERIFY(SameBox(absolute.reward.box, {{"phi", -kTwelveDegrees, kTwelveDegrees}}));
-    QCOMPARE(absolute.reward.failure, -1000.0);
+    QVERIFY(AbsoluteOf(absolute).state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
+    QVERIFY(AbsoluteOf(absolute).action_weights == std::vector<double>({0.1}));
+    QVERIFY(SameBox(BoxOf(absolute), {{"phi", -kTwelveDegrees, kTwelveDegrees}}));
+    QCOMPARE(RewardFailure(absolute), -1000.0);
 
     const Experiment bounded = ParseExperiment(
         R"({"plant": {"type": "cart_pole"}, "reward": {"type": "bounded_quadratic"}})");
-    QVERIFY(Same(bounded.reward.Q, Diagonal({12.0, 1.25, 2.0, 0.25})));
-    QVERIFY(Same(bounded.reward.C, Matrix({{0.01}})));
-    QVERIFY(SameBox(bounded.reward.box,
+    QVERIFY(Same(RewardQ(bounded), Diagonal({12.0, 1.25, 2.0, 0.25})));
+    QVERIFY(Same(RewardC(bounded), Matrix({{0.01}})));
+    QVERIFY(SameBox(BoxOf(bounded),
                     {{"phi", -kTwelveDegrees, kTwelveDegrees}, {"p", -1.5, 1.5}}));
-    QCOMPARE(bounded.reward.failure, -1e8);
+    QCOMPARE(RewardFailure(bounded), -1e8);
   }
 
   void BoxIsListedInStateOrder() {
     const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"},
         "reward": {"type": "interval", "box": {"p_dot": [-3, 3], "p": [-1, 1], "phi": [-0.1, 0.1]}}})");
-    QVERIFY(SameBox(e.reward.box, {{"phi", -0.1, 0.1}, {"p", -1.0, 1.0}, {"p_dot", -3.0, 3.0}}));
+    QVERIFY(SameBox(BoxOf(e), {{"phi", -0.1, 0.1}, {"p", -1.0, 1.0}, {"p_dot", -3.0, 3.0}}));
   }
 
   void EveryResamplingSchemeParses() {
@@ -262,8 +241,8 @@ class ExperimentTest : public QObject {
       const Experiment e = ParseExperiment(
           "{\"plant\": {\"type\": \"cart_pole\"}, \"algorithm\": {\"resampling\": \"" +
           std::string(name) + "\", \"ess_threshold\": 0.5}}");
-      QVERIFY(e.algorithm.filter.resampling == scheme);
-      QCOMPARE(e.algorithm.filter.ess_threshold, 0.5);
+      QVERIFY(PmmhOf(e).filter.resampling == scheme);
+      QCOMPARE(PmmhOf(e).filter.ess_threshold, 0.5);
     }
   }
 
@@ -274,8 +253,8 @@ class ExperimentTest : public QObject {
         "algorithm": {"iterations": 5e4, "particles": 10.0}})");
     QCOMPARE(e.horizon, 1000);
     QCOMPARE(e.seed, std::uint64_t{18446744073709551615u});
-    QCOMPARE(e.algorithm.mh.iterations, 50000);
-    QCOMPARE(e.algorithm.filter.particles, 10);
+    QCOMPARE(PmmhOf(e).mh.iterations, 50000);
+    QCOMPARE(PmmhOf(e).filter.particles, 10);
   }
 
   void BoundaryValuesAreAccepted() {
@@ -457,7 +436,7 @@ class ExperimentTest : public QObject {
 
   void ModelValidatesExperimentsBuiltInCode() {
     Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}})");
-    e.policy.sigma = -1.0;
+    SigmaOf(e) = -1.0;
     try {
       const ExperimentModel model(e);
       QFAIL("a negative sigma was accepted");
@@ -465,8 +444,8 @@ class ExperimentTest : public QObject {
       QCOMPARE(error.field(), std::string("policy.sigma"));
     }
     // A NaN cannot be written in JSON but can be set in code.
-    e.policy.sigma = 2.0;
-    e.reward.Q(1, 1) = std::nan("");
+    SigmaOf(e) = 2.0;
+    RewardQ(e)(1, 1) = std::nan("");
     try {
       ValidateExperiment(e);
       QFAIL("a NaN in Q was accepted");
@@ -479,13 +458,13 @@ class ExperimentTest : public QObject {
     const Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"},
         "policy": {"type": "fuzzy_pd", "sigma": 0.5, "error_state": "p", "rate_state": "p_dot",
                    "error_universe": 1.25, "rate_universe": 0.5, "consequent": 20}})");
-    QCOMPARE(e.policy.type, std::string("fuzzy_pd"));
-    QCOMPARE(e.policy.sigma, 0.5);
-    QCOMPARE(e.policy.error_state, std::string("p"));
-    QCOMPARE(e.policy.rate_state, std::string("p_dot"));
-    QCOMPARE(e.policy.error_universe, 1.25);
-    QCOMPARE(e.policy.rate_universe, 0.5);
-    QCOMPARE(e.policy.consequent, 20.0);
+    QCOMPARE(e.policy.type(), std::string("fuzzy_pd"));
+    QCOMPARE(SigmaOf(e), 0.5);
+    QCOMPARE(FuzzyOf(e).error_state, std::string("p"));
+    QCOMPARE(FuzzyOf(e).rate_state, std::string("p_dot"));
+    QCOMPARE(FuzzyOf(e).error_universe, 1.25);
+    QCOMPARE(FuzzyOf(e).rate_universe, 0.5);
+    QCOMPARE(FuzzyOf(e).consequent, 20.0);
     const ExperimentModel model(e);
     const auto* fuzzy = dynamic_cast<const FuzzyPdPolicy*>(&model.policy());
     QVERIFY(fuzzy != nullptr);
@@ -503,18 +482,20 @@ class ExperimentTest : public QObject {
     // 2; theta = (k_e, k_d), so every vector of the algorithm has 2 entries.
     const Experiment e = ParseExperiment(
         R"({"plant": {"type": "cart_pole"}, "policy": {"type": "fuzzy_pd"}})");
-    QCOMPARE(e.policy.sigma, 2.0);
-    QCOMPARE(e.policy.error_state, std::string("phi"));
-    QCOMPARE(e.policy.rate_state, std::string("phi_dot"));
-    QCOMPARE(e.policy.error_universe, M_PI / 2);
-    QCOMPARE(e.policy.rate_universe, M_PI / 4);
-    QCOMPARE(e.policy.consequent, 10.0);
-    QCOMPARE(e.algorithm.type, std::string("pmmh"));
-    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({1.0, 0.1})));
-    QVERIFY(Same(e.algorithm.mh.prior_mean, Eigen::VectorXd::Zero(2)));
-    QVERIFY(Same(e.algorithm.mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(2, 2)));
-    QVERIFY(Same(e.algorithm.mh.initial_theta, Eigen::VectorXd::Zero(2)));
-    QVERIFY(Same(e.algorithm.gradient.initial_theta, Eigen::VectorXd::Zero(2)));
+    QCOMPARE(SigmaOf(e), 2.0);
+    QCOMPARE(FuzzyOf(e).error_state, std::string("phi"));
+    QCOMPARE(FuzzyOf(e).rate_state, std::string("phi_dot"));
+    QCOMPARE(FuzzyOf(e).error_universe, M_PI / 2);
+    QCOMPARE(FuzzyOf(e).rate_universe, M_PI / 4);
+    QCOMPARE(FuzzyOf(e).consequent, 10.0);
+    QCOMPARE(e.algorithm.type(), std::string("pmmh"));
+    QVERIFY(Same(PmmhOf(e).mh.proposal_cov, Diagonal({1.0, 0.1})));
+    QVERIFY(Same(PmmhOf(e).mh.prior_mean, Eigen::VectorXd::Zero(2)));
+    QVERIFY(Same(PmmhOf(e).mh.prior_cov, 1000.0 * Eigen::MatrixXd::Identity(2, 2)));
+    QVERIFY(Same(PmmhOf(e).mh.initial_theta, Eigen::VectorXd::Zero(2)));
+    Experiment gradient = e;  // a gradient method on the same policy starts from (0, 0) too
+    SetSectionType(gradient, "algorithm", "enac");
+    QVERIFY(Same(GradientOf(gradient).initial_theta, Eigen::VectorXd::Zero(2)));
     const ExperimentModel model(e);
     QCOMPARE(model.policy().parameter_dim(), 2);
     QCOMPARE(model.policy().noise_sd(), 2.0);
@@ -565,22 +546,22 @@ class ExperimentTest : public QObject {
     const Experiment normalised = ParseExperiment(
         head + "\"iterations\": 300, \"episodes\": 20, \"eps\": 0.25, \"baseline\": \"none\", "
                "\"initial_theta\": [1, 2, 3, 4]}}");
-    const AlgorithmSpec& a = normalised.algorithm;
-    QCOMPARE(a.type, type.toStdString());
-    QVERIFY(a.is_gradient());
-    QCOMPARE(static_cast<int>(a.gradient.method), method);
-    QCOMPARE(a.gradient.iterations, 300);
-    QCOMPARE(a.gradient.episodes, 20);
-    QVERIFY(a.gradient.step_rule == StepRule::kNormalised);
-    QCOMPARE(a.gradient.eps, 0.25);
-    QVERIFY(a.gradient.baseline == Baseline::kNone);
-    QVERIFY(Same(a.gradient.initial_theta, Eigen::Vector4d(1, 2, 3, 4)));
+    QCOMPARE(normalised.algorithm.type(), type.toStdString());
+    QVERIFY(normalised.algorithm.Holds<PolicyGradientOptions>());
+    const PolicyGradientOptions& a = GradientOf(normalised);
+    QCOMPARE(static_cast<int>(a.method), method);
+    QCOMPARE(a.iterations, 300);
+    QCOMPARE(a.episodes, 20);
+    QVERIFY(a.step_rule == StepRule::kNormalised);
+    QCOMPARE(a.eps, 0.25);
+    QVERIFY(a.baseline == Baseline::kNone);
+    QVERIFY(Same(a.initial_theta, Eigen::Vector4d(1, 2, 3, 4)));
 
     const Experiment fixed =
         ParseExperiment(head + "\"learning_rate\": 0.002, \"baseline\": \"optimal\"}}");
-    QVERIFY(fixed.algorithm.gradient.step_rule == StepRule::kFixed);
-    QCOMPARE(fixed.algorithm.gradient.learning_rate, 0.002);
-    QVERIFY(fixed.algorithm.gradient.baseline == Baseline::kOptimal);
+    QVERIFY(GradientOf(fixed).step_rule == StepRule::kFixed);
+    QCOMPARE(GradientOf(fixed).learning_rate, 0.002);
+    QVERIFY(GradientOf(fixed).baseline == Baseline::kOptimal);
   }
 
   void GradientDefaults() {
@@ -588,7 +569,7 @@ class ExperimentTest : public QObject {
     // neither learning_rate nor eps, the normalised step with eps = 0.1.
     const Experiment e =
         ParseExperiment(R"({"plant": {"type": "cart_pole"}, "algorithm": {"type": "gpomdp"}})");
-    const PolicyGradientOptions& g = e.algorithm.gradient;
+    const PolicyGradientOptions& g = GradientOf(e);
     QVERIFY(g.method == GradientMethod::kGpomdp);
     QCOMPARE(g.iterations, 500);
     QCOMPARE(g.episodes, 100);
@@ -596,12 +577,13 @@ class ExperimentTest : public QObject {
     QCOMPARE(g.eps, 0.1);
     QVERIFY(g.baseline == Baseline::kOptimal);
     QVERIFY(Same(g.initial_theta, Eigen::VectorXd::Zero(4)));
-    // The PMMH options keep their defaults, so switching the type in code gives a valid run.
-    QVERIFY(Same(e.algorithm.mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
-    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    // Switching the type in code gives the new type's defaults for this plant: a valid run.
     Experiment switched = e;
-    switched.algorithm.type = "pmmh";
+    SetSectionType(switched, "algorithm", "pmmh");
     ValidateExperiment(switched);
+    QVERIFY(Same(PmmhOf(switched).mh.proposal_cov, Diagonal({10.0, 1.0, 1.0, 1.0})));
+    QCOMPARE(PmmhOf(switched).mh.iterations, 5000);
+    QVERIFY(Same(GradientOf(e).initial_theta, PmmhOf(switched).mh.initial_theta));
     // The written file names the step rule's number only.
     const std::string text = ExperimentToJson(e);
     QVERIFY(text.find("\"eps\": 0.1") != std::string::npos);
@@ -615,8 +597,16 @@ class ExperimentTest : public QObject {
         "A": [[0.9]], "B": [[1]], "W": [[0.01]], "m0": [1], "S0": [[0.1]]},
         "reward": {"type": "quadratic", "Q": [[1]], "C": [[0.1]]}, "horizon": 20,
         "algorithm": {"type": "reinforce", "iterations": 2, "episodes": 5}})");
-    QVERIFY(Same(e.algorithm.gradient.initial_theta, Eigen::VectorXd::Zero(1)));
-    QCOMPARE(e.algorithm.mh.proposal_cov.size(), Eigen::Index{0});  // no default to fill
+    QVERIFY(Same(GradientOf(e).initial_theta, Eigen::VectorXd::Zero(1)));
+    QVERIFY(!e.algorithm.Holds<PmmhSpec>());  // a gradient spec holds no PMMH options
+    // Switching it to PMMH needs the proposal the plant has no default for.
+    Experiment pmmh = e;
+    try {
+      SetSectionType(pmmh, "algorithm", "pmmh");
+      QFAIL("a linear-Gaussian PMMH without proposal_cov was accepted");
+    } catch (const ExperimentError& error) {
+      QCOMPARE(error.field(), std::string("algorithm.proposal_cov"));
+    }
   }
 
   void GroupsParse() {
@@ -655,7 +645,7 @@ class ExperimentTest : public QObject {
   void TheTypeDecidesTheGradientMethod() {
     Experiment e = ParseExperiment(R"({"plant": {"type": "cart_pole"}, "horizon": 10,
         "algorithm": {"type": "enac", "iterations": 1, "episodes": 2}})");
-    e.algorithm.gradient.method = GradientMethod::kReinforce;  // stale, as code might leave it
+    GradientOf(e).method = GradientMethod::kReinforce;  // stale, as code might leave it
     const ExperimentModel model(e);
     QVERIFY(MakePolicyGradient(model)->options().method == GradientMethod::kEnac);
   }
@@ -704,27 +694,27 @@ class ExperimentTest : public QObject {
       return std::string("(accepted)");
     };
     Experiment bad = e;
-    bad.algorithm.gradient.eps = -1.0;
+    GradientOf(bad).eps = -1.0;
     QCOMPARE(field_of(bad), std::string("algorithm.eps"));
     bad = e;
-    bad.algorithm.gradient.step_rule = StepRule::kFixed;
-    bad.algorithm.gradient.learning_rate = 0.0;
+    GradientOf(bad).step_rule = StepRule::kFixed;
+    GradientOf(bad).learning_rate = 0.0;
     QCOMPARE(field_of(bad), std::string("algorithm.learning_rate"));
     bad = e;
-    bad.algorithm.gradient.episodes = 0;
+    GradientOf(bad).episodes = 0;
     QCOMPARE(field_of(bad), std::string("algorithm.episodes"));
     bad = e;
-    bad.algorithm.gradient.initial_theta[2] = std::nan("");
+    GradientOf(bad).initial_theta[2] = std::nan("");
     QCOMPARE(field_of(bad), std::string("algorithm.initial_theta[2]"));
     bad = e;
-    bad.policy.type = "fuzzy_pd";  // theta must shrink to (k_e, k_d)
+    SetSectionType(bad, "policy", "fuzzy_pd");  // theta must shrink to (k_e, k_d)
     QCOMPARE(field_of(bad), std::string("algorithm.initial_theta"));
-    bad.algorithm.gradient.initial_theta = Eigen::Vector2d(1, 0.1);
+    GradientOf(bad).initial_theta = Eigen::Vector2d(1, 0.1);
     QCOMPARE(field_of(bad), std::string("(accepted)"));
-    bad.policy.consequent = std::nan("");
+    FuzzyOf(bad).consequent = std::nan("");
     QCOMPARE(field_of(bad), std::string("policy.consequent"));
-    bad.policy.consequent = 10.0;
-    bad.policy.rate_state = "omega";
+    FuzzyOf(bad).consequent = 10.0;
+    FuzzyOf(bad).rate_state = "omega";
     QCOMPARE(field_of(bad), std::string("policy.rate_state"));
     bad = e;
     bad.groups = {"ok", ""};
@@ -742,7 +732,7 @@ class ExperimentTest : public QObject {
         "}, \"horizon\": 100, \"algorithm\": {\"type\": \"adaptive_pd\", \"iterations\": 7, "
         "\"delta\": 0.01, \"initial_theta\": [1, 2, 3, 4]}}");
     const PantographParameters defaults;
-    const PantographParameters& p = e.plant.pantograph;
+    const PantographParameters& p = PantographOf(e);
     QCOMPARE(p.geometry.base, 0.05);
     QCOMPARE(p.geometry.l3, defaults.geometry.l3);
     QCOMPARE(p.torque_limit, 2.5);
@@ -751,10 +741,10 @@ class ExperimentTest : public QObject {
     QCOMPARE(p.reference_radius, defaults.reference_radius);
     QVERIFY(p.control_law == PantographControlLaw::kPlainPd);
     // adaptive_pd is neither PMMH nor a policy gradient.
-    QVERIFY(e.algorithm.is_adaptive_pd());
-    QVERIFY(!e.algorithm.is_gradient());
-    QVERIFY(!e.algorithm.is_pmmh());
-    const AdaptivePdOptions& a = e.algorithm.adaptive_pd;
+    QVERIFY(e.algorithm.Holds<AdaptivePdOptions>());
+    QVERIFY(!e.algorithm.Holds<PolicyGradientOptions>());
+    QVERIFY(!e.algorithm.Holds<PmmhSpec>());
+    const AdaptivePdOptions& a = AdaptivePdOf(e);
     QCOMPARE(a.max_iterations, 7);
     QCOMPARE(a.delta, 0.01);
     QCOMPARE(a.eta, AdaptivePdOptions{}.eta);

@@ -1,4 +1,4 @@
-// The option schema (core/experiment/option_schema.h) covers the experiment format: every key
+// The option schema (core/experiment/schema/option_schema.h) covers the experiment format: every key
 // of every preset's complete document (ExperimentToJson writes every default) has an entry with
 // a label, so a key added without metadata fails here instead of showing up unlabelled in the
 // form; every type the reader accepts is described and reachable; the choices parse; paths
@@ -13,9 +13,13 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/experiment_defaults.h"
-#include "experiment/option_schema.h"
-#include "experiment/presets.h"
+#include "experiment/schema/option_schema.h"
+#include "experiment/presets/presets.h"
+#include "experiment/types/registry.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps {
 namespace {
@@ -56,11 +60,11 @@ void ForEachOption(const QJsonObject& document, Visit visit) {
   }
 }
 
-const std::vector<std::string>& CoreTypes(const std::string& section) {
-  if (section == "plant") return internal::kPlantTypes;
-  if (section == "policy") return internal::kPolicyTypes;
-  if (section == "reward") return internal::kRewardTypes;
-  return internal::kAlgorithmTypes;
+std::vector<std::string> CoreTypes(const std::string& section) {
+  if (section == "plant") return internal::NamesOf(internal::PlantTypes());
+  if (section == "policy") return internal::NamesOf(internal::PolicyTypes());
+  if (section == "reward") return internal::NamesOf(internal::RewardTypes());
+  return internal::NamesOf(internal::AlgorithmTypes());
 }
 
 }  // namespace
@@ -145,18 +149,13 @@ class OptionSchemaTest : public QObject {
     }
   }
 
-  // The pantograph's document as ExperimentToJson writes it (built in code: the writer needs
-  // no valid experiment), with each algorithm family: every key is described too.
+  // The pantograph's document as ExperimentToJson writes it, with each algorithm family:
+  // every key is described too.
   void PantographKeysAreDescribed() {
-    for (const std::string algorithm : {"pmmh", "enac", "adaptive_pd"}) {
-      Experiment experiment;
-      experiment.plant.type = "pantograph";
-      experiment.policy.type = "task_space_pd";
-      experiment.reward.type = "bounded_quadratic";
-      experiment.reward.Q = Eigen::MatrixXd::Identity(9, 9);
-      experiment.reward.C = Eigen::MatrixXd::Identity(2, 2);
-      experiment.reward.box = {{"e_x", -0.01, 0.01}};
-      experiment.algorithm.type = algorithm;
+    for (const std::string preset :
+         {"pantograph-5p3-pmmh", "pantograph-5p3-enac", "pantograph-5p3-adaptive-pd"}) {
+      const std::string algorithm = preset;
+      const Experiment experiment = ParseExperiment(*PresetJson(preset));
       std::set<std::string> missing;
       int checked = 0;
       ForEachOption(ToObject(ExperimentToJson(experiment)),

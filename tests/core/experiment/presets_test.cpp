@@ -8,10 +8,14 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/adaptive_pd_runner.h"
-#include "experiment/gradient_run.h"
-#include "experiment/pmmh_run.h"
-#include "experiment/presets.h"
+#include "experiment/run/adaptive_pd_runner.h"
+#include "experiment/run/gradient_run.h"
+#include "experiment/run/pmmh_run.h"
+#include "experiment/presets/presets.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps {
 namespace {
@@ -25,10 +29,10 @@ Experiment Preset(const std::string& name) {
 // The experiment with its algorithm, name, description and groups reset: what the members of a
 // comparison group must share.
 Experiment WithoutAlgorithm(Experiment e) {
-  e.algorithm = AlgorithmSpec{};
-  e.algorithm.mh.initial_theta = Eigen::VectorXd::Zero(4);
-  e.algorithm.mh.proposal_cov = e.algorithm.mh.prior_cov = Eigen::MatrixXd::Identity(4, 4);
-  e.algorithm.mh.prior_mean = Eigen::VectorXd::Zero(4);
+  e.algorithm = DefaultExperiment().algorithm;  // one PMMH for every member
+  PmmhOf(e).mh.initial_theta = Eigen::VectorXd::Zero(4);
+  PmmhOf(e).mh.proposal_cov = PmmhOf(e).mh.prior_cov = Eigen::MatrixXd::Identity(4, 4);
+  PmmhOf(e).mh.prior_mean = Eigen::VectorXd::Zero(4);
   e.name.clear();
   e.description.clear();
   e.groups.clear();
@@ -88,16 +92,16 @@ class PresetsTest : public QObject {
       QVERIFY(info.groups == experiment.groups);
       // The model and the algorithm build, and the written-out preset reads back the same.
       const ExperimentModel model(experiment);
-      if (experiment.algorithm.is_gradient()) {
+      if (experiment.algorithm.Holds<PolicyGradientOptions>()) {
         QCOMPARE(model.policy().parameter_dim(),
-                 static_cast<int>(experiment.algorithm.gradient.initial_theta.size()));
+                 static_cast<int>(GradientOf(experiment).initial_theta.size()));
         QVERIFY(MakePolicyGradient(model) != nullptr);
-      } else if (experiment.algorithm.is_adaptive_pd()) {
+      } else if (experiment.algorithm.Holds<AdaptivePdOptions>()) {
         QCOMPARE(model.policy().parameter_dim(),
-                 static_cast<int>(experiment.algorithm.adaptive_pd.initial_theta.size()));
+                 static_cast<int>(AdaptivePdOf(experiment).initial_theta.size()));
         QVERIFY(MakeAdaptivePd(model) != nullptr);
       } else {
-        QCOMPARE(model.policy().parameter_dim(), experiment.algorithm.mh.dimension());
+        QCOMPARE(model.policy().parameter_dim(), PmmhOf(experiment).mh.dimension());
         QVERIFY(MakePmmhSampler(model) != nullptr);
       }
       const std::string text = ExperimentToJson(experiment);
@@ -111,32 +115,32 @@ class PresetsTest : public QObject {
     for (const char* name : {"cartpole-interval-n1", "cartpole-quadratic-n1",
                              "cartpole-quadratic-n10", "cartpole-quadratic-n100"}) {
       const Experiment e = Preset(name);
-      QCOMPARE(e.plant.type, std::string("cart_pole"));
-      QCOMPARE(e.plant.cart_pole.dt, 0.01);
-      QCOMPARE(e.plant.cart_pole.pole_mass, 0.5);
-      QCOMPARE(e.plant.cart_pole.cart_mass, 0.5);
-      QCOMPARE(e.plant.cart_pole.pole_length, 0.6);
-      QCOMPARE(e.plant.cart_pole.cart_friction, 0.1);
-      QCOMPARE(e.policy.sigma, 2.0);
+      QCOMPARE(e.plant.type(), std::string("cart_pole"));
+      QCOMPARE(CartPoleOf(e).dt, 0.01);
+      QCOMPARE(CartPoleOf(e).pole_mass, 0.5);
+      QCOMPARE(CartPoleOf(e).cart_mass, 0.5);
+      QCOMPARE(CartPoleOf(e).pole_length, 0.6);
+      QCOMPARE(CartPoleOf(e).cart_friction, 0.1);
+      QCOMPARE(SigmaOf(e), 2.0);
       QCOMPARE(e.horizon, 1000);
       QCOMPARE(e.gamma, 0.99);
       QCOMPARE(e.kappa, 1.0);
-      QCOMPARE(e.algorithm.mh.iterations, 50000);
-      QVERIFY(e.algorithm.mh.proposal_cov == Diagonal(10, 1, 1, 1));
-      QVERIFY(e.algorithm.mh.prior_mean == Eigen::VectorXd::Zero(4));
-      QVERIFY(e.algorithm.mh.prior_cov == Diagonal(1000, 1000, 1000, 1000));
-      QVERIFY(e.algorithm.mh.initial_theta == Eigen::VectorXd::Zero(4));
+      QCOMPARE(PmmhOf(e).mh.iterations, 50000);
+      QVERIFY(PmmhOf(e).mh.proposal_cov == Diagonal(10, 1, 1, 1));
+      QVERIFY(PmmhOf(e).mh.prior_mean == Eigen::VectorXd::Zero(4));
+      QVERIFY(PmmhOf(e).mh.prior_cov == Diagonal(1000, 1000, 1000, 1000));
+      QVERIFY(PmmhOf(e).mh.initial_theta == Eigen::VectorXd::Zero(4));
     }
-    QCOMPARE(Preset("cartpole-interval-n1").reward.type, std::string("interval"));
-    QCOMPARE(Preset("cartpole-interval-n1").reward.outside, -10.0);
-    QCOMPARE(Preset("cartpole-interval-n1").algorithm.filter.particles, 1);
+    QCOMPARE(Preset("cartpole-interval-n1").reward.type(), std::string("interval"));
+    QCOMPARE(IntervalOf(Preset("cartpole-interval-n1")).outside, -10.0);
+    QCOMPARE(PmmhOf(Preset("cartpole-interval-n1")).filter.particles, 1);
     const Experiment quadratic = Preset("cartpole-quadratic-n1");
-    QCOMPARE(quadratic.reward.type, std::string("quadratic"));
-    QVERIFY(quadratic.reward.Q == Diagonal(12, 1.25, 2, 0.25));
-    QCOMPARE(quadratic.reward.C(0, 0), 0.01);
-    QCOMPARE(quadratic.algorithm.filter.particles, 1);
-    QCOMPARE(Preset("cartpole-quadratic-n10").algorithm.filter.particles, 10);
-    QCOMPARE(Preset("cartpole-quadratic-n100").algorithm.filter.particles, 100);
+    QCOMPARE(quadratic.reward.type(), std::string("quadratic"));
+    QVERIFY(RewardQ(quadratic) == Diagonal(12, 1.25, 2, 0.25));
+    QCOMPARE(RewardC(quadratic)(0, 0), 0.01);
+    QCOMPARE(PmmhOf(quadratic).filter.particles, 1);
+    QCOMPARE(PmmhOf(Preset("cartpole-quadratic-n10")).filter.particles, 10);
+    QCOMPARE(PmmhOf(Preset("cartpole-quadratic-n100")).filter.particles, 100);
   }
 
   void ProposalAndSigmaVariants() {
@@ -150,12 +154,12 @@ class PresetsTest : public QObject {
                              Variant{"cartpole-quadratic-sigmaq-large-sigma1p5", 10.0, 1.5},
                              Variant{"cartpole-quadratic-sigmaq-small-sigma1p5", 0.1, 1.5}}) {
       const Experiment e = Preset(v.name);
-      QCOMPARE(e.policy.sigma, v.sigma);
-      QCOMPARE(e.reward.type, std::string("quadratic"));
-      QCOMPARE(e.algorithm.filter.particles, 1);
-      QCOMPARE(e.algorithm.mh.iterations, 50000);
+      QCOMPARE(SigmaOf(e), v.sigma);
+      QCOMPARE(e.reward.type(), std::string("quadratic"));
+      QCOMPARE(PmmhOf(e).filter.particles, 1);
+      QCOMPARE(PmmhOf(e).mh.iterations, 50000);
       const Eigen::MatrixXd expected = v.scale * Diagonal(10, 1, 1, 1);
-      QVERIFY2(e.algorithm.mh.proposal_cov.isApprox(expected, 1e-15), v.name);
+      QVERIFY2(PmmhOf(e).mh.proposal_cov.isApprox(expected, 1e-15), v.name);
     }
   }
 
@@ -163,20 +167,20 @@ class PresetsTest : public QObject {
     // The quadratic reward of eq. (5.13) inside a failure region |phi| <= 30 deg, kappa 0.05:
     // the settings that learned from 7 of 8 seeds (the README and the preset say why).
     const Experiment e = Preset(DefaultPresetName());
-    QCOMPARE(e.plant.type, std::string("cart_pole"));
-    QCOMPARE(e.reward.type, std::string("bounded_quadratic"));
-    QVERIFY(e.reward.Q == Diagonal(12, 1.25, 2, 0.25));
-    QCOMPARE(e.reward.box.size(), std::size_t{1});
-    QCOMPARE(e.reward.box[0].state, std::string("phi"));
-    QCOMPARE(e.reward.box[0].upper, 0.5235987755982988);  // pi / 6, as written in the preset
-    QCOMPARE(e.algorithm.type, std::string("pmmh"));
-    QCOMPARE(e.algorithm.filter.particles, 1);
-    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    QCOMPARE(e.plant.type(), std::string("cart_pole"));
+    QCOMPARE(e.reward.type(), std::string("bounded_quadratic"));
+    QVERIFY(RewardQ(e) == Diagonal(12, 1.25, 2, 0.25));
+    QCOMPARE(RewardBox(e).size(), std::size_t{1});
+    QCOMPARE(BoxOf(e)[0].state, std::string("phi"));
+    QCOMPARE(BoxOf(e)[0].upper, 0.5235987755982988);  // pi / 6, as written in the preset
+    QCOMPARE(e.algorithm.type(), std::string("pmmh"));
+    QCOMPARE(PmmhOf(e).filter.particles, 1);
+    QCOMPARE(PmmhOf(e).mh.iterations, 5000);
     QCOMPARE(e.kappa, 0.05);
     QCOMPARE(e.gamma, 0.99);
     QCOMPARE(e.horizon, 1000);
-    QCOMPARE(e.policy.sigma, 2.0);
-    QVERIFY(e.algorithm.mh.proposal_cov == Diagonal(10, 1, 1, 1));
+    QCOMPARE(SigmaOf(e), 2.0);
+    QVERIFY(PmmhOf(e).mh.proposal_cov == Diagonal(10, 1, 1, 1));
     QVERIFY(e.description.find("kappa = 0.05") != std::string::npos);
   }
 
@@ -213,31 +217,31 @@ class PresetsTest : public QObject {
       std::set<std::string> types;
       for (const std::string& name : members) {
         const Experiment e = Preset(name);
-        types.insert(e.algorithm.type);
+        types.insert(e.algorithm.type());
         long rollouts = 0;
-        if (e.algorithm.is_gradient()) {
-          const PolicyGradientOptions& g = e.algorithm.gradient;
+        if (e.algorithm.Holds<PolicyGradientOptions>()) {
+          const PolicyGradientOptions& g = GradientOf(e);
           rollouts = static_cast<long>(g.iterations) * g.episodes;
           QCOMPARE(g.iterations, 500);
           QCOMPARE(g.episodes, 100);
           QVERIFY2(g.initial_theta == Eigen::VectorXd::Zero(4), name.c_str());
-          QVERIFY2(g.method == *ParseGradientMethod(e.algorithm.type), name.c_str());
+          QVERIFY2(g.method == *ParseGradientMethod(e.algorithm.type()), name.c_str());
         } else {
-          rollouts = static_cast<long>(e.algorithm.mh.iterations) * e.algorithm.filter.particles;
+          rollouts = static_cast<long>(PmmhOf(e).mh.iterations) * PmmhOf(e).filter.particles;
         }
         QCOMPARE(rollouts, 50000L);
         // The same problem in every member.
         QCOMPARE(ExperimentToJson(WithoutAlgorithm(e)), ExperimentToJson(WithoutAlgorithm(first)));
-        QCOMPARE(e.policy.type, std::string("linear_gaussian"));
-        QCOMPARE(e.policy.sigma, 2.0);
+        QCOMPARE(e.policy.type(), std::string("linear_gaussian"));
+        QCOMPARE(SigmaOf(e), 2.0);
         QCOMPARE(e.gamma, 0.99);
         QCOMPARE(e.horizon, 1000);
-        QCOMPARE(e.plant.cart_pole.dt, 0.01);
+        QCOMPARE(CartPoleOf(e).dt, 0.01);
       }
       QVERIFY(types == std::set<std::string>({"pmmh", "reinforce", "gpomdp", "enac"}));
     }
-    QCOMPARE(Preset("cartpole-quadratic-enac").reward.type, std::string("quadratic"));
-    QCOMPARE(Preset("cartpole-interval-enac").reward.type, std::string("interval"));
+    QCOMPARE(Preset("cartpole-quadratic-enac").reward.type(), std::string("quadratic"));
+    QCOMPARE(Preset("cartpole-interval-enac").reward.type(), std::string("interval"));
   }
 
   void ThesisFiveOneSettings() {
@@ -248,36 +252,36 @@ class PresetsTest : public QObject {
       std::set<std::string> types;
       for (const std::string& name : PresetsInGroup(group)) {
         const Experiment e = Preset(name);
-        types.insert(e.algorithm.type);
-        QVERIFY2(e.algorithm.is_gradient(), name.c_str());
-        QCOMPARE(e.policy.type, std::string("fuzzy_pd"));
-        QCOMPARE(e.policy.error_state, std::string("phi"));
-        QCOMPARE(e.policy.rate_state, std::string("phi_dot"));
-        QCOMPARE(e.policy.error_universe, std::numbers::pi / 2);
-        QCOMPARE(e.policy.rate_universe, std::numbers::pi / 4);
-        QCOMPARE(e.policy.consequent, 10.0);
+        types.insert(e.algorithm.type());
+        QVERIFY2(e.algorithm.Holds<PolicyGradientOptions>(), name.c_str());
+        QCOMPARE(e.policy.type(), std::string("fuzzy_pd"));
+        QCOMPARE(FuzzyOf(e).error_state, std::string("phi"));
+        QCOMPARE(FuzzyOf(e).rate_state, std::string("phi_dot"));
+        QCOMPARE(FuzzyOf(e).error_universe, std::numbers::pi / 2);
+        QCOMPARE(FuzzyOf(e).rate_universe, std::numbers::pi / 4);
+        QCOMPARE(FuzzyOf(e).consequent, 10.0);
         const bool tiny_noise =
-            std::string(group) == "thesis-5.1-absolute" && e.algorithm.type == "reinforce";
-        QCOMPARE(e.policy.sigma, tiny_noise ? 0.001 : 2.0);
+            std::string(group) == "thesis-5.1-absolute" && e.algorithm.type() == "reinforce";
+        QCOMPARE(SigmaOf(e), tiny_noise ? 0.001 : 2.0);
         QCOMPARE(e.gamma, 0.9);
         QCOMPARE(e.horizon, 1000);
-        QCOMPARE(e.plant.cart_pole.dt, 0.01);
-        QCOMPARE(e.algorithm.gradient.episodes, 100);
-        QVERIFY(e.algorithm.gradient.iterations >= 100 && e.algorithm.gradient.iterations <= 300);
-        QVERIFY2(e.algorithm.gradient.initial_theta == Eigen::VectorXd::Zero(2), name.c_str());
+        QCOMPARE(CartPoleOf(e).dt, 0.01);
+        QCOMPARE(GradientOf(e).episodes, 100);
+        QVERIFY(GradientOf(e).iterations >= 100 && GradientOf(e).iterations <= 300);
+        QVERIFY2(GradientOf(e).initial_theta == Eigen::VectorXd::Zero(2), name.c_str());
         if (std::string(group) == "thesis-5.1-interval") {
           // |phi| <= 8 deg only: the controller does not regulate the cart.
-          QCOMPARE(e.reward.type, std::string("interval"));
-          QCOMPARE(e.reward.box.size(), std::size_t{1});
-          QCOMPARE(e.reward.box[0].state, std::string("phi"));
-          QCOMPARE(e.reward.box[0].lower, -eight_degrees);
-          QCOMPARE(e.reward.box[0].upper, eight_degrees);
-          QCOMPARE(e.reward.outside, -10.0);
+          QCOMPARE(e.reward.type(), std::string("interval"));
+          QCOMPARE(RewardBox(e).size(), std::size_t{1});
+          QCOMPARE(BoxOf(e)[0].state, std::string("phi"));
+          QCOMPARE(BoxOf(e)[0].lower, -eight_degrees);
+          QCOMPARE(BoxOf(e)[0].upper, eight_degrees);
+          QCOMPARE(IntervalOf(e).outside, -10.0);
         } else {
-          QCOMPARE(e.reward.type, std::string("absolute"));
-          QVERIFY(e.reward.state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
-          QVERIFY(e.reward.action_weights == std::vector<double>({0.1}));
-          QCOMPARE(e.reward.failure, -1000.0);
+          QCOMPARE(e.reward.type(), std::string("absolute"));
+          QVERIFY(AbsoluteOf(e).state_weights == std::vector<double>({3.0, 0.85, 0.0, 0.0}));
+          QVERIFY(AbsoluteOf(e).action_weights == std::vector<double>({0.1}));
+          QCOMPARE(RewardFailure(e), -1000.0);
         }
       }
       QVERIFY(types == std::set<std::string>({"reinforce", "gpomdp", "enac"}));
@@ -293,47 +297,47 @@ class PresetsTest : public QObject {
     const Experiment first = Preset(members.front());
     for (const std::string& name : members) {
       const Experiment e = Preset(name);
-      types.insert(e.algorithm.type);
-      QCOMPARE(e.plant.type, std::string("pantograph"));
-      QCOMPARE(e.policy.type, std::string("task_space_pd"));
+      types.insert(e.algorithm.type());
+      QCOMPARE(e.plant.type(), std::string("pantograph"));
+      QCOMPARE(e.policy.type(), std::string("task_space_pd"));
       QCOMPARE(e.horizon, 5000);
-      QCOMPARE(e.plant.pantograph.dt, 0.001);
-      QCOMPARE(e.reward.type, std::string("bounded_quadratic"));
+      QCOMPARE(PantographOf(e).dt, 0.001);
+      QCOMPARE(e.reward.type(), std::string("bounded_quadratic"));
       QCOMPARE(ExperimentToJson(WithoutAlgorithm(e)), ExperimentToJson(WithoutAlgorithm(first)));
-      if (e.algorithm.is_pmmh()) {
-        QCOMPARE(e.algorithm.mh.iterations, 5000);
-        QCOMPARE(e.algorithm.filter.particles, 1);
+      if (e.algorithm.Holds<PmmhSpec>()) {
+        QCOMPARE(PmmhOf(e).mh.iterations, 5000);
+        QCOMPARE(PmmhOf(e).filter.particles, 1);
         // The thesis' diag(1, 20, 1, 20) and prior diag(500, 1e4, 500, 1e4) on (kd_x, kp_x,
         // kd_y, kp_y), in this policy's order (kp_x, kp_y, kd_x, kd_y).
-        QVERIFY(e.algorithm.mh.proposal_cov.isApprox(
+        QVERIFY(PmmhOf(e).mh.proposal_cov.isApprox(
             Eigen::Vector4d(20, 20, 1, 1).asDiagonal().toDenseMatrix()));
-        QVERIFY(e.algorithm.mh.prior_cov.isApprox(
+        QVERIFY(PmmhOf(e).mh.prior_cov.isApprox(
             Eigen::Vector4d(1e4, 1e4, 500, 500).asDiagonal().toDenseMatrix()));
-      } else if (e.algorithm.is_gradient()) {
-        QCOMPARE(e.algorithm.gradient.iterations, 3000);
-        QCOMPARE(e.algorithm.gradient.episodes, 15);
+      } else if (e.algorithm.Holds<PolicyGradientOptions>()) {
+        QCOMPARE(GradientOf(e).iterations, 3000);
+        QCOMPARE(GradientOf(e).episodes, 15);
       } else {
-        QVERIFY(e.algorithm.is_adaptive_pd());
-        QCOMPARE(e.algorithm.adaptive_pd.eta, 0.001);  // Alg. 9
+        QVERIFY(e.algorithm.Holds<AdaptivePdOptions>());
+        QCOMPARE(AdaptivePdOf(e).eta, 0.001);  // Alg. 9
       }
     }
     QVERIFY(types == std::set<std::string>({"pmmh", "enac", "adaptive_pd"}));
     // Chapter 6 on the simulated plant: 900 iterations of 5 s at 1 kHz, Q = diag(50, 50, 0.5,
     // 0.5) per mm^2 (1e6 per m^2), the 6.1 box as the plant's workspace.
     const Experiment six = Preset("pantograph-ch6-pmmh");
-    QCOMPARE(six.algorithm.mh.iterations, 900);
+    QCOMPARE(PmmhOf(six).mh.iterations, 900);
     QCOMPARE(six.horizon, 5000);
-    QCOMPARE(six.reward.Q(0, 0), 50e6);
-    QCOMPARE(six.reward.Q(2, 2), 0.5e6);
-    QCOMPARE(six.plant.pantograph.workspace_x_max, 0.110);
-    QVERIFY(six.plant.pantograph.control_law == PantographControlLaw::kPlainPd);
+    QCOMPARE(RewardQ(six)(0, 0), 50e6);
+    QCOMPARE(RewardQ(six)(2, 2), 0.5e6);
+    QCOMPARE(PantographOf(six).workspace_x_max, 0.110);
+    QVERIFY(PantographOf(six).control_law == PantographControlLaw::kPlainPd);
   }
 
   void PureQuadraticKappaVariantIsKept() {
     const Experiment e = Preset("cartpole-quadratic-kappa0p01");
-    QCOMPARE(e.reward.type, std::string("quadratic"));
+    QCOMPARE(e.reward.type(), std::string("quadratic"));
     QCOMPARE(e.kappa, 0.01);
-    QCOMPARE(e.algorithm.mh.iterations, 5000);
+    QCOMPARE(PmmhOf(e).mh.iterations, 5000);
   }
 };
 

@@ -16,8 +16,13 @@
 #include <memory>
 
 #include "animation/animation_view.h"
+#include "experiment/presets/presets.h"
 #include "animation/cart_pole_drawing.h"
 #include "animation/plant_drawing_registry.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps::widgets {
 namespace {
@@ -164,8 +169,7 @@ class AnimationViewTest : public QObject {
 
   void PlantWithoutDrawingSaysSo() {
     AnimationView view;
-    Experiment experiment;
-    experiment.plant.type = "linear_gaussian";
+    const Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
     view.SetDrawing(MakePlantDrawing(experiment));
     view.SetTrajectory(Run(1.0));
     QVERIFY(!view.has_drawing());
@@ -187,7 +191,7 @@ class AnimationViewTest : public QObject {
     }
     run.failed_at = 61;
     auto view = std::make_unique<AnimationView>();
-    view->SetDrawing(MakePlantDrawing(Experiment{}));
+    view->SetDrawing(MakePlantDrawing(DefaultExperiment()));
     view->SetTrajectory(run);
     const QImage healthy = view->RenderFrame(QSize(400, 250));
     for (int frame = 0; frame < 40; ++frame) {

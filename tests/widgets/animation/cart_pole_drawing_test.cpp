@@ -11,9 +11,14 @@
 #include <limits>
 
 #include "animation/cart_pole_drawing.h"
+#include "experiment/presets/presets.h"
 #include "animation/drawing_style.h"
 #include "animation/plant_drawing_registry.h"
 #include "animation/view_transform.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps::widgets {
 namespace {
@@ -160,12 +165,13 @@ class CartPoleDrawingTest : public QObject {
   }
 
   void TrackLimitsAreMarkedWhereTheRewardSays() {
-    Experiment experiment;
-    experiment.reward.box = {{"phi", -0.2, 0.2}, {"p", -1.0, 1.0}};
+    const std::vector<BoxBoundSpec> bounded = {{"phi", -0.2, 0.2}, {"p", -1.0, 1.0}};
     for (const auto& [box, limit] : {std::pair{std::vector<BoxBoundSpec>{}, 1.5},
-                                     std::pair{experiment.reward.box, 1.0}}) {
-      Experiment e;
-      e.reward.box = box;
+                                     std::pair{bounded, 1.0}}) {
+      // The interval reward's box, given in code (the drawing needs no valid experiment).
+      Experiment e = DefaultExperiment();
+      SetSectionType(e, "reward", "interval");
+      BoxOf(e) = box;
       const std::unique_ptr<PlantDrawing> drawing = MakePlantDrawing(e);
       QVERIFY(dynamic_cast<CartPoleDrawing*>(drawing.get()) != nullptr);
       const auto& cart_pole = static_cast<const CartPoleDrawing&>(*drawing);
@@ -217,8 +223,7 @@ class CartPoleDrawingTest : public QObject {
   }
 
   void PlantsWithoutADrawingGetNone() {
-    Experiment experiment;
-    experiment.plant.type = "linear_gaussian";
+    const Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
     QVERIFY(MakePlantDrawing(experiment) == nullptr);
   }
 };

@@ -13,10 +13,15 @@
 #include <Eigen/Core>
 
 #include "animation/drawing_style.h"
+#include "experiment/presets/presets.h"
 #include "animation/five_bar_drawing.h"
 #include "animation/plant_drawing_registry.h"
 #include "plants/five_bar_kinematics.h"
 #include "plants/pantograph.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps::widgets {
 namespace {
@@ -178,8 +183,7 @@ class FiveBarDrawingTest : public QObject {
   }
 
   void RegistryDrawsThePantograph() {
-    Experiment experiment;
-    experiment.plant.type = "pantograph";
+    const Experiment experiment = ParseExperiment(*PresetJson("pantograph-5p3-pmmh"));
     const std::unique_ptr<PlantDrawing> drawing = MakePlantDrawing(experiment);
     QVERIFY(dynamic_cast<FiveBarDrawing*>(drawing.get()) != nullptr);
   }

@@ -17,12 +17,16 @@
 #include <QtTest>
 
 #include "experiment/experiment.h"
-#include "experiment/presets.h"
+#include "experiment/presets/presets.h"
 #include "forms/experiment_form.h"
 #include "forms/experiment_json.h"
 #include "forms/option_editor.h"
 #include "forms/preset_picker.h"
 #include "forms/table_editors.h"
+#include "support/experiment_access.h"
+
+// The typed-section accessors (PmmhOf, CartPoleOf, ...).
+using namespace bps::testing;
 
 namespace bps::widgets {
 namespace {
@@ -43,7 +47,7 @@ void Type(QLineEdit* edit, const QString& text) {
 
 // The reward box's bound on `state`, if any.
 std::optional<BoxBoundSpec> BoundOf(const Experiment& experiment, const std::string& state) {
-  for (const BoxBoundSpec& bound : experiment.reward.box) {
+  for (const BoxBoundSpec& bound : BoxOf(experiment)) {
     if (bound.state == state) return bound;
   }
   return std::nullopt;
@@ -185,14 +189,14 @@ class ExperimentFormTest : public QObject {
     QCOMPARE(Marked(form, kSomePaths), QStringList{"algorithm.proposal_cov"});
     sigma_q->SetCell(1, 1, 2.0);
     QVERIFY(LastValidity(validity).first);
-    QCOMPARE(form.experiment().algorithm.mh.proposal_cov(1, 1), 2.0);
+    QCOMPARE(PmmhOf(form.experiment()).mh.proposal_cov(1, 1), 2.0);
 
     // A covariance is symmetric: editing (0, 1) sets (1, 0) too, and the result is valid
     // (diag(10, 2, 1, 1) with 0.5 off the diagonal is still positive definite).
     sigma_q->SetCell(0, 1, 0.5);
     QCOMPARE(sigma_q->table()->item(1, 0)->text(), QString("0.5"));
     QVERIFY(LastValidity(validity).first);
-    QCOMPARE(form.experiment().algorithm.mh.proposal_cov(1, 0), 0.5);
+    QCOMPARE(PmmhOf(form.experiment()).mh.proposal_cov(1, 0), 0.5);
 
     // Text that is no number is caught before the check, naming the cell.
     sigma_q->table()->item(2, 2)->setText("abc");
@@ -218,7 +222,7 @@ class ExperimentFormTest : public QObject {
     QVERIFY(form.editor("algorithm.particles") != nullptr);
     QVERIFY(EditorAs<ChoiceEditor>(form, "algorithm.type")->Choose("enac"));
     QVERIFY(LastValidity(validity).first);
-    QCOMPARE(form.experiment().algorithm.type, std::string("enac"));
+    QCOMPARE(form.experiment().algorithm.type(), std::string("enac"));
     // The PMMH keys are gone, the gradient keys hold their defaults (thesis 5.2: 500 x 100).
     QVERIFY(form.editor("algorithm.particles") == nullptr);
     QVERIFY(form.editor("algorithm.proposal_cov") == nullptr);
@@ -228,8 +232,8 @@ class ExperimentFormTest : public QObject {
     // Back to PMMH: its defaults, not the preset's values.
     QVERIFY(EditorAs<ChoiceEditor>(form, "algorithm.type")->Choose("pmmh"));
     QCOMPARE(EditorAs<IntegerEditor>(form, "algorithm.particles")->spin_box()->value(), 1);
-    QCOMPARE(form.experiment().algorithm.mh.iterations, 5000);
-    QCOMPARE(form.experiment().algorithm.mh.proposal_cov(0, 0), 10.0);
+    QCOMPARE(PmmhOf(form.experiment()).mh.iterations, 5000);
+    QCOMPARE(PmmhOf(form.experiment()).mh.proposal_cov(0, 0), 10.0);
   }
 
   void SwitchingThePolicyResizesTheAlgorithm() {
@@ -238,7 +242,7 @@ class ExperimentFormTest : public QObject {
     QVERIFY(EditorAs<ChoiceEditor>(form, "policy.type")->Choose("fuzzy_pd"));
     QVERIFY(form.is_valid());
     // theta = (k_e, k_d): the fuzzy controller's proposal default diag(1, 0.1).
-    QCOMPARE(form.experiment().algorithm.mh.proposal_cov.rows(), 2);
+    QCOMPARE(PmmhOf(form.experiment()).mh.proposal_cov.rows(), 2);
     QCOMPARE(EditorAs<MatrixEditor>(form, "algorithm.proposal_cov")->table()->rowCount(), 2);
     QComboBox* error_state = EditorAs<ChoiceEditor>(form, "policy.error_state")->combo_box();
     QCOMPARE(error_state->currentData(), QVariant("phi"));
@@ -252,7 +256,7 @@ class ExperimentFormTest : public QObject {
     form.SetExperiment(start);
     QVERIFY(EditorAs<ChoiceEditor>(form, "plant.type")->Choose("linear_gaussian"));
     QVERIFY2(form.is_valid(), qPrintable(form.problem()));
-    QCOMPARE(form.experiment().plant.type, std::string("linear_gaussian"));
+    QCOMPARE(form.experiment().plant.type(), std::string("linear_gaussian"));
     QCOMPARE(form.experiment().name, std::string("mine"));
     QCOMPARE(EditorAs<MatrixEditor>(form, "plant.A")->table()->rowCount(), 2);
     QVERIFY(form.editor("plant.pole_length") == nullptr);
@@ -270,14 +274,14 @@ class ExperimentFormTest : public QObject {
     QVERIFY(!valid);
     QVERIFY2(reason.startsWith("policy.error_state") && reason.contains("s1"), qPrintable(reason));
     QVERIFY(form.editor("policy.error_state")->has_error());
-    QCOMPARE(form.experiment().policy.type, std::string("linear_gaussian"));  // last valid
+    QCOMPARE(form.experiment().policy.type(), std::string("linear_gaussian"));  // last valid
     QVERIFY(EditorAs<ChoiceEditor>(form, "policy.error_state")->Choose("s1"));
     QVERIFY(!LastValidity(validity).first);
     QVERIFY(form.editor("policy.rate_state")->has_error());
     QVERIFY(EditorAs<ChoiceEditor>(form, "policy.rate_state")->Choose("s2"));
     QVERIFY2(LastValidity(validity).first, qPrintable(LastValidity(validity).second));
-    QCOMPARE(form.experiment().policy.type, std::string("fuzzy_pd"));
-    QCOMPARE(form.experiment().policy.rate_state, std::string("s2"));
+    QCOMPARE(form.experiment().policy.type(), std::string("fuzzy_pd"));
+    QCOMPARE(FuzzyOf(form.experiment()).rate_state, std::string("s2"));
   }
 
   void BoxRowsAreTheStatesAndEmptyRowsAreUnbounded() {
@@ -294,7 +298,7 @@ class ExperimentFormTest : public QObject {
     box->table()->item(2, 0)->setText("");
     box->table()->item(2, 1)->setText("");
     QVERIFY(form.is_valid());
-    QCOMPARE(form.experiment().reward.box.size(), std::size_t{1});
+    QCOMPARE(RewardBox(form.experiment()).size(), std::size_t{1});
     box->table()->item(2, 0)->setText("2");
     box->table()->item(2, 1)->setText("1");  // lower above upper
     QVERIFY(!form.is_valid());

@@ -1,0 +1,99 @@
+#pragma once
+/// One learning run of an experiment, whichever its algorithm, behind one steppable interface:
+/// what the GUI worker, `bps compare` and the tests drive (STYLE.md, "Algorithms can be
+/// stepped"). Initialize() then Step() until done(); the caller pauses or stops between steps.
+///
+/// An iteration is the algorithm's own unit: a PMMH proposal (N rollouts), a policy-gradient
+/// batch, an adaptive-PD run. Each Step() returns that iteration's record; the runner keeps
+/// them all (a 50,000-iteration run is a few MB).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "experiment/experiment.h"
+
+namespace bps {
+
+/// One iteration's record: a row of samples.csv / learning.csv.
+struct IterationRecord {
+  int iteration = 0;         ///< PMMH: 0 is the initial state; gradient methods start at 1
+  int chain = 0;             ///< which chain (or learner) of the run produced it, from 0
+  Eigen::VectorXd theta;     ///< PMMH: the chain's state after it; gradient: the theta used
+  /// The learning curve's value: PMMH log J_hat of the chain's state, a gradient method the
+  /// batch's average return R. objective() says which.
+  double objective = 0.0;
+  bool accepted = false;     ///< PMMH: this iteration's proposal was accepted; else false
+  /// The row's other columns, one per ExperimentRunner::value_columns() (integers and flags
+  /// as whole numbers).
+  std::vector<double> values;
+};
+
+/// What IterationRecord::objective is.
+struct RunObjective {
+  std::string name;  ///< its column: "log_J_hat", "average_return", "mean_abs_error_mm"
+  std::string unit;  ///< "" for a dimensionless figure, "mm" for the tracking error
+  bool higher_is_better = true;
+};
+
+class ExperimentRunner {
+ public:
+  /// The runner for `model.experiment()`'s algorithm; keeps a reference to `model`, which
+  /// must outlive it. Uses experiment.seed unless `seed_override` is given.
+  static std::unique_ptr<ExperimentRunner> Make(const ExperimentModel& model,
+                                                std::optional<std::uint64_t> seed_override = {});
+  virtual ~ExperimentRunner() = default;
+
+  /// Starts (or restarts, repeating the same numbers) the run; PMMH evaluates iteration 0.
+  virtual void Initialize() = 0;
+  /// One iteration. Requires Initialize() and !done().
+  virtual const IterationRecord& Step() = 0;
+  virtual bool done() const = 0;
+
+  /// Iterations completed by Step() (PMMH's initial state does not count).
+  virtual int iterations_done() const = 0;
+  virtual int iterations_total() const = 0;
+  /// Every record so far, in order (PMMH's first is iteration 0).
+  virtual const std::vector<IterationRecord>& records() const = 0;
+
+  /// The meaning of IterationRecord::objective.
+  virtual RunObjective objective() const = 0;
+  /// objective().name.
+  std::string objective_name() const { return objective().name; }
+  /// Accepted proposals / iterations for an MCMC run; -1 for an algorithm without acceptance.
+  virtual double acceptance() const = 0;
+  /// The run's answer so far: MCMC the mean of the last quarter of the samples (the thesis'
+  /// point estimate), a gradient method its current theta.
+  virtual Eigen::VectorXd PointEstimate() const = 0;
+  /// Rollouts simulated per iteration (PMMH the particle count, a gradient method its batch).
+  virtual int rollouts_per_iteration() const = 0;
+
+  /// The policy's parameter names, e.g. "k_phi".
+  const std::vector<std::string>& parameter_names() const { return parameter_names_; }
+
+  // What the run writes (run/run_writer.h turns these into its files).
+  /// "samples.csv" for draws from a posterior, "learning.csv" for an optimiser's path.
+  virtual std::string table_name() const = 0;
+  /// The columns of theta in the table: theta_1 .. theta_d unless the algorithm says better.
+  virtual std::vector<std::string> theta_columns() const;
+  /// The names of IterationRecord::values, in order ("log_J_hat", "log_prior", "accepted").
+  virtual std::vector<std::string> value_columns() const = 0;
+  /// The algorithm's own summary.json fields, as the text of one JSON object; requires a
+  /// finished run (done()). `seconds` is the run's wall time.
+  virtual std::string SummaryFields(double seconds) const = 0;
+  /// The lines `bps run` prints when the run is done (each ends with '\n'), before the line
+  /// naming the files.
+  virtual std::string Report(double seconds) const = 0;
+  /// A short figure for a progress line ("average return -751.7"); "" when the acceptance
+  /// rate says enough (MCMC).
+  virtual std::string ProgressDetail() const { return ""; }
+
+ protected:
+  std::vector<std::string> parameter_names_;
+};
+
+}  // namespace bps

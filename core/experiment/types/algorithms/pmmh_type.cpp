@@ -1,0 +1,198 @@
+#include "experiment/types/algorithms/pmmh_type.h"
+
+#include <memory>
+
+#include "experiment/experiment.h"
+#include "experiment/json/value_checks.h"
+#include "experiment/run/pmmh_runner.h"
+#include "experiment/schema/general_options.h"
+#include "experiment/types/descriptors.h"
+#include "experiment/types/number_fields.h"
+#include "experiment/types/registry.h"
+
+// See cart_pole_type.cpp: lupdate extracts the strings by this macro's name.
+#define QT_TRANSLATE_NOOP(context, text) text
+
+namespace bps {
+
+namespace {
+
+using internal::Json;
+using Kind = OptionEditorKind;
+
+// Prior N(0, 1000 I) of thesis 5.2, used for every plant and policy: weakly informative for
+// gains of order 10-100 (and for the fuzzy controller's k_e, k_d of order 1-10).
+constexpr double kDefaultPriorVariance = 1000.0;
+
+const std::vector<std::string>& ResamplingNames() {
+  static const std::vector<std::string> names = {"multinomial", "systematic", "stratified",
+                                                 "residual"};
+  return names;
+}
+
+enum Row { kIterations, kParticles, kResampling, kEssThreshold };
+
+const std::vector<OptionEntry>& Rows() {
+  static const std::vector<OptionEntry> rows = {
+      {"algorithm.iterations", QT_TRANSLATE_NOOP("OptionSchema", "Iterations"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "MCMC iterations of Algorithm 6, one proposal each "
+                         "(thesis 5.2: 50,000)."),
+       Kind::kInteger, 1},
+      {"algorithm.particles", QT_TRANSLATE_NOOP("OptionSchema", "Particles"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "N of Algorithm 7: particles per estimate of J(theta) "
+                         "(thesis 5.2: 1)."),
+       Kind::kInteger, 1},
+      {"algorithm.resampling", QT_TRANSLATE_NOOP("OptionSchema", "Resampling"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "The particle filter's resampling scheme (Algorithm 7: multinomial)."),
+       Kind::kChoice, kNoLimit, kNoLimit, false, false, &ResamplingNames()},
+      {"algorithm.ess_threshold", QT_TRANSLATE_NOOP("OptionSchema", "ESS threshold"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "Resample when the effective sample size falls below this fraction of "
+                         "N; 1 resamples at every step as Algorithm 7 does."),
+       Kind::kNumber, 0, 1, false, true},
+      {"algorithm.proposal_cov", QT_TRANSLATE_NOOP("OptionSchema", "Proposal covariance"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "Sigma_q, random-walk proposal covariance: theta' ~ N(theta, Sigma_q) "
+                         "(Alg. 6; thesis 5.2: diag(10, 1, 1, 1)); positive definite."),
+       Kind::kMatrix, kNoLimit, kNoLimit, true},
+      {"algorithm.prior_mean", QT_TRANSLATE_NOOP("OptionSchema", "Prior mean"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) (thesis 5.2: 0)."),
+       Kind::kVector},
+      {"algorithm.prior_cov", QT_TRANSLATE_NOOP("OptionSchema", "Prior covariance"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
+       Kind::kMatrix, kNoLimit, kNoLimit, true},
+  };
+  return rows;
+}
+
+class PmmhType final : public AlgorithmType {
+ public:
+  const char* name() const override { return "pmmh"; }
+  TypeLabel label() const override {
+    return {"PMMH", QT_TRANSLATE_NOOP("OptionSchema",
+                                      "Pseudo-marginal Metropolis-Hastings with a particle "
+                                      "filter's estimate of J (Algorithms 6, 7).")};
+  }
+  const std::vector<OptionEntry>& options() const override {
+    static const std::vector<OptionEntry> rows = [] {
+      std::vector<OptionEntry> all = Rows();
+      all.push_back(internal::GeneralOptionRow("algorithm.initial_theta"));
+      return all;
+    }();
+    return rows;
+  }
+
+  AlgorithmSpec Read(const internal::ObjectFields& fields,
+                     const AlgorithmContext& context) const override {
+    fields.RejectUnknownKeys({"type", "iterations", "particles", "resampling", "ess_threshold",
+                              "proposal_cov", "prior_mean", "prior_cov", "initial_theta"},
+                             "for type 'pmmh'");
+    const auto read = [&fields](const char* key, auto& target, auto reader) {
+      if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
+    };
+    PmmhSpec spec;
+    MetropolisHastingsOptions& mh = spec.mh;
+    ParticleFilterOptions& filter = spec.filter;
+    mh.iterations = 5000;
+    read("iterations", mh.iterations, internal::ReadInt);
+    // One particle: the thesis' PMMH setting for the cart-pole (5.2) and the hardware (Alg. 11).
+    filter.particles = 1;
+    read("particles", filter.particles, internal::ReadInt);
+    std::string resampling = ResamplingName(filter.resampling);
+    read("resampling", resampling, internal::ReadString);
+    internal::CheckKnownName(resampling, ResamplingNames(), "resampling scheme",
+                             fields.PathOf("resampling"));
+    filter.resampling = *ParseResampling(resampling);
+    read("ess_threshold", filter.ess_threshold, internal::ReadNumber);
+
+    const int d = context.parameter_dim;
+    const std::optional<Eigen::MatrixXd> proposal =
+        context.plant->DefaultProposalCov(*context.policy);
+    if (proposal) {
+      mh.proposal_cov = *proposal;
+    } else if (fields.Find("proposal_cov") == nullptr) {
+      fields.Require("proposal_cov",
+                     std::string("required for a ") + context.plant->name() +
+                         " plant (no default)");
+    }
+    read("proposal_cov", mh.proposal_cov, internal::ReadMatrix);
+    mh.prior_mean = Eigen::VectorXd::Zero(d);
+    read("prior_mean", mh.prior_mean, internal::ReadVector);
+    mh.prior_cov = kDefaultPriorVariance * Eigen::MatrixXd::Identity(d, d);
+    read("prior_cov", mh.prior_cov, internal::ReadMatrix);
+    mh.initial_theta = Eigen::VectorXd::Zero(d);
+    read("initial_theta", mh.initial_theta, internal::ReadVector);
+    return AlgorithmSpec(name(), spec);
+  }
+
+  void Write(const AlgorithmSpec& algorithm, Json& json) const override {
+    const PmmhSpec& spec = algorithm.As<PmmhSpec>();
+    json["iterations"] = spec.mh.iterations;
+    json["particles"] = spec.filter.particles;
+    json["resampling"] = ResamplingName(spec.filter.resampling);
+    json["ess_threshold"] = spec.filter.ess_threshold;
+    json["proposal_cov"] = internal::MatrixToJson(spec.mh.proposal_cov);
+    json["prior_mean"] = internal::VectorToJson(spec.mh.prior_mean);
+    json["prior_cov"] = internal::MatrixToJson(spec.mh.prior_cov);
+    json["initial_theta"] = internal::VectorToJson(spec.mh.initial_theta);
+  }
+
+  void Validate(const AlgorithmSpec& algorithm, const AlgorithmContext& context) const override {
+    const PmmhSpec& spec = algorithm.As<PmmhSpec>();
+    const MetropolisHastingsOptions& mh = spec.mh;
+    const int d = context.parameter_dim;
+    internal::CheckInRange(mh.iterations, Rows()[kIterations], "algorithm.iterations");
+    internal::CheckInRange(spec.filter.particles, Rows()[kParticles], "algorithm.particles");
+    internal::CheckInRange(spec.filter.ess_threshold, Rows()[kEssThreshold],
+                           "algorithm.ess_threshold");
+    internal::CheckSize(mh.proposal_cov, d, d, "algorithm.proposal_cov");
+    internal::CheckSymmetricPd(mh.proposal_cov, "algorithm.proposal_cov");
+    internal::CheckSize(mh.prior_mean, d, "algorithm.prior_mean");
+    internal::CheckFinite(mh.prior_mean, "algorithm.prior_mean");
+    internal::CheckSize(mh.prior_cov, d, d, "algorithm.prior_cov");
+    internal::CheckSymmetricPd(mh.prior_cov, "algorithm.prior_cov");
+    internal::CheckSize(mh.initial_theta, d, "algorithm.initial_theta");
+    internal::CheckFinite(mh.initial_theta, "algorithm.initial_theta");
+    // The options' own checks, as a guard should they learn rules this file does not know.
+    std::string error;
+    if (!spec.filter.IsValid(&error) || !mh.IsValid(&error)) {
+      throw ExperimentError("algorithm", error);
+    }
+  }
+
+  int iterations(const AlgorithmSpec& spec) const override {
+    return spec.As<PmmhSpec>().mh.iterations;
+  }
+  void set_iterations(AlgorithmSpec& spec, int count) const override {
+    spec.As<PmmhSpec>().mh.iterations = count;
+  }
+  int rollouts_per_iteration(const AlgorithmSpec& spec) const override {
+    return spec.As<PmmhSpec>().filter.particles;
+  }
+  bool evaluates_initial_state() const override { return true; }
+  bool uses_kappa() const override { return true; }
+  std::vector<std::string> counts() const override { return {"particles"}; }
+  bool SetCount(AlgorithmSpec& spec, const std::string& key, int value) const override {
+    if (key != "particles") return false;
+    spec.As<PmmhSpec>().filter.particles = value;
+    return true;
+  }
+  std::unique_ptr<ExperimentRunner> MakeRunner(
+      const ExperimentModel& model, std::optional<std::uint64_t> seed_override) const override {
+    return std::make_unique<PmmhRunner>(model, seed_override);
+  }
+};
+
+}  // namespace
+
+const AlgorithmType& PmmhAlgorithmType() {
+  static const PmmhType type;
+  return type;
+}
+
+}  // namespace bps
