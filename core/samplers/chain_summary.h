@@ -10,12 +10,16 @@ namespace bps {
 
 struct ChainSummary {
   int iterations = 0;
-  double acceptance_rate = 0.0;   ///< accepted proposals / iterations
+  /// accepted proposals / decided iterations (iterations - aborted; identical to accepted /
+  /// iterations when nothing aborted)
+  double acceptance_rate = 0.0;
   Eigen::VectorXd posterior_mean; ///< over the last quarter of the samples (the thesis' choice)
   Eigen::VectorXd posterior_sd;   ///< same window, sample standard deviation
   Eigen::VectorXd ess;            ///< effective sample size per parameter, same window
   double seconds = 0.0;           ///< wall time of the run
   int burn_in = 0;                ///< samples dropped before the window
+  int chain = 0;                  ///< the chain's index (MetropolisHastingsOptions::chain)
+  int aborted = 0;                ///< iterations whose estimate was aborted (no decision)
 
   /// One line, e.g. "5000 iterations, acceptance 26.1%, ESS min 41.2, 3.1 s".
   std::string BriefReport() const;

@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Cholesky>
+
+#include "samplers/gaussian_random_walk.h"
 
 namespace bps {
 
@@ -32,10 +36,16 @@ std::string CheckSpd(const Eigen::MatrixXd& matrix, int d) {
   return problem.str();
 }
 
-}  // namespace
-
-bool MetropolisHastingsOptions::IsValid(std::string* error) const {
-  const int d = dimension();
+// IsValid, with the proposal covariance checked only if `check_proposal` (a caller-supplied
+// proposal does not use it).
+bool CheckOptions(const MetropolisHastingsOptions& options, bool check_proposal,
+                  std::string* error) {
+  const int d = options.dimension();
+  const int& iterations = options.iterations;
+  const Eigen::VectorXd& initial_theta = options.initial_theta;
+  const Eigen::VectorXd& prior_mean = options.prior_mean;
+  const Eigen::MatrixXd& proposal_cov = options.proposal_cov;
+  const Eigen::MatrixXd& prior_cov = options.prior_cov;
   std::ostringstream message;
   std::string problem;
   if (iterations < 1) {
@@ -48,10 +58,12 @@ bool MetropolisHastingsOptions::IsValid(std::string* error) const {
     message << "prior_mean: expected " << d << " entries, got " << prior_mean.size();
   } else if (!prior_mean.allFinite()) {
     message << "prior_mean: has a non-finite entry";
-  } else if (!(problem = CheckSpd(proposal_cov, d)).empty()) {
+  } else if (check_proposal && !(problem = CheckSpd(proposal_cov, d)).empty()) {
     message << "proposal_cov: " << problem;
   } else if (!(problem = CheckSpd(prior_cov, d)).empty()) {
     message << "prior_cov: " << problem;
+  } else if (options.chain < 0) {
+    message << "chain: must be >= 0, got " << options.chain;
   } else {
     return true;
   }
@@ -59,12 +71,53 @@ bool MetropolisHastingsOptions::IsValid(std::string* error) const {
   return false;
 }
 
+AbortableLogTarget NeverAborting(LogTarget log_target) {
+  if (!log_target) throw std::invalid_argument("MetropolisHastings: no log-target");
+  return [target = std::move(log_target)](const Eigen::VectorXd& theta, Rng& rng) {
+    return LogTargetResult{target(theta, rng), false};
+  };
+}
+
+// The default proposal; validates the options first so that a bad proposal_cov is reported by
+// IsValid's message rather than by the Cholesky.
+std::unique_ptr<Proposal> DefaultProposal(const MetropolisHastingsOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  return std::make_unique<GaussianRandomWalk>(options.proposal_cov);
+}
+
+}  // namespace
+
+bool MetropolisHastingsOptions::IsValid(std::string* error) const {
+  return CheckOptions(*this, true, error);
+}
+
 MetropolisHastings::MetropolisHastings(MetropolisHastingsOptions options, LogTarget log_target,
                                        std::uint64_t seed)
-    : options_(std::move(options)), log_target_(std::move(log_target)), rng_(seed) {
+    : MetropolisHastings(options, NeverAborting(std::move(log_target)), DefaultProposal(options),
+                         seed) {}
+
+MetropolisHastings::MetropolisHastings(MetropolisHastingsOptions options,
+                                       AbortableLogTarget log_target, std::uint64_t seed)
+    : MetropolisHastings(options, std::move(log_target), DefaultProposal(options), seed) {}
+
+MetropolisHastings::MetropolisHastings(MetropolisHastingsOptions options, LogTarget log_target,
+                                       std::unique_ptr<Proposal> proposal, std::uint64_t seed)
+    : MetropolisHastings(std::move(options), NeverAborting(std::move(log_target)),
+                         std::move(proposal), seed) {}
+
+MetropolisHastings::MetropolisHastings(MetropolisHastingsOptions options,
+                                       AbortableLogTarget log_target,
+                                       std::unique_ptr<Proposal> proposal, std::uint64_t seed)
+    : options_(std::move(options)),
+      log_target_(std::move(log_target)),
+      proposal_(std::move(proposal)),
+      rng_(seed) {
   std::string error;
-  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
-  proposal_factor_ = Eigen::LLT<Eigen::MatrixXd>(options_.proposal_cov).matrixL();
+  const bool check_proposal_cov = options_.proposal_cov.size() > 0;
+  if (!CheckOptions(options_, check_proposal_cov, &error)) throw std::invalid_argument(error);
+  if (!proposal_) throw std::invalid_argument("MetropolisHastings: no proposal");
+  if (!log_target_) throw std::invalid_argument("MetropolisHastings: no log-target");
   const Eigen::LLT<Eigen::MatrixXd> prior_llt(options_.prior_cov);
   prior_precision_ = prior_llt.solve(Eigen::MatrixXd::Identity(options_.dimension(),
                                                                options_.dimension()));
@@ -79,13 +132,15 @@ double MetropolisHastings::LogPrior(const Eigen::VectorXd& theta) const {
   return prior_log_normaliser_ - 0.5 * centred.dot(prior_precision_ * centred);
 }
 
-double MetropolisHastings::EvaluateTarget(const Eigen::VectorXd& theta) {
-  const double value = log_target_(theta, rng_);
-  if (std::isnan(value)) {
+LogTargetResult MetropolisHastings::EvaluateTarget(const Eigen::VectorXd& theta) {
+  LogTargetResult result = log_target_(theta, rng_);
+  if (result.aborted) {
+    ++aborted_count_;
+  } else if (std::isnan(result.log_j_hat)) {
     ++nan_count_;
-    return -std::numeric_limits<double>::infinity();
+    result.log_j_hat = -std::numeric_limits<double>::infinity();
   }
-  return value;
+  return result;
 }
 
 void MetropolisHastings::Initialize() {
@@ -93,10 +148,16 @@ void MetropolisHastings::Initialize() {
   samples_.reserve(static_cast<std::size_t>(options_.iterations) + 1);
   accepted_ = 0;
   nan_count_ = 0;
+  aborted_count_ = 0;
+  proposal_->Reset(options_.initial_theta);
   ChainSample initial;
+  initial.chain = options_.chain;
   initial.iteration = 0;
   initial.theta = options_.initial_theta;
-  initial.log_j_hat = EvaluateTarget(initial.theta);
+  const LogTargetResult estimate = EvaluateTarget(initial.theta);
+  initial.aborted = estimate.aborted;
+  initial.log_j_hat =
+      estimate.aborted ? -std::numeric_limits<double>::infinity() : estimate.log_j_hat;
   initial.log_prior = LogPrior(initial.theta);
   initial.accepted = false;  // no proposal at iteration 0
   samples_.push_back(std::move(initial));
@@ -108,25 +169,42 @@ const ChainSample& MetropolisHastings::Step() {
   if (samples_.empty()) throw std::logic_error("MetropolisHastings::Step before Initialize");
   if (done()) throw std::logic_error("MetropolisHastings::Step after the last iteration");
   const ChainSample& current = samples_.back();
-  const int d = options_.dimension();
-  Eigen::VectorXd noise(d);
-  for (int k = 0; k < d; ++k) noise[k] = StandardNormal(rng_);
-  Eigen::VectorXd proposal = current.theta + proposal_factor_ * noise;
+  proposal_->Propose(current.theta, rng_, &proposed_);
+  if (proposed_.size() != current.theta.size()) {
+    throw std::logic_error("MetropolisHastings: the proposal changed the dimension");
+  }
 
-  const double log_prior = LogPrior(proposal);
-  const double log_j_hat = EvaluateTarget(proposal);
-  // The stored estimate of the current state is reused, never recomputed (Alg. 6). The
-  // proposal is symmetric, so q cancels. A -inf current target accepts any finite proposal.
-  const double log_ratio = (log_prior + log_j_hat) - (current.log_prior + current.log_j_hat);
+  const double log_prior = LogPrior(proposed_);
+  const LogTargetResult estimate = EvaluateTarget(proposed_);
+  ChainSample next;
+  next.chain = options_.chain;
+  next.iteration = current.iteration + 1;
+  next.accepted = false;
+  if (estimate.aborted) {
+    // No estimate, no decision: keep the state and its stored estimate, draw no u.
+    next.aborted = true;
+    next.theta = current.theta;
+    next.log_j_hat = current.log_j_hat;
+    next.log_prior = current.log_prior;
+    proposal_->Observe(IterationInfo{options_.chain, next.iteration, current.theta, proposed_,
+                                     std::numeric_limits<double>::quiet_NaN(), false, true});
+    samples_.push_back(std::move(next));
+    return samples_.back();
+  }
+  const double log_j_hat = estimate.log_j_hat;
+  // The stored estimate of the current state is reused, never recomputed (Alg. 6). For a
+  // symmetric proposal q cancels. A -inf current target accepts any finite proposal.
+  double log_ratio = (log_prior + log_j_hat) - (current.log_prior + current.log_j_hat);
+  if (!proposal_->is_symmetric()) log_ratio += proposal_->LogRatio(current.theta, proposed_);
   const double log_u = std::log(Uniform01(rng_));
   const bool accept =
       log_j_hat > -std::numeric_limits<double>::infinity() && log_u < log_ratio;
 
-  ChainSample next;
-  next.iteration = current.iteration + 1;
   next.accepted = accept;
+  proposal_->Observe(IterationInfo{options_.chain, next.iteration, current.theta, proposed_,
+                                   log_ratio, accept, false});
   if (accept) {
-    next.theta = std::move(proposal);
+    next.theta = proposed_;
     next.log_j_hat = log_j_hat;
     next.log_prior = log_prior;
     ++accepted_;
@@ -146,9 +224,13 @@ ChainSummary MetropolisHastings::Summarize(double seconds) const {
   // The last quarter of the chain after the initial state (the thesis' point estimate).
   const int first = rows - std::max(1, (rows - 1) / 4);
   ChainSummary summary = SummarizeDraws(draws, first);
+  summary.chain = options_.chain;
   summary.iterations = iterations_done();
-  summary.acceptance_rate =
-      summary.iterations > 0 ? static_cast<double>(accepted_) / summary.iterations : 0.0;
+  int aborted_iterations = 0;  // iteration 0's abort is no iteration
+  for (std::size_t i = 1; i < samples_.size(); ++i) aborted_iterations += samples_[i].aborted;
+  summary.aborted = aborted_iterations;
+  const int decided = summary.iterations - aborted_iterations;
+  summary.acceptance_rate = decided > 0 ? static_cast<double>(accepted_) / decided : 0.0;
   summary.seconds = seconds;
   return summary;
 }
