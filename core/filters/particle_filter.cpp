@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace bps {
 
@@ -42,16 +45,78 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
   return false;
 }
 
+namespace {
+
+const char* AbortReasonText(AbortReason reason) {
+  switch (reason) {
+    case AbortReason::kLinkLost: return "link lost";
+    case AbortReason::kEmergencyStop: return "emergency stop";
+    case AbortReason::kOperatorStop: return "operator stop";
+    case AbortReason::kDeviceError: return "device error";
+    case AbortReason::kNone: break;
+  }
+  return "unknown reason";
+}
+
+}  // namespace
+
+EpisodeAbortedError::EpisodeAbortedError(AbortReason reason)
+    : std::runtime_error(std::string("episode aborted: ") + AbortReasonText(reason)),
+      reason_(reason) {}
+
 ParticleFilter::ParticleFilter(const EpisodeModel& model, const ParticleFilterOptions& options)
     : model_(model), options_(options) {}
 
+ParticleFilter::ParticleFilter(EpisodeSource& source, double kappa,
+                               const ParticleFilterOptions& options)
+    : options_(options) {
+  if (!(kappa > 0.0) || !std::isfinite(kappa)) {
+    throw std::invalid_argument("ParticleFilter: kappa must be a finite number > 0");
+  }
+  if (const EpisodeModel* model = source.simulated_model()) {
+    model_ = *model;
+    model_.kappa = kappa;
+    return;
+  }
+  if (options_.particles != 1) {
+    throw std::invalid_argument(
+        "particles: a non-simulated episode source supports only N = 1 (Alg. 10/11), got " +
+        std::to_string(options_.particles));
+  }
+  device_ = &source;
+  device_kappa_ = kappa;
+}
+
 double ParticleFilter::EstimateLogJ(const double* theta, Rng& rng) {
+  if (device_ != nullptr) {
+    const LogTargetResult result = Estimate(theta, rng);
+    if (result.aborted) throw EpisodeAbortedError(last_abort_reason_);
+    return result.log_j_hat;
+  }
   last_resample_count_ = 0;
   // One particle never resamples: the estimate is the single rollout's exp(kappa R) (Alg. 11).
   if (options_.particles == 1) {
     return model_.kappa * RunEpisode(model_, theta, rng).discounted_return;
   }
   return EstimateWithParticles(theta, rng);
+}
+
+LogTargetResult ParticleFilter::Estimate(const double* theta, Rng& rng) {
+  if (device_ == nullptr) return LogTargetResult{EstimateLogJ(theta, rng), false};
+  last_resample_count_ = 0;
+  const EpisodeOutcome outcome = device_->Run(theta, rng, nullptr);
+  if (outcome.aborted()) {
+    last_abort_reason_ = outcome.abort_reason;
+    return LogTargetResult::Aborted();
+  }
+  return LogTargetResult{device_kappa_ * outcome.discounted_return, false};
+}
+
+AbortableLogTarget MakePmmhLogTarget(std::shared_ptr<ParticleFilter> filter) {
+  if (!filter) throw std::invalid_argument("MakePmmhLogTarget: no filter");
+  return [filter = std::move(filter)](const Eigen::VectorXd& theta, Rng& rng) {
+    return filter->Estimate(theta.data(), rng);
+  };
 }
 
 void ParticleFilter::GatherByAncestors(std::vector<double>& values, int components) {

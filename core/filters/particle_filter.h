@@ -13,11 +13,15 @@
 /// reward it carries potential 1 afterwards (it is resampled away by its tiny weight unless all
 /// particles failed), otherwise the failure reward every step.
 
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "filters/resampling.h"
 #include "rollout/episode.h"
+#include "rollout/episode_source.h"
+#include "samplers/log_target.h"
 
 namespace bps {
 
@@ -32,15 +36,34 @@ struct ParticleFilterOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// Thrown by EstimateLogJ when a device episode was aborted (Estimate reports it instead).
+class EpisodeAbortedError : public std::runtime_error {
+ public:
+  explicit EpisodeAbortedError(AbortReason reason);
+  AbortReason reason() const { return reason_; }
+
+ private:
+  AbortReason reason_;
+};
+
 /// Owns its workspace, so one filter object must not be used by two threads at once; the
 /// model it points to may be shared.
 class ParticleFilter {
  public:
   ParticleFilter(const EpisodeModel& model, const ParticleFilterOptions& options);
+  /// Over an episode source with inverse temperature `kappa` (> 0; it replaces the simulated
+  /// model's kappa). A simulated source runs its model as the constructor above does (same
+  /// seed, same numbers); any other source needs options.particles == 1. The source must
+  /// outlive the filter. Throws std::invalid_argument otherwise.
+  ParticleFilter(EpisodeSource& source, double kappa, const ParticleFilterOptions& options);
 
   /// log J_hat(theta), finite unless every particle's return is -inf (a reward of -1e8 is
-  /// finite). Draws everything from `rng`.
+  /// finite). Draws everything from `rng`. Throws EpisodeAbortedError if a device episode was
+  /// aborted (never for a simulated model).
   double EstimateLogJ(const double* theta, Rng& rng);
+  /// The same, reporting an aborted device episode as LogTargetResult::aborted (the PMMH
+  /// sampler's input; see MakePmmhLogTarget).
+  LogTargetResult Estimate(const double* theta, Rng& rng);
 
   /// How many resampling steps the last estimate used (for tests and diagnostics).
   int last_resample_count() const { return last_resample_count_; }
@@ -53,6 +76,9 @@ class ParticleFilter {
   void GatherByAncestors(std::vector<double>& values, int components);
 
   EpisodeModel model_;
+  EpisodeSource* device_ = nullptr;  // a non-simulated source (N = 1), else null
+  double device_kappa_ = 1.0;
+  AbortReason last_abort_reason_ = AbortReason::kNone;
   ParticleFilterOptions options_;
   int last_resample_count_ = 0;
   // Workspace, structure-of-arrays (component k of particle i at [k * N + i]).
@@ -61,6 +87,10 @@ class ParticleFilter {
   std::vector<char> frozen_, frozen_scratch_, failed_;
   std::vector<int> ancestors_;
 };
+
+/// The PMMH log-target over `filter` (shared: the callback owns it, so the sampler is
+/// self-contained); aborted device episodes reach the sampler as aborted estimates.
+AbortableLogTarget MakePmmhLogTarget(std::shared_ptr<ParticleFilter> filter);
 
 /// log(mean(exp(values))) without overflow; -inf if every value is -inf.
 double LogMeanExp(const std::vector<double>& values);

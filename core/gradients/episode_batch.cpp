@@ -118,6 +118,71 @@ void CollectEpisodes(const EpisodeModel& model, const double* theta, int episode
   }
 }
 
+void EpisodeFromTrajectory(const Trajectory& trajectory, const Policy& policy,
+                           const double* theta, double gamma, GradientEpisode& episode) {
+  const int steps = trajectory.steps();
+  const int ds = trajectory.state_dim;
+  const int da = trajectory.action_dim;
+  if (steps < 1 || ds != policy.state_dim() || da != policy.action_dim() ||
+      trajectory.states.size() != static_cast<std::size_t>(steps) * ds ||
+      trajectory.actions.size() != static_cast<std::size_t>(steps) * da) {
+    throw std::invalid_argument(
+        "EpisodeFromTrajectory: the trajectory needs >= 1 step and the policy's dimensions");
+  }
+  const int d = policy.parameter_dim();
+  const std::size_t width = static_cast<std::size_t>(d);
+  episode.discounted_rewards.resize(static_cast<std::size_t>(steps));
+  episode.cumulative_grad_log.assign(static_cast<std::size_t>(steps) * width, 0.0);
+  episode.discounted_return = trajectory.discounted_return;
+  episode.failed_at = trajectory.failed_at;
+  const int acted = trajectory.failed_at > 0 ? trajectory.failed_at - 1 : steps;
+  double discount = 1.0;  // gamma^(t-1), the running product as in CollectEpisodes
+  for (int t = 1; t <= steps; ++t) {
+    episode.discounted_rewards[t - 1] = discount * trajectory.rewards[t - 1];
+    discount *= gamma;
+    double* row = episode.cumulative_grad_log.data() + (t - 1) * width;
+    if (t > 1) std::copy(row - d, row, row);
+    if (t <= acted) {
+      policy.AccumulateGradLogDensity(theta, trajectory.states.data() + (t - 1) * ds,
+                                      trajectory.actions.data() + (t - 1) * da, row);
+    }
+  }
+}
+
+int CollectEpisodes(EpisodeSource& source, const double* theta, int episodes, Rng& rng,
+                    std::vector<GradientEpisode>& batch) {
+  if (const EpisodeModel* model = source.simulated_model()) {
+    CollectEpisodes(*model, theta, episodes, rng, batch);
+    return 0;
+  }
+  if (episodes < 0) {
+    throw std::invalid_argument("CollectEpisodes: episodes must be >= 0, got " +
+                                std::to_string(episodes));
+  }
+  const Policy& policy = source.policy();
+  if (!(policy.noise_sd() > 0.0)) {
+    throw std::invalid_argument("CollectEpisodes: the policy's noise_sd must be > 0 (grad log h)");
+  }
+  batch.resize(static_cast<std::size_t>(episodes));
+  Trajectory recording;
+  int kept = 0;
+  int aborted = 0;
+  for (int e = 0; e < episodes; ++e) {
+    const EpisodeOutcome outcome = source.Run(theta, rng, &recording);
+    if (outcome.aborted()) {
+      ++aborted;
+      continue;
+    }
+    EpisodeFromTrajectory(recording, policy, theta, source.gamma(), batch[kept]);
+    // The outcome is the source's word on the return and the failure step.
+    batch[kept].discounted_return = outcome.discounted_return;
+    batch[kept].failed_at = outcome.failed_at;
+    ++kept;
+  }
+  batch.resize(static_cast<std::size_t>(kept));
+  return aborted;
+}
+
 std::vector<GradientEpisode> CollectEpisodes(const EpisodeModel& model, const double* theta,
                                              int episodes, Rng& rng) {
   std::vector<GradientEpisode> batch;

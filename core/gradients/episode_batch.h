@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rollout/episode.h"
+#include "rollout/episode_source.h"
 #include "rollout/random.h"
 
 namespace bps {
@@ -48,5 +49,23 @@ std::vector<GradientEpisode> CollectEpisodes(const EpisodeModel& model, const do
 /// project's VM: 0.41 of plain RunEpisode's rate fresh, against 0.97-0.99 reused).
 void CollectEpisodes(const EpisodeModel& model, const double* theta, int episodes, Rng& rng,
                      std::vector<GradientEpisode>& batch);
+
+/// The GradientEpisode of a recorded trajectory (a device's, or SimulateEpisode's) under the
+/// policy that acted with parameters `theta`, discount `gamma`: gamma^(t-1) r_t per step and the
+/// running sum of grad log h(a_t | s_t) over the steps that acted (t < failed_at, or all when
+/// failed_at == 0; Trajectory records no action on the failure step and after it, so a step
+/// that failed on its reward adds no score here, unlike CollectEpisodes). Without a failure it
+/// equals CollectEpisodes' episode for the same draws, bit for bit. `trajectory` must have
+/// at least one step and the policy's dimensions; throws std::invalid_argument otherwise.
+void EpisodeFromTrajectory(const Trajectory& trajectory, const Policy& policy,
+                           const double* theta, double gamma, GradientEpisode& episode);
+
+/// `episodes` episodes from `source` into `batch`. A simulated source runs CollectEpisodes on
+/// its model (same seed, same numbers, no per-episode virtual call); any other source runs each
+/// episode with a recording and converts it with EpisodeFromTrajectory. Aborted episodes carry
+/// no return and are left out: `batch` holds the completed and failed ones, in order, and the
+/// number aborted is returned (0 for a simulator). Throws as CollectEpisodes does.
+int CollectEpisodes(EpisodeSource& source, const double* theta, int episodes, Rng& rng,
+                    std::vector<GradientEpisode>& batch);
 
 }  // namespace bps

@@ -1,6 +1,7 @@
 #include "gradients/policy_gradient.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -57,11 +58,31 @@ bool PolicyGradientOptions::IsValid(std::string* error) const {
 PolicyGradient::PolicyGradient(const EpisodeModel& model, PolicyGradientOptions options,
                                std::uint64_t seed)
     : model_(model), options_(std::move(options)), seed_(seed), rng_(seed) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   if (model_.plant == nullptr || model_.policy == nullptr || model_.reward == nullptr) {
+    std::string error;
+    if (!options_.IsValid(&error)) throw std::invalid_argument(error);
     throw std::invalid_argument("PolicyGradient: the model needs a plant, a policy and a reward");
   }
+  Validate();
+}
+
+PolicyGradient::PolicyGradient(EpisodeSource& source, PolicyGradientOptions options,
+                               std::uint64_t seed)
+    : options_(std::move(options)), seed_(seed), rng_(seed) {
+  if (const EpisodeModel* model = source.simulated_model()) {
+    model_ = *model;
+  } else {
+    device_ = &source;
+    model_.policy = &source.policy();
+    model_.horizon = source.horizon();
+    model_.gamma = source.gamma();
+  }
+  Validate();
+}
+
+void PolicyGradient::Validate() const {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   const int d = model_.policy->parameter_dim();
   if (options_.initial_theta.size() != d) {
     std::ostringstream message;
@@ -93,16 +114,28 @@ const GradientIterate& PolicyGradient::Step() {
   if (!initialized_) throw std::logic_error("PolicyGradient::Step before Initialize");
   if (done()) throw std::logic_error("PolicyGradient::Step after the last iteration");
   const int d = static_cast<int>(theta_.size());
-  CollectEpisodes(model_, theta_.data(), options_.episodes, rng_, batch_);
+  int aborted = 0;
+  if (device_ == nullptr) {
+    CollectEpisodes(model_, theta_.data(), options_.episodes, rng_, batch_);
+  } else {
+    aborted = CollectEpisodes(*device_, theta_.data(), options_.episodes, rng_, batch_);
+  }
   const std::vector<GradientEpisode>& batch = batch_;
 
   GradientIterate record;
   record.iteration = iterations_done() + 1;
   record.theta = theta_;
-  double total = 0.0;
-  for (const GradientEpisode& episode : batch) total += episode.discounted_return;
-  record.average_return = total / static_cast<double>(batch.size());
-  record.gradient = EstimateGradient(options_.method, options_.baseline, batch, d);
+  record.aborted_episodes = aborted;
+  if (batch.empty()) {
+    // Every episode was aborted: nothing to estimate from (the NaN gradient skips the update).
+    record.average_return = std::numeric_limits<double>::quiet_NaN();
+    record.gradient = Eigen::VectorXd::Constant(d, std::numeric_limits<double>::quiet_NaN());
+  } else {
+    double total = 0.0;
+    for (const GradientEpisode& episode : batch) total += episode.discounted_return;
+    record.average_return = total / static_cast<double>(batch.size());
+    record.gradient = EstimateGradient(options_.method, options_.baseline, batch, d);
+  }
 
   const Eigen::VectorXd& g = record.gradient;
   double alpha = 0.0;

@@ -14,6 +14,7 @@
 #include "gradients/episode_batch.h"
 #include "gradients/gradient_estimators.h"
 #include "rollout/episode.h"
+#include "rollout/episode_source.h"
 #include "rollout/random.h"
 
 namespace bps {
@@ -47,6 +48,9 @@ struct GradientIterate {
   Eigen::VectorXd gradient;      ///< the estimate, as computed (may be non-finite if skipped)
   double step_size = 0.0;        ///< alpha used; 0 when the update was skipped or g = 0
   bool skipped = false;          ///< the update was skipped: non-finite g or non-finite new theta
+  /// Episodes of this batch aborted by a device (left out of the estimate; 0 for a simulator).
+  /// When all were, average_return and gradient are NaN and the update is skipped.
+  int aborted_episodes = 0;
 };
 
 /// theta += alpha g with alpha = sqrt(eps / g^T g) (normalised) or the learning rate (fixed).
@@ -58,6 +62,11 @@ class PolicyGradient {
   /// policy's noise_sd() > 0; throws std::invalid_argument otherwise (with IsValid's message).
   /// The model's objects must outlive this. The generator is seeded with `seed`.
   PolicyGradient(const EpisodeModel& model, PolicyGradientOptions options, std::uint64_t seed);
+  /// Learning from an episode source: a simulated one runs exactly as the constructor above on
+  /// its model (same seed, same history); any other (a device) through
+  /// CollectEpisodes(EpisodeSource&, ...), its aborted episodes left out of each batch. The
+  /// source must outlive this.
+  PolicyGradient(EpisodeSource& source, PolicyGradientOptions options, std::uint64_t seed);
 
   /// Starts (or restarts) the run: theta = initial_theta, empty history, the generator reseeded,
   /// so a restarted run repeats the first one exactly. Records nothing. Call before Step().
@@ -76,7 +85,11 @@ class PolicyGradient {
   int skipped_updates() const { return skipped_updates_; }
 
  private:
-  EpisodeModel model_;
+  // Checks the options against the policy and horizon in model_.
+  void Validate() const;
+
+  EpisodeModel model_;       // for a device: only policy, horizon and gamma are set
+  EpisodeSource* device_ = nullptr;  // a non-simulated source, else null
   PolicyGradientOptions options_;
   std::uint64_t seed_;
   Rng rng_;
