@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 #include "policies/task_space_pd_policy.h"
 #include "rewards/quadratic_reward.h"
 #include "rollout/episode.h"

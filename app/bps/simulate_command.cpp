@@ -17,7 +17,7 @@
 #include "experiment/experiment.h"
 #include "experiment_source.h"
 #include "plants/cart_pole.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 #include "metrics/test_run.h"
 #include "tracking_metrics.h"
 

@@ -1,6 +1,6 @@
 #include "pantograph_path.h"
 
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::workbench {
 

@@ -57,7 +57,7 @@
 /// <= 1.5 m (interval, bounded_quadratic), |phi| <= 12 deg (absolute); outside -10 (interval);
 /// state_weights (3, 0.85, 0, 0), action_weights (0.1), failure -1000 (absolute); proposal_cov
 /// diag(10, 1, 1, 1), or diag(1, 0.1) for the fuzzy_pd policy's (k_e, k_d). The pantograph's
-/// plant keys default to PantographParameters' values (plants/pantograph.h); like the
+/// plant keys default to PantographParameters' values (plants/pantograph/pantograph.h); like the
 /// linear-Gaussian plant it has no reward or proposal defaults. The linear-Gaussian
 /// plant has no physical defaults: A, B, W, m0, S0 are required (dt defaults to 1), and so are the
 /// reward's Q and C, weights and box where its type uses them, and algorithm.proposal_cov. Its
@@ -78,7 +78,7 @@
 #include "gradients/policy_gradient.h"
 #include "plants/cart_pole.h"
 #include "plants/linear_gaussian.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 #include "rollout/episode.h"
 #include "samplers/metropolis_hastings.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "plants/cart_pole.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 #include "rollout/random.h"
 
 namespace bps {

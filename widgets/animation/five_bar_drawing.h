@@ -15,7 +15,7 @@
 
 #include "animation/plant_drawing.h"
 #include "animation/view_transform.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::widgets {
 

@@ -15,8 +15,8 @@
 #include "animation/drawing_style.h"
 #include "animation/five_bar_drawing.h"
 #include "animation/plant_drawing_registry.h"
-#include "plants/five_bar_kinematics.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/five_bar_kinematics.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::widgets {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::pantograph_test {
 

@@ -1,4 +1,4 @@
-#include "plants/pantograph_dynamics.h"
+#include "plants/pantograph/pantograph_dynamics.h"
 
 #include <cmath>
 #include <limits>

@@ -31,9 +31,9 @@
 
 #include <Eigen/Core>
 
-#include "plants/circle_reference.h"
-#include "plants/five_bar_kinematics.h"
-#include "plants/pantograph_dynamics.h"
+#include "plants/pantograph/circle_reference.h"
+#include "plants/pantograph/five_bar_kinematics.h"
+#include "plants/pantograph/pantograph_dynamics.h"
 #include "rollout/plant.h"
 
 namespace bps {

@@ -32,7 +32,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/five_bar_kinematics.h"
+#include "plants/pantograph/five_bar_kinematics.h"
 
 namespace bps {
 

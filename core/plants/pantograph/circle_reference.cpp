@@ -1,4 +1,4 @@
-#include "plants/circle_reference.h"
+#include "plants/pantograph/circle_reference.h"
 
 #include <cmath>
 #include <numbers>

@@ -10,7 +10,7 @@
 
 #include <Eigen/Dense>
 
-#include "plants/five_bar_kinematics.h"
+#include "plants/pantograph/five_bar_kinematics.h"
 
 namespace bps {
 namespace {

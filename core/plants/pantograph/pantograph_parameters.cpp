@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps {
 

@@ -1,4 +1,4 @@
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 #include <cmath>
 #include <limits>

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 #include "pantograph_test_support.h"
 
 namespace bps {

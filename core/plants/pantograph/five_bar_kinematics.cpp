@@ -1,4 +1,4 @@
-#include "plants/five_bar_kinematics.h"
+#include "plants/pantograph/five_bar_kinematics.h"
 
 #include <algorithm>
 #include <cmath>
