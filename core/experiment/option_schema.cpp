@@ -3,8 +3,11 @@
 #include "experiment/option_schema.h"
 
 #include <algorithm>
+#include <memory>
+#include <stdexcept>
 
 #include "experiment/experiment_defaults.h"
+#include "experiment/experiment_factory.h"
 #include "experiment/option_schema_table.h"
 
 namespace bps {
@@ -120,19 +123,19 @@ std::vector<TypeInfo> SectionTypes(const std::string& section) {
 }
 
 std::string StateUnit(const std::string& plant_type, const std::string& state) {
-  if (plant_type == "pantograph") {
-    if (state == "e_x" || state == "e_y") return "m";
-    if (state == "e_x_dot" || state == "e_y_dot") return "m/s";
-    if (state == "q1" || state == "q2") return "rad";
-    if (state == "q1_dot" || state == "q2_dot") return "rad/s";
-    if (state == "t") return "s";
+  // Asks a plant of that type with default parameters (state units do not depend on them).
+  // The linear-Gaussian plant cannot be built without its matrices; it has no units anyway.
+  PlantSpec spec;
+  spec.type = plant_type;
+  std::unique_ptr<Plant> plant;
+  try {
+    plant = internal::MakePlant(spec);
+  } catch (const std::invalid_argument&) {
     return "";
   }
-  if (plant_type != "cart_pole") return "";
-  if (state == "phi") return "rad";
-  if (state == "phi_dot") return "rad/s";
-  if (state == "p") return "m";
-  if (state == "p_dot") return "m/s";
+  for (const SignalInfo& signal : plant->StateSignals()) {
+    if (signal.name == state) return signal.unit;
+  }
   return "";
 }
 

@@ -6,18 +6,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "plants/cart_pole.h"
 #include "plants/pantograph/pantograph.h"
 #include "rollout/random.h"
 
 namespace bps {
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-constexpr double kTestPhi = 10.0 * kDegree;      // cart-pole test run: s_1 = (10 deg, 0, 0, 0)
-constexpr double kBalancedPhi = 12.0 * kDegree;  // the thesis' interval region (SPEC.md 5)
-constexpr std::uint64_t kTestStateSeed = 1;      // other plants: s_1 drawn once from eta
+constexpr std::uint64_t kTestRunSeed = 1;  // the episode's generator (a deterministic plant
+                                            // never draws from it)
 
+// ThesisReferenceFigure's own test (being moved to the preset files elsewhere).
 bool IsCartPole(const Experiment& experiment) { return experiment.plant.type == "cart_pole"; }
 
 void Accumulate(const std::vector<double>& series, int width, int column, double dt,
@@ -73,22 +71,24 @@ double MaxAbsState(const Trajectory& trajectory, int index) {
 
 std::vector<double> TestRunInitialState(const ExperimentModel& model) {
   std::vector<double> s(model.plant().state_dim(), 0.0);
-  if (IsCartPole(model.experiment())) {
-    s[CartPole::kPhi] = kTestPhi;
-  } else {
-    Rng rng(kTestStateSeed);
-    model.plant().SampleInitialState(s.data(), rng);
-  }
+  model.plant().TestRunInitialState(s.data());
   return s;
 }
 
 std::vector<std::string> ReportedSignals(const ExperimentModel& model) {
-  const Experiment& experiment = model.experiment();
-  if (IsCartPole(experiment)) return {"phi", "p", "a"};
-  if (experiment.plant.type == "pantograph") return {"e_x", "e_y"};
-  std::vector<std::string> names = model.plant().state_names();
+  std::vector<std::string> names = model.plant().task().reported_signals;
+  if (!names.empty()) return names;
+  names = model.plant().state_names();
   for (const std::string& name : model.plant().action_names()) names.push_back(name);
   return names;
+}
+
+bool TestRunSucceeded(const PlantTask& task, const Trajectory& trajectory, int horizon) {
+  const int rows = trajectory.state_dim > 0
+                       ? static_cast<int>(trajectory.states.size()) / trajectory.state_dim
+                       : 0;
+  return trajectory.failed_at == 0 && trajectory.steps() == horizon &&
+         KeepsBounds(task.success_bounds, trajectory.states.data(), rows, trajectory.state_dim);
 }
 
 TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta) {
@@ -109,7 +109,7 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
   SimulateOptions options;
   options.noise_free = true;
   options.initial_state = initial_state.data();
-  Rng rng(kTestStateSeed);  // unused by a deterministic plant; fixed for a stochastic one
+  Rng rng(kTestRunSeed);  // unused by a deterministic plant; fixed for a stochastic one
   score.trajectory = SimulateEpisode(model.episode(), theta.data(), rng, options);
   const std::vector<SignalIae> all = ComputeIae(score.trajectory, model.plant().state_names(),
                                                 model.plant().action_names());
@@ -124,12 +124,8 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
   const SignalIae total = CombinedIae(all, reported);
   score.figures.push_back(total);
   score.diverged = !std::isfinite(total.step_sum);
-  score.balanced = score.trajectory.failed_at == 0 &&
-                   score.trajectory.steps() == model.experiment().horizon;
-  if (IsCartPole(model.experiment())) {
-    score.balanced =
-        score.balanced && MaxAbsState(score.trajectory, CartPole::kPhi) <= kBalancedPhi;
-  }
+  score.balanced =
+      TestRunSucceeded(model.plant().task(), score.trajectory, model.experiment().horizon);
   return score;
 }
 

@@ -35,19 +35,23 @@ SignalIae CombinedIae(const std::vector<SignalIae>& all, const std::vector<std::
 /// Largest |x_t| of state component `index` over the trajectory; NaN if the state diverged.
 double MaxAbsState(const Trajectory& trajectory, int index);
 
-/// s_1 of the test run: the cart-pole starts at phi = 10 deg, everything else 0 (thesis 5.2's
-/// figures); other plants draw s_1 once from their eta with a fixed seed (deterministic plants
-/// such as the pantograph start at home).
+/// s_1 of the test run, as the plant says (Plant::TestRunInitialState: the cart-pole at
+/// phi = 10 deg, others one draw from eta with a fixed seed, the pantograph at home).
 std::vector<double> TestRunInitialState(const ExperimentModel& model);
 
-/// The signals a comparison reports: phi, p, a for the cart-pole (table 5.3), e_x, e_y for the
-/// pantograph (table 5.5), otherwise every state and action.
+/// The signals a comparison reports, as the plant's task says (PlantTask::reported_signals:
+/// phi, p, a for the cart-pole, table 5.3; e_x, e_y for the pantograph, table 5.5); every
+/// state and action when it names none.
 std::vector<std::string> ReportedSignals(const ExperimentModel& model);
+
+/// The task's success test of a test run: the whole horizon without a failure, every state
+/// within task.success_bounds (the cart-pole: |phi| <= 12 deg).
+bool TestRunSucceeded(const PlantTask& task, const Trajectory& trajectory, int horizon);
 
 struct TestRunScore {
   Trajectory trajectory;
   std::vector<SignalIae> figures;  ///< the reported signals, then their total (last)
-  bool balanced = false;   ///< ran the whole horizon without failure (cart-pole: |phi| <= 12 deg)
+  bool balanced = false;   ///< TestRunSucceeded (cart-pole: |phi| <= 12 deg throughout)
   bool diverged = false;   ///< a non-finite figure: the state or action blew up
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "math/vector_sincos.h"
 
@@ -105,6 +106,30 @@ bool CartPole::IsFailure(const double* s) const {
 
 std::vector<std::string> CartPole::state_names() const {
   return {"phi", "phi_dot", "p", "p_dot"};
+}
+
+std::vector<std::string> CartPole::state_units() const { return {"rad", "rad/s", "m", "m/s"}; }
+
+PlantTask CartPole::task() const {
+  // The two 12 deg bounds are spelt as they were before the task moved here, (12 (pi / 180))
+  // for the test run and (12 pi) / 180 for the region: they differ in the last bit, and the
+  // pinned outputs of bps compare and bps simulate must not move.
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  PlantTask task;
+  task.reported_signals = {"phi", "p", "a"};
+  task.success_bounds = {{kPhi, 12.0 * kDegree}};
+  task.region_bounds = {{kPhi, 12.0 * std::numbers::pi / 180.0}, {kP, 1.5}};
+  task.region_text = "|phi| <= 12 deg and |p| <= 1.5 m";
+  task.combined_signals = {"phi", "p", "a"};
+  return task;
+}
+
+void CartPole::TestRunInitialState(double* s) const {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  s[kPhi] = 10.0 * kDegree;
+  s[kPhiDot] = 0.0;
+  s[kP] = 0.0;
+  s[kPDot] = 0.0;
 }
 
 CartPole::State CartPole::Derivative(const State& s, double a) const {

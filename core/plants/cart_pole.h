@@ -58,6 +58,16 @@ class CartPole final : public Plant {
   double dt() const override { return parameters_.dt; }
   std::vector<std::string> state_names() const override;
   std::vector<std::string> action_names() const override { return {"a"}; }
+  /// "rad", "rad/s", "m", "m/s".
+  std::vector<std::string> state_units() const override;
+  /// "N".
+  std::vector<std::string> action_units() const override { return {"N"}; }
+  /// Thesis 5.2: the IAE of phi, p and a (table 5.3, also summed as phi+p+a); a test run is
+  /// balanced when it runs the whole horizon with |phi| <= 12 deg (SPEC.md 5); the interval
+  /// region is |phi| <= 12 deg, |p| <= 1.5 m.
+  PlantTask task() const override;
+  /// (phi = 10 deg, 0, 0, 0): the start of the thesis' 5.2 figures.
+  void TestRunInitialState(double* s) const override;
 
   bool Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
   void StepBatch(const double* s, const double* a, int count, double* s_next,

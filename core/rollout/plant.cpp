@@ -4,6 +4,56 @@
 
 namespace bps {
 
+namespace {
+
+std::vector<SignalInfo> Zip(const std::vector<std::string>& names,
+                            const std::vector<std::string>& units) {
+  std::vector<SignalInfo> signals;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    signals.push_back({names[k], k < units.size() ? units[k] : std::string()});
+  }
+  return signals;
+}
+
+}  // namespace
+
+bool KeepsBounds(const std::vector<StateBound>& bounds, const double* states, int steps,
+                 int state_dim) {
+  for (int i = 0; i < steps; ++i) {
+    const double* s = states + static_cast<std::size_t>(i) * state_dim;
+    for (const StateBound& bound : bounds) {
+      // Written so that a NaN state breaks the bound.
+      if (!(std::abs(s[bound.state]) <= bound.bound)) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<std::string> Plant::state_units() const {
+  return std::vector<std::string>(state_dim());
+}
+
+std::vector<std::string> Plant::action_units() const {
+  return std::vector<std::string>(action_dim());
+}
+
+std::vector<SignalInfo> Plant::StateSignals() const { return Zip(state_names(), state_units()); }
+
+std::vector<SignalInfo> Plant::ActionSignals() const {
+  return Zip(action_names(), action_units());
+}
+
+PlantTask Plant::task() const { return {}; }
+
+void Plant::TestRunInitialState(double* s) const {
+  Rng rng(kTestRunStateSeed);
+  SampleInitialState(s, rng);
+}
+
+std::vector<SignalInfo> Plant::OutputSignals() const { return {}; }
+
+void Plant::Outputs(const double*, const double*, double*) const {}
+
 std::vector<std::string> Plant::action_names() const {
   const int da = action_dim();
   if (da == 1) return {"a"};

@@ -57,6 +57,40 @@ std::vector<std::string> PantographPlant::state_names() const {
 
 std::vector<std::string> PantographPlant::action_names() const { return {"a_x", "a_y"}; }
 
+std::vector<std::string> PantographPlant::state_units() const {
+  return {"m", "m", "m/s", "m/s", "rad", "rad", "rad/s", "rad/s", "s"};
+}
+
+std::vector<std::string> PantographPlant::action_units() const {
+  const char* unit =
+      parameters_.control_law == PantographControlLaw::kPlainPd ? "N" : "m/s^2";
+  return {unit, unit};
+}
+
+PlantTask PantographPlant::task() const {
+  PlantTask task;
+  task.reported_signals = {"e_x", "e_y"};
+  task.tracking = PlanarTracking{kEx, kEy, kX, kY, kXRef, kYRef};
+  return task;
+}
+
+std::vector<SignalInfo> PantographPlant::OutputSignals() const {
+  return {{"tau1", "N m"}, {"tau2", "N m"}, {"x", "m"},
+          {"y", "m"},      {"x_ref", "m"},  {"y_ref", "m"}};
+}
+
+void PantographPlant::Outputs(const double* s, const double* a, double* out) const {
+  const Pose pose = PoseAt(s[kQ1], s[kQ2]);
+  const Eigen::Vector2d tau = TorqueAt(s, a, pose);
+  const Eigen::Vector2d reference = reference_.Evaluate(s[kTime]).position;
+  out[kTau1] = tau.x();
+  out[kTau2] = tau.y();
+  out[kX] = pose.x.x();
+  out[kY] = pose.x.y();
+  out[kXRef] = reference.x();
+  out[kYRef] = reference.y();
+}
+
 void PantographPlant::Dynamics(bool model, double q1, double q2, double q1_dot, double q2_dot,
                                Eigen::Matrix2d* mass, Eigen::Vector2d* coriolis) const {
   if (parallelogram_) {

@@ -104,6 +104,9 @@ class PantographPlant final : public Plant {
   };
   static constexpr int kStateDim = 9;
   static constexpr int kActionDim = 2;
+  /// The indices of OutputSignals().
+  enum OutputIndex { kTau1 = 0, kTau2 = 1, kX = 2, kY = 3, kXRef = 4, kYRef = 5 };
+  static constexpr int kOutputDim = 6;
   using ReferencePoint = CircleReferencePoint;
 
   /// The parameters are used as given; check them with PantographParameters::IsValid first
@@ -117,6 +120,18 @@ class PantographPlant final : public Plant {
   std::vector<std::string> state_names() const override;
   /// "a_x","a_y".
   std::vector<std::string> action_names() const override;
+  /// "m", "m", "m/s", "m/s", "rad", "rad", "rad/s", "rad/s", "s".
+  std::vector<std::string> state_units() const override;
+  /// "m/s^2" (kComputedTorque: a commanded acceleration) or "N" (kPlainPd: a task force).
+  std::vector<std::string> action_units() const override;
+  /// Thesis 5.3 (table 5.5): the IAE of e_x and e_y; success is running the whole horizon
+  /// without a failure; a planar tracking task with error (e_x, e_y) and the path outputs x, y,
+  /// x_ref, y_ref.
+  PlantTask task() const override;
+  /// tau1, tau2 (N m, JointTorque: after saturation), x, y (m, EndEffector: forward kinematics
+  /// of q1, q2), x_ref, y_ref (m, Reference(t).position).
+  std::vector<SignalInfo> OutputSignals() const override;
+  void Outputs(const double* s, const double* a, double* out) const override;
 
   bool Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
   void StepBatch(const double* s, const double* a, int count, double* s_next,

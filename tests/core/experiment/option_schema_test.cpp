@@ -5,6 +5,8 @@
 // inside options resolve to the option; the hints hold for the shipped presets.
 #include <cmath>
 #include <set>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <QJsonArray>
@@ -233,6 +235,18 @@ class OptionSchemaTest : public QObject {
     QVERIFY(DescribeOption("horizon").order < DescribeOption("seed").order);
     QCOMPARE(StateUnit("cart_pole", "phi_dot"), std::string("rad/s"));
     QCOMPARE(StateUnit("linear_gaussian", "s1"), std::string());
+    // The values the table kept before StateUnit asked the plants.
+    const std::vector<std::pair<std::string, std::string>> cart_pole = {
+        {"phi", "rad"}, {"phi_dot", "rad/s"}, {"p", "m"}, {"p_dot", "m/s"}};
+    for (const auto& [state, unit] : cart_pole) QCOMPARE(StateUnit("cart_pole", state), unit);
+    const std::vector<std::pair<std::string, std::string>> pantograph = {
+        {"e_x", "m"},      {"e_y", "m"},      {"e_x_dot", "m/s"}, {"e_y_dot", "m/s"},
+        {"q1", "rad"},     {"q2", "rad"},     {"q1_dot", "rad/s"}, {"q2_dot", "rad/s"},
+        {"t", "s"}};
+    for (const auto& [state, unit] : pantograph) QCOMPARE(StateUnit("pantograph", state), unit);
+    QCOMPARE(StateUnit("cart_pole", "e_x"), std::string());
+    QCOMPARE(StateUnit("pantograph", "phi"), std::string());
+    QCOMPARE(StateUnit("no_such_plant", "phi"), std::string());
   }
 
   // The hints describe the values the thesis' presets use, so none of them lies outside.
