@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +15,8 @@
 #include "csv_writer.h"
 #include "experiment/experiment.h"
 #include "experiment_source.h"
-#include "plants/cart_pole.h"
-#include "plants/pantograph/pantograph.h"
 #include "metrics/test_run.h"
+#include "rollout/plant.h"
 #include "tracking_metrics.h"
 
 namespace bps::cli {
@@ -54,23 +52,22 @@ const char kSimulateUsage[] =
 
 namespace {
 
-// The cart-pole counts as balanced when it stays inside the thesis' interval region (SPEC.md
-// 5: |phi| <= 12 deg, |p| <= 1.5 m) for the whole horizon.
-constexpr double kBalancedPhi = 12.0 * std::numbers::pi / 180.0;  // rad
-constexpr double kBalancedP = 1.5;                    // m
-
-bool IsBalanced(const Trajectory& trajectory, int horizon) {
+// An episode stays in the task's region (the cart-pole's interval region, SPEC.md 5) when it
+// runs the whole horizon without a failure inside the plant's region bounds.
+bool StaysInRegion(const PlantTask& task, const Trajectory& trajectory, int horizon) {
   return trajectory.failed_at == 0 && trajectory.steps() == horizon &&
-         MaxAbsState(trajectory, CartPole::kPhi) <= kBalancedPhi &&
-         MaxAbsState(trajectory, CartPole::kP) <= kBalancedP;
+         KeepsBounds(task.region_bounds, trajectory.states.data(),
+                     static_cast<int>(trajectory.states.size()) / trajectory.state_dim,
+                     trajectory.state_dim);
 }
 
-// `pantograph` (may be null) adds its torques, end effector and reference columns.
-void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
-                     const std::vector<std::string>& state_names,
-                     const std::vector<std::string>& action_names,
-                     const PantographPlant* pantograph) {
+// The states, actions, reward and then the plant's own output signals (the pantograph's
+// torques, end effector and reference), one row per step.
+void WriteTrajectory(std::FILE* file, const Trajectory& trajectory, const Plant& plant) {
   CsvWriter csv(file);
+  const std::vector<std::string> state_names = plant.state_names();
+  const std::vector<std::string> action_names = plant.action_names();
+  const std::vector<SignalInfo> outputs = plant.OutputSignals();
   // A plant whose state carries its time (the pantograph's "t") gets no second "t" column.
   const bool time_is_state =
       std::find(state_names.begin(), state_names.end(), "t") != state_names.end();
@@ -79,12 +76,11 @@ void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
   header.insert(header.end(), state_names.begin(), state_names.end());
   header.insert(header.end(), action_names.begin(), action_names.end());
   header.push_back("r");
-  if (pantograph != nullptr) {
-    header.insert(header.end(), {"tau1", "tau2", "x", "y", "x_ref", "y_ref"});
-  }
+  for (const SignalInfo& output : outputs) header.push_back(output.name);
   csv.Header(header);
   const int ds = trajectory.state_dim;
   const int da = trajectory.action_dim;
+  std::vector<double> values(outputs.size());
   for (int i = 0; i < trajectory.steps(); ++i) {
     if (!time_is_state) csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
     const double* s = &trajectory.states[i * ds];
@@ -92,12 +88,9 @@ void WriteTrajectory(std::FILE* file, const Trajectory& trajectory,
     for (int k = 0; k < ds; ++k) csv.Double(s[k]);
     for (int j = 0; j < da; ++j) csv.Double(a[j]);
     csv.Double(trajectory.rewards[i]);
-    if (pantograph != nullptr) {
-      const Eigen::Vector2d tau = pantograph->JointTorque(s, a);
-      const Eigen::Vector2d x = pantograph->EndEffector(s);
-      const Eigen::Vector2d x_ref = pantograph->Reference(s[PantographPlant::kTime]).position;
-      csv.Double(tau[0]).Double(tau[1]).Double(x[0]).Double(x[1]);
-      csv.Double(x_ref[0]).Double(x_ref[1]);
+    if (!values.empty()) {
+      plant.Outputs(s, a, values.data());
+      for (double value : values) csv.Double(value);
     }
     csv.EndRow();
   }
@@ -134,7 +127,8 @@ int SimulateCommand(const Arguments& arguments) {
   const Eigen::VectorXd theta = ThetaOption(args, model.policy().parameter_dim());
   const std::vector<std::string> state_names = model.plant().state_names();
   const std::vector<std::string> action_names = model.plant().action_names();
-  const bool is_cart_pole = experiment.plant.type == "cart_pole";
+  const PlantTask task = model.plant().task();
+  const bool counts_region = !task.region_bounds.empty();
 
   SimulateOptions options;
   options.noise_free = args.Has("--noise-free");
@@ -156,8 +150,7 @@ int SimulateCommand(const Arguments& arguments) {
   const Trajectory trajectory = SimulateEpisode(episode, theta.data(), rng, options);
 
   AtomicOutputFile file(out);
-  const auto* pantograph = dynamic_cast<const PantographPlant*>(&model.plant());
-  WriteTrajectory(file.file(), trajectory, state_names, action_names, pantograph);
+  WriteTrajectory(file.file(), trajectory, model.plant());
   file.Commit();
 
   const double dt = trajectory.dt;
@@ -175,28 +168,29 @@ int SimulateCommand(const Arguments& arguments) {
               trajectory.discounted_return, experiment.gamma,
               experiment.kappa * trajectory.discounted_return);
   std::vector<SignalIae> signals = ComputeIae(trajectory, state_names, action_names);
-  if (is_cart_pole) signals.push_back(CombinedIae(signals, {"phi", "p", "a"}));
+  if (!task.combined_signals.empty()) {
+    signals.push_back(CombinedIae(signals, task.combined_signals));
+  }
   PrintIae(signals);
-  if (pantograph != nullptr) PrintTracking(stdout, ComputeTracking(trajectory, state_names));
+  if (task.tracking) PrintTracking(stdout, ComputeTracking(trajectory, *task.tracking));
 
   if (episodes > 1) {
     int failed = trajectory.failed_at > 0 ? 1 : 0;
-    int balanced = is_cart_pole && IsBalanced(trajectory, experiment.horizon) ? 1 : 0;
+    int balanced = counts_region && StaysInRegion(task, trajectory, experiment.horizon) ? 1 : 0;
     double return_sum = trajectory.discounted_return;
     SimulateOptions random_start = options;
     random_start.initial_state = nullptr;  // the others start from eta
     for (int e = 1; e < episodes; ++e) {
       const Trajectory next = SimulateEpisode(episode, theta.data(), rng, random_start);
       failed += next.failed_at > 0 ? 1 : 0;
-      balanced += is_cart_pole && IsBalanced(next, experiment.horizon) ? 1 : 0;
+      balanced += counts_region && StaysInRegion(task, next, experiment.horizon) ? 1 : 0;
       return_sum += next.discounted_return;
     }
     std::printf("over %d episodes: %d failed, mean discounted return %.6g\n", episodes, failed,
                 return_sum / episodes);
-    if (is_cart_pole) {
-      std::printf("balanced: %d of %d (no failure, |phi| <= 12 deg and |p| <= 1.5 m for all %d "
-                  "steps)\n",
-                  balanced, episodes, experiment.horizon);
+    if (counts_region) {
+      std::printf("balanced: %d of %d (no failure, %s for all %d steps)\n", balanced, episodes,
+                  task.region_text.c_str(), experiment.horizon);
     }
   }
   std::printf("wrote %s\n", out.c_str());

@@ -20,12 +20,19 @@ bool IsPantograph(const Experiment& experiment) { return experiment.plant.type =
 
 TrackingMetrics ComputeTracking(const Trajectory& trajectory,
                                 const std::vector<std::string>& state_names) {
+  PlanarTracking tracking;
+  tracking.error_x = IndexOf(state_names, "e_x");
+  tracking.error_y = IndexOf(state_names, "e_y");
+  return ComputeTracking(trajectory, tracking);
+}
+
+TrackingMetrics ComputeTracking(const Trajectory& trajectory, const PlanarTracking& tracking) {
   TrackingMetrics metrics;
-  const int x = IndexOf(state_names, "e_x");
-  const int y = IndexOf(state_names, "e_y");
+  const int x = tracking.error_x;
+  const int y = tracking.error_y;
   const int steps = trajectory.steps();
   metrics.steps = steps;
-  if (x < 0 || y < 0 || steps == 0) {
+  if (x < 0 || y < 0 || x >= trajectory.state_dim || y >= trajectory.state_dim || steps == 0) {
     metrics.rmse_x_mm = metrics.rmse_y_mm = metrics.rmse_mm = NAN;
     metrics.iae_x_mm_s = metrics.iae_y_mm_s = NAN;
     return metrics;

@@ -12,6 +12,7 @@
 
 #include "experiment/experiment.h"
 #include "rollout/episode.h"
+#include "rollout/plant.h"
 
 namespace bps::cli {
 
@@ -24,11 +25,15 @@ struct TrackingMetrics {
   int steps = 0;
 };
 
-/// True when the experiment's plant is the pantograph (the trajectory holds e_x, e_y).
+/// True when the experiment's plant is the pantograph (the trajectory holds e_x, e_y). Kept for
+/// compare_command.cpp; new code asks the plant (PlantTask::tracking).
 bool IsPantograph(const Experiment& experiment);
 
-/// The figures over the trajectory's steps; state_names locate "e_x" and "e_y" (NaN figures
-/// when they are missing).
+/// The figures over the trajectory's steps, from the error states the plant's task names
+/// (PlanarTracking::error_x, error_y; NaN figures when they are out of range).
+TrackingMetrics ComputeTracking(const Trajectory& trajectory, const PlanarTracking& tracking);
+/// The same with the error located by the state names "e_x" and "e_y" (NaN figures when they
+/// are missing).
 TrackingMetrics ComputeTracking(const Trajectory& trajectory,
                                 const std::vector<std::string>& state_names);
 
