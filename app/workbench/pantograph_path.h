@@ -1,6 +1,8 @@
 #pragma once
-/// The pantograph's end-effector path of a test run and its circular reference, for the Path
-/// plot and the time-response export (metres, interleaved x0, y0, x1, y1, ...).
+/// The end-effector path of a test run and its reference, for the Path plot and the
+/// time-response export (metres, interleaved x0, y0, x1, y1, ...), from the plant's own output
+/// signals (Plant::OutputSignals, located by PlantTask::tracking): the pantograph's today, any
+/// planar tracking plant's tomorrow.
 
 #include <vector>
 
@@ -11,10 +13,13 @@ namespace bps::workbench {
 
 struct PantographPath {
   std::vector<double> reference_xy;  ///< the reference at each step's time
-  std::vector<double> actual_xy;     ///< forward kinematics of each step's joint angles
+  std::vector<double> actual_xy;     ///< the end effector at each step (forward kinematics)
 };
 
-/// Empty paths unless `model`'s plant is the pantograph.
+/// True when the plant's task tracks a planar path (the Path tab and path.csv are shown).
+bool HasPlanarPath(const bps::Plant& plant);
+
+/// Empty paths unless `model`'s plant has a planar path (HasPlanarPath).
 PantographPath ComputePantographPath(const bps::ExperimentModel& model,
                                      const bps::Trajectory& trajectory);
 

@@ -21,6 +21,19 @@
 #include "plots/time_response_plot.h"
 
 namespace bps::workbench {
+namespace {
+
+// The Path tab is shown when the plant says it tracks a planar path.
+bool PlantHasPlanarPath(const bps::Experiment& experiment) {
+  try {
+    const bps::ExperimentModel model(experiment);
+    return HasPlanarPath(model.plant());
+  } catch (const bps::ExperimentError&) {
+    return false;  // a run starts from a valid experiment; nothing to show otherwise
+  }
+}
+
+}  // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   traces_ = new bps::widgets::ParameterTracePanel(this);
@@ -87,7 +100,7 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
-  tabs_->setTabVisible(tabs_->indexOf(path_page_), experiment.plant.type == "pantograph");
+  tabs_->setTabVisible(tabs_->indexOf(path_page_), PlantHasPlanarPath(experiment));
   // The previous run's test run belongs to another plant (another state size): drop it before
   // the new drawing sees it.
   animation_->SetTrajectory(bps::Trajectory{});
@@ -151,7 +164,7 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
     const bps::ExperimentModel model(experiment_);
     time_response_->SetTrajectory(trajectory, ToQStringList(model.plant().state_names()),
                                   ToQStringList(model.plant().action_names()));
-    if (experiment_.plant.type == "pantograph") {
+    if (HasPlanarPath(model.plant())) {
       const PantographPath path = ComputePantographPath(model, trajectory);
       path_->SetPaths(path.reference_xy.data(), static_cast<int>(path.reference_xy.size() / 2),
                       path.actual_xy.data(), static_cast<int>(path.actual_xy.size() / 2));

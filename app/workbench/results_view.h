@@ -1,9 +1,9 @@
 #pragma once
 /// The run's live results as tabs: parameter traces (burn-in shaded, running mean), histograms
 /// after burn-in, the return curve, the acceptance rate, the time response of the latest test run,
-/// for the pantograph the end-effector path, and the plant animation. MainWindow feeds it the rows
-/// it read from the RunBuffer on its refresh timer (RefreshRows) and each new test run
-/// (ShowTestRun); every plot is reachable for export (plots()).
+/// the end-effector path when the plant says it tracks a planar path (the pantograph), and the
+/// plant animation. MainWindow feeds it the rows it read from the RunBuffer on its refresh timer
+/// (RefreshRows) and each new test run (ShowTestRun); every plot is reachable for export (plots()).
 
 #include <vector>
 

@@ -14,8 +14,9 @@ Trajectory SimulateTestRun(const ExperimentModel& model, const Eigen::VectorXd& 
                                 " entries, the policy " +
                                 std::to_string(model.policy().parameter_dim()));
   }
-  // The comparison's test-run start (the cart-pole at phi = 10 deg, others from eta with a
-  // fixed seed), so the time response shown is the one `bps compare` scores.
+  // The plant's test-run start (Plant::TestRunInitialState: the cart-pole at phi = 10 deg,
+  // others one draw from eta with a fixed seed), so the time response shown is the one
+  // `bps compare` scores.
   const std::vector<double> initial_state = TestRunInitialState(model);
   Rng rng(seed);
   SimulateOptions options;

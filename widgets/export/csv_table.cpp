@@ -205,9 +205,13 @@ bool WriteCurvesCsv(const QString& path, const QString& x_name,
   return writer.Commit(error);
 }
 
-bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
-                        const QStringList& state_names, const QStringList& action_names,
-                        QString* error) {
+namespace {
+
+// The time response with each column named by the signal and its unit.
+bool WriteTrajectoryColumns(const QString& path, const bps::Trajectory& trajectory,
+                            const QStringList& state_names, const QStringList& state_units,
+                            const QStringList& action_names, const QStringList& action_units,
+                            QString* error) {
   const int steps = trajectory.steps();
   const int ds = trajectory.state_dim;
   const int da = trajectory.action_dim;
@@ -219,9 +223,11 @@ bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
   }
   CsvWriter writer(path);
   if (!writer.Open(error)) return false;
-  QStringList header{UnitColumnName(QStringLiteral("t"))};
-  for (const QString& name : state_names) header.append(UnitColumnName(name));
-  for (const QString& name : action_names) header.append(UnitColumnName(name));
+  QStringList header{UnitColumnName(QStringLiteral("t"), QStringLiteral("s"))};
+  for (int k = 0; k < ds; ++k) header.append(UnitColumnName(state_names[k], state_units.value(k)));
+  for (int j = 0; j < da; ++j) {
+    header.append(UnitColumnName(action_names[j], action_units.value(j)));
+  }
   header.append(QStringLiteral("reward"));
   writer.WriteRow(header);
   QStringList fields;
@@ -236,6 +242,41 @@ bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
     writer.WriteRow(fields);
   }
   return writer.Commit(error);
+}
+
+QStringList UnitsByName(const QStringList& names) {
+  QStringList units;
+  for (const QString& name : names) units.append(SignalUnit(name));
+  return units;
+}
+
+QStringList Names(const std::vector<bps::SignalInfo>& infos) {
+  QStringList names;
+  for (const bps::SignalInfo& signal : infos) names.append(QString::fromStdString(signal.name));
+  return names;
+}
+
+QStringList Units(const std::vector<bps::SignalInfo>& infos) {
+  QStringList units;
+  for (const bps::SignalInfo& signal : infos) units.append(QString::fromStdString(signal.unit));
+  return units;
+}
+
+}  // namespace
+
+bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
+                        const QStringList& state_names, const QStringList& action_names,
+                        QString* error) {
+  return WriteTrajectoryColumns(path, trajectory, state_names, UnitsByName(state_names),
+                                action_names, UnitsByName(action_names), error);
+}
+
+bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
+                        const bps::Plant& plant, QString* error) {
+  const std::vector<bps::SignalInfo> states = plant.StateSignals();
+  const std::vector<bps::SignalInfo> actions = plant.ActionSignals();
+  return WriteTrajectoryColumns(path, trajectory, Names(states), Units(states), Names(actions),
+                                Units(actions), error);
 }
 
 }  // namespace bps::widgets

@@ -14,6 +14,7 @@
 #include <QStringList>
 
 #include "rollout/episode.h"
+#include "rollout/plant.h"
 #include "samplers/metropolis_hastings.h"
 
 namespace bps::widgets {
@@ -81,5 +82,9 @@ bool WriteCurvesCsv(const QString& path, const QString& x_name,
 bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
                         const QStringList& state_names, const QStringList& action_names,
                         QString* error);
+/// The same with the plant's names and its own units (Plant::StateSignals, ActionSignals), e.g.
+/// the pantograph's "a_x_m_per_s2" under computed torque and "a_x_N" under plain PD.
+bool WriteTrajectoryCsv(const QString& path, const bps::Trajectory& trajectory,
+                        const bps::Plant& plant, QString* error);
 
 }  // namespace bps::widgets

@@ -34,17 +34,31 @@ QString SignalUnit(const QString& name) {
   return BaseUnit(name);
 }
 
-QString UnitColumnName(const QString& name) {
-  QString unit = SignalUnit(name);
-  if (unit.isEmpty()) return name;
-  unit.replace(QStringLiteral("/"), QStringLiteral("_per_"))
-      .replace(QStringLiteral("^"), QString());
-  return name + u'_' + unit;
+QString PlantSignalUnit(const bps::Plant& plant, const QString& name) {
+  const std::string wanted = name.toStdString();
+  for (const auto& infos : {plant.StateSignals(), plant.ActionSignals(), plant.OutputSignals()}) {
+    for (const bps::SignalInfo& signal : infos) {
+      if (signal.name == wanted) return QString::fromStdString(signal.unit);
+    }
+  }
+  return QString();
 }
 
-QString SignalLabel(const QString& name) {
-  const QString unit = SignalUnit(name);
+QString UnitColumnName(const QString& name, const QString& unit) {
+  if (unit.isEmpty()) return name;
+  QString spelled = unit;
+  spelled.replace(QStringLiteral("/"), QStringLiteral("_per_"))
+      .replace(QStringLiteral("^"), QString())
+      .replace(u' ', u'_');
+  return name + u'_' + spelled;
+}
+
+QString SignalLabel(const QString& name, const QString& unit) {
   return unit.isEmpty() ? name : name + QStringLiteral(" [") + unit + u']';
 }
+
+QString UnitColumnName(const QString& name) { return UnitColumnName(name, SignalUnit(name)); }
+
+QString SignalLabel(const QString& name) { return SignalLabel(name, SignalUnit(name)); }
 
 }  // namespace bps::widgets

@@ -12,6 +12,8 @@
 #include <QtTest>
 
 #include "export/csv_table.h"
+#include "plants/cart_pole.h"
+#include "plants/pantograph/pantograph.h"
 
 using namespace bps::widgets;
 
@@ -162,6 +164,26 @@ class CsvTableTest : public QObject {
     // Names that do not match the dimensions are refused.
     QVERIFY(!WriteTrajectoryCsv(path, trajectory, {"phi"}, {"a"}, &error));
     QVERIFY(!error.isEmpty());
+    // The plant's names and units give the same file for the cart-pole.
+    const QString from_plant = dir_.filePath("trajectory_plant.csv");
+    QVERIFY2(WriteTrajectoryCsv(from_plant, trajectory, bps::CartPole(), &error),
+             qPrintable(error));
+    QCOMPARE(ReadAll(from_plant), ReadAll(path));  // the refused write left `path` alone
+    // The pantograph's actions carry the unit its control law gives them.
+    bps::Trajectory pantograph;
+    pantograph.state_dim = bps::PantographPlant::kStateDim;
+    pantograph.action_dim = bps::PantographPlant::kActionDim;
+    pantograph.dt = 0.001;
+    pantograph.states.assign(bps::PantographPlant::kStateDim, 0.0);
+    pantograph.actions.assign(bps::PantographPlant::kActionDim, 0.0);
+    pantograph.rewards.push_back(0.0);
+    const QString pantograph_path = dir_.filePath("pantograph.csv");
+    QVERIFY2(WriteTrajectoryCsv(pantograph_path, pantograph, bps::PantographPlant(), &error),
+             qPrintable(error));
+    QCOMPARE(ReadCsv(pantograph_path).at(0),
+             QStringList({"t_s", "e_x_m", "e_y_m", "e_x_dot_m_per_s", "e_y_dot_m_per_s", "q1_rad",
+                          "q2_rad", "q1_dot_rad_per_s", "q2_dot_rad_per_s", "t_s",
+                          "a_x_m_per_s2", "a_y_m_per_s2", "reward"}));
   }
 
   void UnwritableDirectoryIsReported() {

@@ -3,7 +3,10 @@
 #include <QtTest>
 
 #include "export/signal_units.h"
+#include "plants/cart_pole.h"
+#include "plants/pantograph/pantograph.h"
 
+using bps::widgets::PlantSignalUnit;
 using bps::widgets::SignalLabel;
 using bps::widgets::SignalUnit;
 using bps::widgets::UnitColumnName;
@@ -78,6 +81,39 @@ class SignalUnitsTest : public QObject {
   void Labels() {
     QCOMPARE(SignalLabel("phi_dot"), QStringLiteral("phi_dot [rad/s]"));
     QCOMPARE(SignalLabel("s2"), QStringLiteral("s2"));
+  }
+
+  // Units given (by a plant): spaces and powers spelt for a column name.
+  void GivenUnits() {
+    QCOMPARE(UnitColumnName("tau1", "N m"), QStringLiteral("tau1_N_m"));
+    QCOMPARE(UnitColumnName("a_x", "m/s^2"), QStringLiteral("a_x_m_per_s2"));
+    QCOMPARE(UnitColumnName("s1", QString()), QStringLiteral("s1"));
+    QCOMPARE(SignalLabel("tau1", "N m"), QStringLiteral("tau1 [N m]"));
+    QCOMPARE(SignalLabel("s1", QString()), QStringLiteral("s1"));
+  }
+
+  // The plants' own units, and where the name conventions agree with them.
+  void PlantUnits() {
+    const bps::CartPole cart_pole;
+    for (const bps::SignalInfo& signal : cart_pole.StateSignals()) {
+      const QString name = QString::fromStdString(signal.name);
+      QCOMPARE(PlantSignalUnit(cart_pole, name), QString::fromStdString(signal.unit));
+      QCOMPARE(SignalUnit(name), QString::fromStdString(signal.unit));
+    }
+    QCOMPARE(PlantSignalUnit(cart_pole, "a"), QStringLiteral("N"));
+    QCOMPARE(PlantSignalUnit(cart_pole, "e_x"), QString());
+    bps::PantographParameters parameters;
+    const bps::PantographPlant computed_torque(parameters);
+    for (const bps::SignalInfo& signal : computed_torque.StateSignals()) {
+      const QString name = QString::fromStdString(signal.name);
+      QCOMPARE(PlantSignalUnit(computed_torque, name), QString::fromStdString(signal.unit));
+      QCOMPARE(SignalUnit(name), QString::fromStdString(signal.unit));
+    }
+    QCOMPARE(PlantSignalUnit(computed_torque, "a_x"), QStringLiteral("m/s^2"));
+    QCOMPARE(PlantSignalUnit(computed_torque, "tau2"), QStringLiteral("N m"));
+    QCOMPARE(PlantSignalUnit(computed_torque, "x_ref"), QStringLiteral("m"));
+    parameters.control_law = bps::PantographControlLaw::kPlainPd;
+    QCOMPARE(PlantSignalUnit(bps::PantographPlant(parameters), "a_y"), QStringLiteral("N"));
   }
 };
 
