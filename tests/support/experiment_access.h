@@ -19,7 +19,7 @@
 #include "gradients/policy_gradient.h"
 #include "plants/cart_pole.h"
 #include "plants/linear_gaussian.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::testing {
 

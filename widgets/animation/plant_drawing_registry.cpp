@@ -7,7 +7,7 @@
 #include "animation/cart_pole_drawing.h"
 #include "animation/five_bar_drawing.h"
 #include "plants/cart_pole.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 namespace bps::widgets {
 namespace {

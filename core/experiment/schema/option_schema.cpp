@@ -3,7 +3,10 @@
 #include "experiment/schema/option_schema.h"
 
 #include <algorithm>
+#include <memory>
 
+#include "experiment/experiment.h"
+#include "experiment/json/json_document.h"
 #include "experiment/schema/general_options.h"
 #include "experiment/types/registry.h"
 #include "rollout/plant.h"
@@ -135,19 +138,20 @@ std::vector<TypeInfo> SectionTypes(const std::string& section) {
 std::vector<TypeInfo> DescribedTypes(const std::string& section) { return SectionTypes(section); }
 
 std::string StateUnit(const std::string& plant_type, const std::string& state) {
-  if (plant_type == "pantograph") {
-    if (state == "e_x" || state == "e_y") return "m";
-    if (state == "e_x_dot" || state == "e_y_dot") return "m/s";
-    if (state == "q1" || state == "q2") return "rad";
-    if (state == "q1_dot" || state == "q2_dot") return "rad/s";
-    if (state == "t") return "s";
-    return "";
+  // Asks a plant of that type built with its defaults (state units do not depend on them); a
+  // plant without defaults (the linear-Gaussian one needs its matrices) names no units.
+  for (const PlantType* type : internal::PlantTypes()) {
+    if (plant_type != type->name()) continue;
+    try {
+      const internal::Json empty = internal::Json::object();
+      const std::unique_ptr<Plant> plant =
+          type->Make(type->Read(internal::ObjectFields(empty, "plant")));
+      for (const SignalInfo& signal : plant->StateSignals()) {
+        if (signal.name == state) return signal.unit;
+      }
+    } catch (const ExperimentError&) {
+    }
   }
-  if (plant_type != "cart_pole") return "";
-  if (state == "phi") return "rad";
-  if (state == "phi_dot") return "rad/s";
-  if (state == "p") return "m";
-  if (state == "p_dot") return "m/s";
   return "";
 }
 

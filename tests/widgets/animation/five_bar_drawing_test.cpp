@@ -16,8 +16,8 @@
 #include "experiment/presets/presets.h"
 #include "animation/five_bar_drawing.h"
 #include "animation/plant_drawing_registry.h"
-#include "plants/five_bar_kinematics.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/five_bar_kinematics.h"
+#include "plants/pantograph/pantograph.h"
 #include "support/experiment_access.h"
 
 // The typed-section accessors (PmmhOf, CartPoleOf, ...).

@@ -8,7 +8,7 @@
 #include "experiment/types/number_fields.h"
 #include "experiment/types/plants/pantograph/pantograph_options.h"
 #include "experiment/types/registry.h"
-#include "plants/pantograph.h"
+#include "plants/pantograph/pantograph.h"
 
 // See cart_pole_type.cpp: lupdate extracts the strings by this macro's name.
 #define QT_TRANSLATE_NOOP(context, text) text
