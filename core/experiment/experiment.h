@@ -6,6 +6,7 @@
 /// JSON keys (all SI units; for the cart-pole and the pantograph every plant key but "type" has
 /// a default):
 ///   {"name": "...", "description": "...", "groups": ["thesis-5.2-quadratic", ...],
+///    "reference": {"figure", "value" or "note", "unit", "source"} (optional, ReferenceFigure),
 ///    "plant": {"type": "cart_pole", ...CartPoleParameters by field name...}
 ///           | {"type": "linear_gaussian", "A", "B", "W", "m0", "S0", "dt"}
 ///           | {"type": "pantograph", "l1", "l2", "l3", "l4", "base" (the geometry),
@@ -169,6 +170,21 @@ struct AlgorithmSpec {
   }
 };
 
+/// A figure the literature reports for this experiment, shown beside the measured one (e.g.
+/// thesis table 5.3: MCMC's IAE 1256.1 with the interval reward). JSON key "reference", optional:
+///   {"figure": "IAE phi+p+a (sum over steps)", "value": 1256.1, "unit": "",
+///    "source": "thesis table 5.3"}
+/// or, where the source reports no number, "note" instead of "value" ({"figure": ...,
+/// "note": "did not converge", "unit": "", "source": ...}). figure and source are non-empty;
+/// exactly one of value (finite) and note (non-empty) is given.
+struct ReferenceFigure {
+  std::string figure;           ///< what was measured, e.g. "IAE phi+p+a (sum over steps)"
+  std::optional<double> value;  ///< the reported number, in `unit`
+  std::string unit;             ///< "" when the source gives none, e.g. "mm"
+  std::string note;             ///< instead of a value: "did not converge"
+  std::string source;           ///< "thesis table 5.3"
+};
+
 struct Experiment {
   std::string name;
   std::string description;
@@ -188,6 +204,8 @@ struct Experiment {
   /// non-empty, listed once, and made of letters, digits, '-', '_' and '.' (it names a
   /// directory of `bps compare`'s output).
   std::vector<std::string> groups;
+  /// The literature's figure for this experiment, if it has one (JSON key "reference").
+  std::optional<ReferenceFigure> reference;
 };
 
 /// Checks an experiment however it was made (a file, a GUI form, code): known types, sizes

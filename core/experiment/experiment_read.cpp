@@ -242,14 +242,29 @@ std::vector<std::string> ReadGroups(const Json& json) {
   return groups;
 }
 
+// "reference": {"figure", "value" | "note", "unit", "source"} (ReferenceFigure); the validator
+// checks that the strings are given and exactly one of value and note.
+ReferenceFigure ReadReference(const Json& json) {
+  const ObjectFields fields(json, "reference");
+  fields.RejectUnknownKeys({"figure", "value", "unit", "note", "source"});
+  ReferenceFigure reference;
+  const Json* value = nullptr;
+  if ((value = fields.Find("figure"))) reference.figure = ReadString(*value, "reference.figure");
+  if ((value = fields.Find("value"))) reference.value = ReadNumber(*value, "reference.value");
+  if ((value = fields.Find("unit"))) reference.unit = ReadString(*value, "reference.unit");
+  if ((value = fields.Find("note"))) reference.note = ReadString(*value, "reference.note");
+  if ((value = fields.Find("source"))) reference.source = ReadString(*value, "reference.source");
+  return reference;
+}
+
 Experiment ReadExperiment(const Json& document) {
   if (!document.is_object()) {
     throw ExperimentError("", "expected an experiment (a JSON object {...}) at the top level, "
                               "got " + internal::Describe(document));
   }
   const ObjectFields fields(document, "");
-  fields.RejectUnknownKeys({"name", "description", "groups", "plant", "policy", "reward",
-                            "horizon", "gamma", "kappa", "seed", "algorithm"});
+  fields.RejectUnknownKeys({"name", "description", "groups", "reference", "plant", "policy",
+                            "reward", "horizon", "gamma", "kappa", "seed", "algorithm"});
   Experiment experiment;
   const Json* value = nullptr;
   if ((value = fields.Find("name"))) experiment.name = ReadString(*value, "name");
@@ -257,6 +272,7 @@ Experiment ReadExperiment(const Json& document) {
     experiment.description = ReadString(*value, "description");
   }
   if ((value = fields.Find("groups"))) experiment.groups = ReadGroups(*value);
+  if ((value = fields.Find("reference"))) experiment.reference = ReadReference(*value);
   experiment.plant =
       ReadPlant(fields.Require("plant", "required, e.g. {\"type\": \"cart_pole\"}"));
   experiment.policy = ReadPolicy(ObjectOrEmpty(fields, "policy"));

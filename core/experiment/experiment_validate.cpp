@@ -312,6 +312,21 @@ void CheckGroups(const std::vector<std::string>& groups) {
   }
 }
 
+// The reference is shown beside measured figures: it must say what it is and where from.
+void CheckReference(const ReferenceFigure& reference) {
+  if (reference.figure.empty()) {
+    throw ExperimentError("reference.figure", "required: what the reference measures");
+  }
+  if (reference.source.empty()) {
+    throw ExperimentError("reference.source", "required: where the figure is reported");
+  }
+  if (reference.value.has_value() == !reference.note.empty()) {
+    throw ExperimentError("reference", "give exactly one of \"value\" (a number) and "
+                                       "\"note\" (a text such as \"did not converge\")");
+  }
+  if (reference.value) CheckFiniteNumber(*reference.value, "reference.value");
+}
+
 }  // namespace
 
 void ValidateExperiment(const Experiment& experiment) {
@@ -324,6 +339,7 @@ void ValidateExperiment(const Experiment& experiment) {
     throw ExperimentError("plant", error.what());
   }
   CheckGroups(experiment.groups);
+  if (experiment.reference) CheckReference(*experiment.reference);
   CheckPolicy(experiment.policy, *plant);
   CheckReward(experiment.reward, *plant);
   CheckAtLeast(experiment.horizon, 1, "horizon");

@@ -113,6 +113,16 @@ Json AlgorithmToJson(const AlgorithmSpec& algorithm) {
   return json;
 }
 
+// Only the keys given: "value" or "note", never both.
+Json ReferenceToJson(const ReferenceFigure& reference) {
+  Json json = {{"figure", reference.figure}};
+  if (reference.value) json["value"] = *reference.value;
+  if (!reference.note.empty()) json["note"] = reference.note;
+  json["unit"] = reference.unit;
+  json["source"] = reference.source;
+  return json;
+}
+
 }  // namespace
 
 std::string ExperimentToJson(const Experiment& experiment) {
@@ -120,6 +130,7 @@ std::string ExperimentToJson(const Experiment& experiment) {
   json["name"] = experiment.name;
   json["description"] = experiment.description;
   json["groups"] = experiment.groups;
+  if (experiment.reference) json["reference"] = ReferenceToJson(*experiment.reference);
   json["plant"] = PlantToJson(experiment.plant);
   json["policy"] = PolicyToJson(experiment.policy);
   json["reward"] = RewardToJson(experiment.reward);
