@@ -28,28 +28,12 @@ const std::vector<OptionEntry>& GeneralEntries() {
                          "Comma-separated groups this experiment belongs to; the comparison "
                          "view runs every member of a group side by side."),
        Kind::kTextList},
-      {"reference.figure", QT_TRANSLATE_NOOP("OptionSchema", "Reference figure"), "",
+      {"reference", QT_TRANSLATE_NOOP("OptionSchema", "Reference"), "",
        QT_TRANSLATE_NOOP("OptionSchema",
-                         "What the published figure measures, e.g. the test run's IAE of "
-                         "phi + p + a summed over steps (thesis table 5.3)."),
-       Kind::kText},
-      {"reference.value", QT_TRANSLATE_NOOP("OptionSchema", "Reference value"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The published number, in the reference's unit; the comparison shows "
-                         "it beside the measured mean."),
-       Kind::kNumber},
-      {"reference.note", QT_TRANSLATE_NOOP("OptionSchema", "Reference note"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Instead of a value, what the source reports (\"did not converge\")."),
-       Kind::kText},
-      {"reference.unit", QT_TRANSLATE_NOOP("OptionSchema", "Reference unit"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The unit of the reference value as the source prints it; empty when "
-                         "it gives none."),
-       Kind::kText},
-      {"reference.source", QT_TRANSLATE_NOOP("OptionSchema", "Reference source"), "",
-       QT_TRANSLATE_NOOP("OptionSchema", "Where the figure is published (\"thesis table 5.3\")."),
-       Kind::kText},
+                         "The published figure the comparison shows beside the measured one: "
+                         "figure (what it measures), value (or note, e.g. \"did not "
+                         "converge\"), unit and source (e.g. thesis table 5.3)."),
+       Kind::kAuto},
       {"horizon", QT_TRANSLATE_NOOP("OptionSchema", "Horizon"),
        QT_TRANSLATE_NOOP("OptionSchema", "steps"),
        QT_TRANSLATE_NOOP("OptionSchema",
