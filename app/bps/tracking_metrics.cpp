@@ -49,13 +49,6 @@ TrackingMetrics ComputeTracking(const Trajectory& trajectory,
   return metrics;
 }
 
-std::string ThesisTable55(const std::string& algorithm) {
-  if (algorithm == "pmmh") return "0.2457";
-  if (algorithm == "enac") return "0.7454";
-  if (algorithm == "adaptive_pd") return "0.2842";
-  return "";
-}
-
 void PrintTracking(std::FILE* out, const TrackingMetrics& m) {
   std::fprintf(out,
                "tracking (mm): RMSE x %.6g, y %.6g, |e| %.6g; IAE = sum |e| dt (mm s): x %.6g, "

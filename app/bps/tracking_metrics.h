@@ -32,9 +32,6 @@ bool IsPantograph(const Experiment& experiment);
 TrackingMetrics ComputeTracking(const Trajectory& trajectory,
                                 const std::vector<std::string>& state_names);
 
-/// Thesis table 5.5's IAE (mm: MCMC 0.2457, eNAC 0.7454, adaptive PD 0.2842) for this algorithm type (pmmh, enac, adaptive_pd), or "".
-std::string ThesisTable55(const std::string& algorithm);
-
 /// Prints "tracking: RMSE x ... mm, y ... mm; IAE x ... mm s, y ... mm s".
 void PrintTracking(std::FILE* out, const TrackingMetrics& metrics);
 
