@@ -786,6 +786,14 @@
         <source>Online gradient adaptation of PD gains by the MIT rule (Algorithm 9).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The published figure the comparison shows beside the measured one: figure (what it measures), value (or note, e.g. &quot;did not converge&quot;), unit and source (e.g. thesis table 5.3).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>

@@ -786,6 +786,14 @@
         <source>Online gradient adaptation of PD gains by the MIT rule (Algorithm 9).</source>
         <translation>PD kazançlarının MIT kuralıyla çevrim içi gradyan tabanlı uyarlanması (Algoritma 9).</translation>
     </message>
+    <message>
+        <source>Reference</source>
+        <translation>Referans</translation>
+    </message>
+    <message>
+        <source>The published figure the comparison shows beside the measured one: figure (what it measures), value (or note, e.g. &quot;did not converge&quot;), unit and source (e.g. thesis table 5.3).</source>
+        <translation>Karşılaştırmanın ölçülen değerin yanında gösterdiği yayımlanmış değer: figure (neyi ölçtüğü), value (ya da note, örn. &quot;did not converge&quot;), unit ve source (örn. tez tablo 5.3).</translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>

@@ -1,6 +1,5 @@
 #include "compare_window.h"
 
-#include <cmath>
 
 #include <QComboBox>
 #include <QDir>
@@ -17,6 +16,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "compare/compare_table.h"
 #include "experiment/presets.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
@@ -25,37 +25,14 @@
 namespace bps::workbench {
 namespace {
 
-struct MeanSd {
-  double mean = NAN;
-  double sd = NAN;
-  int count = 0;
-};
-
-// Mean and sample sd of the finite values (a diverged run is left out and counted apart).
-MeanSd FiniteMoments(const std::vector<double>& values) {
-  MeanSd moments;
-  double sum = 0.0;
-  for (double value : values) {
-    if (!std::isfinite(value)) continue;
-    sum += value;
-    ++moments.count;
-  }
-  if (moments.count == 0) return moments;
-  moments.mean = sum / moments.count;
-  if (moments.count > 1) {
-    double squares = 0.0;
-    for (double value : values) {
-      if (std::isfinite(value)) squares += (value - moments.mean) * (value - moments.mean);
-    }
-    moments.sd = std::sqrt(squares / (moments.count - 1));
-  }
-  return moments;
-}
-
-QString FormatMeanSd(const MeanSd& moments) {
-  if (moments.count == 0) return QStringLiteral("—");
-  if (moments.count == 1) return QString::number(moments.mean, 'g', 5);
-  return QStringLiteral("%1 ± %2").arg(moments.mean, 0, 'g', 5).arg(moments.sd, 0, 'g', 3);
+// Mean ± sd of the finite values; a run whose test run diverged is left out. `scale` converts
+// the unit (m s to mm s for the pantograph).
+QString FormatMeanSd(const bps::MeanSd& moments, double scale) {
+  if (moments.finite() == 0) return QStringLiteral("—");
+  if (moments.finite() == 1) return QString::number(scale * moments.mean, 'g', 5);
+  return QStringLiteral("%1 ± %2")
+      .arg(scale * moments.mean, 0, 'g', 5)
+      .arg(scale * moments.sd, 0, 'g', 3);
 }
 
 }  // namespace
@@ -153,15 +130,18 @@ bool CompareWindow::running() const { return worker_.running(); }
 
 void CompareWindow::StartComparison() {
   if (worker_.running()) return;
-  experiments_.clear();
+  entries_.clear();
   results_.clear();
+  std::vector<bps::Experiment> experiments;
   for (const std::string& name : bps::PresetsInGroup(group_->currentText().toStdString())) {
-    experiments_.push_back(bps::ParseExperiment(*bps::PresetJson(name)));
+    experiments.push_back(bps::ParseExperiment(*bps::PresetJson(name)));
   }
+  const bool started = worker_.Start(experiments, runs_->value(), iterations_->value());
+  if (started) entries_ = worker_.plan().entries;
   RefreshCurves();
   RefreshTable();
-  if (worker_.Start(experiments_, runs_->value(), iterations_->value())) {
-    status_->setText(tr("Running %1 algorithms × %2 runs…").arg(experiments_.size()).arg(runs_->value()));
+  if (started) {
+    status_->setText(tr("Running %1 algorithms × %2 runs…").arg(entries_.size()).arg(runs_->value()));
   }
   UpdateButtons();
 }
@@ -182,13 +162,15 @@ void CompareWindow::OnFinished(bool stopped) {
 }
 
 void CompareWindow::RefreshCurves() {
-  std::vector<bps::widgets::CurveRuns> curves(experiments_.size());
-  for (std::size_t i = 0; i < experiments_.size(); ++i) {
-    curves[i].name = QString::fromStdString(experiments_[i].algorithm.type);
-    curves[i].first_iteration = experiments_[i].algorithm.type == "pmmh" ? 0 : 1;
+  std::vector<bps::widgets::CurveRuns> curves(entries_.size());
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    curves[i].name = QString::fromStdString(entries_[i].experiment.algorithm.type);
   }
   for (const CompareRunResult& result : results_) {
-    if (!result.curve.empty()) curves.at(result.experiment_index).runs.push_back(result.curve);
+    if (result.return_curve.empty()) continue;
+    bps::widgets::CurveRuns& curve = curves.at(result.run.entry);
+    curve.first_iteration = result.run.curve_first_iteration;
+    curve.runs.push_back(result.return_curve);
   }
   std::vector<bps::widgets::CurveRuns> shown;
   for (auto& curve : curves) {
@@ -198,20 +180,24 @@ void CompareWindow::RefreshCurves() {
 }
 
 void CompareWindow::RefreshTable() {
-  // Columns: algorithm, preset, one per reported figure (the last is the total), balanced,
-  // the thesis' figure.
+  // One core row per entry, from the runs finished so far.
+  std::vector<std::vector<bps::CompareRun>> runs(entries_.size());
+  for (const CompareRunResult& result : results_) runs.at(result.run.entry).push_back(result.run);
+  std::vector<bps::CompareRow> rows;
   QStringList figure_names;
-  for (const CompareRunResult& result : results_) {
-    if (!result.score.figures.empty()) {
-      for (const bps::SignalIae& figure : result.score.figures) {
-        figure_names.append(QString::fromStdString(figure.name));
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    rows.push_back(bps::SummarizeRuns(entries_[i], runs[i]));
+    if (figure_names.isEmpty()) {
+      for (const std::string& name : rows.back().figure_names) {
+        figure_names.append(QString::fromStdString(name));
       }
-      break;
     }
   }
-  // The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps without dt);
-  // the pantograph's as IAE = sum |e| dt in mm s (table 5.5).
-  const bool pantograph = !experiments_.empty() && experiments_.front().plant.type == "pantograph";
+  // Columns: algorithm, preset, one per reported figure (the last is the total), balanced,
+  // the reference. The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps
+  // without dt); the pantograph's as IAE = sum |e| dt in mm s (table 5.5).
+  const bool pantograph =
+      !entries_.empty() && entries_.front().experiment.plant.type == "pantograph";
   QStringList headers{tr("algorithm"), tr("preset")};
   for (const QString& name : figure_names) {
     headers.append(pantograph ? tr("IAE %1 (mm·s)").arg(name) : tr("IAE %1 (Σ|x|)").arg(name));
@@ -220,34 +206,21 @@ void CompareWindow::RefreshTable() {
   table_->clear();
   table_->setColumnCount(headers.size());
   table_->setHorizontalHeaderLabels(headers);
-  table_->setRowCount(static_cast<int>(experiments_.size()));
-  for (int row = 0; row < static_cast<int>(experiments_.size()); ++row) {
-    const bps::Experiment& experiment = experiments_[row];
-    std::vector<std::vector<double>> per_figure(figure_names.size());
-    int balanced = 0;
-    int runs = 0;
-    for (const CompareRunResult& result : results_) {
-      if (result.experiment_index != row) continue;
-      ++runs;
-      if (result.score.balanced) ++balanced;
-      for (int k = 0; k < figure_names.size() &&
-                      k < static_cast<int>(result.score.figures.size());
-           ++k) {
-        const bps::SignalIae& figure = result.score.figures[k];
-        per_figure[k].push_back(pantograph ? 1000.0 * figure.iae : figure.step_sum);
-      }
-    }
+  table_->setRowCount(static_cast<int>(rows.size()));
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    const bps::CompareRow& row = rows[r];
     int column = 0;
-    table_->setItem(row, column++,
-                    new QTableWidgetItem(QString::fromStdString(experiment.algorithm.type)));
-    table_->setItem(row, column++, new QTableWidgetItem(QString::fromStdString(experiment.name)));
-    for (const std::vector<double>& values : per_figure) {
-      table_->setItem(row, column++, new QTableWidgetItem(FormatMeanSd(FiniteMoments(values))));
+    table_->setItem(r, column++, new QTableWidgetItem(QString::fromStdString(row.algorithm)));
+    table_->setItem(r, column++, new QTableWidgetItem(QString::fromStdString(row.name)));
+    for (int k = 0; k < figure_names.size(); ++k) {
+      const bool has = k < static_cast<int>(row.iae.size());
+      const bps::MeanSd moments = !has ? bps::MeanSd{} : pantograph ? row.iae[k] : row.step_sum[k];
+      table_->setItem(r, column++,
+                      new QTableWidgetItem(FormatMeanSd(moments, pantograph ? 1000.0 : 1.0)));
     }
-    table_->setItem(row, column++,
-                    new QTableWidgetItem(tr("%1 of %2").arg(balanced).arg(runs)));
-    table_->setItem(row, column++, new QTableWidgetItem(QString::fromStdString(
-                                       bps::ThesisReferenceFigure(experiment))));
+    table_->setItem(r, column++,
+                    new QTableWidgetItem(tr("%1 of %2").arg(row.balanced).arg(row.runs)));
+    table_->setItem(r, column++, new QTableWidgetItem(QString::fromStdString(row.reference)));
   }
 }
 
@@ -283,11 +256,10 @@ bool CompareWindow::ExportTo(const QString& directory, QString* error) const {
   }
   std::vector<bps::widgets::NamedCurve> curves;
   for (const CompareRunResult& result : results_) {
-    const bps::Experiment& experiment = experiments_.at(result.experiment_index);
     curves.push_back({QStringLiteral("%1_run%2_return")
-                          .arg(QString::fromStdString(experiment.name))
-                          .arg(result.run),
-                      result.curve, experiment.algorithm.type == "pmmh" ? 0 : 1});
+                          .arg(QString::fromStdString(entries_.at(result.run.entry).name))
+                          .arg(result.run.run),
+                      result.return_curve, result.run.curve_first_iteration});
   }
   return bps::widgets::WriteCurvesCsv(dir.filePath(QStringLiteral("compare_curves.csv")),
                                       QStringLiteral("iteration"), curves, error);

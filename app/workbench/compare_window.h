@@ -3,14 +3,15 @@
 /// 5.8 and 5.12 and table 5.3). The user picks a comparison group (the presets sharing a
 /// "groups" entry, as `bps compare GROUP`), the number of runs and optionally fewer iterations;
 /// the return curves overlay (mean +- one sd over runs) and the table gives each algorithm's
-/// test-run IAE beside the thesis' figure.
+/// test-run IAE beside the experiment's reference figure. The comparison itself (plan, runs,
+/// scores, table rows) is core/compare's, run by CompareWorker; this window only shows it.
 
 #include <vector>
 
 #include <QWidget>
 
+#include "compare/compare_plan.h"
 #include "compare_worker.h"
-#include "experiment/experiment.h"
 
 class QComboBox;
 class QLabel;
@@ -60,7 +61,7 @@ class CompareWindow : public QWidget {
   void UpdateButtons();
 
   CompareWorker worker_;
-  std::vector<bps::Experiment> experiments_;
+  std::vector<bps::CompareEntry> entries_;  // the plan's, in its (table 5.3) order
   std::vector<CompareRunResult> results_;
   QComboBox* group_ = nullptr;
   QSpinBox* runs_ = nullptr;

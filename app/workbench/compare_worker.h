@@ -1,8 +1,8 @@
 #pragma once
-/// The comparison behind the Compare window (thesis figures 5.8 and 5.12, table 5.3): every
-/// experiment of a group run `runs` times with seeds seed, seed + 1, ..., each run's point
-/// estimate scored by the noise-free test run (metrics/test_run.h), as `bps compare` does.
-/// Runs on its own thread; results arrive as queued signals; Stop() ends it between iterations.
+/// The comparison behind the Compare window (thesis figures 5.8 and 5.12, table 5.3): the
+/// core's Comparison (compare/comparison.h), the same plan, seeds and test-run scores as
+/// `bps compare`, stepped on its own thread. Results arrive as queued signals; Stop() ends it
+/// between iterations.
 
 #include <atomic>
 #include <thread>
@@ -10,23 +10,19 @@
 
 #include <QObject>
 #include <QString>
-#include <QStringList>
 
+#include "compare/compare_plan.h"
+#include "compare/comparison.h"
 #include "experiment/experiment.h"
-#include "metrics/test_run.h"
 
 namespace bps::workbench {
 
-/// One finished run of one experiment of the comparison.
+/// One finished run of one entry of the comparison.
 struct CompareRunResult {
-  int experiment_index = 0;  ///< into the list given to Start()
-  int run = 0;               ///< 1-based
-  /// The learning curve as a return R per iteration so that algorithms overlay: a gradient
-  /// method's average batch return, PMMH's log J_hat / kappa (R itself for N = 1); empty for
-  /// an algorithm whose objective is not a return (adaptive PD's tracking error).
-  std::vector<double> curve;
-  std::vector<double> point_estimate;
-  bps::TestRunScore score;
+  bps::CompareRun run;  ///< run.entry indexes CompareWorker::plan().entries
+  /// The learning curve as a return R per iteration (bps::ReturnCurve), so that algorithms
+  /// overlay; empty for adaptive PD, whose objective is a tracking error.
+  std::vector<double> return_curve;
 };
 
 class CompareWorker : public QObject {
@@ -42,6 +38,9 @@ class CompareWorker : public QObject {
   bool Start(const std::vector<bps::Experiment>& experiments, int runs, int iterations);
   void Stop();
   bool running() const { return running_.load(); }
+  /// The plan of the last Start() (its entries in table 5.3's order); set before the thread
+  /// starts and not changed while it runs, so the GUI thread may read it.
+  const bps::ComparePlan& plan() const { return plan_; }
 
  signals:
   /// Overall progress: iterations done and planned over all runs.
@@ -51,8 +50,9 @@ class CompareWorker : public QObject {
   void failed(const QString& message);
 
  private:
-  void Work(std::vector<bps::Experiment> experiments, int runs);
+  void Work(bps::ComparePlan plan);
 
+  bps::ComparePlan plan_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> running_{false};

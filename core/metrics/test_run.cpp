@@ -133,33 +133,4 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
   return score;
 }
 
-std::string ThesisReferenceFigure(const Experiment& experiment) {
-  const std::string& type = experiment.algorithm.type;
-  if (experiment.plant.type == "pantograph" &&
-      experiment.plant.pantograph.control_law == PantographControlLaw::kComputedTorque) {
-    // Table 5.5 (the thesis' IAE, in its own unstated normalisation).
-    if (type == "pmmh") return "0.2457 mm";
-    if (type == "enac") return "0.7454 mm";
-    if (type == "adaptive_pd") return "0.2842 mm";
-    return "";
-  }
-  if (!IsCartPole(experiment) || experiment.policy.type != "linear_gaussian" ||
-      experiment.horizon != 1000) {
-    return "";
-  }
-  const std::string& algorithm = experiment.algorithm.type;
-  if (experiment.reward.type == "interval") {
-    if (algorithm == "pmmh") return "1256.1";
-    if (algorithm == "enac") return "821.7";
-    if (algorithm == "gpomdp") return "2210.1";
-    if (algorithm == "reinforce") return "2349.1";
-  } else if (experiment.reward.type == "quadratic") {
-    if (algorithm == "pmmh") return "378.2";
-    if (algorithm == "enac") return "418.8";
-    if (algorithm == "gpomdp") return "454.8";
-    if (algorithm == "reinforce") return "did not converge";
-  }
-  return "";
-}
-
 }  // namespace bps

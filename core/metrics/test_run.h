@@ -58,9 +58,4 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
 TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& theta,
                           const std::vector<double>& initial_state);
 
-/// The thesis' figure for this experiment where it reports one (table 5.3 for the cart-pole with
-/// the linear policy and n = 1000, keyed by reward and algorithm; table 5.5 for the pantograph
-/// with computed torque), otherwise "".
-std::string ThesisReferenceFigure(const Experiment& experiment);
-
 }  // namespace bps
