@@ -22,8 +22,8 @@ Experiment Preset(const std::string& name) {
   return ParseExperiment(*json);
 }
 
-// The experiment with its algorithm, name, description and groups reset: what the members of a
-// comparison group must share.
+// The experiment with its algorithm, name, description, groups and reference (the thesis'
+// figure for that algorithm) reset: what the members of a comparison group must share.
 Experiment WithoutAlgorithm(Experiment e) {
   e.algorithm = AlgorithmSpec{};
   e.algorithm.mh.initial_theta = Eigen::VectorXd::Zero(4);
@@ -32,6 +32,7 @@ Experiment WithoutAlgorithm(Experiment e) {
   e.name.clear();
   e.description.clear();
   e.groups.clear();
+  e.reference.reset();
   return e;
 }
 
