@@ -34,8 +34,8 @@ struct CompareRow {
   std::string reference;
 };
 
-/// The row of `runs` (the finished runs of one entry, CompareRun::entry the same) of the
-/// experiment `experiment`; with no runs, only the names, algorithm and reference are set.
+/// The row of `entry` from `runs`, its finished runs (all with the same CompareRun::entry);
+/// with no runs, only the name, algorithm and reference are set.
 CompareRow SummarizeRuns(const CompareEntry& entry, const std::vector<CompareRun>& runs);
 /// Every entry's row, in the plan's order.
 std::vector<CompareRow> CompareTable(const Comparison& comparison);
