@@ -39,7 +39,8 @@ RunResult RunExperiment(const Experiment& experiment, const std::string& source,
                         const std::string& directory, const RunObserver& observer) {
   const ExperimentModel model(experiment);
   const std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
-  RunOutputs outputs(directory, runner->table_name());
+  const std::string table = DescribeAlgorithm(experiment).table_name;
+  RunOutputs outputs(directory, table);
 
   RunResult result;
   result.algorithm = experiment.algorithm.type();
@@ -71,8 +72,8 @@ RunResult RunExperiment(const Experiment& experiment, const std::string& source,
   result.curve_first_iteration = records.empty() ? 0 : records.front().iteration;
   result.curve.reserve(records.size());
   for (const IterationRecord& record : records) result.curve.push_back(record.objective);
-  result.report = runner->Report(result.seconds) + "wrote " + directory + "/{" +
-                  runner->table_name() + ",summary.json,experiment.json}\n";
+  result.report = runner->Report(result.seconds) + "wrote " + directory + "/{" + table +
+                  ",summary.json,experiment.json}\n";
   return result;
 }
 

@@ -5,6 +5,7 @@
 ///
 /// JSON keys (all SI units):
 ///   {"name": "...", "description": "...", "groups": ["thesis-5.2-quadratic", ...],
+///    "reference": {"figure", "value" or "note", "unit", "source"} (optional, reference_figure.h),
 ///    "plant": {"type": ..., the type's keys}, "policy": {"type": ..., ...},
 ///    "reward": {"type": ..., ...}, "horizon", "gamma", "kappa", "seed",
 ///    "algorithm": {"type": ..., ...}}
@@ -31,6 +32,7 @@
 
 #include <Eigen/Core>
 
+#include "experiment/reference_figure.h"
 #include "experiment/type_spec.h"
 #include "experiment/types/rewards/box_spec.h"
 #include "rollout/episode.h"
@@ -72,6 +74,8 @@ struct Experiment {
   /// non-empty, listed once, and made of letters, digits, '-', '_' and '.' (it names a
   /// directory of `bps compare`'s output).
   std::vector<std::string> groups;
+  /// The literature's figure for this experiment, if it has one (JSON key "reference").
+  std::optional<ReferenceFigure> reference;
 };
 
 /// Checks an experiment however it was made (a file, a GUI form, code): known types, sizes
@@ -134,6 +138,7 @@ Experiment DefaultExperiment();
 /// What an experiment's algorithm says of itself (its type's descriptor), for progress,
 /// command-line overrides and comparisons.
 struct AlgorithmFacts {
+  std::string table_name;          ///< "samples.csv" (MCMC draws) or "learning.csv"
   int iterations = 0;              ///< what `--iterations` sets (adaptive PD: at most)
   int rollouts_per_iteration = 1;  ///< PMMH its particles, a gradient method its batch
   bool evaluates_initial_state = false;  ///< PMMH also estimates its start (iteration 0)
@@ -151,6 +156,10 @@ bool SetAlgorithmCount(Experiment& experiment, const std::string& key, int value
 /// the registry's order: what a refused command-line option names.
 std::vector<std::string> AlgorithmTypesWithCount(const std::string& key);
 std::vector<std::string> AlgorithmTypesUsingKappa();
+/// The position of an algorithm type in the registry, the order of the thesis' tables (pmmh,
+/// enac, gpomdp, reinforce, adaptive_pd); the number of types for an unknown one.
+int AlgorithmOrder(const std::string& type);
+
 /// The reward's box of state bounds (in the plant's state order); empty when its type has none.
 std::vector<BoxBoundSpec> RewardBox(const Experiment& experiment);
 /// d, the length of theta, for the experiment's plant and policy.

@@ -29,6 +29,7 @@ EpisodeModel ExperimentModel::episode() const {
 AlgorithmFacts DescribeAlgorithm(const Experiment& experiment) {
   const AlgorithmType& type = internal::FindAlgorithmType(experiment.algorithm.type());
   AlgorithmFacts facts;
+  facts.table_name = type.table_name();
   facts.iterations = type.iterations(experiment.algorithm);
   facts.rollouts_per_iteration = type.rollouts_per_iteration(experiment.algorithm);
   facts.evaluates_initial_state = type.evaluates_initial_state();
@@ -57,6 +58,14 @@ std::vector<std::string> AlgorithmTypesUsingKappa() {
     if (type->uses_kappa()) names.push_back(type->name());
   }
   return names;
+}
+
+int AlgorithmOrder(const std::string& type) {
+  const std::vector<const AlgorithmType*>& types = internal::AlgorithmTypes();
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (type == types[i]->name()) return static_cast<int>(i);
+  }
+  return static_cast<int>(types.size());
 }
 
 std::vector<BoxBoundSpec> RewardBox(const Experiment& experiment) {

@@ -11,6 +11,7 @@
 #include "experiment/experiment.h"
 #include "experiment/json/json_document.h"
 #include "experiment/json/json_fields.h"
+#include "experiment/reference_figure_json.h"
 #include "experiment/types/registry.h"
 #include "rollout/plant.h"
 
@@ -63,8 +64,8 @@ Experiment ReadExperiment(const Json& document) {
                               "got " + internal::Describe(document));
   }
   const ObjectFields fields(document, "");
-  fields.RejectUnknownKeys({"name", "description", "groups", "plant", "policy", "reward",
-                            "horizon", "gamma", "kappa", "seed", "algorithm"});
+  fields.RejectUnknownKeys({"name", "description", "groups", "reference", "plant", "policy",
+                            "reward", "horizon", "gamma", "kappa", "seed", "algorithm"});
   Experiment experiment;
   const Json* value = nullptr;
   if ((value = fields.Find("name"))) experiment.name = ReadString(*value, "name");
@@ -72,6 +73,7 @@ Experiment ReadExperiment(const Json& document) {
     experiment.description = ReadString(*value, "description");
   }
   if ((value = fields.Find("groups"))) experiment.groups = ReadGroups(*value);
+  if ((value = fields.Find("reference"))) experiment.reference = internal::ReadReference(*value);
 
   const ObjectFields plant_fields(
       fields.Require("plant", "required, e.g. {\"type\": \"cart_pole\"}"), "plant");

@@ -52,6 +52,7 @@ void ValidateExperiment(const Experiment& experiment) {
     throw ExperimentError("plant", error.what());
   }
   CheckGroups(experiment.groups);
+  if (experiment.reference) CheckReference(*experiment.reference);
   const PolicyType& policy_type = internal::FindPolicyType(experiment.policy.type());
   policy_type.Validate(experiment.policy, *plant);
   internal::FindRewardType(experiment.reward.type()).Validate(experiment.reward, *plant);

@@ -3,6 +3,7 @@
 // of the run and ParseExperiment reads the same experiment back.
 #include "experiment/experiment.h"
 #include "experiment/json/json_document.h"
+#include "experiment/reference_figure_json.h"
 #include "experiment/types/registry.h"
 
 namespace bps {
@@ -26,6 +27,7 @@ std::string ExperimentToJson(const Experiment& experiment) {
   json["name"] = experiment.name;
   json["description"] = experiment.description;
   json["groups"] = experiment.groups;
+  if (experiment.reference) json["reference"] = internal::ReferenceToJson(*experiment.reference);
   json["plant"] =
       SectionToJson(internal::FindPlantType(experiment.plant.type()), experiment.plant);
   json["policy"] =

@@ -15,8 +15,6 @@ namespace {
 constexpr std::uint64_t kTestRunSeed = 1;  // the episode's generator (a deterministic plant
                                             // never draws from it)
 
-// ThesisReferenceFigure's own test (being moved to the preset files elsewhere).
-bool IsCartPole(const Experiment& experiment) { return experiment.plant.type() == "cart_pole"; }
 
 void Accumulate(const std::vector<double>& series, int width, int column, double dt,
                 SignalIae& signal) {
@@ -127,35 +125,6 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
   score.balanced =
       TestRunSucceeded(model.plant().task(), score.trajectory, model.experiment().horizon);
   return score;
-}
-
-std::string ThesisReferenceFigure(const Experiment& experiment) {
-  const std::string& type = experiment.algorithm.type();
-  if (experiment.plant.type() == "pantograph" &&
-      experiment.plant.As<PantographParameters>().control_law == PantographControlLaw::kComputedTorque) {
-    // Table 5.5 (the thesis' IAE, in its own unstated normalisation).
-    if (type == "pmmh") return "0.2457 mm";
-    if (type == "enac") return "0.7454 mm";
-    if (type == "adaptive_pd") return "0.2842 mm";
-    return "";
-  }
-  if (!IsCartPole(experiment) || experiment.policy.type() != "linear_gaussian" ||
-      experiment.horizon != 1000) {
-    return "";
-  }
-  const std::string& algorithm = experiment.algorithm.type();
-  if (experiment.reward.type() == "interval") {
-    if (algorithm == "pmmh") return "1256.1";
-    if (algorithm == "enac") return "821.7";
-    if (algorithm == "gpomdp") return "2210.1";
-    if (algorithm == "reinforce") return "2349.1";
-  } else if (experiment.reward.type() == "quadratic") {
-    if (algorithm == "pmmh") return "378.2";
-    if (algorithm == "enac") return "418.8";
-    if (algorithm == "gpomdp") return "454.8";
-    if (algorithm == "reinforce") return "did not converge";
-  }
-  return "";
 }
 
 }  // namespace bps

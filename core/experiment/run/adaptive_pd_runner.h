@@ -50,7 +50,6 @@ class AdaptivePdRunner final : public ExperimentRunner {
 
   /// learning.csv: iteration, the gains by name (kp_x, kp_y, kd_x, kd_y), cost_mm2s,
   /// mean_abs_error_mm, discounted_return, failed_at.
-  std::string table_name() const override { return "learning.csv"; }
   std::vector<std::string> theta_columns() const override { return parameter_names_; }
   std::vector<std::string> value_columns() const override;
   /// The stop reason, the options, initial and final gains and the last run's figures.

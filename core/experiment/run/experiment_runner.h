@@ -75,9 +75,8 @@ class ExperimentRunner {
   /// The policy's parameter names, e.g. "k_phi".
   const std::vector<std::string>& parameter_names() const { return parameter_names_; }
 
-  // What the run writes (run/run_writer.h turns these into its files).
-  /// "samples.csv" for draws from a posterior, "learning.csv" for an optimiser's path.
-  virtual std::string table_name() const = 0;
+  // What the run writes (run/run_writer.h turns these into its table, named by the
+  // algorithm: AlgorithmFacts::table_name).
   /// The columns of theta in the table: theta_1 .. theta_d unless the algorithm says better.
   virtual std::vector<std::string> theta_columns() const;
   /// The names of IterationRecord::values, in order ("log_J_hat", "log_prior", "accepted").

@@ -38,7 +38,6 @@ class GradientRunner final : public ExperimentRunner {
 
   /// learning.csv: iteration, theta_1..theta_d (the theta of the batch), average_return,
   /// step_size.
-  std::string table_name() const override { return "learning.csv"; }
   std::vector<std::string> value_columns() const override;
   /// The method, step rule, initial and final theta, final and best average return.
   std::string SummaryFields(double seconds) const override;

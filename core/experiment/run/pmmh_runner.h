@@ -39,7 +39,6 @@ class PmmhRunner final : public ExperimentRunner {
   int rollouts_per_iteration() const override;
 
   /// samples.csv: iteration, theta_1..theta_d, log_J_hat, log_prior, accepted (0/1).
-  std::string table_name() const override { return "samples.csv"; }
   std::vector<std::string> value_columns() const override;
   /// acceptance, posterior mean, sd and ESS over the last quarter (and over all samples and
   /// the last half, "other_windows"), NaN estimates, particles, kappa.

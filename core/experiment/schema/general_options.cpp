@@ -38,6 +38,12 @@ const std::vector<OptionEntry>& GeneralOptionRows() {
                          "Comma-separated groups this experiment belongs to; the comparison "
                          "view runs every member of a group side by side."),
        Kind::kTextList},
+      {"reference", QT_TRANSLATE_NOOP("OptionSchema", "Reference"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "The published figure the comparison shows beside the measured one: "
+                         "figure (what it measures), value (or note, e.g. \"did not "
+                         "converge\"), unit and source (e.g. thesis table 5.3)."),
+       Kind::kAuto},
       {"horizon", QT_TRANSLATE_NOOP("OptionSchema", "Horizon"),
        QT_TRANSLATE_NOOP("OptionSchema", "steps"),
        QT_TRANSLATE_NOOP("OptionSchema",

@@ -127,6 +127,9 @@ class AlgorithmType {
   /// The count `--iterations` sets: proposals, gradient batches, adaptive-PD runs at most.
   virtual int iterations(const AlgorithmSpec& spec) const = 0;
   virtual void set_iterations(AlgorithmSpec& spec, int count) const = 0;
+  /// The table a run writes: "samples.csv" for draws from a posterior, "learning.csv" for an
+  /// optimiser's path.
+  virtual const char* table_name() const = 0;
   /// Rollouts one iteration simulates: PMMH its particles, a gradient method its batch.
   virtual int rollouts_per_iteration(const AlgorithmSpec& spec) const = 0;
   /// True when the run also evaluates its starting point (PMMH's iteration 0).

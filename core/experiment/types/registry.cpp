@@ -47,10 +47,11 @@ const std::vector<const RewardType*>& RewardTypes() {
 
 const std::vector<const AlgorithmType*>& AlgorithmTypes() {
   static const std::vector<const AlgorithmType*> types = {
+      // The order of the thesis' tables 5.3 and 5.5, which comparisons keep.
       &PmmhAlgorithmType(),
-      &ReinforceAlgorithmType(),
-      &GpomdpAlgorithmType(),
       &EnacAlgorithmType(),
+      &GpomdpAlgorithmType(),
+      &ReinforceAlgorithmType(),
       &AdaptivePdAlgorithmType(),
   };
   return types;

@@ -79,7 +79,6 @@ class ThrowingRunner final : public ExperimentRunner {
   double acceptance() const override { return inner_->acceptance(); }
   Eigen::VectorXd PointEstimate() const override { return inner_->PointEstimate(); }
   int rollouts_per_iteration() const override { return inner_->rollouts_per_iteration(); }
-  std::string table_name() const override { return inner_->table_name(); }
   std::vector<std::string> value_columns() const override { return inner_->value_columns(); }
   std::string SummaryFields(double seconds) const override {
     return inner_->SummaryFields(seconds);

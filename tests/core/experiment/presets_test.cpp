@@ -26,8 +26,8 @@ Experiment Preset(const std::string& name) {
   return ParseExperiment(*json);
 }
 
-// The experiment with its algorithm, name, description and groups reset: what the members of a
-// comparison group must share.
+// The experiment with its algorithm, name, description, groups and reference (the thesis'
+// figure for that algorithm) reset: what the members of a comparison group must share.
 Experiment WithoutAlgorithm(Experiment e) {
   e.algorithm = DefaultExperiment().algorithm;  // one PMMH for every member
   PmmhOf(e).mh.initial_theta = Eigen::VectorXd::Zero(4);
@@ -36,6 +36,7 @@ Experiment WithoutAlgorithm(Experiment e) {
   e.name.clear();
   e.description.clear();
   e.groups.clear();
+  e.reference.reset();
   return e;
 }
 

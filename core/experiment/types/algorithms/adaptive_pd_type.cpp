@@ -135,6 +135,7 @@ class AdaptivePdType final : public AlgorithmType {
   void set_iterations(AlgorithmSpec& spec, int count) const override {
     spec.As<O>().max_iterations = count;
   }
+  const char* table_name() const override { return "learning.csv"; }
   int rollouts_per_iteration(const AlgorithmSpec&) const override { return 1; }
   std::unique_ptr<ExperimentRunner> MakeRunner(
       const ExperimentModel& model, std::optional<std::uint64_t> seed_override) const override {

@@ -171,6 +171,7 @@ class PmmhType final : public AlgorithmType {
   void set_iterations(AlgorithmSpec& spec, int count) const override {
     spec.As<PmmhSpec>().mh.iterations = count;
   }
+  const char* table_name() const override { return "samples.csv"; }
   int rollouts_per_iteration(const AlgorithmSpec& spec) const override {
     return spec.As<PmmhSpec>().filter.particles;
   }

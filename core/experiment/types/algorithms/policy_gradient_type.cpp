@@ -157,6 +157,7 @@ class PolicyGradientType final : public AlgorithmType {
   void set_iterations(AlgorithmSpec& spec, int count) const override {
     spec.As<O>().iterations = count;
   }
+  const char* table_name() const override { return "learning.csv"; }
   int rollouts_per_iteration(const AlgorithmSpec& spec) const override {
     return spec.As<O>().episodes;
   }
