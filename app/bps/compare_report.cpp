@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,19 +19,20 @@ namespace {
 
 // Tracking figure `index` (0 RMSE x, 1 RMSE y, 2 IAE x, 3 IAE y; mm and mm s) of every run.
 std::vector<double> TrackingOverRuns(const std::vector<CompareRun>& runs,
-                                     const std::vector<std::string>& state_names, int index) {
+                                     const PlanarTracking& tracking, int index) {
   std::vector<double> values;
   for (const CompareRun& run : runs) {
-    const TrackingMetrics m = ComputeTracking(run.score.trajectory, state_names);
+    const TrackingMetrics m = ComputeTracking(run.score.trajectory, tracking);
     const double figures[4] = {m.rmse_x_mm, m.rmse_y_mm, m.iae_x_mm_s, m.iae_y_mm_s};
     values.push_back(figures[index]);
   }
   return values;
 }
 
-bool IsPantographComparison(const Comparison& comparison) {
-  return !comparison.plan().entries.empty() &&
-         IsPantograph(comparison.plan().entries.front().experiment);
+// The plant's tracking when the comparison's plant follows a planar path (the pantograph).
+std::optional<PlanarTracking> ComparisonTracking(const Comparison& comparison) {
+  if (comparison.plan().entries.empty()) return std::nullopt;
+  return TrackingOf(comparison.plan().entries.front().experiment);
 }
 
 // The first entry's figure names as CSV column stems: the signals, then "total".
@@ -111,12 +113,12 @@ void PrintTrackingBlock(const Comparison& comparison, const std::vector<CompareR
   std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
   for (const char* name : {"RMSE x", "RMSE y", "IAE x", "IAE y"}) std::printf("  %18s", name);
   std::printf("  %s\n", "thesis 5.5");
+  const PlanarTracking tracking = *ComparisonTracking(comparison);
   for (std::size_t e = 0; e < rows.size(); ++e) {
     const std::vector<CompareRun> runs = comparison.RunsOf(static_cast<int>(e));
     std::printf("  %-11s  %-*s", rows[e].algorithm.c_str(), name_width, rows[e].name.c_str());
     for (int figure = 0; figure < 4; ++figure) {
-      const MeanSd moments =
-          FiniteMoments(TrackingOverRuns(runs, comparison.state_names(), figure));
+      const MeanSd moments = FiniteMoments(TrackingOverRuns(runs, tracking, figure));
       std::printf("  %18s", MeanSdText(moments).c_str());
     }
     const std::string thesis = ReferenceValue(comparison.plan().entries[e]);
@@ -191,7 +193,7 @@ void WriteComparison(std::FILE* file, const Comparison& comparison) {
     }
   }
   header.push_back("thesis_table_5_3");
-  const bool tracking = IsPantographComparison(comparison);
+  const std::optional<PlanarTracking> tracking = ComparisonTracking(comparison);
   if (tracking) {
     for (const char* name : {"rmse_x_mm", "rmse_y_mm", "iae_x_mm_s", "iae_y_mm_s"}) {
       header.push_back(std::string(name) + "_mean");
@@ -211,8 +213,7 @@ void WriteComparison(std::FILE* file, const Comparison& comparison) {
     if (tracking) {
       const std::vector<CompareRun> runs = comparison.RunsOf(static_cast<int>(e));
       for (int figure = 0; figure < 4; ++figure) {
-        const MeanSd moments =
-            FiniteMoments(TrackingOverRuns(runs, comparison.state_names(), figure));
+        const MeanSd moments = FiniteMoments(TrackingOverRuns(runs, *tracking, figure));
         csv.Double(moments.mean).Double(moments.sd);
       }
       csv.Text(ReferenceValue(comparison.plan().entries[e]));
@@ -245,7 +246,7 @@ void PrintCompareTable(const std::string& group, const Comparison& comparison, d
   PrintBlock(rows, false, width);
   std::printf("\nIAE = sum_t |x_t| dt:\n");
   PrintBlock(rows, true, width);
-  if (IsPantographComparison(comparison)) PrintTrackingBlock(comparison, rows, width);
+  if (ComparisonTracking(comparison)) PrintTrackingBlock(comparison, rows, width);
   int diverged = 0;
   for (const CompareRow& row : rows) diverged += row.diverged;
   if (diverged > 0) {

@@ -1,6 +1,5 @@
 #include "tracking_metrics.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace bps::cli {
@@ -9,21 +8,10 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1000.0;
 
-int IndexOf(const std::vector<std::string>& names, const std::string& name) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
-
 }  // namespace
 
-bool IsPantograph(const Experiment& experiment) { return experiment.plant.type() == "pantograph"; }
-
-TrackingMetrics ComputeTracking(const Trajectory& trajectory,
-                                const std::vector<std::string>& state_names) {
-  PlanarTracking tracking;
-  tracking.error_x = IndexOf(state_names, "e_x");
-  tracking.error_y = IndexOf(state_names, "e_y");
-  return ComputeTracking(trajectory, tracking);
+std::optional<PlanarTracking> TrackingOf(const Experiment& experiment) {
+  return ExperimentModel(experiment).plant().task().tracking;
 }
 
 TrackingMetrics ComputeTracking(const Trajectory& trajectory, const PlanarTracking& tracking) {

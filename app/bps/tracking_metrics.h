@@ -7,6 +7,7 @@
 /// and the RMSE are shown beside it.
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,17 +26,12 @@ struct TrackingMetrics {
   int steps = 0;
 };
 
-/// True when the experiment's plant is the pantograph (the trajectory holds e_x, e_y). Kept for
-/// compare_command.cpp; new code asks the plant (PlantTask::tracking).
-bool IsPantograph(const Experiment& experiment);
+/// What the experiment's plant tracks, when it follows a planar path (PlantTask::tracking).
+std::optional<PlanarTracking> TrackingOf(const Experiment& experiment);
 
 /// The figures over the trajectory's steps, from the error states the plant's task names
 /// (PlanarTracking::error_x, error_y; NaN figures when they are out of range).
 TrackingMetrics ComputeTracking(const Trajectory& trajectory, const PlanarTracking& tracking);
-/// The same with the error located by the state names "e_x" and "e_y" (NaN figures when they
-/// are missing).
-TrackingMetrics ComputeTracking(const Trajectory& trajectory,
-                                const std::vector<std::string>& state_names);
 
 /// Prints "tracking: RMSE x ... mm, y ... mm; IAE x ... mm s, y ... mm s".
 void PrintTracking(std::FILE* out, const TrackingMetrics& metrics);

@@ -36,6 +36,7 @@
 #include "experiment/type_spec.h"
 #include "experiment/types/rewards/box_spec.h"
 #include "rollout/episode.h"
+#include "rollout/episode_source.h"
 
 namespace bps {
 
@@ -100,11 +101,16 @@ Experiment LoadExperimentFile(const std::string& path);
 /// ParseExperiment(ExperimentToJson(e)) gives e back.
 std::string ExperimentToJson(const Experiment& experiment);
 
-/// The immutable plant, policy and reward of an experiment, built once and shared.
+/// The immutable plant, policy and reward of an experiment, built once and shared, and the
+/// source of its episodes: simulated by default, or one a caller supplies (a device over a
+/// link runs the episodes on the robot; rollout/episode_source.h).
 class ExperimentModel {
  public:
   /// Validates (ValidateExperiment, so it throws ExperimentError) and builds the models.
-  explicit ExperimentModel(const Experiment& experiment);
+  /// Episodes are simulated unless `source` is given, which then runs them (it must run this
+  /// experiment's policy and horizon).
+  explicit ExperimentModel(const Experiment& experiment,
+                           std::unique_ptr<EpisodeSource> source = nullptr);
   ~ExperimentModel();
   ExperimentModel(const ExperimentModel&) = delete;
   ExperimentModel& operator=(const ExperimentModel&) = delete;
@@ -113,6 +119,9 @@ class ExperimentModel {
   const Policy& policy() const { return *policy_; }
   const Reward& reward() const { return *reward_; }
   EpisodeModel episode() const;
+  /// Where the PMMH estimate, the gradient learners and the test run get their episodes. A
+  /// device's source keeps link state, so it is not const; one run uses it at a time.
+  EpisodeSource& episode_source() const { return *source_; }
   /// The same model with noise-free actions is SimulateOptions::noise_free; this is the kappa,
   /// gamma, horizon of the experiment.
   const Experiment& experiment() const { return experiment_; }
@@ -122,6 +131,7 @@ class ExperimentModel {
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<Reward> reward_;
+  std::unique_ptr<EpisodeSource> source_;
 };
 
 /// Replaces `section` ("plant", "policy", "reward" or "algorithm") by `type` with that type's

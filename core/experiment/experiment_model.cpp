@@ -3,14 +3,18 @@
 #include "rollout/plant.h"
 #include "rollout/policy.h"
 #include "rollout/reward.h"
+#include "rollout/simulated_episode_source.h"
 
 namespace bps {
 
-ExperimentModel::ExperimentModel(const Experiment& experiment) : experiment_(experiment) {
+ExperimentModel::ExperimentModel(const Experiment& experiment,
+                                 std::unique_ptr<EpisodeSource> source)
+    : experiment_(experiment), source_(std::move(source)) {
   ValidateExperiment(experiment_);
   plant_ = internal::FindPlantType(experiment_.plant.type()).Make(experiment_.plant);
   policy_ = internal::FindPolicyType(experiment_.policy.type()).Make(experiment_.policy, *plant_);
   reward_ = internal::FindRewardType(experiment_.reward.type()).Make(experiment_.reward, *plant_);
+  if (!source_) source_ = std::make_unique<SimulatedEpisodeSource>(episode());
 }
 
 ExperimentModel::~ExperimentModel() = default;

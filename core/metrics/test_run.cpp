@@ -104,11 +104,17 @@ TestRunScore ScoreTestRun(const ExperimentModel& model, const Eigen::VectorXd& t
                                 std::to_string(theta.size()));
   }
   TestRunScore score;
-  SimulateOptions options;
-  options.noise_free = true;
-  options.initial_state = initial_state.data();
+  EpisodeRequest request;
+  request.noise_free = true;
+  request.initial_state = initial_state.data();
   Rng rng(kTestRunSeed);  // unused by a deterministic plant; fixed for a stochastic one
-  score.trajectory = SimulateEpisode(model.episode(), theta.data(), rng, options);
+  const EpisodeOutcome outcome =
+      model.episode_source().Run(theta.data(), request, rng, &score.trajectory);
+  if (outcome.aborted()) {
+    // No trajectory to score (a device's run was stopped): nothing balanced, nothing diverged.
+    score.aborted = true;
+    return score;
+  }
   const std::vector<SignalIae> all = ComputeIae(score.trajectory, model.plant().state_names(),
                                                 model.plant().action_names());
   const std::vector<std::string> reported = ReportedSignals(model);

@@ -53,6 +53,8 @@ struct TestRunScore {
   std::vector<SignalIae> figures;  ///< the reported signals, then their total (last)
   bool balanced = false;   ///< TestRunSucceeded (cart-pole: |phi| <= 12 deg throughout)
   bool diverged = false;   ///< a non-finite figure: the state or action blew up
+  /// The episode source gave no run (a device's run was aborted): no trajectory, no figures.
+  bool aborted = false;
 };
 
 /// Runs the test episode of `theta` from TestRunInitialState(model) and scores it.

@@ -16,7 +16,7 @@ std::unique_ptr<PolicyGradient> MakePolicyGradient(const ExperimentModel& model,
   // method's name, gradient_estimators.h).
   PolicyGradientOptions options = experiment.algorithm.As<PolicyGradientOptions>();
   options.method = ParseGradientMethod(experiment.algorithm.type()).value_or(options.method);
-  return std::make_unique<PolicyGradient>(model.episode(), std::move(options),
+  return std::make_unique<PolicyGradient>(model.episode_source(), std::move(options),
                                           seed_override.value_or(experiment.seed));
 }
 

@@ -16,11 +16,11 @@ std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model
   const PmmhSpec& spec = experiment.algorithm.As<PmmhSpec>();
   // The filter owns mutable workspace; the sampler's callback owns the filter, so the sampler
   // (one chain, one thread) is self-contained apart from the shared immutable model.
-  auto filter = std::make_shared<ParticleFilter>(model.episode(), spec.filter);
-  LogTarget log_target = [filter](const Eigen::VectorXd& theta, Rng& rng) {
-    return filter->EstimateLogJ(theta.data(), rng);
-  };
-  return std::make_unique<MetropolisHastings>(spec.mh, std::move(log_target),
+  // The estimate runs the model's episode source: simulated particles, or one run on a device
+  // (N = 1, Alg. 10/11) whose abort leaves the chain where it is.
+  auto filter =
+      std::make_shared<ParticleFilter>(model.episode_source(), experiment.kappa, spec.filter);
+  return std::make_unique<MetropolisHastings>(spec.mh, MakePmmhLogTarget(std::move(filter)),
                                               seed_override.value_or(experiment.seed));
 }
 

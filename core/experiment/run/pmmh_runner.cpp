@@ -42,6 +42,7 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
       {"acceptance_rate", summary.acceptance_rate},
       {"accepted", sampler_->accepted_count()},
       {"nan_count", sampler_->nan_count()},
+      {"aborted", sampler_->aborted_count()},
       {"burn_in", summary.burn_in},
       {"posterior_mean", internal::ToStdVector(summary.posterior_mean)},
       {"posterior_sd", internal::ToStdVector(summary.posterior_sd)},
