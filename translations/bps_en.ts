@@ -842,6 +842,41 @@
     </message>
 </context>
 <context>
+    <name>RunObjective</name>
+    <message>
+        <source>Mean tracking error of the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |e| [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Average return of the batch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>average return R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log Ĵ of the chain&apos;s state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log Ĵ</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>WorkbenchOptions</name>
     <message>
         <source>Bayesian policy search workbench: learn controller gains by MCMC.</source>
@@ -1707,39 +1742,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>log Ĵ of the chain&apos;s state</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Average return of the batch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>iteration</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>log Ĵ</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>average return R</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Burn-in (traces and histograms):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mean tracking error of the run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>mean |e| [mm]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

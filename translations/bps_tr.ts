@@ -842,6 +842,41 @@
     </message>
 </context>
 <context>
+    <name>RunObjective</name>
+    <message>
+        <source>Mean tracking error of the run</source>
+        <translation>Koşunun ortalama izleme hatası</translation>
+    </message>
+    <message>
+        <source>mean |e| [mm]</source>
+        <translation>ortalama |e| [mm]</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>koşu</translation>
+    </message>
+    <message>
+        <source>Average return of the batch</source>
+        <translation>Yığının ortalama getirisi</translation>
+    </message>
+    <message>
+        <source>average return R</source>
+        <translation>ortalama getiri R</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>log Ĵ of the chain&apos;s state</source>
+        <translation>Zincirin mevcut durumunun log Ĵ değeri</translation>
+    </message>
+    <message>
+        <source>log Ĵ</source>
+        <translation>log Ĵ</translation>
+    </message>
+</context>
+<context>
     <name>WorkbenchOptions</name>
     <message>
         <source>Bayesian policy search workbench: learn controller gains by MCMC.</source>
@@ -1708,40 +1743,8 @@
         <translation>Animasyon</translation>
     </message>
     <message>
-        <source>log Ĵ of the chain&apos;s state</source>
-        <translation>Zincirin mevcut durumunun log Ĵ değeri</translation>
-    </message>
-    <message>
-        <source>Average return of the batch</source>
-        <translation>Yığının ortalama getirisi</translation>
-    </message>
-    <message>
-        <source>iteration</source>
-        <translation>iterasyon</translation>
-    </message>
-    <message>
-        <source>log Ĵ</source>
-        <translation>log Ĵ</translation>
-    </message>
-    <message>
-        <source>average return R</source>
-        <translation>ortalama getiri R</translation>
-    </message>
-    <message>
         <source>Burn-in (traces and histograms):</source>
         <translation>Isınma (burn-in; izler ve histogramlar):</translation>
-    </message>
-    <message>
-        <source>Mean tracking error of the run</source>
-        <translation>Koşunun ortalama izleme hatası</translation>
-    </message>
-    <message>
-        <source>run</source>
-        <translation>koşu</translation>
-    </message>
-    <message>
-        <source>mean |e| [mm]</source>
-        <translation>ortalama |e| [mm]</translation>
     </message>
 </context>
 <context>

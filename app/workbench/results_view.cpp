@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSpinBox>
@@ -85,18 +86,14 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   const QStringList names = ToQStringList(info.parameter_names);
   traces_->SetParameters(names);
   histograms_->SetParameters(names);
-  const bool mcmc = info.objective_name == "log_J_hat";
-  first_iteration_ = mcmc ? 0 : 1;
-  if (mcmc) {
-    return_curve_->SetTitle(tr("log Ĵ of the chain's state"));
-    return_curve_->SetAxisTitles(tr("iteration"), tr("log Ĵ"));
-  } else if (info.objective_name == "average_return") {
-    return_curve_->SetTitle(tr("Average return of the batch"));
-    return_curve_->SetAxisTitles(tr("iteration"), tr("average return R"));
-  } else {  // adaptive PD: "mean_abs_error_mm", lower is better
-    return_curve_->SetTitle(tr("Mean tracking error of the run"));
-    return_curve_->SetAxisTitles(tr("run"), tr("mean |e| [mm]"));
-  }
+  // The runner says what its curve is (title and axes, translated here).
+  first_iteration_ = info.first_iteration;
+  const auto translate = [](const char* text) {
+    return QCoreApplication::translate(bps::kRunObjectiveContext, text);
+  };
+  return_curve_->SetTitle(translate(info.objective.title));
+  return_curve_->SetAxisTitles(translate(info.objective.iterations),
+                               translate(info.objective.axis));
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);

@@ -35,12 +35,15 @@ void RunRows::Append(const RunRows& more) {
   AppendColumn(running_acceptance, more.running_acceptance);
 }
 
-void RunBuffer::Reset(std::vector<std::string> parameter_names, std::string objective_name,
-                      bool has_acceptance, int iterations_total, int expected_rows) {
+void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjective objective,
+                      bool has_acceptance, int first_iteration, int iterations_total,
+                      int expected_rows) {
   std::lock_guard lock(mutex_);
   info_.run += 1;
-  info_.objective_name = std::move(objective_name);
+  info_.objective_name = objective.name;
+  info_.objective = std::move(objective);
   info_.has_acceptance = has_acceptance;
+  info_.first_iteration = first_iteration;
   info_.iterations_total = iterations_total;
   rows_ = RunRows{};
   rows_.theta.resize(parameter_names.size());

@@ -46,8 +46,10 @@ struct RunCursor {
 struct RunInfo {
   std::uint64_t run = 0;  ///< increases with every Reset(); 0 before the first run
   std::vector<std::string> parameter_names;
-  std::string objective_name;  ///< "log_J_hat" or "average_return" (ExperimentRunner)
+  std::string objective_name;  ///< objective.name: "log_J_hat", "average_return", ...
+  bps::RunObjective objective;  ///< the runner's: name, unit and the texts a view shows
   bool has_acceptance = false;
+  int first_iteration = 0;      ///< the first record's iteration (PMMH 0: its initial state)
   int iterations_total = 0;
 };
 
@@ -63,8 +65,8 @@ class RunBuffer {
  public:
   /// Starts a new run: clears the rows and the test run. `expected_rows` reserves the
   /// columns so that appends never reallocate mid-run.
-  void Reset(std::vector<std::string> parameter_names, std::string objective_name,
-             bool has_acceptance, int iterations_total, int expected_rows);
+  void Reset(std::vector<std::string> parameter_names, bps::RunObjective objective,
+             bool has_acceptance, int first_iteration, int iterations_total, int expected_rows);
   /// The worker's side: one iteration's record (theta of the run's dimension).
   void Append(const IterationRecord& record);
   /// The worker's side: replaces the test run; its serial is assigned here.

@@ -74,8 +74,10 @@ bool RunController::StartRunner(std::unique_ptr<const ExperimentModel> model,
   last_error_.clear();
   const int total = runner->iterations_total();
   // PMMH records its initial state too: total + 1 rows at most.
-  buffer_.Reset(runner->parameter_names(), runner->objective_name(), runner->acceptance() >= 0.0,
-                total, total + 1);
+  const int first_iteration =
+      bps::DescribeAlgorithm(model->experiment()).evaluates_initial_state ? 0 : 1;
+  buffer_.Reset(runner->parameter_names(), runner->objective(), runner->acceptance() >= 0.0,
+                first_iteration, total, total + 1);
   last_progress_ = RunProgress{};
   last_progress_.total = total;
   worker_ = std::make_unique<RunWorker>(std::move(model), std::move(runner), &buffer_, options_,

@@ -7,6 +7,10 @@
 
 #include "experiment/run/report_text.h"
 
+// lupdate extracts QT_TRANSLATE_NOOP(context, text) by name; the core has no Qt, so here the
+// macro is the identity.
+#define QT_TRANSLATE_NOOP(context, text) text
+
 namespace bps {
 
 std::unique_ptr<AdaptivePd> MakeAdaptivePd(const ExperimentModel& model,
@@ -64,6 +68,12 @@ Eigen::VectorXd AdaptivePdRunner::PointEstimate() const {
   return initialized_ ? algorithm_->theta() : algorithm_->options().initial_theta;
 }
 
+
+RunObjective AdaptivePdRunner::objective() const {
+  return {"mean_abs_error_mm", "mm", false,
+          QT_TRANSLATE_NOOP("RunObjective", "Mean tracking error of the run"),
+          QT_TRANSLATE_NOOP("RunObjective", "mean |e| [mm]"), QT_TRANSLATE_NOOP("RunObjective", "run")};
+}
 
 std::vector<std::string> AdaptivePdRunner::value_columns() const {
   return {"cost_mm2s", "mean_abs_error_mm", "discounted_return", "failed_at"};

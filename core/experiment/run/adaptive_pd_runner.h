@@ -39,7 +39,7 @@ class AdaptivePdRunner final : public ExperimentRunner {
   const std::vector<IterationRecord>& records() const override { return records_; }
 
   /// "mean_abs_error_mm": the run's mean |e| in mm (lower is better).
-  RunObjective objective() const override { return {"mean_abs_error_mm", "mm", false}; }
+  RunObjective objective() const override;
   /// -1: adaptive PD has no acceptance.
   double acceptance() const override { return -1.0; }
   /// The current gains (the end of the last completed run); the initial gains before

@@ -33,11 +33,18 @@ struct IterationRecord {
   std::vector<double> values;
 };
 
-/// What IterationRecord::objective is.
+/// The translation context of RunObjective's texts (QT_TRANSLATE_NOOP in the runners' files;
+/// a Qt view translates them with QCoreApplication::translate).
+inline constexpr char kRunObjectiveContext[] = "RunObjective";
+
+/// What IterationRecord::objective is, and how a view shows it.
 struct RunObjective {
   std::string name;  ///< its column: "log_J_hat", "average_return", "mean_abs_error_mm"
   std::string unit;  ///< "" for a dimensionless figure, "mm" for the tracking error
   bool higher_is_better = true;
+  const char* title = "";       ///< the curve's title, "log Ĵ of the chain's state"
+  const char* axis = "";        ///< its value axis, "log Ĵ"
+  const char* iterations = "";  ///< its iteration axis, "iteration" or "run"
 };
 
 class ExperimentRunner {

@@ -8,6 +8,10 @@
 #include "experiment/run/gradient_run.h"
 #include "experiment/run/report_text.h"
 
+// lupdate extracts QT_TRANSLATE_NOOP(context, text) by name; the core has no Qt, so here the
+// macro is the identity.
+#define QT_TRANSLATE_NOOP(context, text) text
+
 namespace bps {
 
 GradientRunner::GradientRunner(const ExperimentModel& model,
@@ -49,6 +53,13 @@ Eigen::VectorXd GradientRunner::PointEstimate() const {
 }
 
 int GradientRunner::rollouts_per_iteration() const { return learner_->options().episodes; }
+
+RunObjective GradientRunner::objective() const {
+  return {"average_return", "", true,
+          QT_TRANSLATE_NOOP("RunObjective", "Average return of the batch"),
+          QT_TRANSLATE_NOOP("RunObjective", "average return R"),
+          QT_TRANSLATE_NOOP("RunObjective", "iteration")};
+}
 
 std::vector<std::string> GradientRunner::value_columns() const {
   return {"average_return", "step_size"};

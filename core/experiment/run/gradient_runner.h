@@ -28,7 +28,7 @@ class GradientRunner final : public ExperimentRunner {
   int iterations_total() const override;
   const std::vector<IterationRecord>& records() const override { return records_; }
 
-  RunObjective objective() const override { return {"average_return", "", true}; }
+  RunObjective objective() const override;
   /// -1: a gradient method has no acceptance.
   double acceptance() const override { return -1.0; }
   /// The current theta (after the last update); the initial theta before Initialize().

@@ -9,6 +9,10 @@
 #include "experiment/run/report_text.h"
 #include "experiment/types/algorithms/pmmh_type.h"
 
+// lupdate extracts QT_TRANSLATE_NOOP(context, text) by name; the core has no Qt, so here the
+// macro is the identity.
+#define QT_TRANSLATE_NOOP(context, text) text
+
 namespace bps {
 
 PmmhRunner::PmmhRunner(const ExperimentModel& model, std::optional<std::uint64_t> seed_override)
@@ -26,6 +30,11 @@ IterationRecord PmmhRunner::ToRecord(const ChainSample& sample) {
   record.accepted = sample.accepted;
   record.values = {sample.log_j_hat, sample.log_prior, sample.accepted ? 1.0 : 0.0};
   return record;
+}
+
+RunObjective PmmhRunner::objective() const {
+  return {"log_J_hat", "", true, QT_TRANSLATE_NOOP("RunObjective", "log Ĵ of the chain's state"),
+          QT_TRANSLATE_NOOP("RunObjective", "log Ĵ"), QT_TRANSLATE_NOOP("RunObjective", "iteration")};
 }
 
 std::vector<std::string> PmmhRunner::value_columns() const {

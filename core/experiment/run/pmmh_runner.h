@@ -29,7 +29,7 @@ class PmmhRunner final : public ExperimentRunner {
   int iterations_total() const override;
   const std::vector<IterationRecord>& records() const override { return records_; }
 
-  RunObjective objective() const override { return {"log_J_hat", "", true}; }
+  RunObjective objective() const override;
   /// Accepted proposals / iterations; 0 before the first Step().
   double acceptance() const override;
   /// The mean of the last quarter of the chain after its initial state, the window of

@@ -12,6 +12,13 @@
 namespace bps::workbench {
 namespace {
 
+// An objective with only its name, as the buffer stores it.
+bps::RunObjective Objective(const char* name) {
+  bps::RunObjective objective;
+  objective.name = name;
+  return objective;
+}
+
 IterationRecord Record(int iteration, double a, double b, double objective, bool accepted) {
   IterationRecord record;
   record.iteration = iteration;
@@ -29,7 +36,7 @@ class RunBufferTest : public QObject {
  private slots:
   void ColumnsHoldTheRecords() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 4, 5);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 4, 5);
     const RunInfo info = buffer.info();
     QCOMPARE(info.run, std::uint64_t{1});
     QCOMPARE(info.parameter_names, (std::vector<std::string>{"k1", "k2"}));
@@ -58,7 +65,7 @@ class RunBufferTest : public QObject {
 
   void NoAcceptanceIsNaN() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2"}, "average_return", false, 2, 2);
+    buffer.Reset({"k1", "k2"}, Objective("average_return"), false, 1, 2, 2);
     buffer.Append(Record(1, 1.0, 2.0, -10.0, false));
     buffer.Append(Record(2, 1.1, 2.1, -9.0, false));
     const RunRows rows = buffer.ReadAll();
@@ -69,7 +76,7 @@ class RunBufferTest : public QObject {
 
   void CursorReadsEachRowOnce() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 10, 11);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 10, 11);
     RunCursor cursor;
     RunRows mine = buffer.ReadNew(&cursor);  // a fresh cursor: the run is new to it
     QVERIFY(mine.restarted);
@@ -98,12 +105,12 @@ class RunBufferTest : public QObject {
 
   void ResetStartsANewRunForReaders() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 3, 4);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4);
     RunCursor cursor;
     buffer.Append(Record(0, 1, 1, 0, false));
     buffer.Append(Record(1, 2, 2, 0, true));
     buffer.ReadNew(&cursor);
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 3, 4);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4);
     buffer.Append(Record(0, 7, 7, 0, false));
     const RunRows rows = buffer.ReadNew(&cursor);
     QVERIFY(rows.restarted);
@@ -115,14 +122,14 @@ class RunBufferTest : public QObject {
 
   void WrongThetaSizeIsRefused() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2", "k3"}, "log_J_hat", true, 3, 4);
+    buffer.Reset({"k1", "k2", "k3"}, Objective("log_J_hat"), true, 0, 3, 4);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, buffer.Append(Record(0, 1, 2, 0, false)));
     QCOMPARE(buffer.size(), 0);
   }
 
   void TestRunIsServedOncePerReader() {
     RunBuffer buffer;
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 3, 4);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4);
     std::uint64_t seen = 0;
     QVERIFY(!buffer.NewTestRun(&seen));
     TestRun run;
@@ -141,7 +148,7 @@ class RunBufferTest : public QObject {
     buffer.SetTestRun(run);
     QCOMPARE(buffer.NewTestRun(&seen)->iteration, 9);
     // A new run clears it, but serials keep increasing, so old cursors stay valid.
-    buffer.Reset({"k1", "k2"}, "log_J_hat", true, 3, 4);
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4);
     QVERIFY(!buffer.latest_test_run());
     buffer.SetTestRun(run);
     QVERIFY(buffer.NewTestRun(&seen).has_value());
