@@ -90,8 +90,9 @@ struct PantographParameters {
 
   /// False, with the field's name and the allowed range in *error, for an unusable value
   /// (non-positive lengths or dt, negative masses, an empty box, a reference that leaves the
-  /// box or is out of reach, ...).
-  bool IsValid(std::string* error) const;
+  /// box or is out of reach, ...); `field_name`, when given, gets the field's name alone
+  /// ("dt", "geometry.l1").
+  bool IsValid(std::string* error, std::string* field_name = nullptr) const;
   /// The mass properties of the plant (scale 1) or of a model (other scales), for the dynamics.
   FiveBarMassProperties MassProperties(double scale = 1.0) const;
   CircleReference Reference() const;

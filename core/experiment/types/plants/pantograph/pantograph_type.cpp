@@ -1,5 +1,6 @@
 #include "experiment/types/plants/pantograph/pantograph_type.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "experiment/experiment.h"
@@ -117,23 +118,19 @@ class PantographType final : public PlantType {
         parameters.control_law != PantographControlLaw::kPlainPd) {
       throw ExperimentError("plant.control_law", "must be computed_torque or plain_pd");
     }
+    // The relations between fields (workspace, reference inside it, inertias) are the
+    // parameters' own rules; IsValid names the field it refuses.
     std::string error;
-    if (parameters.IsValid(&error)) return;
-    // IsValid's message starts with the field's name where it names one ("dt: must be > 0").
-    std::string path = "plant";
-    const std::size_t colon = error.find(':');
-    if (colon != std::string::npos) {
-      const std::string key = error.substr(0, colon);
-      for (const Field& field : Fields()) {
-        if (key == field.key || key == std::string("geometry.") + field.key) {
-          path += "." + std::string(field.key);
-          error = error.substr(colon + 1);
-          if (!error.empty() && error.front() == ' ') error.erase(0, 1);
-          break;
-        }
-      }
-    }
-    throw ExperimentError(path, error);
+    std::string field;
+    if (parameters.IsValid(&error, &field)) return;
+    std::string key = field;
+    if (key.rfind("geometry.", 0) == 0) key.erase(0, 9);  // the geometry is flattened here
+    const bool known = std::any_of(Fields().begin(), Fields().end(),
+                                   [&key](const Field& entry) { return key == entry.key; });
+    if (!known) throw ExperimentError("plant", error);
+    const std::string problem = error.substr(error.find(':') + 1);
+    throw ExperimentError("plant." + key,
+                          problem.empty() || problem.front() != ' ' ? problem : problem.substr(1));
   }
   PlantDimensions Dimensions(const PlantSpec&) const override {
     return {PantographPlant::kStateDim, PantographPlant::kActionDim};
