@@ -159,8 +159,15 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
   const bps::Trajectory& trajectory = test_run.trajectory;
   try {
     const bps::ExperimentModel model(experiment_);
+    QStringList units;  // the plant's own, for the legend
+    for (const bps::SignalInfo& signal : model.plant().StateSignals()) {
+      units.append(QString::fromStdString(signal.unit));
+    }
+    for (const bps::SignalInfo& signal : model.plant().ActionSignals()) {
+      units.append(QString::fromStdString(signal.unit));
+    }
     time_response_->SetTrajectory(trajectory, ToQStringList(model.plant().state_names()),
-                                  ToQStringList(model.plant().action_names()));
+                                  ToQStringList(model.plant().action_names()), units);
     if (HasPlanarPath(model.plant())) {
       const PantographPath path = ComputePantographPath(model, trajectory);
       path_->SetPaths(path.reference_xy.data(), static_cast<int>(path.reference_xy.size() / 2),

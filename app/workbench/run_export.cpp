@@ -38,10 +38,9 @@ bool ExportTestRun(const bps::Experiment& experiment, const RunBuffer& buffer, c
   const std::optional<TestRun> test_run = buffer.latest_test_run();
   if (!test_run) return true;  // nothing ran yet: no time response to write
   const bps::ExperimentModel model(experiment);
+  // The plant's own names and units in the columns ("a_x_m_per_s2" under computed torque).
   if (!bps::widgets::WriteTrajectoryCsv(dir.filePath(QStringLiteral("time_response.csv")),
-                                        test_run->trajectory,
-                                        ToQStringList(model.plant().state_names()),
-                                        ToQStringList(model.plant().action_names()), error)) {
+                                        test_run->trajectory, model.plant(), error)) {
     return false;
   }
   const PantographPath path = ComputePantographPath(model, test_run->trajectory);

@@ -4,8 +4,8 @@
 /// (Plant::state_units, action_units, OutputSignals): PlantSignalUnit and the overloads taking
 /// a unit use that, and are what new code should call.
 ///
-/// The name-only functions are the fallback for callers that have a name and no plant (the
-/// time-response plot's legend, the workbench's time_response.csv); they read the unit off the
+/// The name-only functions are the fallback for callers that have a name and no plant (a
+/// time-response plot given no units); they read the unit off the
 /// name by these conventions, and a plant's own unit supersedes them (the pantograph's a_x is
 /// "" here, m/s^2 or N from the plant). Base names: phi, phi_*, theta, theta_*, q1, q2, ...
 /// -> rad; p, x, y, e_x, e_y, e_* -> m; a -> N (the cart-pole force); t -> s. A suffix "_dot" divides by s ("phi_dot" -> rad/s),

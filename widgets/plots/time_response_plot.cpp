@@ -34,7 +34,7 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent)
 
 void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
                                      const QStringList& state_names,
-                                     const QStringList& action_names) {
+                                     const QStringList& action_names, const QStringList& units) {
   QStringList names;
   for (int k = 0; k < trajectory.state_dim; ++k) {
     names.append(k < state_names.size() ? state_names[k] : QStringLiteral("s%1").arg(k + 1));
@@ -57,7 +57,9 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
     for (int s = 0; s < names_.size(); ++s) {
       const bool is_reward = s == names_.size() - 1;
       auto* series = new QLineSeries(this);
-      series->setName(is_reward ? tr("reward") : SignalLabel(names_[s]));
+      const QString label = s < units.size() ? SignalLabel(names_[s], units[s])
+                                             : SignalLabel(names_[s]);
+      series->setName(is_reward ? tr("reward") : label);
       AddSeries(series);
       series->setVisible(!is_reward);
       series_.push_back(series);

@@ -28,9 +28,11 @@ class TimeResponsePlot : public ChartPlot {
   /// Shows `trajectory`: step i (0-based) at t = i * dt, signals state_names..., action_names...,
   /// "reward". Names must match the trajectory's dimensions (missing names become "s1", "a1", ...).
   /// Which signals are shown carries over when the names stay the same; the reward starts
-  /// hidden (a failure reward of -1e8 would flatten every other signal).
+  /// hidden (a failure reward of -1e8 would flatten every other signal). `units` (the
+  /// plant's, states then actions) label the legend, "phi [rad]"; without them the unit is read
+  /// off the name (SignalUnit).
   void SetTrajectory(const bps::Trajectory& trajectory, const QStringList& state_names,
-                     const QStringList& action_names);
+                     const QStringList& action_names, const QStringList& units = {});
 
   /// Names the policy in the title: "Test run at iteration k, theta = (...)".
   void SetSource(int iteration, const std::vector<double>& theta);
