@@ -137,4 +137,24 @@ EpisodeModel LinearGaussianRollout::model() const {
   return model;
 }
 
+LinearGaussianProblem DampedDoubleIntegrator(int horizon, double kappa) {
+  LinearGaussianProblem p;
+  p.A.resize(2, 2);
+  p.A << 1.0, 0.1, 0.0, 0.95;
+  p.B.resize(2, 1);
+  p.B << 0.005, 0.1;
+  p.W = Eigen::Vector2d(1e-3, 4e-3).asDiagonal();
+  p.m0 = Eigen::Vector2d(1.0, 0.0);
+  p.S0 = Eigen::Vector2d(0.09, 0.04).asDiagonal();
+  p.K.resize(1, 2);
+  p.K << -2.0, -1.5;
+  p.sigma = 0.5;
+  p.Q = Eigen::Vector2d(1.0, 0.1).asDiagonal();
+  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
+  p.horizon = horizon;
+  p.gamma = 0.95;
+  p.kappa = kappa;
+  return p;
+}
+
 }  // namespace bps::testing

@@ -94,4 +94,10 @@ class LinearGaussianRollout {
   QuadraticReward reward_;
 };
 
+/// The filter tests' problem: ds = 2, da = 1, a damped double integrator (A = [[1, 0.1], [0,
+/// 0.95]], B = (0.005, 0.1)) with process noise diag(1e-3, 4e-3), s_1 ~ N((1, 0), diag(0.09,
+/// 0.04)), under the stabilising gain K = (-2, -1.5) with sigma 0.5, Q = diag(1, 0.1), C = 0.1,
+/// gamma 0.95; `horizon` steps at `kappa`.
+LinearGaussianProblem DampedDoubleIntegrator(int horizon, double kappa);
+
 }  // namespace bps::testing

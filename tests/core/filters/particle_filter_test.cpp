@@ -28,25 +28,7 @@ using testing::Moments;
 // makes the N = 1 estimator's relative variance J(2 kappa) / J(kappa)^2 - 1 = 1.17 (from the
 // closed form): large enough that a biased filter shows, small enough that the sample mean of
 // a bounded (J_hat <= 1, rewards <= 0) estimator is close to normal with thousands of repeats.
-LinearGaussianProblem FilterProblem() {
-  LinearGaussianProblem p;
-  p.A.resize(2, 2);
-  p.A << 1.0, 0.1, 0.0, 0.95;
-  p.B.resize(2, 1);
-  p.B << 0.005, 0.1;
-  p.W = Eigen::Vector2d(1e-3, 4e-3).asDiagonal();
-  p.m0 = Eigen::Vector2d(1.0, 0.0);
-  p.S0 = Eigen::Vector2d(0.09, 0.04).asDiagonal();
-  p.K.resize(1, 2);
-  p.K << -2.0, -1.5;
-  p.sigma = 0.5;
-  p.Q = Eigen::Vector2d(1.0, 0.1).asDiagonal();
-  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
-  p.horizon = 15;
-  p.gamma = 0.95;
-  p.kappa = 0.3;
-  return p;
-}
+LinearGaussianProblem FilterProblem() { return testing::DampedDoubleIntegrator(15, 0.3); }
 
 std::vector<double> RepeatEstimates(const EpisodeModel& model, const ParticleFilterOptions& options,
                                     const Eigen::VectorXd& theta, int repeats, std::uint64_t seed,

@@ -23,25 +23,7 @@ using testing::LinearGaussianRollout;
 using testing::ScriptedDeviceSource;
 
 // ds = 2, da = 1, 20 steps, noisy; the quadratic reward has no region, so nothing fails.
-LinearGaussianProblem Problem() {
-  LinearGaussianProblem p;
-  p.A.resize(2, 2);
-  p.A << 1.0, 0.1, 0.0, 0.95;
-  p.B.resize(2, 1);
-  p.B << 0.005, 0.1;
-  p.W = Eigen::Vector2d(1e-3, 4e-3).asDiagonal();
-  p.m0 = Eigen::Vector2d(1.0, 0.0);
-  p.S0 = Eigen::Vector2d(0.09, 0.04).asDiagonal();
-  p.K.resize(1, 2);
-  p.K << -2.0, -1.5;
-  p.sigma = 0.5;
-  p.Q = Eigen::Vector2d(1.0, 0.1).asDiagonal();
-  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
-  p.horizon = 20;
-  p.gamma = 0.95;
-  p.kappa = 1.0;
-  return p;
-}
+LinearGaussianProblem Problem() { return testing::DampedDoubleIntegrator(20, 1.0); }
 
 bool SameEpisode(const GradientEpisode& a, const GradientEpisode& b) {
   return a.discounted_rewards == b.discounted_rewards &&
