@@ -157,4 +157,21 @@ LinearGaussianProblem DampedDoubleIntegrator(int horizon, double kappa) {
   return p;
 }
 
+LinearGaussianProblem ScalarSamplerProblem() {
+  LinearGaussianProblem p;
+  p.A = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.B = Eigen::MatrixXd::Constant(1, 1, 0.5);
+  p.W = Eigen::MatrixXd::Constant(1, 1, 0.01);
+  p.m0 = Eigen::VectorXd::Constant(1, 1.0);
+  p.S0 = Eigen::MatrixXd::Constant(1, 1, 0.25);
+  p.K = Eigen::MatrixXd::Constant(1, 1, 0.0);
+  p.sigma = 0.3;
+  p.Q = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
+  p.horizon = 10;
+  p.gamma = 1.0;
+  p.kappa = 0.5;
+  return p;
+}
+
 }  // namespace bps::testing

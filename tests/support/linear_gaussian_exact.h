@@ -100,4 +100,9 @@ class LinearGaussianRollout {
 /// gamma 0.95; `horizon` steps at `kappa`.
 LinearGaussianProblem DampedDoubleIntegrator(int horizon, double kappa);
 
+/// The sampler tests' scalar problem: s_{t+1} = s_t + 0.5 u_t + w_t (w ~ N(0, 0.01)), s_1 ~
+/// N(1, 0.25), u_t = theta s_t + 0.3 e_t, r = -(s^2 + 0.1 u^2), n = 10, gamma = 1, kappa = 0.5
+/// (Var(log J_hat) for N = 1 near 0.8 at the posterior mean, so an N = 1 chain mixes).
+LinearGaussianProblem ScalarSamplerProblem();
+
 }  // namespace bps::testing

@@ -25,22 +25,7 @@ using testing::ScriptedDeviceSource;
 
 // The sampler test's scalar problem: s_{t+1} = s_t + 0.5 u_t + w_t, u_t = theta s_t + 0.3 e_t,
 // n = 10, kappa = 0.5 (N = 1 mixes).
-LinearGaussianProblem ScalarProblem() {
-  LinearGaussianProblem p;
-  p.A = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  p.B = Eigen::MatrixXd::Constant(1, 1, 0.5);
-  p.W = Eigen::MatrixXd::Constant(1, 1, 0.01);
-  p.m0 = Eigen::VectorXd::Constant(1, 1.0);
-  p.S0 = Eigen::MatrixXd::Constant(1, 1, 0.25);
-  p.K = Eigen::MatrixXd::Constant(1, 1, 0.0);
-  p.sigma = 0.3;
-  p.Q = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
-  p.horizon = 10;
-  p.gamma = 1.0;
-  p.kappa = 0.5;
-  return p;
-}
+LinearGaussianProblem ScalarProblem() { return testing::ScalarSamplerProblem(); }
 
 MetropolisHastingsOptions ScalarOptions(int iterations) {
   MetropolisHastingsOptions options;

@@ -29,22 +29,7 @@ using testing::LinearGaussianProblem;
 // gamma = 1. kappa = 0.5 keeps Var(log J_hat) for N = 1 near 0.8 at the posterior mean
 // (measured), so the N = 1 chain mixes; the prior N(0, 1) and J pull the posterior to a mean
 // near -0.85 with sd near 0.65, far from both the prior's (0, 1) and a likelihood-only answer.
-LinearGaussianProblem ScalarProblem() {
-  LinearGaussianProblem p;
-  p.A = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  p.B = Eigen::MatrixXd::Constant(1, 1, 0.5);
-  p.W = Eigen::MatrixXd::Constant(1, 1, 0.01);
-  p.m0 = Eigen::VectorXd::Constant(1, 1.0);
-  p.S0 = Eigen::MatrixXd::Constant(1, 1, 0.25);
-  p.K = Eigen::MatrixXd::Constant(1, 1, 0.0);
-  p.sigma = 0.3;
-  p.Q = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  p.C = Eigen::MatrixXd::Constant(1, 1, 0.1);
-  p.horizon = 10;
-  p.gamma = 1.0;
-  p.kappa = 0.5;
-  return p;
-}
+LinearGaussianProblem ScalarProblem() { return testing::ScalarSamplerProblem(); }
 
 constexpr double kPriorMean = 0.0;
 constexpr double kPriorSd = 1.0;
