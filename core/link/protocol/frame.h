@@ -53,31 +53,50 @@ struct Frame {
 std::size_t EncodeFrame(const FrameHeader& header, const std::uint8_t* payload,
                         std::size_t payload_size, std::uint8_t* out, std::size_t out_capacity);
 
-/// What the decoder dropped, and why. Counters only grow.
+/// What the decoder dropped, and why. Counters only grow. Every byte fed is, at any moment,
+/// in exactly one place:
+///
+///   bytes == frame_bytes + dropped_bytes + StreamDecoder::buffered()
+///
+/// Each dropped candidate frame is counted once, in exactly one of crc_errors, truncated,
+/// oversized, bad_version, unknown_type; garbage_bytes counts the bytes skipped between
+/// frames (it includes the rest of a candidate refused after its start marker).
 struct DecoderCounters {
   std::uint64_t frames = 0;          ///< valid frames returned
   std::uint64_t bytes = 0;           ///< bytes fed
+  std::uint64_t frame_bytes = 0;     ///< bytes of the valid frames returned
+  std::uint64_t dropped_bytes = 0;   ///< bytes discarded, for whatever reason
   std::uint64_t garbage_bytes = 0;   ///< skipped while looking for a start marker
-  std::uint64_t crc_errors = 0;
+  std::uint64_t crc_errors = 0;      ///< a complete candidate whose CRC does not match
   std::uint64_t truncated = 0;       ///< a frame cut short (datagram end, or a new frame inside)
   std::uint64_t oversized = 0;       ///< a length field above kMaxPayload
-  std::uint64_t bad_version = 0;
-  std::uint64_t unknown_type = 0;
+  std::uint64_t bad_version = 0;     ///< a start marker followed by another version
+  std::uint64_t unknown_type = 0;    ///< a frame with a correct CRC and an unknown type
 };
 
+/// Resynchronisation (PROTOCOL.md, "Receiving"): the decoder looks for the start marker, then
+/// checks the version and the length, then waits for the whole frame and checks the CRC. A
+/// candidate refused at any step gives up only its first byte, and the search restarts right
+/// after it, so a frame that follows garbage, a false start marker or a damaged frame is found.
+/// A candidate still incomplete while a complete frame with a correct CRC starts inside it is
+/// counted as truncated and skipped at once: on a serial line, a lost byte must not hold back
+/// the frames behind it until a kMaxFrameSize worth of bytes has arrived.
 class StreamDecoder {
  public:
   /// Appends bytes. If the buffer would overflow, the oldest unparsed bytes are discarded
-  /// (counted as garbage), never the call.
+  /// (counted as garbage), never the call. Nothing is lost if at most kMaxFrameSize bytes are
+  /// fed between loops of Next until false.
   void Feed(const std::uint8_t* data, std::size_t size);
   /// The next valid frame, if one is complete. Call until it returns false after each Feed.
   bool Next(Frame* frame);
   /// UDP: the datagram is over; a partial frame left in the buffer is counted as truncated and
-  /// dropped.
+  /// dropped (bytes before its start marker as garbage).
   void EndOfDatagram();
   /// Drops everything buffered (e.g. after reconnecting), keeping the counters.
   void Reset();
   const DecoderCounters& counters() const { return counters_; }
+  /// Bytes fed and neither returned nor dropped yet.
+  std::size_t buffered() const { return end_ - begin_; }
 
  private:
   std::uint8_t buffer_[2 * kMaxFrameSize];
@@ -93,6 +112,8 @@ class SequenceTracker {
     kGap,     ///< later than expected: frames were lost (accepted; gap() says how many)
     kReplay,  ///< equal to or older than one already seen: drop it
   };
+  /// Sequence 0 is never valid (numbers start at 1): always kReplay. Numbers do not wrap: a
+  /// sender opens a new session before 2^32 - 1 (49 days at 1000 frames/s).
   Verdict Classify(std::uint32_t sequence);
   /// Frames missing before the last kGap.
   std::uint32_t gap() const { return last_gap_; }

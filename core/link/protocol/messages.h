@@ -232,6 +232,8 @@ enum class ErrorCode : std::uint8_t {
   kMalformed = 4,       ///< a payload of the wrong length for its type
 };
 
+const char* ErrorCodeName(ErrorCode code);
+
 struct Error {
   ErrorCode code = ErrorCode::kMalformed;
   std::uint32_t related_sequence = 0;

@@ -1,6 +1,6 @@
 #pragma once
 /// Payload layouts of every message (PROTOCOL.md, "Payloads"): fixed-size little-endian
-/// fields in the order of the structs in messages.h (Telemetry: a 20-byte head, then `count`
+/// fields in the order of the structs in messages.h (Telemetry: an 18-byte head, then `count`
 /// samples of 50 bytes). Encode* write into `out` and return the size (0 when `out` is too
 /// small); Decode* return false, leaving *message unspecified, when the size is not exactly the
 /// layout's or a field is invalid (an enum value out of range, a telemetry count of 0 or above
@@ -72,7 +72,16 @@ std::size_t EncodeMessage(const T& message, std::uint32_t session_id, std::uint3
   return EncodeFrame(header, payload, size, out, capacity);
 }
 
-/// A frame with an empty payload of `type` (EmergencyStop, ClearFault, ...).
+/// True for the types whose payload is empty (EmergencyStop, ClearFault, Enable, Disable, Home,
+/// StatusRequest).
+bool HasEmptyPayload(MessageType type);
+
+/// True if the frame's payload decodes as its type's message (or is empty, for an empty type):
+/// what a receiver checks before acting on a frame of any type.
+bool IsWellFormed(const Frame& frame);
+
+/// A frame with an empty payload of `type` (EmergencyStop, ClearFault, ...); 0 if `type` is not
+/// one of them or `out` is too small.
 std::size_t EncodeEmptyMessage(MessageType type, std::uint32_t session_id,
                                std::uint32_t sequence, std::uint8_t* out, std::size_t capacity);
 
