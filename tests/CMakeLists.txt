@@ -52,3 +52,6 @@ if(BPS_DPKG AND BPS_APT_CACHE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/check_cmake_packages_test.sh
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
+
+# The libFuzzer target for the link decoder (clang only).
+add_subdirectory(fuzz)
