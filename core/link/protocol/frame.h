@@ -6,7 +6,8 @@
 ///        2    1  protocol version (kProtocolVersion)
 ///        3    1  message type (MessageType)
 ///        4    2  payload length N, little-endian, <= kMaxPayload
-///        6    4  session id (0 for Hello and for a device's reply to a frame without session)
+///        6    4  session id (0 for Hello, HelloReply and a device's Error to a frame without
+///                 session; those carry sequence 0 and are not sequence-tracked)
 ///       10    4  sequence number, per sender and session, starting at 1, +1 per frame
 ///       14    N  payload (payload_codec.h)
 ///   14 + N    4  CRC-32 (IEEE 802.3, Boost's crc_32_type) of bytes 2 .. 13 + N, little-endian
