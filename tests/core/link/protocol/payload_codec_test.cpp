@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -129,6 +130,25 @@ SetGains TestGains() {
   return m;
 }
 
+// The little-endian unsigned integer of `size` bytes at `offset`.
+std::uint64_t Le(const Bytes& b, std::size_t offset, std::size_t size) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < size; ++i) v |= std::uint64_t{b.at(offset + i)} << (8 * i);
+  return v;
+}
+double F64At(const Bytes& b, std::size_t offset) {
+  const std::uint64_t bits = Le(b, offset, 8);
+  double v;
+  std::memcpy(&v, &bits, 8);
+  return v;
+}
+float F32At(const Bytes& b, std::size_t offset) {
+  const auto bits = static_cast<std::uint32_t>(Le(b, offset, 4));
+  float v;
+  std::memcpy(&v, &bits, 4);
+  return v;
+}
+
 std::string Hex(const std::uint8_t* data, std::size_t size) {
   static const char* digits = "0123456789abcdef";
   std::string out;
@@ -165,6 +185,155 @@ class PayloadCodecTest : public QObject {
     // Too small an output buffer: 0, never a partial payload.
     std::uint8_t small[40];
     QCOMPARE(EncodePayload(TestGains(), small, sizeof small), std::size_t{0});
+  }
+
+  // Every field at the offset and in the format PROTOCOL.md section 4 gives it.
+  void layoutIsTheDocumentedOne() {
+    {
+      Hello m;
+      m.client_nonce = 0x01020304u;
+      QCOMPARE(Le(Payload(m), 0, 4), std::uint64_t{0x01020304u});
+    }
+    {
+      const HelloReply m = TestHelloReply();
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 4), std::uint64_t{m.session_id});
+      QCOMPARE(Le(b, 4, 4), std::uint64_t{m.client_nonce});
+      QCOMPARE(Le(b, 8, 4), std::uint64_t{m.capabilities});
+      QCOMPARE(Le(b, 8, 4), std::uint64_t{0xF});  // the four capability bits 0..3
+      QCOMPARE(F64At(b, 12), 0.75);
+      QCOMPARE(F64At(b, 20), -0.1);
+      QCOMPARE(F64At(b, 28), 0.09);
+      QCOMPARE(F64At(b, 36), 0.12);
+      QCOMPARE(F64At(b, 44), 0.3);
+      QCOMPARE(F64At(b, 52), 6.5);
+      QCOMPARE(Le(b, 60, 2), std::uint64_t{150});
+      QCOMPARE(Le(b, 62, 2), std::uint64_t{2000});
+      QCOMPARE(Le(b, 64, 2), std::uint64_t{12});
+      QCOMPARE(std::string(reinterpret_cast<const char*>(b.data() + 66)),
+               std::string("bps-pantograph-emulator"));
+    }
+    {
+      Heartbeat m{0x1122334455667788ull, 0x99AABBCCDDEEFF00ull, DeviceState::kRunning,
+                  FaultCause::kSensor, 0x0123};
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 8), 0x1122334455667788ull);
+      QCOMPARE(Le(b, 8, 8), 0x99AABBCCDDEEFF00ull);
+      QCOMPARE(Le(b, 16, 1), std::uint64_t{3});
+      QCOMPARE(Le(b, 17, 1), std::uint64_t{5});
+      QCOMPARE(Le(b, 18, 2), std::uint64_t{0x0123});
+    }
+    {
+      const Bytes b = Payload(TestGains());
+      QCOMPARE(Le(b, 0, 1), std::uint64_t{1});
+      QCOMPARE(F64At(b, 1), 400.5);
+      QCOMPARE(F64At(b, 9), 380.25);
+      QCOMPARE(F64At(b, 17), 20.125);
+      QCOMPARE(F64At(b, 25), 19.0625);
+      QCOMPARE(F64At(b, 33), 0.75);
+    }
+    {
+      StartEpisode m{11, 5000, 0xABCDEF0123456789ull, {0.01, 0.2, 0.03, 2.0, 0.25, -1.5}};
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 4), std::uint64_t{11});
+      QCOMPARE(Le(b, 4, 4), std::uint64_t{5000});
+      QCOMPARE(Le(b, 8, 8), 0xABCDEF0123456789ull);
+      QCOMPARE(F64At(b, 16), 0.01);
+      QCOMPARE(F64At(b, 24), 0.2);
+      QCOMPARE(F64At(b, 32), 0.03);
+      QCOMPARE(F64At(b, 40), 2.0);
+      QCOMPARE(F64At(b, 48), 0.25);
+      QCOMPARE(F64At(b, 56), -1.5);
+    }
+    QCOMPARE(Le(Payload(StopEpisode{0x0A0B0C0Du}), 0, 4), std::uint64_t{0x0A0B0C0Du});
+    {
+      const Bytes b = Payload(ResendTelemetry{7, 4001, 250});
+      QCOMPARE(Le(b, 0, 4), std::uint64_t{7});
+      QCOMPARE(Le(b, 4, 4), std::uint64_t{4001});
+      QCOMPARE(Le(b, 8, 2), std::uint64_t{250});
+    }
+    {
+      const Telemetry m = TestTelemetry(3);
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 8), std::uint64_t{123456789012ull});
+      QCOMPARE(Le(b, 8, 4), std::uint64_t{77});
+      QCOMPARE(Le(b, 12, 4), std::uint64_t{4091});
+      QCOMPARE(Le(b, 16, 1), std::uint64_t{3});
+      QCOMPARE(Le(b, 17, 1), std::uint64_t{3});
+      for (int k = 0; k < 3; ++k) {
+        const TelemetrySample& s = m.samples[k];
+        const std::size_t o = 18 + 50 * static_cast<std::size_t>(k);
+        const float fields[] = {s.q1, s.q2, s.q1_dot, s.q2_dot, s.x, s.y, s.a_x, s.a_y,
+                                s.tau_cmd1, s.tau_cmd2, s.tau1, s.tau2};
+        for (std::size_t i = 0; i < 12; ++i) QCOMPARE(F32At(b, o + 4 * i), fields[i]);
+        QCOMPARE(Le(b, o + 48, 2), std::uint64_t{s.flags});
+      }
+    }
+    {
+      const Bytes b = Payload(EpisodeEnd{21, EpisodeResult::kFailed, FaultCause::kWorkspace, 1234});
+      QCOMPARE(Le(b, 0, 4), std::uint64_t{21});
+      QCOMPARE(Le(b, 4, 1), std::uint64_t{1});
+      QCOMPARE(Le(b, 5, 1), std::uint64_t{3});
+      QCOMPARE(Le(b, 6, 4), std::uint64_t{1234});
+    }
+    {
+      Status m{DeviceState::kEStopped, FaultCause::kEmergencyStop, 0x0031, 9, 100, 3, 17, 2,
+               0.5f, 2.5f};
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 1), std::uint64_t{5});
+      QCOMPARE(Le(b, 1, 1), std::uint64_t{2});
+      QCOMPARE(Le(b, 2, 2), std::uint64_t{0x0031});
+      QCOMPARE(Le(b, 4, 4), std::uint64_t{9});
+      QCOMPARE(Le(b, 8, 4), std::uint64_t{100});
+      QCOMPARE(Le(b, 12, 4), std::uint64_t{3});
+      QCOMPARE(Le(b, 16, 4), std::uint64_t{17});
+      QCOMPARE(Le(b, 20, 4), std::uint64_t{2});
+      QCOMPARE(F32At(b, 24), 0.5f);
+      QCOMPARE(F32At(b, 28), 2.5f);
+    }
+    {
+      Ack m{0x01020304u, MessageType::kEmergencyStop, AckResult::kBadArgument,
+            DeviceState::kEStopped, kFlagTorqueZero};
+      const Bytes b = Payload(m);
+      QCOMPARE(Le(b, 0, 4), std::uint64_t{0x01020304u});
+      QCOMPARE(Le(b, 4, 1), std::uint64_t{0x13});
+      QCOMPARE(Le(b, 5, 1), std::uint64_t{2});
+      QCOMPARE(Le(b, 6, 1), std::uint64_t{5});
+      QCOMPARE(Le(b, 7, 2), std::uint64_t{1u << 4});
+    }
+    {
+      const Bytes b = Payload(Error{ErrorCode::kNoSession, 0x0A0B0C0Du});
+      QCOMPARE(Le(b, 0, 1), std::uint64_t{2});
+      QCOMPARE(Le(b, 1, 4), std::uint64_t{0x0A0B0C0Du});
+    }
+    // The enum and flag values of section 4.
+    QCOMPARE(int(MessageType::kDisable), 0x19);
+    QCOMPARE(int(kFlagSessionActive), 1 << 5);
+    QCOMPARE(int(ControlLaw::kComputedTorque), 1);
+    QCOMPARE(int(EpisodeResult::kAborted), 3);
+    QCOMPARE(int(FaultCause::kDisabled), 7);
+  }
+
+  void namesAndKnownTypes() {
+    int known = 0;
+    std::vector<std::string> names;
+    for (int t = 0; t < 256; ++t) {
+      const auto type = static_cast<MessageType>(t);
+      const std::string name = MessageTypeName(type);
+      QCOMPARE(IsKnownMessageType(static_cast<std::uint8_t>(t)), name != "unknown");
+      if (name == "unknown") continue;
+      ++known;
+      QVERIFY2(std::find(names.begin(), names.end(), name) == names.end(), name.c_str());
+      names.push_back(name);
+    }
+    QCOMPARE(known, 18);
+    QCOMPARE(std::string(MessageTypeName(MessageType::kEmergencyStop)), std::string("emergency_stop"));
+    QCOMPARE(std::string(DeviceStateName(DeviceState::kEStopped)), std::string("e_stopped"));
+    QCOMPARE(std::string(DeviceStateName(static_cast<DeviceState>(6))), std::string("unknown"));
+    QCOMPARE(std::string(FaultCauseName(FaultCause::kWorkspace)), std::string("workspace"));
+    QCOMPARE(std::string(EpisodeResultName(EpisodeResult::kStopped)), std::string("stopped"));
+    QCOMPARE(std::string(AckResultName(AckResult::kWrongState)), std::string("wrong_state"));
+    QCOMPARE(std::string(ErrorCodeName(ErrorCode::kBusy)), std::string("busy"));
   }
 
   void roundTripOfEveryMessage() {
