@@ -44,9 +44,13 @@ enum class Candidate {
   kValid,       // complete, CRC right (the type may still be unknown)
 };
 
+// *frame_size is the frame's size once the length is known; while kNeedMore, the bytes needed
+// to decide more.
 Candidate Classify(const std::uint8_t* p, std::size_t avail, std::size_t* frame_size) {
+  *frame_size = kVersionOffset + 1;
   if (avail <= kVersionOffset) return Candidate::kNeedMore;
   if (p[kVersionOffset] != kProtocolVersion) return Candidate::kBadVersion;
+  *frame_size = kLengthOffset + 2;
   if (avail < kLengthOffset + 2) return Candidate::kNeedMore;
   const std::size_t payload = ReadU16(p + kLengthOffset);
   if (payload > kMaxPayload) return Candidate::kOversized;
@@ -156,13 +160,16 @@ bool StreamDecoder::Next(Frame* frame) {
     }
     // kBadCrc or kNeedMore: does a complete valid frame start inside the candidate (or, while
     // the candidate's length is not yet known to be in the buffer, anywhere after it)?
-    const std::size_t limit = kind == Candidate::kBadCrc ? size : avail;
     std::size_t inner = 0;
-    for (std::size_t i = 2; i + 1 < limit && inner == 0; ++i) {
-      std::size_t inner_size = 0;
-      if (IsStart(p + i) && Classify(p + i, avail - i, &inner_size) == Candidate::kValid) {
-        inner = i;
+    if (kind == Candidate::kBadCrc) {
+      for (std::size_t i = 2; i + 1 < size && inner == 0; ++i) {
+        std::size_t inner_size = 0;
+        if (IsStart(p + i) && Classify(p + i, avail - i, &inner_size) == Candidate::kValid) {
+          inner = i;
+        }
       }
+    } else {
+      inner = FindInnerFrame(p, avail);
     }
     if (inner != 0) {
       ++counters_.truncated;
@@ -175,6 +182,31 @@ bool StreamDecoder::Next(Frame* frame) {
     ++counters_.dropped_bytes;
     ++begin_;
   }
+}
+
+// The search for a frame inside a pending (incomplete) candidate is incremental, so that
+// feeding a long candidate byte by byte costs O(n), not O(n^2): positions below scan_from_
+// have been looked at; an inner candidate that was itself incomplete asks for another look
+// from the start once the buffer holds wake_at_ bytes. The state belongs to the candidate at
+// absolute stream position scan_origin_ (every byte leaving the buffer is counted in
+// frame_bytes or dropped_bytes, so their sum is the position of begin_).
+std::size_t StreamDecoder::FindInnerFrame(const std::uint8_t* p, std::size_t avail) {
+  const std::uint64_t origin = counters_.frame_bytes + counters_.dropped_bytes;
+  if (origin != scan_origin_ || avail >= wake_at_) {
+    scan_origin_ = origin;
+    scan_from_ = 2;
+    wake_at_ = static_cast<std::size_t>(-1);
+  }
+  for (std::size_t i = scan_from_; i + 1 < avail; ++i) {
+    if (!IsStart(p + i)) continue;
+    std::size_t needed = 0;
+    const Candidate kind = Classify(p + i, avail - i, &needed);
+    if (kind == Candidate::kValid) return i;
+    if (kind == Candidate::kNeedMore && i + needed < wake_at_) wake_at_ = i + needed;
+  }
+  // The last byte may be the first of a marker: look at it again when the next byte is in.
+  if (avail > scan_from_ + 1) scan_from_ = avail - 1;
+  return 0;
 }
 
 void StreamDecoder::EndOfDatagram() {

@@ -31,7 +31,8 @@ inline constexpr std::size_t kMaxPayload = 1024;
 inline constexpr std::size_t kMaxFrameSize = kHeaderSize + kMaxPayload + kCrcSize;
 
 /// CRC-32/IEEE (poly 0x04C11DB7 reflected, init and xorout 0xFFFFFFFF; check("123456789") =
-/// 0xCBF43926).
+/// 0xCBF43926). Boost.CRC builds its table on the first call (a function-local static): a
+/// device calls this once at start-up so that no control tick pays for it.
 std::uint32_t FrameCrc(const std::uint8_t* data, std::size_t size);
 
 struct FrameHeader {
@@ -100,8 +101,14 @@ class StreamDecoder {
   std::size_t buffered() const { return end_ - begin_; }
 
  private:
+  std::size_t FindInnerFrame(const std::uint8_t* candidate, std::size_t avail);
+
   std::uint8_t buffer_[2 * kMaxFrameSize];
   std::size_t begin_ = 0, end_ = 0;  // unparsed bytes are buffer_[begin_, end_)
+  // The search for a frame inside a pending candidate (frame.cpp, FindInnerFrame).
+  std::uint64_t scan_origin_ = static_cast<std::uint64_t>(-1);
+  std::size_t scan_from_ = 2;
+  std::size_t wake_at_ = 0;
   DecoderCounters counters_;
 };
 
