@@ -22,12 +22,15 @@ class Writer {
   void U16(std::uint16_t v) { Unsigned(v, 2); }
   void U32(std::uint32_t v) { Unsigned(v, 4); }
   void U64(std::uint64_t v) { Unsigned(v, 8); }
+  // A non-finite number fails the encoding: what is encoded always decodes.
   void F32(float v) {
+    if (!std::isfinite(v)) ok_ = false;
     std::uint32_t bits;
     std::memcpy(&bits, &v, 4);
     U32(bits);
   }
   void F64(double v) {
+    if (!std::isfinite(v)) ok_ = false;
     std::uint64_t bits;
     std::memcpy(&bits, &v, 8);
     U64(bits);
@@ -156,7 +159,7 @@ bool DecodePayload(const std::uint8_t* data, std::size_t size, Hello* m) {
 
 // HelloReply: 90 bytes.
 std::size_t EncodePayload(const HelloReply& m, std::uint8_t* out, std::size_t capacity) {
-  if (!ValidDeviceName(m.device_name)) return 0;
+  if (m.session_id == 0 || !ValidDeviceName(m.device_name)) return 0;
   Writer w(out, capacity);
   w.U32(m.session_id);
   w.U32(m.client_nonce);

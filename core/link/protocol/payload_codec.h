@@ -2,9 +2,13 @@
 /// Payload layouts of every message (PROTOCOL.md, "Payloads"): fixed-size little-endian
 /// fields in the order of the structs in messages.h (Telemetry: an 18-byte head, then `count`
 /// samples of 50 bytes). Encode* write into `out` and return the size (0 when `out` is too
-/// small); Decode* return false, leaving *message unspecified, when the size is not exactly the
-/// layout's or a field is invalid (an enum value out of range, a telemetry count of 0 or above
-/// kMaxSamplesPerTelemetry, a non-finite double).
+/// small, or the message would not decode: a non-finite number, a telemetry count out of
+/// 1..kMaxSamplesPerTelemetry, a HelloReply with session id 0 or a device name that is not
+/// printable, NUL-terminated ASCII); Decode* return false, leaving *message unspecified, when
+/// the size is not exactly the layout's or a field is invalid (an enum value out of range, a
+/// telemetry count of 0 or above kMaxSamplesPerTelemetry, a non-finite double or float, a
+/// HelloReply with session id 0 or a bad device name). Range checks that depend on the device
+/// (ticks, noise_sd >= 0, ...) are not the codec's: the device answers them with an Ack.
 ///
 /// Message<T> gives each payload struct its MessageType, so that EncodeMessage / DecodeMessage
 /// can be called generically.

@@ -544,6 +544,18 @@ class PayloadCodecTest : public QObject {
     QCOMPARE(std::string(decoded_reply.device_name), std::string("emu"));
     std::memset(reply.device_name, 'x', sizeof reply.device_name);
     QCOMPARE(Payload(reply).size(), std::size_t{0});  // the encoder refuses it too
+    // The encoder refuses what the decoder would: non-finite numbers, session id 0.
+    SetGains gains = TestGains();
+    gains.kd_x = nan;
+    QCOMPARE(Payload(gains).size(), std::size_t{0});
+    Telemetry telemetry = TestTelemetry(4);
+    telemetry.samples[3].tau2 = std::numeric_limits<float>::infinity();
+    QCOMPARE(Payload(telemetry).size(), std::size_t{0});
+    std::uint8_t frame[kMaxFrameSize];
+    QCOMPARE(EncodeMessage(telemetry, 1, 1, frame, sizeof frame), std::size_t{0});
+    HelloReply no_session = TestHelloReply();
+    no_session.session_id = 0;
+    QCOMPARE(Payload(no_session).size(), std::size_t{0});
   }
 
   // The example frame printed in PROTOCOL.md ("Example frame"): SetGains in session
