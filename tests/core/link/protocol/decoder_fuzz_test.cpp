@@ -285,6 +285,7 @@ class DecoderFuzzTest : public QObject {
     Outcome out;
     struct Span {
       std::size_t begin, end;
+      std::size_t fed_before;  // stream bytes fed before the Feed this frame was returned after
     };
     std::vector<Span> returned;
     std::size_t pos = 0;
@@ -293,6 +294,7 @@ class DecoderFuzzTest : public QObject {
       const std::size_t chunk = std::min<std::size_t>(
           stream.size() - pos, Int(rng, 0, 3) == 0 ? 1 : Int(rng, 1, int(kMaxFrameSize)));
       d.Feed(stream.data() + pos, chunk);
+      const std::size_t fed_before = pos;
       pos += chunk;
       link::Frame frame;
       while (d.Next(&frame)) {
@@ -304,18 +306,23 @@ class DecoderFuzzTest : public QObject {
         const std::size_t begin = end - bytes.size();
         QVERIFY2(std::equal(bytes.begin(), bytes.end(), stream.begin() + long(begin)),
                  "a returned frame is not the stream's bytes at its offset");
-        returned.push_back({begin, end});
+        returned.push_back({begin, end, fed_before});
       }
       QVERIFY2(CountersAddUp(d, out.returned), "bytes or frames do not add up");
     }
-    // Every intact frame is returned, unless a frame the decoder returned overlaps it: a
-    // mutated piece (one cut short, say) and the bytes after it can form a valid frame by
-    // chance, which the decoder rightly returns.
+    // Every intact frame is returned, and at once: right after the Feed that brought its last
+    // byte (a damaged frame before it must not hold it back). The exception is a frame the
+    // decoder returned that overlaps it: a mutated piece (one cut short, say) and the bytes
+    // after it can form a valid frame by chance, which the decoder rightly returns.
     std::size_t found = 0, overlapped = 0, r = 0;
     for (const auto& [offset, size] : intact) {
       while (r < returned.size() && returned[r].end <= offset) ++r;
       if (r < returned.size() && returned[r].begin == offset) {
         ++found;
+        if (returned[r].fed_before >= offset + size) {
+          QFAIL(qPrintable(QString("the intact frame at stream offset %1 was returned late")
+                               .arg(offset)));
+        }
       } else if (r < returned.size() && returned[r].begin < offset + size) {
         ++overlapped;
       } else {
