@@ -3,6 +3,7 @@
 // refuses every other size, out-of-range enums, non-finite numbers and bad device names; the
 // example frame printed in PROTOCOL.md is what the encoder produces.
 
+#include <QFile>
 #include <QTest>
 
 #include <algorithm>
@@ -571,6 +572,13 @@ class PayloadCodecTest : public QObject {
         "a5 5a 01 10 29 00 44 33 22 11 05 00 00 00 01 00 00 00 00 00 08 79 40 00 00 00 00 "
         "00 c4 77 40 00 00 00 00 00 20 34 40 00 00 00 00 00 10 33 40 00 00 00 00 00 00 e8 "
         "3f 2e fb 57 05"));
+    // PROTOCOL.md prints the same bytes (its "As one line" text, whitespace collapsed).
+    QFile doc(QStringLiteral(BPS_TEST_DATA_DIR "/../../core/link/PROTOCOL.md"));
+    QVERIFY2(doc.open(QIODevice::ReadOnly), qPrintable(doc.fileName()));
+    const QString text = QString::fromUtf8(doc.readAll()).simplified();
+    QVERIFY(text.contains(QString::fromStdString(hex)));
+    QVERIFY(text.contains(QStringLiteral("0xCBF43926")));
+    QVERIFY(text.contains(QStringLiteral("CRC-32 0x0557FB2E")));
   }
 };
 
