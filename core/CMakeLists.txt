@@ -25,3 +25,19 @@ target_include_directories(bps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bps_core
   PUBLIC Eigen3::Eigen Boost::headers
   PRIVATE nlohmann_json::nlohmann_json bps_warnings)
+
+# The device core on its own, as a lab would build it for its real-time target (issue 15,
+# point 3): the protocol, the device core and exactly the core sources they need, compiled with
+# -fno-exceptions -fno-rtti, so that anything the device side must not use fails to build here.
+# The same sources are in bps_core: never link both into one executable (duplicate symbols).
+# tests/CMakeLists.txt runs a DeviceCore built from it (core.link.device_portable_check).
+file(GLOB BPS_DEVICE_PORTABLE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/link/protocol/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/device/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/plants/pantograph/*.cpp)
+list(APPEND BPS_DEVICE_PORTABLE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/rollout/plant.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/rollout/random.cpp)
+add_library(bps_device_portable STATIC ${BPS_DEVICE_PORTABLE_SOURCES})
+target_include_directories(bps_device_portable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(bps_device_portable PUBLIC -fno-exceptions -fno-rtti)
+target_link_libraries(bps_device_portable PUBLIC Eigen3::Eigen Boost::headers
+                      PRIVATE bps_warnings)

@@ -52,3 +52,13 @@ if(BPS_DPKG AND BPS_APT_CACHE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/check_cmake_packages_test.sh
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
+
+# The portable device core's check (core/CMakeLists.txt, bps_device_portable): a plain C++
+# program built like a lab's target (-fno-exceptions -fno-rtti, no Qt, no bps_core) that runs a
+# DeviceCore through a handshake, enable, homing and an episode against a small HAL, and fails
+# if anything allocates after the core is constructed.
+add_executable(device_portable_check core/link/device/device_portable_check.cpp)
+set_target_properties(device_portable_check PROPERTIES AUTOMOC OFF)
+target_link_libraries(device_portable_check PRIVATE bps_device_portable bps_warnings)
+add_test(NAME core.link.device_portable_check COMMAND device_portable_check)
+set_tests_properties(core.link.device_portable_check PROPERTIES TIMEOUT 120)
