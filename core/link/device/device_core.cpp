@@ -148,12 +148,12 @@ void DeviceCore::OnFrame(PeerId peer, const Frame& frame) {
   }
   if (session_live_ && peer != session_peer_) {
     ++counters_.frames_wrong_session;
-    SendError(peer, ErrorCode::kBusy, sequence);
+    SendError(peer, ErrorCode::kBusy, sequence, true);
     return;
   }
   if (!session_live_ || frame.header.session_id != session_id_) {
     ++counters_.frames_wrong_session;
-    SendError(peer, ErrorCode::kNoSession, sequence);
+    SendError(peer, ErrorCode::kNoSession, sequence, true);
     return;
   }
   if (host_sequence_.Classify(sequence) == SequenceTracker::Verdict::kReplay) {
@@ -167,12 +167,12 @@ void DeviceCore::OnHello(PeerId peer, const Frame& frame) {
   Hello hello;
   if (!DecodeMessage(frame, &hello)) {
     ++counters_.frames_malformed;
-    SendError(peer, ErrorCode::kMalformed, frame.header.sequence);
+    SendError(peer, ErrorCode::kMalformed, frame.header.sequence, true);
     return;
   }
   if (session_live_ && peer != session_peer_) {
     ++counters_.frames_wrong_session;
-    SendError(peer, ErrorCode::kBusy, frame.header.sequence);
+    SendError(peer, ErrorCode::kBusy, frame.header.sequence, false);
     return;
   }
   if (session_live_ && hello.client_nonce == session_nonce_) {
@@ -181,12 +181,12 @@ void DeviceCore::OnHello(PeerId peer, const Frame& frame) {
     Send(peer, hello_reply_, false);
     return;
   }
-  if (session_live_ && state_ == DeviceState::kRunning) {
-    // A new session from the same host: the old session's episode is nobody's any more.
-    EndEpisode(EpisodeResult::kAborted, FaultCause::kNone);
-    HoldHere();
-    state_ = DeviceState::kReady;
-  }
+  // The session's own host restarted: its old session ends as on silence.
+  if (session_live_) ExpireSession();
+  OpenSession(peer, hello.client_nonce, frame.header.sequence);
+}
+
+void DeviceCore::OpenSession(PeerId peer, std::uint32_t nonce, std::uint32_t hello_sequence) {
   const std::uint32_t previous = session_id_;
   std::uint64_t counter = counters_.sessions_opened;
   do {
@@ -195,9 +195,9 @@ void DeviceCore::OnHello(PeerId peer, const Frame& frame) {
   } while (session_id_ == 0 || session_id_ == previous);
   session_live_ = true;
   session_peer_ = peer;
-  session_nonce_ = hello.client_nonce;
+  session_nonce_ = nonce;
   host_sequence_.Reset();
-  host_sequence_.Classify(frame.header.sequence);
+  host_sequence_.Classify(hello_sequence);  // 0 by PROTOCOL.md: then nothing is marked seen
   tx_sequence_ = 0;
   pack_.count = 0;
   last_valid_us_ = hal_.NowMicroseconds();
@@ -207,46 +207,52 @@ void DeviceCore::OnHello(PeerId peer, const Frame& frame) {
   ++counters_.sessions_opened;
   ++counters_.frames_accepted;
   hello_reply_.session_id = session_id_;
-  hello_reply_.client_nonce = hello.client_nonce;
+  hello_reply_.client_nonce = nonce;
   Send(peer, hello_reply_, false);
+}
+
+void DeviceCore::ExpireSession() {
+  if (MotorsOn()) {
+    ++counters_.watchdog_trips;
+    Fault(FaultCause::kWatchdog);
+  }
+  pack_.count = 0;
+  session_live_ = false;
+  // Gains and recorded samples belong to the session (PROTOCOL.md 9 and 10).
+  gains_set_ = false;
+  record_.Start(0);
+  resend_count_ = 0;
+  ++counters_.sessions_expired;
 }
 
 // ---- Commands -------------------------------------------------------------------------------
 
 void DeviceCore::OnCommand(const Frame& frame) {
   const MessageType type = frame.header.type;
-  // Decodes the payload; a malformed one is answered with Error{kMalformed} and does not feed
-  // the watchdog. A well-formed frame feeds it.
-  auto malformed = [&] {
+  if (!IsWellFormed(frame) || type == MessageType::kHelloReply ||
+      static_cast<std::uint8_t>(type) >= static_cast<std::uint8_t>(MessageType::kTelemetry)) {
+    // A payload of the wrong size or with a bad field, or a device -> host type: not acted
+    // on, no Ack, and it does not feed the watchdog (its sequence number counts as seen).
     ++counters_.frames_malformed;
-    SendError(session_peer_, ErrorCode::kMalformed, frame.header.sequence);
-  };
-  auto accept = [&] {
-    ++counters_.frames_accepted;
-    last_valid_us_ = hal_.NowMicroseconds();
-  };
-  const bool empty = frame.header.payload_size == 0;
+    Error error;
+    error.code = ErrorCode::kMalformed;
+    error.related_sequence = frame.header.sequence;
+    Send(session_peer_, error);
+    return;
+  }
+  ++counters_.frames_accepted;
+  last_valid_us_ = hal_.NowMicroseconds();
   switch (type) {
     case MessageType::kHeartbeat: {
       Heartbeat heartbeat;
-      if (!DecodeMessage(frame, &heartbeat)) return malformed();
-      accept();
+      DecodeMessage(frame, &heartbeat);
       host_time_us_ = heartbeat.sender_time_us;
-      return;
+      return;  // not a command: no Ack
     }
-    case MessageType::kStatusRequest:
-      if (!empty) return malformed();
-      accept();
-      SendStatus();
-      return;
     case MessageType::kEmergencyStop: {
-      if (!empty) return malformed();
-      accept();
       const bool was_running = state_ == DeviceState::kRunning;
-      // Torques zero before anything else, then the Ack that says so.
-      hal_.WriteTorques(0.0, 0.0);
-      tau_ = Eigen::Vector2d::Zero();
-      saturated_ = false;
+      // Torques zero before anything else, then the Ack that says so, then the episode's end.
+      ZeroTorquesNow();
       state_ = DeviceState::kEStopped;
       fault_ = FaultCause::kEmergencyStop;
       homed_ = false;
@@ -255,98 +261,80 @@ void DeviceCore::OnCommand(const Frame& frame) {
       if (was_running) EndEpisode(EpisodeResult::kAborted, FaultCause::kEmergencyStop);
       return;
     }
-    case MessageType::kClearFault: {
-      if (!empty) return malformed();
-      accept();
-      const bool allowed = state_ == DeviceState::kFaulted || state_ == DeviceState::kEStopped;
-      if (allowed) {
-        state_ = DeviceState::kIdle;
-        fault_ = FaultCause::kNone;
-      }
-      SendAck(frame, allowed ? AckResult::kOk : AckResult::kWrongState);
-      return;
-    }
-    case MessageType::kEnable: {
-      if (!empty) return malformed();
-      accept();
-      const bool allowed = state_ == DeviceState::kIdle;
-      if (allowed) {
-        reading_ = hal_.ReadEncoders();
-        HoldHere();
-        homed_ = false;
-        state_ = DeviceState::kReady;
-      }
-      SendAck(frame, allowed ? AckResult::kOk : AckResult::kWrongState);
-      return;
-    }
-    case MessageType::kHome: {
-      if (!empty) return malformed();
-      accept();
-      const bool allowed = state_ == DeviceState::kReady;
-      if (allowed) {
-        homed_ = false;
-        state_ = DeviceState::kHoming;
-      }
-      SendAck(frame, allowed ? AckResult::kOk : AckResult::kWrongState);
-      return;
-    }
-    case MessageType::kDisable: {
-      if (!empty) return malformed();
-      accept();
-      const bool allowed = MotorsOn();
-      if (allowed) {
-        if (state_ == DeviceState::kRunning) {
-          EndEpisode(EpisodeResult::kStopped, FaultCause::kDisabled);
-        }
-        hal_.WriteTorques(0.0, 0.0);
-        tau_ = Eigen::Vector2d::Zero();
-        saturated_ = false;
-        homed_ = false;
-        state_ = DeviceState::kIdle;
-      }
-      SendAck(frame, allowed ? AckResult::kOk : AckResult::kWrongState);
-      return;
-    }
     case MessageType::kSetGains: {
       SetGains gains;
-      if (!DecodeMessage(frame, &gains)) return malformed();
-      accept();
+      DecodeMessage(frame, &gains);
       SendAck(frame, OnSetGains(gains));
       return;
     }
     case MessageType::kStartEpisode: {
       StartEpisode start;
-      if (!DecodeMessage(frame, &start)) return malformed();
-      accept();
+      DecodeMessage(frame, &start);
       SendAck(frame, OnStartEpisode(start));
       return;
     }
     case MessageType::kStopEpisode: {
       StopEpisode stop;
-      if (!DecodeMessage(frame, &stop)) return malformed();
-      accept();
+      DecodeMessage(frame, &stop);
+      // OnStopEpisode sends the EpisodeEnd; its Ack follows.
       SendAck(frame, OnStopEpisode(stop));
       return;
     }
     case MessageType::kResendTelemetry: {
       ResendTelemetry resend;
-      if (!DecodeMessage(frame, &resend)) return malformed();
-      accept();
-      const bool held = record_.episode_id() != 0 && resend.episode_id == record_.episode_id() &&
-                        record_.Holds(resend.first_tick, resend.count);
-      SendAck(frame, held ? AckResult::kOk : AckResult::kBadArgument);
-      if (held) SendRecorded(resend.first_tick, resend.count);
+      DecodeMessage(frame, &resend);
+      SendAck(frame, OnResend(resend));
       return;
     }
+    case MessageType::kStatusRequest:
+      SendAck(frame, AckResult::kOk);
+      SendStatus();
+      return;
     default:
-      // A device -> host type (or Hello, handled before): not a command.
-      return malformed();
+      SendAck(frame, OnEmpty(type));
+      return;
+  }
+}
+
+AckResult DeviceCore::OnEmpty(MessageType type) {
+  const DeviceState s = state_;
+  switch (type) {
+    case MessageType::kClearFault:
+      if (s == DeviceState::kIdle) return AckResult::kOk;  // no change: a resend
+      if (s != DeviceState::kFaulted && s != DeviceState::kEStopped) return AckResult::kWrongState;
+      state_ = DeviceState::kIdle;
+      fault_ = FaultCause::kNone;
+      return AckResult::kOk;
+    case MessageType::kEnable:
+      if (s == DeviceState::kReady) return AckResult::kOk;
+      if (s != DeviceState::kIdle) return AckResult::kWrongState;
+      reading_ = hal_.ReadEncoders();
+      HoldHere();
+      homed_ = false;
+      state_ = DeviceState::kReady;
+      return AckResult::kOk;
+    case MessageType::kHome:
+      if (s == DeviceState::kHoming) return AckResult::kOk;
+      if (s != DeviceState::kReady) return AckResult::kWrongState;
+      homed_ = false;
+      state_ = DeviceState::kHoming;
+      return AckResult::kOk;
+    case MessageType::kDisable:
+      if (s == DeviceState::kIdle) return AckResult::kOk;
+      if (!MotorsOn()) return AckResult::kWrongState;
+      if (s == DeviceState::kRunning) EndEpisode(EpisodeResult::kStopped, FaultCause::kDisabled);
+      FlushTelemetry();
+      ZeroTorquesNow();
+      homed_ = false;
+      state_ = DeviceState::kIdle;
+      return AckResult::kOk;
+    default:
+      return AckResult::kUnsupported;  // not reached: every empty type is handled
   }
 }
 
 AckResult DeviceCore::OnSetGains(const SetGains& gains) {
-  if (state_ != DeviceState::kIdle && state_ != DeviceState::kReady &&
-      state_ != DeviceState::kHoming) {
+  if (state_ == DeviceState::kRunning || state_ == DeviceState::kEStopped) {
     return AckResult::kWrongState;
   }
   if (!(Finite(gains.kp_x) && Finite(gains.kp_y) && Finite(gains.kd_x) && Finite(gains.kd_y) &&
@@ -362,7 +350,13 @@ AckResult DeviceCore::OnSetGains(const SetGains& gains) {
 }
 
 AckResult DeviceCore::OnStartEpisode(const StartEpisode& start) {
-  if (state_ != DeviceState::kReady || !homed_ || !gains_set_) return AckResult::kWrongState;
+  if (state_ == DeviceState::kRunning) {
+    return start.episode_id == episode_id_ ? AckResult::kOk : AckResult::kWrongState;
+  }
+  if (state_ != DeviceState::kReady) return AckResult::kWrongState;
+  // The episode that just ended: only a resend of its StartEpisode can carry its id.
+  if (start.episode_id != 0 && start.episode_id == record_.episode_id()) return AckResult::kOk;
+  if (!homed_ || !gains_set_) return AckResult::kWrongState;
   const ReferenceParameters& r = start.reference;
   const DeviceLimits& l = config_.limits;
   // The circle (centre +- radius) must lie in the workspace box: the device refuses to be
@@ -373,13 +367,14 @@ AckResult DeviceCore::OnStartEpisode(const StartEpisode& start) {
       r.ramp_time >= 0.0 && r.center_x - r.radius >= l.workspace_x_min &&
       r.center_x + r.radius <= l.workspace_x_max && r.center_y - r.radius >= l.workspace_y_min &&
       r.center_y + r.radius <= l.workspace_y_max;
-  if (start.episode_id == 0 || start.episode_id == record_.episode_id() || start.ticks < 1 ||
-      start.ticks > record_.capacity() || !reference_ok) {
+  if (start.episode_id == 0 || start.ticks < 1 || start.ticks > record_.capacity() ||
+      !reference_ok) {
     return AckResult::kBadArgument;
   }
   FlushTelemetry();
   controller_.Start(config_.plant, gains_, r, start.noise_seed);
   record_.Start(start.episode_id);
+  resend_count_ = 0;
   episode_id_ = start.episode_id;
   episode_ticks_ = start.ticks;
   tick_ = 0;
@@ -388,11 +383,31 @@ AckResult DeviceCore::OnStartEpisode(const StartEpisode& start) {
 }
 
 AckResult DeviceCore::OnStopEpisode(const StopEpisode& stop) {
-  if (state_ != DeviceState::kRunning) return AckResult::kWrongState;
-  if (stop.episode_id != episode_id_) return AckResult::kBadArgument;
-  EndEpisode(EpisodeResult::kStopped, FaultCause::kHostStop);
-  HoldHere();
-  state_ = DeviceState::kReady;
+  if (state_ == DeviceState::kRunning) {
+    if (stop.episode_id != episode_id_) return AckResult::kWrongState;
+    EndEpisode(EpisodeResult::kStopped, FaultCause::kHostStop);
+    HoldHere();
+    state_ = DeviceState::kReady;
+    return AckResult::kOk;
+  }
+  if (state_ == DeviceState::kEStopped) return AckResult::kWrongState;
+  // The last episode's id: a resend of a stop that already happened (or came too late).
+  return stop.episode_id != 0 && stop.episode_id == record_.episode_id() ? AckResult::kOk
+                                                                          : AckResult::kWrongState;
+}
+
+AckResult DeviceCore::OnResend(const ResendTelemetry& resend) {
+  // PROTOCOL.md 9: at most 1000 samples per request.
+  constexpr std::uint32_t kMaxResendCount = 1000;
+  if (record_.episode_id() == 0 || resend.episode_id != record_.episode_id() ||
+      resend.count > kMaxResendCount || !record_.Holds(resend.first_tick, resend.count) ||
+      resend_count_ >= kMaxPendingResends) {
+    return AckResult::kBadArgument;
+  }
+  ResendRange& range = resends_[(resend_head_ + resend_count_) % kMaxPendingResends];
+  range.first = resend.first_tick;
+  range.count = resend.count;
+  ++resend_count_;
   return AckResult::kOk;
 }
 
@@ -408,9 +423,7 @@ void DeviceCore::EndEpisode(EpisodeResult result, FaultCause cause) {
 }
 
 void DeviceCore::Fault(FaultCause cause) {
-  hal_.WriteTorques(0.0, 0.0);
-  tau_ = Eigen::Vector2d::Zero();
-  saturated_ = false;
+  ZeroTorquesNow();
   if (state_ == DeviceState::kRunning) {
     EndEpisode(cause == FaultCause::kWatchdog ? EpisodeResult::kAborted : EpisodeResult::kFailed,
                cause);
@@ -419,13 +432,13 @@ void DeviceCore::Fault(FaultCause cause) {
   state_ = DeviceState::kFaulted;
   fault_ = cause;
   homed_ = false;
-  idle_countdown_ = 0;  // the reading that faulted goes out at once
+  idle_countdown_ = 0;
 }
 
-void DeviceCore::ExpireSession() {
-  pack_.count = 0;
-  session_live_ = false;
-  ++counters_.sessions_expired;
+void DeviceCore::ZeroTorquesNow() {
+  hal_.WriteTorques(0.0, 0.0);
+  tau_ = Eigen::Vector2d::Zero();
+  saturated_ = false;
 }
 
 void DeviceCore::HoldHere() { hold_target_ = Eigen::Vector2d(reading_.q1, reading_.q2); }
@@ -436,89 +449,99 @@ void DeviceCore::Tick() {
   const std::uint64_t now = hal_.NowMicroseconds();
   ++counters_.ticks;
   const std::uint64_t watchdog_us = static_cast<std::uint64_t>(config_.limits.watchdog_ms) * 1000;
-  if (session_live_ && now >= last_valid_us_ && now - last_valid_us_ >= watchdog_us) {
-    if (MotorsOn()) {
-      ++counters_.watchdog_trips;
-      Fault(FaultCause::kWatchdog);
-    }
-    ExpireSession();
-  }
+  const bool silent =
+      session_live_ && now >= last_valid_us_ && now - last_valid_us_ >= watchdog_us;
+  FaultCause fault = silent && MotorsOn() ? FaultCause::kWatchdog : FaultCause::kNone;
 
   reading_ = hal_.ReadEncoders();
   Eigen::Vector2d x;
   const FaultCause check =
       CheckReading(config_.plant.geometry, config_.plant.singularity_margin, config_.limits,
                    reading_, &x);
-  if (MotorsOn() && check != FaultCause::kNone) Fault(check);
+  if (fault == FaultCause::kNone && MotorsOn()) fault = check;
 
+  // The controller of the state, unless this tick faults.
   Eigen::Vector2d command = Eigen::Vector2d::Zero(), action = Eigen::Vector2d::Zero();
   bool arrived = false;
-  switch (state_) {
-    case DeviceState::kRunning:
-      command = controller_.Command(reading_, tick_ + 1, &action);
-      break;
-    case DeviceState::kHoming:
-      arrived = RampTarget(device_plant_.HomeAngles(),
-                           config_.homing_speed / config_.limits.control_rate_hz, &hold_target_);
-      command = HoldTorque(config_.hold_kp, config_.hold_kd, hold_target_, reading_);
-      break;
-    case DeviceState::kReady:
-      command = HoldTorque(config_.hold_kp, config_.hold_kd, hold_target_, reading_);
-      break;
-    default:
-      break;
-  }
-  if (MotorsOn() && !(Finite(command.x()) && Finite(command.y()))) {
+  if (fault == FaultCause::kNone) {
+    switch (state_) {
+      case DeviceState::kRunning:
+        command = controller_.Command(reading_, tick_ + 1, &action);
+        break;
+      case DeviceState::kHoming:
+        arrived = RampTarget(device_plant_.HomeAngles(),
+                             config_.homing_speed / config_.limits.control_rate_hz,
+                             &hold_target_);
+        command = HoldTorque(config_.hold_kp, config_.hold_kd, hold_target_, reading_);
+        break;
+      case DeviceState::kReady:
+        command = HoldTorque(config_.hold_kp, config_.hold_kd, hold_target_, reading_);
+        break;
+      default:
+        break;
+    }
     // Finite readings and gains can still overflow (huge gains): never guess a torque.
-    Fault(FaultCause::kSensor);
-    command = action = Eigen::Vector2d::Zero();
+    if (MotorsOn() && !(Finite(command.x()) && Finite(command.y()))) fault = FaultCause::kSensor;
   }
+  if (fault != FaultCause::kNone) command = action = Eigen::Vector2d::Zero();
+
   bool saturated = false;
-  const Eigen::Vector2d tau = MotorsOn()
+  const Eigen::Vector2d tau = MotorsOn() && fault == FaultCause::kNone
                                   ? LimitTorque(command, config_.limits.torque_limit, &saturated)
                                   : Eigen::Vector2d::Zero();
   hal_.WriteTorques(tau.x(), tau.y());
   tau_ = tau;
   saturated_ = saturated;
 
-  const TelemetrySample sample = MakeSample(reading_, x, action, command, tau, Flags());
-  switch (state_) {
-    case DeviceState::kRunning:
-      ++tick_;
-      record_.Append(sample, now);
-      AddTelemetry(sample, now, tick_);
-      if (tick_ >= episode_ticks_) {
-        EndEpisode(EpisodeResult::kCompleted, FaultCause::kNone);
-        HoldHere();
-        state_ = DeviceState::kReady;
-      }
-      break;
-    case DeviceState::kHoming: {
-      AddTelemetry(sample, now, 0);
-      const Eigen::Vector2d home = device_plant_.HomeAngles();
-      const bool at_home = std::abs(reading_.q1 - home.x()) <= config_.home_tolerance &&
-                           std::abs(reading_.q2 - home.y()) <= config_.home_tolerance &&
-                           std::abs(reading_.q1_dot) <= config_.home_rate_tolerance &&
-                           std::abs(reading_.q2_dot) <= config_.home_rate_tolerance;
-      if (arrived && at_home) {
-        FlushTelemetry();
-        homed_ = true;
-        state_ = DeviceState::kReady;
-      }
-      break;
-    }
-    default:
-      if (idle_countdown_ == 0) {
-        FlushTelemetry();
-        AddTelemetry(sample, now, 0);
-        FlushTelemetry();
-        const int period = config_.limits.control_rate_hz / config_.idle_telemetry_hz;
-        idle_countdown_ = period > 1 ? static_cast<std::uint32_t>(period - 1) : 0;
-      } else {
-        --idle_countdown_;
-      }
-      break;
+  const DeviceState before = state_;
+  if (fault != FaultCause::kNone) {
+    if (fault == FaultCause::kWatchdog) ++counters_.watchdog_trips;
+    state_ = DeviceState::kFaulted;
+    fault_ = fault;
+    homed_ = false;
+    idle_countdown_ = 0;  // the reading that faulted goes out at once
   }
+  const TelemetrySample sample = MakeSample(reading_, x, action, command, tau, Flags());
+  if (before == DeviceState::kRunning) {
+    // Sample k of the episode, also when tick k faulted (then it is the last).
+    ++tick_;
+    record_.Append(sample, now);
+    AddTelemetry(sample, now, tick_);
+    if (fault != FaultCause::kNone) {
+      EndEpisode(fault == FaultCause::kWatchdog ? EpisodeResult::kAborted
+                                                : EpisodeResult::kFailed,
+                 fault);
+    } else if (tick_ >= episode_ticks_) {
+      EndEpisode(EpisodeResult::kCompleted, FaultCause::kNone);
+      HoldHere();
+      state_ = DeviceState::kReady;
+    }
+  } else if (before == DeviceState::kHoming && fault == FaultCause::kNone) {
+    AddTelemetry(sample, now, 0);
+    const Eigen::Vector2d home = device_plant_.HomeAngles();
+    const bool at_home = std::abs(reading_.q1 - home.x()) <= config_.home_tolerance &&
+                         std::abs(reading_.q2 - home.y()) <= config_.home_tolerance &&
+                         std::abs(reading_.q1_dot) <= config_.home_rate_tolerance &&
+                         std::abs(reading_.q2_dot) <= config_.home_rate_tolerance;
+    if (arrived && at_home) {
+      FlushTelemetry();
+      homed_ = true;
+      state_ = DeviceState::kReady;
+    }
+  } else {
+    // idle, ready, faulted, e-stopped (and homing's faulting tick): 25 frames/s of one sample.
+    if (idle_countdown_ == 0) {
+      FlushTelemetry();
+      AddTelemetry(sample, now, 0);
+      FlushTelemetry();
+      const int period = config_.limits.control_rate_hz / config_.idle_telemetry_hz;
+      idle_countdown_ = period > 1 ? static_cast<std::uint32_t>(period - 1) : 0;
+    } else {
+      --idle_countdown_;
+    }
+  }
+  if (silent) ExpireSession();
+  ServeResend();
 
   const std::uint64_t heartbeat_us = static_cast<std::uint64_t>(config_.heartbeat_ms) * 1000;
   if (session_live_ && now - last_heartbeat_us_ >= heartbeat_us) SendHeartbeat(now);
@@ -548,7 +571,7 @@ void DeviceCore::AddTelemetry(const TelemetrySample& sample, std::uint64_t time_
     pack_.device_time_us = time_us;
     pack_.episode_id = tick > 0 ? episode_id_ : 0;
     pack_.first_tick = tick;
-    pack_.state = state_;
+    pack_.state = tick > 0 ? DeviceState::kRunning : state_;
   }
   pack_.samples[pack_.count++] = sample;
   if (pack_.count >= SamplesPerFrame(config_.limits)) FlushTelemetry();
@@ -559,21 +582,24 @@ void DeviceCore::FlushTelemetry() {
   pack_.count = 0;
 }
 
-void DeviceCore::SendRecorded(std::uint32_t first_tick, std::uint32_t count) {
+void DeviceCore::ServeResend() {
+  if (resend_count_ == 0 || !session_live_) return;
+  ResendRange& range = resends_[resend_head_];
+  const std::uint32_t per_frame = static_cast<std::uint32_t>(SamplesPerFrame(config_.limits));
+  const std::uint32_t n = range.count < per_frame ? range.count : per_frame;
   Telemetry telemetry;
+  telemetry.device_time_us = record_.time_us(range.first);
   telemetry.episode_id = record_.episode_id();
+  telemetry.first_tick = range.first;
   telemetry.state = DeviceState::kRunning;  // the state the samples were recorded in
-  while (count > 0) {
-    const std::uint32_t n =
-        count < static_cast<std::uint32_t>(kMaxSamplesPerTelemetry) ? count
-                                                                    : kMaxSamplesPerTelemetry;
-    telemetry.device_time_us = record_.time_us(first_tick);
-    telemetry.first_tick = first_tick;
-    telemetry.count = static_cast<std::uint8_t>(n);
-    for (std::uint32_t k = 0; k < n; ++k) telemetry.samples[k] = record_.sample(first_tick + k);
-    Send(session_peer_, telemetry);
-    first_tick += n;
-    count -= n;
+  telemetry.count = static_cast<std::uint8_t>(n);
+  for (std::uint32_t k = 0; k < n; ++k) telemetry.samples[k] = record_.sample(range.first + k);
+  Send(session_peer_, telemetry);
+  range.first += n;
+  range.count -= n;
+  if (range.count == 0) {
+    resend_head_ = (resend_head_ + 1) % kMaxPendingResends;
+    --resend_count_;
   }
 }
 
@@ -617,7 +643,19 @@ void DeviceCore::SendAck(const Frame& frame, AckResult result) {
   Send(session_peer_, ack);
 }
 
-void DeviceCore::SendError(PeerId peer, ErrorCode code, std::uint32_t related_sequence) {
+void DeviceCore::SendError(PeerId peer, ErrorCode code, std::uint32_t related_sequence,
+                           bool limited) {
+  if (limited) {
+    // One per 100 ms (PROTOCOL.md 6): a flood of foreign frames gets no flood of answers.
+    constexpr std::uint64_t kErrorIntervalUs = 100000;
+    const std::uint64_t now = hal_.NowMicroseconds();
+    if (error_sent_ && now - last_error_us_ < kErrorIntervalUs) {
+      ++counters_.errors_suppressed;
+      return;
+    }
+    error_sent_ = true;
+    last_error_us_ = now;
+  }
   Error error;
   error.code = code;
   error.related_sequence = related_sequence;
@@ -628,7 +666,7 @@ template <typename T>
 void DeviceCore::Send(PeerId peer, const T& message, bool in_session) {
   if (in_session && !session_live_) return;  // nobody to send it to
   const std::uint32_t session = in_session ? session_id_ : 0;
-  const std::uint32_t sequence = in_session ? ++tx_sequence_ : ++unsessioned_sequence_;
+  const std::uint32_t sequence = in_session ? ++tx_sequence_ : 0;
   SendEncoded(peer, EncodeMessage(message, session, sequence, tx_, sizeof tx_));
 }
 

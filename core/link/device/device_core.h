@@ -23,34 +23,23 @@
 ///   - |tau_i| <= torque_limit always; the end effector outside the workspace box: torques
 ///     zero, kFaulted (cause kWorkspace).
 ///
-/// States and commands (design of the link; a command not allowed in a state is answered with
-/// Ack{kWrongState} and changes nothing; a field out of range with Ack{kBadArgument}):
-///   kIdle    --Enable--> kReady (motors on, holding the position measured at the Enable)
-///   kReady   --Home--> kHoming --(at the home angles within home_tolerance, |q_dot| <=
-///            home_rate_tolerance)--> kReady + homed
-///   kReady + homed + gains set --StartEpisode--> kRunning --(ticks done)--> kReady
-///            (EpisodeEnd completed; homed cleared: every episode needs a Home first)
-///   kRunning --StopEpisode (same episode id)--> kReady (EpisodeEnd stopped, kHostStop)
-///   kReady, kHoming, kRunning --Disable--> kIdle (EpisodeEnd stopped, kDisabled if running)
-///   kHoming, kReady, kRunning --watchdog / workspace / singularity / sensor--> kFaulted
-///            (torques zero at once; EpisodeEnd aborted (watchdog) or failed (the others))
-///   any state --EmergencyStop--> kEStopped (latched; EpisodeEnd aborted if running)
-///   kFaulted, kEStopped --ClearFault--> kIdle
-/// SetGains is accepted in kIdle, kReady and kHoming. Queries change nothing and are answered
-/// in every state: Heartbeat (feeds the watchdog), StatusRequest (answered with Status, no
-/// Ack), ResendTelemetry (Ack, then the samples in frames of up to kMaxSamplesPerTelemetry;
-/// kBadArgument unless the range is recorded for that episode id). EmergencyStop in kEStopped
-/// is acknowledged kOk again (the host re-sends it until it sees an Ack).
-///
-/// Session: a Hello with no live session, or from the session's peer with a new client_nonce,
-/// opens a session (a new nonzero id; a running episode of the old session ends aborted); a
-/// repeated Hello (same peer, same nonce) gets the same HelloReply again; a Hello from another
-/// peer while the session is live gets Error{kBusy}. Other frames from another peer get
-/// Error{kBusy}, frames from the session's peer with another session id (or with no session)
-/// Error{kNoSession}; both are counted in frames_wrong_session and change nothing. The session
-/// expires after watchdog_ms of silence (faulting the device first if its motors were on).
-/// HelloReply and the Errors above carry session id 0 in the header (frame.h); every other
-/// device frame carries the session id, with sequence numbers from 1 per session.
+/// States, commands, sessions and timing are PROTOCOL.md's sections 6-10; this core is the
+/// reference device, with these choices where the protocol leaves room or the device is
+/// stricter:
+///   - Commands are processed in the OnBytes call that decoded them (at once, not at the next
+///     tick): an EmergencyStop writes zero torques through the HAL before its Ack is sent.
+///   - In kEStopped every command is refused with kWrongState except EmergencyStop (ok, no
+///     change), ClearFault (-> kIdle) and the queries StatusRequest and ResendTelemetry (the
+///     latch: nothing but ClearFault leaves it, and nothing is configured while it holds).
+///   - StartEpisode is also refused (kBadArgument) when the reference circle (centre +-
+///     radius) leaves the workspace box.
+///   - ResendTelemetry: up to kMaxPendingResends requests wait at once (kBadArgument beyond);
+///     their samples go out one frame per tick besides the live stream.
+///   - Error{kNoSession} and Error{kBusy} for non-Hello frames share one rate limit (one per
+///     100 ms); a Hello from another peer always gets its Error{kBusy}.
+///   - The sample of a faulting tick (a = 0, tau_cmd = 0, tau = 0) is the episode's last.
+/// The session id is drawn from the HAL's clock at construction and at each Hello (no OS
+/// randomness): unpredictable enough to tell sessions apart, not a secret.
 
 #include <cstddef>
 #include <cstdint>
@@ -101,9 +90,10 @@ struct DeviceCounters {
   std::uint64_t frames_replayed = 0;
   std::uint64_t frames_malformed = 0;      ///< valid frame, bad payload
   std::uint64_t commands_refused = 0;      ///< acknowledged with a non-kOk result
+  std::uint64_t errors_suppressed = 0;     ///< Error replies left out by the rate limit
   std::uint64_t watchdog_trips = 0;        ///< faults for host silence (motors were on)
   std::uint64_t sessions_opened = 0;
-  std::uint64_t sessions_expired = 0;      ///< the host silent for watchdog_ms
+  std::uint64_t sessions_expired = 0;      ///< ended by silence or by the host's new Hello
   std::uint64_t ticks = 0;
   std::uint64_t frames_sent = 0;
   std::uint64_t send_failures = 0;
@@ -129,33 +119,45 @@ class DeviceCore {
   double last_tau2() const;
 
  private:
+  static constexpr int kMaxPendingResends = 64;
+  struct ResendRange {
+    std::uint32_t first = 0, count = 0;
+  };
+
   void OnFrame(PeerId peer, const Frame& frame);
   void OnHello(PeerId peer, const Frame& frame);
   void OnCommand(const Frame& frame);
-  // The commands with a payload; each returns the Ack's result.
+  // The commands; each returns its Ack's result and acts only when that is kOk.
   AckResult OnSetGains(const SetGains& gains);
   AckResult OnStartEpisode(const StartEpisode& start);
   AckResult OnStopEpisode(const StopEpisode& stop);
+  AckResult OnResend(const ResendTelemetry& resend);
+  AckResult OnEmpty(MessageType type);
   // Sends the running episode's EpisodeEnd after flushing the telemetry pack, clears homed;
   // the caller sets the next state.
   void EndEpisode(EpisodeResult result, FaultCause cause);
-  // Torques zero now, state kFaulted with `cause`.
+  // Outside a tick: torques zero now, state kFaulted with `cause`, the episode ended.
   void Fault(FaultCause cause);
+  // The host is gone (silence, or a new session from it): faulted if the motors were on,
+  // then the session ends.
   void ExpireSession();
+  void OpenSession(PeerId peer, std::uint32_t nonce, std::uint32_t hello_sequence);
+  void ZeroTorquesNow();
   void HoldHere();  // hold target = the last measured joints
 
   std::uint16_t Flags() const;
   bool MotorsOn() const;
   void AddTelemetry(const TelemetrySample& sample, std::uint64_t time_us, std::uint32_t tick);
   void FlushTelemetry();
-  // Recorded ticks first .. first + count - 1 again, in frames of kMaxSamplesPerTelemetry.
-  void SendRecorded(std::uint32_t first_tick, std::uint32_t count);
+  // One frame of the oldest pending resend, if any.
+  void ServeResend();
   void SendHeartbeat(std::uint64_t now);
   void SendStatus();
   void SendAck(const Frame& frame, AckResult result);
-  void SendError(PeerId peer, ErrorCode code, std::uint32_t related_sequence);
-  // Encodes `message` in the session (or, with `in_session` false, with session id 0) and
-  // hands it to the HAL.
+  // Error outside the session (session id 0, sequence 0); `limited` applies the rate limit.
+  void SendError(PeerId peer, ErrorCode code, std::uint32_t related_sequence, bool limited);
+  // Encodes `message` in the session, or with session id 0 and sequence 0 when `in_session`
+  // is false, and hands it to the HAL.
   template <typename T>
   void Send(PeerId peer, const T& message, bool in_session = true);
   void SendEncoded(PeerId peer, std::size_t size);
@@ -177,10 +179,11 @@ class DeviceCore {
   std::uint64_t session_salt_ = 0;
   SequenceTracker host_sequence_;
   std::uint32_t tx_sequence_ = 0;
-  std::uint32_t unsessioned_sequence_ = 0;
   std::uint64_t last_valid_us_ = 0;
   std::uint64_t last_heartbeat_us_ = 0;
   std::uint64_t host_time_us_ = 0;  // the host's last Heartbeat time, echoed
+  bool error_sent_ = false;
+  std::uint64_t last_error_us_ = 0;  // of the last rate-limited Error
   PeerId last_rx_peer_ = 0;
   HelloReply hello_reply_;
 
@@ -195,10 +198,12 @@ class DeviceCore {
   Eigen::Vector2d tau_ = Eigen::Vector2d::Zero();
   bool saturated_ = false;
 
-  // Episode.
+  // Episode: the running or last one.
   std::uint32_t episode_id_ = 0;
   std::uint32_t episode_ticks_ = 0;
-  std::uint32_t tick_ = 0;  // ticks run in the current episode
+  std::uint32_t tick_ = 0;  // ticks run
+  ResendRange resends_[kMaxPendingResends];
+  int resend_head_ = 0, resend_count_ = 0;
 
   // Telemetry being packed.
   Telemetry pack_;

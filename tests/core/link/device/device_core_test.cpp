@@ -71,6 +71,17 @@ void ExpectRefused(Rig& rig, std::initializer_list<MessageType> types,
   }
 }
 
+// Each command is answered ok and changes nothing: a resend of one already carried out.
+void ExpectNoChange(Rig& rig, std::initializer_list<MessageType> types) {
+  for (MessageType type : types) {
+    const Snapshot before = Observe(rig);
+    const std::optional<Ack> ack = SendCommand(rig, type);
+    QVERIFY2(ack.has_value(), Name(type));
+    QVERIFY2(ack->result == AckResult::kOk, Name(type));
+    QVERIFY2(Observe(rig) == before, Name(type));
+  }
+}
+
 void ExpectOk(Rig& rig, MessageType type, DeviceState after) {
   const std::optional<Ack> ack = SendCommand(rig, type);
   QVERIFY2(ack.has_value(), Name(type));
@@ -124,6 +135,7 @@ void DeviceCoreTest::handshakeOpensSessionWithLimits() {
   // The reply is outside the session (frame.h: 0 for the reply to a frame without session);
   // every later device frame carries the session id.
   QCOMPARE(rig.host.history.back().header.session_id, 0u);
+  QCOMPARE(rig.host.history.back().header.sequence, 0u);
   rig.Run(60);
   const std::vector<Received> later = rig.host.Drain();
   QVERIFY(!later.empty());
@@ -257,24 +269,26 @@ void DeviceCoreTest::everyTransitionOfTheStateMachine() {
 }
 
 void DeviceCoreTest::refusalsInEveryState() {
+  // PROTOCOL.md 9's table, with the device's stricter e-stop latch (device_core.h).
   using T = MessageType;
   {
     Rig rig;
     QVERIFY(rig.host.Handshake(4));
-    ExpectRefused(rig, {T::kHome, T::kStartEpisode, T::kStopEpisode, T::kDisable,
-                        T::kClearFault});
+    ExpectRefused(rig, {T::kHome, T::kStartEpisode, T::kStopEpisode});
+    ExpectNoChange(rig, {T::kClearFault, T::kDisable, T::kStatusRequest});
   }
   {
     Rig rig;
     QVERIFY(rig.ToReady(false));  // ready, not homed
-    ExpectRefused(rig, {T::kEnable, T::kClearFault, T::kStartEpisode, T::kStopEpisode});
+    ExpectRefused(rig, {T::kClearFault, T::kStartEpisode, T::kStopEpisode});
+    ExpectNoChange(rig, {T::kEnable});
   }
   {
     Rig rig;
     QVERIFY(rig.ToReady(false));
     ExpectOk(rig, T::kHome, DeviceState::kHoming);
-    ExpectRefused(rig, {T::kEnable, T::kHome, T::kStartEpisode, T::kStopEpisode,
-                        T::kClearFault});
+    ExpectRefused(rig, {T::kEnable, T::kStartEpisode, T::kStopEpisode, T::kClearFault});
+    ExpectNoChange(rig, {T::kHome});
   }
   {
     Rig rig;
@@ -283,6 +297,11 @@ void DeviceCoreTest::refusalsInEveryState() {
     QVERIFY(rig.host.Command(testing::EpisodeOf(1, 1000))->result == AckResult::kOk);
     rig.Run(10);
     ExpectRefused(rig, {T::kEnable, T::kHome, T::kSetGains, T::kStartEpisode, T::kClearFault});
+    StopEpisode other;
+    other.episode_id = 2;
+    QVERIFY(rig.host.Command(other)->result == AckResult::kWrongState);
+    // The running episode's StartEpisode again (a resend): ok, nothing restarts.
+    QVERIFY(rig.host.Command(testing::EpisodeOf(1, 1000))->result == AckResult::kOk);
     // The episode went on: its ticks are all there at the end.
     rig.Run(990);
     rig.host.Drain();
@@ -290,14 +309,21 @@ void DeviceCoreTest::refusalsInEveryState() {
     QCOMPARE(ends.size(), std::size_t{1});
     QCOMPARE(ends[0].result, EpisodeResult::kCompleted);
     QCOMPARE(ends[0].ticks_run, 1000u);
+    // Afterwards its StartEpisode and StopEpisode again are resends: ok, no change.
+    const Snapshot before = Observe(rig);
+    QVERIFY(rig.host.Command(testing::EpisodeOf(1, 1000))->result == AckResult::kOk);
+    StopEpisode stop;
+    stop.episode_id = 1;
+    QVERIFY(rig.host.Command(stop)->result == AckResult::kOk);
+    QVERIFY(Observe(rig) == before);
   }
   {
     Rig rig;
     QVERIFY(rig.ToReady(false));
     ForceWorkspaceFault(rig);
     QCOMPARE(rig.core.state(), DeviceState::kFaulted);
-    ExpectRefused(rig, {T::kEnable, T::kHome, T::kSetGains, T::kStartEpisode, T::kStopEpisode,
-                        T::kDisable});
+    ExpectRefused(rig, {T::kEnable, T::kHome, T::kStartEpisode, T::kStopEpisode, T::kDisable});
+    ExpectOk(rig, T::kSetGains, DeviceState::kFaulted);  // stored, nothing moves
   }
   {
     Rig rig;
@@ -305,6 +331,7 @@ void DeviceCoreTest::refusalsInEveryState() {
     ExpectOk(rig, T::kEmergencyStop, DeviceState::kEStopped);
     ExpectRefused(rig, {T::kEnable, T::kHome, T::kSetGains, T::kStartEpisode, T::kStopEpisode,
                         T::kDisable});
+    ExpectNoChange(rig, {T::kEmergencyStop, T::kStatusRequest});
   }
 }
 
@@ -334,14 +361,16 @@ void DeviceCoreTest::episodeNeedsHomeAndGains() {
   ack = rig.host.Command(testing::EpisodeOf(1, 100));
   QVERIFY(ack && ack->result == AckResult::kOk);
   rig.Run(100);
-  // Not homed any more: the next episode needs a Home first; the same id is refused.
+  // Not homed any more: the next episode needs a Home first.
   ack = rig.host.Command(testing::EpisodeOf(2, 100));
   QVERIFY(ack && ack->result == AckResult::kWrongState);
   ExpectOk(rig, MessageType::kHome, DeviceState::kHoming);
   QVERIFY(rig.RunUntil(DeviceState::kReady, 3000));
+  // The id of the episode that just ended: a resend, ok and no change.
   ack = rig.host.Command(testing::EpisodeOf(1, 100));
-  QVERIFY(ack && ack->result == AckResult::kBadArgument);
-  QCOMPARE(rig.core.counters().commands_refused, 8u);
+  QVERIFY(ack && ack->result == AckResult::kOk);
+  QCOMPARE(rig.core.state(), DeviceState::kReady);
+  QCOMPARE(rig.core.counters().commands_refused, 7u);
 }
 
 void DeviceCoreTest::secondPeerIsBusyAndChangesNothing() {
@@ -362,9 +391,11 @@ void DeviceCoreTest::secondPeerIsBusyAndChangesNothing() {
   intruder.SendEmpty(MessageType::kDisable);
   intruder.Send(testing::ModerateGains());
   intruder.SendEmpty(MessageType::kHome);
+  // Answered with Error{kBusy}, at most one per 100 ms.
   errors = testing::MessagesIn<Error>(intruder.Drain());
-  QCOMPARE(errors.size(), std::size_t{4});
-  for (const Error& e : errors) QCOMPARE(e.code, ErrorCode::kBusy);
+  QCOMPARE(errors.size(), std::size_t{1});
+  QCOMPARE(errors[0].code, ErrorCode::kBusy);
+  QCOMPARE(rig.core.counters().errors_suppressed, 3u);
   QVERIFY(testing::MessagesIn<Ack>(intruder.history).empty());
   QCOMPARE(rig.core.counters().frames_accepted, accepted);
   QCOMPARE(rig.core.counters().frames_wrong_session, 5u);
@@ -500,7 +531,8 @@ void DeviceCoreTest::sessionExpiresAfterSilenceThenNewHelloIsAccepted() {
   QCOMPARE(errors.size(), std::size_t{1});
   QCOMPARE(errors[0].code, ErrorCode::kNoSession);
   QCOMPARE(rig.core.state(), DeviceState::kIdle);
-  // Another host may now connect.
+  // Another host may now connect; the old host's gains went with its session.
+  QVERIFY(!(rig.Flags() & kFlagGainsSet));
   const auto reply = other.Handshake(2);
   QVERIFY(reply.has_value());
   QCOMPARE(rig.core.session_peer(), kOtherPeer);

@@ -205,8 +205,7 @@ void DeviceEpisodeTest::resendReturnsTheSameSamples() {
   int duplicates = 0;
   const auto streamed = EpisodeSamples(rig, 51, &duplicates);
   QCOMPARE(streamed.size(), std::size_t{1000});
-  const std::size_t history_before = rig.host.history.size();
-  // A range across frame boundaries, and the whole episode.
+  // A range across frame boundaries, the whole episode and the last sample.
   for (const auto& [first, count] : {std::pair<std::uint32_t, std::uint16_t>{37, 40},
                                      {1, 1000}, {1000, 1}}) {
     ResendTelemetry resend;
@@ -215,28 +214,43 @@ void DeviceEpisodeTest::resendReturnsTheSameSamples() {
     resend.count = count;
     const auto ack = rig.host.Command(resend);
     QVERIFY(ack && ack->result == AckResult::kOk);
+    // One frame of 10 per tick besides the live stream (PROTOCOL.md 9).
+    const std::size_t from = rig.host.history.size();
+    rig.Run(count / 10 + 2);
+    rig.host.Drain();
+    const std::vector<testing::Received> after(rig.host.history.begin() + from,
+                                               rig.host.history.end());
     std::uint32_t expected = first;
-    for (const ReceivedSample& s : testing::TelemetryIn(rig.host.others)) {
-      QCOMPARE(s.episode_id, 51u);
+    for (const ReceivedSample& s : testing::TelemetryIn(after)) {
+      if (s.episode_id != 51) continue;  // the ready state's own telemetry
       QCOMPARE(s.tick, expected);
       QVERIFY(SameSample(s.sample, streamed.at(s.tick)));
       ++expected;
     }
     QCOMPARE(expected, first + count);
   }
-  QVERIFY(rig.host.history.size() > history_before);
-  // Ranges not recorded, or another episode: kBadArgument, nothing sent.
+  // Ranges not recorded, too long, or another episode: kBadArgument, nothing sent.
   for (const auto& [id, first, count] :
        {std::tuple<std::uint32_t, std::uint32_t, std::uint16_t>{51, 0, 5},
-        {51, 996, 6}, {51, 1, 0}, {52, 1, 5}}) {
+        {51, 996, 6}, {51, 1, 0}, {51, 1, 1001}, {52, 1, 5}}) {
     ResendTelemetry resend;
     resend.episode_id = id;
     resend.first_tick = first;
     resend.count = count;
     const auto ack = rig.host.Command(resend);
     QVERIFY(ack && ack->result == AckResult::kBadArgument);
-    QVERIFY(testing::TelemetryIn(rig.host.others).empty());
+    rig.Run(3);
+    for (const ReceivedSample& s : testing::TelemetryIn(rig.host.Drain())) {
+      QCOMPARE(s.episode_id, 0u);
+    }
   }
+  // The samples belong to the session: after a new handshake they are gone.
+  QVERIFY(rig.host.Handshake(1234));
+  ResendTelemetry resend;
+  resend.episode_id = 51;
+  resend.first_tick = 1;
+  resend.count = 10;
+  QVERIFY(rig.host.Command(resend)->result == AckResult::kBadArgument);
 }
 
 void DeviceEpisodeTest::noiseFollowsTheSeed() {

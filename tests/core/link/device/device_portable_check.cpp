@@ -201,9 +201,12 @@ int main() {
     g_allocations_after_start = 0;
   }
 
+  // Hello travels outside any session: session id 0, sequence 0 (PROTOCOL.md 6).
   Hello hello;
   hello.client_nonce = 0x5EED;
-  Send(core, &view, hello);
+  const std::size_t hello_size = EncodeMessage(hello, 0, 0, g_frame, sizeof g_frame);
+  core.OnBytes(kHost, g_frame, hello_size);
+  core.OnDatagramEnd(kHost);
   Receive(hal, &view);
   ok &= Check(view.session != 0 && view.session == core.session_id(), "handshake");
 

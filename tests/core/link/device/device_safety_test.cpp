@@ -266,6 +266,19 @@ void DeviceSafetyTest::leavingTheWorkspaceFaults() {
   QCOMPARE(ends.size(), std::size_t{1});
   QCOMPARE(ends[0].result, EpisodeResult::kFailed);
   QCOMPARE(ends[0].cause, FaultCause::kWorkspace);
+  // The faulting tick's sample is the episode's last, with zero torques (PROTOCOL.md 10).
+  std::uint32_t last_tick = 0;
+  TelemetrySample last;
+  for (const auto& s : testing::TelemetryIn(rig.host.history)) {
+    if (s.episode_id == 8 && s.tick > last_tick) {
+      last_tick = s.tick;
+      last = s.sample;
+    }
+  }
+  QCOMPARE(last_tick, ends[0].ticks_run);
+  QCOMPARE(last.tau1, 0.0f);
+  QCOMPARE(last.tau2, 0.0f);
+  QVERIFY(last.flags & kFlagTorqueZero);
   QVERIFY(AllZero(rig.Run(100)));
 }
 

@@ -170,11 +170,13 @@ class TestHost {
   std::optional<HelloReply> Handshake(std::uint32_t nonce) {
     Drain();
     const std::uint32_t saved = session;
-    session = 0;
-    sequence = 0;
+    // Hello travels outside the session: session id 0 and sequence 0 (PROTOCOL.md 6).
     Hello hello;
     hello.client_nonce = nonce;
-    Send(hello);
+    Bytes frame(kMaxFrameSize);
+    frame.resize(EncodeMessage(hello, 0, 0, frame.data(), frame.size()));
+    Feed(frame);
+    sequence = 0;
     for (const Received& r : Drain()) {
       HelloReply reply;
       if (r.As(&reply)) {
