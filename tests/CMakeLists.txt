@@ -53,6 +53,9 @@ if(BPS_DPKG AND BPS_APT_CACHE)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
 
+# The libFuzzer target for the link decoder (clang only).
+add_subdirectory(fuzz)
+
 # The portable device core's check (core/CMakeLists.txt, bps_device_portable): a plain C++
 # program built like a lab's target (-fno-exceptions -fno-rtti, no Qt, no bps_core) that runs a
 # DeviceCore through a handshake, enable, homing and an episode against a small HAL, and fails
