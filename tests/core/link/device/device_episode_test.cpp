@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -289,6 +290,23 @@ void DeviceEpisodeTest::episodeTracksTheCircle() {
     worst = std::max(worst, std::hypot(reference.x() - s.x, reference.y() - s.y));
   }
   qInfo("worst tracking error over the episode: %.3f mm", 1e3 * worst);
+  // The core's cost per tick, printed (not asserted: a shared machine; the budget is 1 ms).
+  Rig timed;
+  QVERIFY(timed.ToReady());
+  QVERIFY(timed.host.Command(gains)->result == AckResult::kOk);
+  QVERIFY(timed.host.Command(testing::EpisodeOf(73, 5000))->result == AckResult::kOk);
+  double busy_us = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    if (k % 20 == 0) timed.Heartbeat();
+    const auto t0 = std::chrono::steady_clock::now();
+    timed.core.Tick();
+    busy_us += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                   .count();
+    timed.hal.StepPlant();
+    timed.hal.now += 1000;
+  }
+  QCOMPARE(timed.core.state(), DeviceState::kReady);
+  qInfo("DeviceCore::Tick in an episode: %.2f us per tick (mean of 5000)", busy_us / 5000);
   QVERIFY2(worst < 0.002, qPrintable(QString::number(worst)));
 }
 

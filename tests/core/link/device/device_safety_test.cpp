@@ -49,6 +49,7 @@ class DeviceSafetyTest : public QObject {
   void leavingTheWorkspaceFaults();
   void nonFiniteEncoderReadingFaults();
   void nearASingularityFaults();
+  void randomFramesWithAValidCrcKeepTheInvariants();
 };
 
 void DeviceSafetyTest::watchdogTripsAtTheFirstTickAfterSilenceNotBefore() {
@@ -312,6 +313,64 @@ void DeviceSafetyTest::nearASingularityFaults() {
   QCOMPARE(rig.core.fault(), FaultCause::kSingularity);
   QCOMPARE(log.tau1, 0.0);
   QCOMPARE(log.tau2, 0.0);
+}
+
+void DeviceSafetyTest::randomFramesWithAValidCrcKeepTheInvariants() {
+  // 60,000 frames the decoder accepts (correct CRC, the session's id, fresh sequence numbers)
+  // with a random command type and a random payload, between ticks: most are malformed and
+  // dropped, the rest are commands the device may carry out. Whatever it does, every torque
+  // is within the limit, exactly zero whenever the motors are off, and nothing crashes.
+  Rig rig;
+  QVERIFY(rig.ToReady());
+  std::mt19937_64 rng(31337);
+  const MessageType types[] = {
+      MessageType::kHeartbeat,    MessageType::kSetGains,     MessageType::kStartEpisode,
+      MessageType::kStopEpisode,  MessageType::kEmergencyStop, MessageType::kClearFault,
+      MessageType::kEnable,       MessageType::kHome,         MessageType::kStatusRequest,
+      MessageType::kResendTelemetry, MessageType::kDisable,   MessageType::kTelemetry};
+  // The payload sizes of the types above, so that some random payloads are well formed.
+  const std::size_t sizes[] = {20, 41, 64, 4, 0, 0, 0, 0, 0, 10, 0, 68};
+  const double limit = testing::RigConfig().limits.torque_limit;
+  std::uint8_t payload[kMaxPayload];
+  int motors_off_ticks = 0;
+  for (int i = 0; i < 60000; ++i) {
+    const int k = static_cast<int>(rng() % 12);
+    const std::size_t size = rng() % 4 == 0 ? rng() % 80 : sizes[k];
+    for (std::size_t b = 0; b < size; ++b) payload[b] = static_cast<std::uint8_t>(rng());
+    FrameHeader header;
+    header.type = types[k];
+    header.payload_size = static_cast<std::uint16_t>(size);
+    header.session_id = rig.host.session;
+    header.sequence = ++rig.host.sequence;
+    testing::Bytes frame(kMaxFrameSize);
+    frame.resize(EncodeFrame(header, payload, size, frame.data(), frame.size()));
+    rig.host.Feed(frame);
+    if (i % 10 == 0) {
+      const TickLog log = rig.Tick();
+      QVERIFY(std::abs(log.tau1) <= limit && std::abs(log.tau2) <= limit);
+      const bool motors_on = log.state_after == DeviceState::kReady ||
+                             log.state_after == DeviceState::kHoming ||
+                             log.state_after == DeviceState::kRunning;
+      if (!motors_on) {
+        QVERIFY(log.tau1 == 0.0 && log.tau2 == 0.0);
+        ++motors_off_ticks;
+      }
+      rig.host.Drain();
+      rig.host.history.clear();
+    }
+  }
+  for (const testing::HalEvent& e : rig.hal.events) {
+    if (e.kind == testing::HalEvent::kWrite) {
+      QVERIFY(std::abs(e.tau1) <= limit && std::abs(e.tau2) <= limit);
+    }
+  }
+  qInfo("random frames: %llu acted on, %llu malformed, %llu commands refused",
+        static_cast<unsigned long long>(rig.core.counters().frames_accepted),
+        static_cast<unsigned long long>(rig.core.counters().frames_malformed),
+        static_cast<unsigned long long>(rig.core.counters().commands_refused));
+  // Random EmergencyStops and Disables did switch the motors off some of the time.
+  QVERIFY(motors_off_ticks > 0);
+  QVERIFY(rig.core.counters().frames_malformed > 10000);
 }
 
 }  // namespace bps::link
