@@ -122,6 +122,7 @@ DeviceCore::DeviceCore(const DeviceConfig& config, DeviceHal& hal)
 // ---- Bytes and frames -----------------------------------------------------------------------
 
 void DeviceCore::OnBytes(PeerId peer, const std::uint8_t* data, std::size_t size) {
+  if (peer == 0) return;  // never a peer (device_hal.h): a harness bug must not open a session
   // A partial frame from one peer never joins bytes from another.
   if (peer != last_rx_peer_) {
     decoder_.EndOfDatagram();

@@ -33,7 +33,7 @@
 ///     latch: nothing but ClearFault leaves it, and nothing is configured while it holds).
 ///   - StartEpisode is also refused (kBadArgument) when the reference circle (centre +-
 ///     radius) leaves the workspace box.
-///   - ResendTelemetry: up to kMaxPendingResends requests wait at once (kBadArgument beyond);
+///   - ResendTelemetry: up to 64 requests wait at once (kBadArgument beyond);
 ///     their samples go out one frame per tick besides the live stream.
 ///   - Error{kNoSession} and Error{kBusy} for non-Hello frames share one rate limit (one per
 ///     100 ms); a Hello from another peer always gets its Error{kBusy}.
@@ -104,6 +104,7 @@ class DeviceCore {
   /// `hal` must outlive the core. Allocates nothing after this.
   DeviceCore(const DeviceConfig& config, DeviceHal& hal);
 
+  /// Bytes from `peer` (nonzero; bytes from peer 0 are ignored).
   void OnBytes(PeerId peer, const std::uint8_t* data, std::size_t size);
   void OnDatagramEnd(PeerId peer);
   void Tick();
