@@ -116,6 +116,8 @@ class DeviceCoreTest : public QObject {
   void corruptAndRandomBytesAreIgnoredAndCounted();
   void malformedPayloadIsNotActedOn();
   void sessionExpiresAfterSilenceThenNewHelloIsAccepted();
+  void newHelloFromTheHostEndsItsOldSessionAsExpiry();
+  void errorRepliesAreRateLimited();
 };
 
 void DeviceCoreTest::handshakeOpensSessionWithLimits() {
@@ -537,6 +539,55 @@ void DeviceCoreTest::sessionExpiresAfterSilenceThenNewHelloIsAccepted() {
   QVERIFY(reply.has_value());
   QCOMPARE(rig.core.session_peer(), kOtherPeer);
   QVERIFY(other.CommandEmpty(MessageType::kEnable)->result == AckResult::kOk);
+}
+
+void DeviceCoreTest::newHelloFromTheHostEndsItsOldSessionAsExpiry() {
+  // The host restarted mid-episode (same peer, new nonce): the old session ends as on silence,
+  // so the motors fault (watchdog) and the episode ends aborted, before the new session opens.
+  Rig rig;
+  QVERIFY(rig.ToReady());
+  QVERIFY(rig.host.Command(testing::ModerateGains())->result == AckResult::kOk);
+  QVERIFY(rig.host.Command(testing::EpisodeOf(5, 1000))->result == AckResult::kOk);
+  rig.Run(50);
+  const std::uint32_t old_session = rig.host.session;
+  const auto reply = rig.host.Handshake(4321);
+  QVERIFY(reply.has_value());
+  QVERIFY(reply->session_id != old_session);
+  QCOMPARE(rig.core.state(), DeviceState::kFaulted);
+  QCOMPARE(rig.core.fault(), FaultCause::kWatchdog);
+  QCOMPARE(rig.core.last_tau1(), 0.0);
+  QCOMPARE(rig.core.last_tau2(), 0.0);
+  std::vector<EpisodeEnd> ends;
+  for (const Received& r : rig.host.history) {
+    EpisodeEnd end;
+    if (r.As(&end)) {
+      QCOMPARE(r.header.session_id, old_session);  // told in the session it belonged to
+      ends.push_back(end);
+    }
+  }
+  QCOMPARE(ends.size(), std::size_t{1});
+  QCOMPARE(ends[0].result, EpisodeResult::kAborted);
+  QCOMPARE(ends[0].cause, FaultCause::kWatchdog);
+  QCOMPARE(ends[0].ticks_run, 50u);
+  // The new session starts from the fault: ClearFault, Enable.
+  QVERIFY(!(rig.Flags() & kFlagGainsSet));
+  ExpectOk(rig, MessageType::kClearFault, DeviceState::kIdle);
+  ExpectOk(rig, MessageType::kEnable, DeviceState::kReady);
+}
+
+void DeviceCoreTest::errorRepliesAreRateLimited() {
+  Rig rig;
+  // No session: every frame gets Error{kNoSession}, at most one per 100 ms.
+  for (int i = 0; i < 250; ++i) {
+    rig.host.SendEmpty(MessageType::kEnable);
+    rig.Run(1, false);
+  }
+  const auto errors = testing::MessagesIn<Error>(rig.host.Drain());
+  // 250 ms: answers at 0, 100 and 200 ms.
+  QCOMPARE(errors.size(), std::size_t{3});
+  for (const Error& e : errors) QCOMPARE(e.code, ErrorCode::kNoSession);
+  QCOMPARE(rig.core.counters().errors_suppressed, 247u);
+  QCOMPARE(rig.core.state(), DeviceState::kIdle);
 }
 
 }  // namespace bps::link
