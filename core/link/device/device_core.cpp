@@ -3,7 +3,9 @@
 
 #include "link/device/device_core.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 #include "link/device/device_limits.h"
@@ -38,22 +40,31 @@ std::uint64_t Mix(std::uint64_t z) {
 
 bool Finite(double x) { return std::isfinite(x); }
 
+// A value as the wire carries it (PROTOCOL.md 1): every float finite. A non-finite reading
+// (the sensor fault's own sample) travels as 0; a huge commanded torque from absurd gains is
+// clamped to the largest float rather than overflowing to infinity.
+float WireFloat(double value) {
+  if (!std::isfinite(value)) return 0.0f;
+  constexpr double kLargest = std::numeric_limits<float>::max();
+  return static_cast<float>(std::clamp(value, -kLargest, kLargest));
+}
+
 TelemetrySample MakeSample(const EncoderReading& reading, const Eigen::Vector2d& x,
                            const Eigen::Vector2d& action, const Eigen::Vector2d& command,
                            const Eigen::Vector2d& tau, std::uint16_t flags) {
   TelemetrySample s;
-  s.q1 = static_cast<float>(reading.q1);
-  s.q2 = static_cast<float>(reading.q2);
-  s.q1_dot = static_cast<float>(reading.q1_dot);
-  s.q2_dot = static_cast<float>(reading.q2_dot);
-  s.x = static_cast<float>(x.x());
-  s.y = static_cast<float>(x.y());
-  s.a_x = static_cast<float>(action.x());
-  s.a_y = static_cast<float>(action.y());
-  s.tau_cmd1 = static_cast<float>(command.x());
-  s.tau_cmd2 = static_cast<float>(command.y());
-  s.tau1 = static_cast<float>(tau.x());
-  s.tau2 = static_cast<float>(tau.y());
+  s.q1 = WireFloat(reading.q1);
+  s.q2 = WireFloat(reading.q2);
+  s.q1_dot = WireFloat(reading.q1_dot);
+  s.q2_dot = WireFloat(reading.q2_dot);
+  s.x = WireFloat(x.x());
+  s.y = WireFloat(x.y());
+  s.a_x = WireFloat(action.x());
+  s.a_y = WireFloat(action.y());
+  s.tau_cmd1 = WireFloat(command.x());
+  s.tau_cmd2 = WireFloat(command.y());
+  s.tau1 = WireFloat(tau.x());
+  s.tau2 = WireFloat(tau.y());
   s.flags = flags;
   return s;
 }

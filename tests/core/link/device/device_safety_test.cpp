@@ -295,6 +295,15 @@ void DeviceSafetyTest::nonFiniteEncoderReadingFaults() {
   QCOMPARE(rig.core.fault(), FaultCause::kSensor);
   QCOMPARE(log.tau1, 0.0);
   QCOMPARE(log.tau2, 0.0);
+  // The broken reading keeps coming; the telemetry still goes out (the wire carries only
+  // finite floats, PROTOCOL.md 1: the non-finite rate travels as 0), so the host sees the
+  // fault instead of silence.
+  rig.host.Drain();
+  rig.Run(200);
+  QCOMPARE(rig.core.counters().send_failures, std::uint64_t{0});
+  const auto samples = testing::TelemetryIn(rig.host.Drain());
+  QVERIFY(samples.size() >= 4);  // 25 frames/s outside episodes: 5 in 200 ms
+  for (const auto& s : samples) QCOMPARE(s.sample.q2_dot, 0.0f);
 }
 
 void DeviceSafetyTest::nearASingularityFaults() {
