@@ -49,11 +49,16 @@ bool ValidHostName(std::string_view host) {
   });
 }
 
+// Hex digits, ':' and '.' (an embedded IPv4), then optionally %ZONE (an interface name).
 bool ValidIpv6Literal(std::string_view host) {
-  if (host.empty()) return false;
-  return std::all_of(host.begin(), host.end(), [](char c) {
-    return std::isxdigit(static_cast<unsigned char>(c)) || c == ':' || c == '.' || c == '%';
+  const std::size_t percent = host.find('%');
+  const std::string_view address = host.substr(0, percent);
+  if (address.empty() || address.find(':') == std::string_view::npos) return false;
+  const bool address_ok = std::all_of(address.begin(), address.end(), [](char c) {
+    return std::isxdigit(static_cast<unsigned char>(c)) || c == ':' || c == '.';
   });
+  if (percent == std::string_view::npos) return address_ok;
+  return address_ok && ValidHostName(host.substr(percent + 1));
 }
 
 // "HOST:PORT" or "[V6]:PORT" into host and port. `allow_empty_host` for bind=:PORT, and
