@@ -47,12 +47,18 @@ struct LinkHealth {
   double frames_per_second_in = 0.0;   ///< over the last second
   double frames_per_second_out = 0.0;
   double loss_percent = 0.0;           ///< device frames missing by sequence, last 5 s
-  double rtt_ms = 0.0;                 ///< heartbeat round trip, latest
+  /// Heartbeat round trip, latest: now minus the host time the device's heartbeat echoes. The
+  /// device echoes the last host heartbeat it received, so this is an upper bound, high by up
+  /// to one host heartbeat period (20 ms).
+  double rtt_ms = 0.0;
   double rtt_ms_max = 0.0;             ///< over the last 5 s
   std::uint64_t crc_errors = 0;        ///< all decoder drops are counted; these are the CRC ones
   std::uint64_t truncated = 0;
-  std::uint64_t other_drops = 0;       ///< garbage, bad version, unknown type, malformed, replay
-  std::uint64_t reconnects = 0;
+  /// Frames dropped for anything else: oversized length, bad version, unknown type, malformed
+  /// payload, wrong session id, replayed sequence number.
+  std::uint64_t other_drops = 0;
+  std::uint64_t garbage_bytes = 0;     ///< bytes skipped between frames (line noise)
+  std::uint64_t reconnects = 0;        ///< sessions re-established after a loss
   bool estop_pending = false;          ///< EmergencyStop() called, not yet acknowledged
   std::string last_error;              ///< the latest problem in words, e.g. "link lost: ..."
 };
@@ -96,8 +102,8 @@ class LinkClient {
 
   // Commands. Each is sent on the I/O thread and resent until acknowledged; `done` (optional)
   // runs on the I/O thread with the result.
-  void SetGains(const SetGains& gains, CommandCallback done = {});
-  void StartEpisode(const StartEpisode& start, CommandCallback done = {});
+  void SetGains(const link::SetGains& gains, CommandCallback done = {});
+  void StartEpisode(const link::StartEpisode& start, CommandCallback done = {});
   void StopEpisode(std::uint32_t episode_id, CommandCallback done = {});
   void Home(CommandCallback done = {});
   void Enable(CommandCallback done = {});
@@ -105,10 +111,10 @@ class LinkClient {
   void ClearFault(CommandCallback done = {});
   void RequestStatus(CommandCallback done = {});
   /// Not acknowledged individually: the device answers with Telemetry frames.
-  void ResendTelemetry(const ResendTelemetry& request);
+  void ResendTelemetry(const link::ResendTelemetry& request);
   /// The same commands, blocking the calling thread (never the GUI's) until the result.
-  CommandResult SetGainsSync(const SetGains& gains);
-  CommandResult StartEpisodeSync(const StartEpisode& start);
+  CommandResult SetGainsSync(const link::SetGains& gains);
+  CommandResult StartEpisodeSync(const link::StartEpisode& start);
   CommandResult StopEpisodeSync(std::uint32_t episode_id);
   CommandResult HomeSync();
   CommandResult EnableSync();
