@@ -331,10 +331,19 @@ struct LinkClient::Impl {
     }
   }
 
+  // Options::heartbeat_ms, shortened to a quarter of the device's watchdog once the handshake
+  // has told it (four heartbeats may be lost before the device faults).
+  std::chrono::milliseconds HeartbeatPeriod() const {
+    int period = options.heartbeat_ms;
+    if (state == LinkState::kConnected && h.limits.watchdog_ms > 0)
+      period = std::min(period, std::max(1, h.limits.watchdog_ms / 4));
+    return std::chrono::milliseconds(period);
+  }
+
   void StartTicking() {
     if (ticking) return;
     ticking = true;
-    tick_timer.expires_after(std::chrono::milliseconds(options.heartbeat_ms));
+    tick_timer.expires_after(HeartbeatPeriod());
     tick_timer.async_wait([this](const boost::system::error_code& ec) { OnTick(ec); });
   }
 
@@ -360,7 +369,7 @@ struct LinkClient::Impl {
     Publish();
     ticking = true;
     // Periodic, not drifting; after a stall, the next tick is one period from now.
-    const auto period = std::chrono::milliseconds(options.heartbeat_ms);
+    const auto period = HeartbeatPeriod();
     auto next = tick_timer.expiry() + period;
     if (next < now) next = now + period;
     tick_timer.expires_at(next);

@@ -77,7 +77,7 @@ using CommandCallback = std::function<void(const CommandResult&)>;
 class LinkClient {
  public:
   struct Options {
-    int heartbeat_ms = 20;        ///< host heartbeat period (<= the device's watchdog / 4)
+    int heartbeat_ms = 20;  ///< host heartbeat period; at most the device's watchdog / 4
     int link_loss_ms = 300;       ///< device silence that counts as link loss
     int reconnect_ms = 500;
     int command_timeout_ms = 100;  ///< per attempt; commands are resent with the same payload
@@ -132,7 +132,11 @@ class LinkClient {
 
   /// Handlers run on the I/O thread; keep them short (copy and signal). Each Add returns an id
   /// for Remove. Telemetry: every valid telemetry frame of the session; EpisodeEnd: every
-  /// episode end; Health: on every change of link or device state.
+  /// episode end; Health: on every change of link or device state. Handlers run under one
+  /// lock that RemoveHandler also takes: once RemoveHandler has returned, the handler is not
+  /// running and will not be called again, so an object may remove its handler in its
+  /// destructor. Hence a handler must never wait for a thread that may be calling Add/Remove
+  /// (no Qt::BlockingQueuedConnection to the GUI thread).
   int AddTelemetryHandler(std::function<void(const Telemetry&)> handler);
   int AddEpisodeEndHandler(std::function<void(const EpisodeEnd&)> handler);
   int AddHealthHandler(std::function<void(const LinkHealth&)> handler);

@@ -204,6 +204,81 @@ class LinkClientTest : public QObject {
     QVERIFY(client.StopEpisodeSync(7).ok());
   }
 
+  void anEpisodeStreamsItsTelemetryAndEnds() {
+    FakeDevice device;
+    std::mutex mutex;
+    std::vector<std::uint32_t> ticks;  // every episode sample's tick, in arrival order
+    std::vector<EpisodeEnd> ends;
+    LinkClient client;
+    QVERIFY(Connect(client, device));
+    client.AddTelemetryHandler([&](const Telemetry& t) {
+      std::lock_guard lock(mutex);
+      if (t.episode_id == 3)
+        for (int k = 0; k < t.count; ++k) ticks.push_back(t.first_tick + k);
+    });
+    client.AddEpisodeEndHandler([&](const EpisodeEnd& end) {
+      std::lock_guard lock(mutex);
+      ends.push_back(end);
+    });
+    QVERIFY(client.EnableSync().ok());
+    QVERIFY(client.HomeSync().ok());
+    QVERIFY(WaitFor([&] { return (client.health().flags & kFlagHomed) != 0; }));
+    QVERIFY(client.SetGainsSync(SetGains()).ok());
+    StartEpisode start;
+    start.episode_id = 3;
+    start.ticks = 250;
+    QVERIFY(client.StartEpisodeSync(start).ok());
+    QVERIFY(WaitFor([&] {
+      std::lock_guard lock(mutex);
+      return !ends.empty();
+    }));
+    std::lock_guard lock(mutex);
+    QCOMPARE(ends.size(), std::size_t{1});
+    QCOMPARE(ends[0].episode_id, std::uint32_t{3});
+    QCOMPARE(ends[0].result, EpisodeResult::kCompleted);
+    QCOMPARE(ends[0].ticks_run, std::uint32_t{250});
+    // Every tick once, in order, on a lossless loopback.
+    QCOMPARE(ticks.size(), std::size_t{250});
+    for (std::size_t i = 0; i < ticks.size(); ++i) QCOMPARE(ticks[i], std::uint32_t(i + 1));
+  }
+
+  void theStatusRequestIsAnsweredByStatus() {
+    FakeDevice device;
+    LinkClient client;
+    QVERIFY(Connect(client, device));
+    QVERIFY(client.EnableSync().ok());
+    device.DropIncoming(MessageType::kStatusRequest, 1);
+    std::promise<CommandResult> answered;
+    client.RequestStatus([&](const CommandResult& r) { answered.set_value(r); });
+    auto future = answered.get_future();
+    QVERIFY(future.wait_for(5s) == std::future_status::ready);
+    const CommandResult result = future.get();
+    QVERIFY2(result.ok(), result.error.c_str());
+    QCOMPARE(result.state, DeviceState::kReady);
+    QVERIFY(result.flags & kFlagMotorsEnabled);
+    QCOMPARE(device.arrived(MessageType::kStatusRequest), 2);
+  }
+
+  void theHeartbeatKeepsUpWithAShortWatchdog() {
+    // A device with a 40 ms watchdog: 20 ms heartbeats would leave one loss of margin, so the
+    // client heartbeats every 10 ms (a quarter of it) once the handshake has told it.
+    DeviceConfig config;
+    config.limits.watchdog_ms = 40;
+    FakeDevice device(FakeDevice::Wire::kUdp, config);
+    LinkClient client;
+    QVERIFY(Connect(client, device));
+    const int before = device.arrived(MessageType::kHeartbeat);
+    const auto start = std::chrono::steady_clock::now();
+    std::this_thread::sleep_for(1s);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int heartbeats = device.arrived(MessageType::kHeartbeat) - before;
+    qInfo("%d heartbeats in %.2f s", heartbeats, seconds);
+    // At 20 ms the client could not send more than 1 + seconds / 0.020 of them; at 10 ms it
+    // sends about twice that. The margin between allows for timer slips on a loaded machine.
+    QVERIFY2(heartbeats > 1.3 * (1.0 + seconds / 0.020), std::to_string(heartbeats).c_str());
+  }
+
   void theEStopIsResentUntilAcknowledged() {
     FakeDevice device;
     std::mutex mutex;
