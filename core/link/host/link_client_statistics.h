@@ -37,7 +37,7 @@ class LinkClientStatistics {
  private:
   void Prune(Clock::time_point now);
 
-  std::deque<Clock::time_point> in_, out_;                       // kRateWindow
+  std::deque<Clock::time_point> in_, out_;                        // kRateWindow
   std::deque<std::pair<Clock::time_point, std::uint32_t>> seen_;  // kLossWindow: missing_before
   std::uint64_t seen_missing_ = 0;                                // sum over seen_
   std::deque<std::pair<Clock::time_point, double>> rtt_;          // kLossWindow

@@ -12,7 +12,7 @@ namespace {
 // The termios rates that boost::asio::serial_port_base::baud_rate maps on Linux (Boost 1.74
 // has no 1500000); a USB serial adapter or a microcontroller's CDC port takes any of them.
 constexpr std::array<int, 18> kStandardBaudRates = {
-    1200,   2400,   4800,   9600,    19200,   38400,   57600,   115200,  230400,
+    1200,   2400,   4800,   9600,   19200,   38400,   57600,   115200,  230400,
     460800, 500000, 576000, 921600, 1000000, 1152000, 2000000, 3000000, 4000000};
 
 std::string BaudRateList() {
@@ -31,8 +31,8 @@ bool Fail(std::string* error, const std::string& text, const std::string& what) 
 
 // A whole decimal number in [min, max]; false for anything else (sign, spaces, overflow).
 bool ParseInt(std::string_view digits, int min, int max, int* value) {
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(),
-                                     [](char c) { return c >= '0' && c <= '9'; }))
+  if (digits.empty() ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return false;
   long long parsed = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), parsed);
@@ -90,9 +90,9 @@ bool ParseHostPort(std::string_view text, const std::string& whole, const char* 
     if (host_part.empty() && !allow_empty_host)
       return Fail(error, whole, std::string(what) + ": missing the host before :PORT");
     if (!host_part.empty() && !ValidHostName(host_part))
-      return Fail(error, whole,
-                  std::string(what) + ": '" + std::string(host_part) +
-                      "' is not a host name or address");
+      return Fail(
+          error, whole,
+          std::string(what) + ": '" + std::string(host_part) + "' is not a host name or address");
   }
   if (port_part.empty()) return Fail(error, whole, std::string(what) + ": missing the port");
   if (!ParseInt(port_part, min_port, 65535, port))
@@ -112,8 +112,7 @@ bool ForEachOption(std::string_view query, const std::string& whole, std::string
     const std::string_view item = query.substr(0, amp);
     const std::size_t eq = item.find('=');
     if (eq == std::string_view::npos || eq == 0)
-      return Fail(error, whole,
-                  "option '" + std::string(item) + "' must be written NAME=VALUE");
+      return Fail(error, whole, "option '" + std::string(item) + "' must be written NAME=VALUE");
     if (!visit(item.substr(0, eq), item.substr(eq + 1))) return false;
     if (amp == std::string_view::npos) break;
     query.remove_prefix(amp + 1);
@@ -136,17 +135,16 @@ bool ParseUdp(std::string_view rest, const std::string& whole, LinkAddress* addr
     return false;
   if (question == std::string_view::npos) return true;
   bool seen_bind = false;
-  return ForEachOption(rest.substr(question + 1), whole, error,
-                       [&](std::string_view key, std::string_view value) {
-                         if (key != "bind")
-                           return Fail(error, whole,
-                                       "unknown option '" + std::string(key) +
-                                           "' (udp:// takes bind=HOST:PORT)");
-                         if (seen_bind) return Fail(error, whole, "bind given twice");
-                         seen_bind = true;
-                         return ParseHostPort(value, whole, "bind", true, 0, &address->bind_host,
-                                              &address->bind_port, error);
-                       });
+  return ForEachOption(
+      rest.substr(question + 1), whole, error, [&](std::string_view key, std::string_view value) {
+        if (key != "bind")
+          return Fail(error, whole,
+                      "unknown option '" + std::string(key) + "' (udp:// takes bind=HOST:PORT)");
+        if (seen_bind) return Fail(error, whole, "bind given twice");
+        seen_bind = true;
+        return ParseHostPort(value, whole, "bind", true, 0, &address->bind_host,
+                             &address->bind_port, error);
+      });
 }
 
 bool ParseSerial(std::string_view rest, const std::string& whole, LinkAddress* address,
@@ -167,12 +165,13 @@ bool ParseSerial(std::string_view rest, const std::string& whole, LinkAddress* a
         seen_baud = true;
         int rate = 0;
         if (!ParseInt(value, 1, 100000000, &rate))
-          return Fail(error, whole, "baud must be a whole number, not '" + std::string(value) + "'");
+          return Fail(error, whole,
+                      "baud must be a whole number, not '" + std::string(value) + "'");
         if (std::find(kStandardBaudRates.begin(), kStandardBaudRates.end(), rate) ==
             kStandardBaudRates.end())
-          return Fail(error, whole,
-                      std::to_string(rate) + " is not a standard baud rate (" + BaudRateList() +
-                          ")");
+          return Fail(
+              error, whole,
+              std::to_string(rate) + " is not a standard baud rate (" + BaudRateList() + ")");
         address->baud = rate;
         return true;
       });

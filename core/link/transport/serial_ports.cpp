@@ -15,9 +15,7 @@
 namespace bps::link {
 namespace {
 
-bool StartsWith(const std::string& name, const char* prefix) {
-  return name.rfind(prefix, 0) == 0;
-}
+bool StartsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
 
 // Linux creates /dev/ttyS0..31 whether or not a UART sits behind them; opening one without
 // hardware fails (EIO), so those that open and answer tcgetattr are real. USB and ACM devices
@@ -47,8 +45,7 @@ std::vector<std::string> ListSerialPorts() {
   }
   // The stable names of USB adapters (they survive re-plugging in another socket).
   ec.clear();
-  for (fs::directory_iterator it("/dev/serial/by-id", ec), end; !ec && it != end;
-       it.increment(ec))
+  for (fs::directory_iterator it("/dev/serial/by-id", ec), end; !ec && it != end; it.increment(ec))
     ports.push_back(it->path().string());
   std::sort(ports.begin(), ports.end());
   ports.erase(std::unique(ports.begin(), ports.end()), ports.end());

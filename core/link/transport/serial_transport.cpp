@@ -4,8 +4,8 @@
 #include <termios.h>
 
 #include <array>
-#include <cerrno>
 #include <atomic>
+#include <cerrno>
 #include <deque>
 #include <utility>
 
@@ -22,9 +22,11 @@ constexpr std::size_t kMaxQueuedBytes = 64 * 1024;
 
 // As in udp_transport.cpp: pending handlers hold this state; `generation` ends an Open.
 struct SerialState : std::enable_shared_from_this<SerialState> {
-  SerialState(asio::io_context& io, LinkAddress address,
-              ByteTransport::ReceiveHandler on_receive, ByteTransport::ClosedHandler on_closed)
-      : port(io), address(std::move(address)), on_receive(std::move(on_receive)),
+  SerialState(asio::io_context& io, LinkAddress address, ByteTransport::ReceiveHandler on_receive,
+              ByteTransport::ClosedHandler on_closed)
+      : port(io),
+        address(std::move(address)),
+        on_receive(std::move(on_receive)),
         on_closed(std::move(on_closed)) {}
 
   asio::serial_port port;
@@ -69,12 +71,14 @@ struct SerialState : std::enable_shared_from_this<SerialState> {
     if (!ec) {
       step = "cannot set 8N1 without flow control";
       port.set_option(asio::serial_port_base::character_size(8), ec);
-      if (!ec) port.set_option(asio::serial_port_base::parity(
-                   asio::serial_port_base::parity::none), ec);
-      if (!ec) port.set_option(asio::serial_port_base::stop_bits(
-                   asio::serial_port_base::stop_bits::one), ec);
-      if (!ec) port.set_option(asio::serial_port_base::flow_control(
-                   asio::serial_port_base::flow_control::none), ec);
+      if (!ec)
+        port.set_option(asio::serial_port_base::parity(asio::serial_port_base::parity::none), ec);
+      if (!ec)
+        port.set_option(asio::serial_port_base::stop_bits(asio::serial_port_base::stop_bits::one),
+                        ec);
+      if (!ec)
+        port.set_option(
+            asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none), ec);
     }
     if (!ec) {
       step = "cannot get exclusive use";
@@ -96,20 +100,21 @@ struct SerialState : std::enable_shared_from_this<SerialState> {
   }
 
   void StartReceive() {
-    port.async_read_some(
-        asio::buffer(rx), [self = shared_from_this(), gen = generation](
-                              const boost::system::error_code& ec, std::size_t size) {
-          if (gen != self->generation || !self->open) return;
-          if (ec == asio::error::operation_aborted) return;
-          if (ec) {
-            // EIO: the adapter was unplugged, or the pty's master side closed; EOF likewise.
-            self->Fail(ec == asio::error::eof ? std::string("end of file")
-                                              : "read failed: " + ec.message());
-            return;
-          }
-          if (self->on_receive) self->on_receive(self->rx.data(), size, false);
-          if (gen == self->generation && self->open) self->StartReceive();
-        });
+    port.async_read_some(asio::buffer(rx),
+                         [self = shared_from_this(), gen = generation](
+                             const boost::system::error_code& ec, std::size_t size) {
+                           if (gen != self->generation || !self->open) return;
+                           if (ec == asio::error::operation_aborted) return;
+                           if (ec) {
+                             // EIO: the adapter was unplugged, or the pty's master side closed; EOF
+                             // likewise.
+                             self->Fail(ec == asio::error::eof ? std::string("end of file")
+                                                               : "read failed: " + ec.message());
+                             return;
+                           }
+                           if (self->on_receive) self->on_receive(self->rx.data(), size, false);
+                           if (gen == self->generation && self->open) self->StartReceive();
+                         });
   }
 
   void Send(std::vector<std::uint8_t> bytes) {
@@ -165,8 +170,8 @@ std::unique_ptr<ByteTransport> MakeSerialTransport(boost::asio::io_context& io,
                                                    const LinkAddress& address,
                                                    ByteTransport::ReceiveHandler on_receive,
                                                    ByteTransport::ClosedHandler on_closed) {
-  return std::make_unique<SerialTransport>(std::make_shared<SerialState>(
-      io, address, std::move(on_receive), std::move(on_closed)));
+  return std::make_unique<SerialTransport>(
+      std::make_shared<SerialState>(io, address, std::move(on_receive), std::move(on_closed)));
 }
 
 }  // namespace bps::link

@@ -20,7 +20,10 @@ using asio::ip::udp;
 struct UdpState : std::enable_shared_from_this<UdpState> {
   UdpState(asio::io_context& io, LinkAddress address, ByteTransport::ReceiveHandler on_receive,
            ByteTransport::ClosedHandler on_closed)
-      : io(io), socket(io), address(std::move(address)), on_receive(std::move(on_receive)),
+      : io(io),
+        socket(io),
+        address(std::move(address)),
+        on_receive(std::move(on_receive)),
         on_closed(std::move(on_closed)) {}
 
   asio::io_context& io;
@@ -64,8 +67,8 @@ struct UdpState : std::enable_shared_from_this<UdpState> {
     const auto results = resolver.resolve(host, std::to_string(port), flags, ec);
     if (ec || results.empty()) {
       if (error)
-        *error = Name() + ": cannot resolve '" + host + "': " +
-                 (ec ? ec.message() : std::string("no address"));
+        *error = Name() + ": cannot resolve '" + host +
+                 "': " + (ec ? ec.message() : std::string("no address"));
       return false;
     }
     // IPv4 first: "localhost" gives ::1 before 127.0.0.1 on some systems, and a device
@@ -144,18 +147,18 @@ struct UdpState : std::enable_shared_from_this<UdpState> {
       return;
     }
     writing = true;
-    socket.async_send_to(
-        asio::buffer(queue.front()), remote,
-        [self = shared_from_this(), gen = generation](const boost::system::error_code& ec,
-                                                      std::size_t) {
-          if (gen != self->generation || !self->open) return;
-          if (ec == asio::error::operation_aborted) return;
-          // A failed datagram is a lost frame, as on a bad line (ENOBUFS, an ICMP error of an
-          // earlier datagram): the protocol's retries cover it, so keep going.
-          self->queued -= self->queue.front().size();
-          self->queue.pop_front();
-          self->WriteNext();
-        });
+    socket.async_send_to(asio::buffer(queue.front()), remote,
+                         [self = shared_from_this(), gen = generation](
+                             const boost::system::error_code& ec, std::size_t) {
+                           if (gen != self->generation || !self->open) return;
+                           if (ec == asio::error::operation_aborted) return;
+                           // A failed datagram is a lost frame, as on a bad line (ENOBUFS, an ICMP
+                           // error of an earlier datagram): the protocol's retries cover it, so
+                           // keep going.
+                           self->queued -= self->queue.front().size();
+                           self->queue.pop_front();
+                           self->WriteNext();
+                         });
   }
 };
 
@@ -179,8 +182,8 @@ std::unique_ptr<ByteTransport> MakeUdpTransport(boost::asio::io_context& io,
                                                 const LinkAddress& address,
                                                 ByteTransport::ReceiveHandler on_receive,
                                                 ByteTransport::ClosedHandler on_closed) {
-  return std::make_unique<UdpTransport>(std::make_shared<UdpState>(
-      io, address, std::move(on_receive), std::move(on_closed)));
+  return std::make_unique<UdpTransport>(
+      std::make_shared<UdpState>(io, address, std::move(on_receive), std::move(on_closed)));
 }
 
 }  // namespace bps::link

@@ -133,9 +133,9 @@ class FakeDevice : public DeviceHal {
     if (estop_acked_ && (tau1 != 0.0 || tau2 != 0.0)) ++torque_after_estop_;
   }
   std::uint64_t NowMicroseconds() override {
-    return 1 + static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                              Clock::now() - start_)
-                                              .count());
+    return 1 + static_cast<std::uint64_t>(
+                   std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start_)
+                       .count());
   }
   bool SendBytes(PeerId peer, const std::uint8_t* data, std::size_t size) override {
     if (silent_) return true;  // lost on the wire
@@ -161,7 +161,10 @@ class FakeDevice : public DeviceHal {
       std::this_thread::sleep_until(next);
       if (Clock::now() - next > std::chrono::milliseconds(50)) next = Clock::now();  // stalled
       std::lock_guard lock(mutex_);
-      if (wire_ == Wire::kUdp) ReceiveUdp(); else ReceivePty();
+      if (wire_ == Wire::kUdp)
+        ReceiveUdp();
+      else
+        ReceivePty();
       core_->Tick();
     }
   }
@@ -197,8 +200,8 @@ class FakeDevice : public DeviceHal {
       Frame frame;
       while (in_decoder_.Next(&frame)) {
         std::uint8_t bytes[kMaxFrameSize];
-        const std::size_t size = EncodeFrame(frame.header, frame.payload,
-                                             frame.header.payload_size, bytes, sizeof bytes);
+        const std::size_t size = EncodeFrame(frame.header, frame.payload, frame.header.payload_size,
+                                             bytes, sizeof bytes);
         if (DropIncoming(bytes, size)) continue;
         core_->OnBytes(1, bytes, size);
       }

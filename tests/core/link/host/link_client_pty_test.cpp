@@ -87,9 +87,8 @@ class LinkClientPtyTest : public QObject {
     const std::string reason = client.health().last_error;
     QVERIFY2(reason.find("link lost: serial:" + path + ": ") == 0, reason.c_str());
     // The pty is gone for good: the reconnection attempts say so, and keep trying.
-    QVERIFY(WaitFor([&] {
-      return client.health().last_error.find("serial:" + path + ": cannot open") == 0;
-    }));
+    QVERIFY(WaitFor(
+        [&] { return client.health().last_error.find("serial:" + path + ": cannot open") == 0; }));
     QCOMPARE(client.health().link, LinkState::kLost);
   }
 };

@@ -70,9 +70,8 @@ class LinkClientTest : public QObject {
     QVERIFY(WaitFor([&] { return client.health().rtt_ms > 0.0; }));
     QVERIFY(WaitFor([&] { return client.health().frames_per_second_in > 0.0; }));
     QVERIFY(client.health().frames_per_second_out > 0.0);
-    qInfo("rtt %.3f ms (upper bound), in %.0f frames/s, out %.0f frames/s",
-          client.health().rtt_ms, client.health().frames_per_second_in,
-          client.health().frames_per_second_out);
+    qInfo("rtt %.3f ms (upper bound), in %.0f frames/s, out %.0f frames/s", client.health().rtt_ms,
+          client.health().frames_per_second_in, client.health().frames_per_second_out);
   }
 
   void heartbeatsKeepTheWatchdogQuiet() {

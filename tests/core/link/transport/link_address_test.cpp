@@ -86,9 +86,8 @@ class LinkAddressTest : public QObject {
       QCOMPARE(MustParse("serial:/dev/ttyS0?baud=" + std::to_string(rate)).baud, rate);
   }
   void roundTrips() {
-    for (const char* text :
-         {"udp://192.168.1.20:5800", "udp://[fe80::1%eth0]:9?bind=[::]:0",
-          "serial:/dev/serial/by-id/usb-FTDI_FT232R-if00-port0?baud=921600"}) {
+    for (const char* text : {"udp://192.168.1.20:5800", "udp://[fe80::1%eth0]:9?bind=[::]:0",
+                             "serial:/dev/serial/by-id/usb-FTDI_FT232R-if00-port0?baud=921600"}) {
       const LinkAddress a = MustParse(text);
       QCOMPARE(MustParse(a.ToString()).ToString(), a.ToString());
     }

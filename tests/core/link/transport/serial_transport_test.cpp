@@ -44,7 +44,8 @@ bool RunUntil(asio::io_context& io, const std::function<bool()>& done) {
 Bytes AllByteValues() {
   Bytes bytes;
   for (int round = 0; round < 2; ++round)
-    for (int i = 0; i < 256; ++i) bytes.push_back(static_cast<std::uint8_t>((i * 37 + round) & 0xFF));
+    for (int i = 0; i < 256; ++i)
+      bytes.push_back(static_cast<std::uint8_t>((i * 37 + round) & 0xFF));
   return bytes;
 }
 

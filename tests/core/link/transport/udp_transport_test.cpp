@@ -41,7 +41,8 @@ Bytes Pattern(std::size_t size, std::uint8_t seed) {
 
 // A stand-in for the device: a socket on 127.0.0.1 with an ephemeral port.
 struct Peer {
-  explicit Peer(asio::io_context& io) : socket(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0)) {}
+  explicit Peer(asio::io_context& io)
+      : socket(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0)) {}
   int port() const { return socket.local_endpoint().port(); }
   // The next datagram, blocking (it has been sent when the transport's queue is empty).
   Bytes Receive(udp::endpoint* from) {
@@ -166,8 +167,8 @@ class UdpTransportTest : public QObject {
     // A second transport on the same bind fails, naming the address and the reason.
     Received other;
     auto second = Make(io,
-                       "udp://127.0.0.1:" + std::to_string(peer.port()) + "?bind=127.0.0.1:" +
-                           std::to_string(free_port),
+                       "udp://127.0.0.1:" + std::to_string(peer.port()) +
+                           "?bind=127.0.0.1:" + std::to_string(free_port),
                        &other);
     QVERIFY(!second->Open(&error));
     QVERIFY2(error.find("cannot bind 127.0.0.1:" + std::to_string(free_port)) != std::string::npos,
