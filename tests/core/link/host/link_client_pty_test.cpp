@@ -73,6 +73,20 @@ class LinkClientPtyTest : public QObject {
     QCOMPARE(device.torque_ticks_after_estop(), 0);
   }
 
+  void aMissingPortIsReportedAndRetried() {
+    LinkClient client;
+    std::string error;
+    const auto address = ParseLinkAddress("serial:/dev/bps-no-such-port", &error);
+    QVERIFY2(address, error.c_str());
+    client.Connect(*address);
+    QVERIFY(!client.WaitConnected(300ms, &error));
+    QVERIFY2(
+        error.find("no answer from serial:/dev/bps-no-such-port?baud=921600 within 300 ms: "
+                   "serial:/dev/bps-no-such-port: cannot open: No such file or directory") == 0,
+        error.c_str());
+    QCOMPARE(client.health().link, LinkState::kConnecting);
+  }
+
   void aClosedPortIsALostLink() {
     FakeDevice device(FakeDevice::Wire::kPty);
     LinkClient::Options options;

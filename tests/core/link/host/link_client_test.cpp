@@ -125,6 +125,35 @@ class LinkClientTest : public QObject {
     QCOMPARE(seen, (std::vector<LinkState>{LinkState::kLost, LinkState::kConnected}));
   }
 
+  void aHostStallLongerThanTheWatchdogEndsInANewSession() {
+    FakeDevice device;
+    std::mutex mutex;
+    std::vector<std::string> loss_reasons;
+    std::atomic<bool> stall{false};
+    LinkClient client;
+    QVERIFY(Connect(client, device));
+    QVERIFY(client.EnableSync().ok());
+    client.AddHealthHandler([&](const LinkHealth& h) {
+      std::lock_guard lock(mutex);
+      if (h.link == LinkState::kLost) loss_reasons.push_back(h.last_error);
+    });
+    client.AddTelemetryHandler([&](const Telemetry&) {
+      // The I/O thread stalls for 200 ms: past the device's 100 ms watchdog, short of our
+      // 300 ms link-loss time.
+      if (stall.exchange(false)) std::this_thread::sleep_for(200ms);
+    });
+    stall = true;
+    QVERIFY(WaitFor([&] { return device.state() == DeviceState::kFaulted; }));
+    // The device dropped the session; our next heartbeat is answered "no session", and the
+    // client makes a new one at once instead of waiting out the silence.
+    QVERIFY(WaitFor([&] { return client.health().reconnects == 1; }));
+    QVERIFY(WaitFor([&] { return client.health().link == LinkState::kConnected; }));
+    QCOMPARE(client.health().device_state, DeviceState::kFaulted);  // the caller's to clear
+    std::lock_guard lock(mutex);
+    QCOMPARE(loss_reasons.size(), std::size_t{1});
+    QVERIFY2(loss_reasons[0].find("no session") != std::string::npos, loss_reasons[0].c_str());
+  }
+
   void aCommandIsResentAfterItsAckIsLost() {
     FakeDevice device;
     LinkClient client;
