@@ -5,9 +5,12 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include "link/host/link_client.h"
 #include "link_client_fake_device.h"
@@ -104,6 +107,36 @@ class LinkClientPtyTest : public QObject {
     QVERIFY(WaitFor(
         [&] { return client.health().last_error.find("serial:" + path + ": cannot open") == 0; }));
     QCOMPARE(client.health().link, LinkState::kLost);
+  }
+  void eStopLatencyIsMeasured() {
+    // Printed, not asserted (a shared machine's scheduling decides it): from EmergencyStop()
+    // to the Ack that says torques zero, through the real DeviceCore ticking at 1 kHz over
+    // the pty. Each trial clears the fault and enables again.
+    FakeDevice device(FakeDevice::Wire::kPty);
+    std::mutex mutex;
+    std::vector<double> latencies_ms;
+    LinkClient client;
+    client.Connect(device.address());
+    std::string error;
+    QVERIFY2(client.WaitConnected(5s, &error), error.c_str());
+    client.OnEmergencyStopAcknowledged([&](auto requested, auto acknowledged) {
+      std::lock_guard lock(mutex);
+      latencies_ms.push_back(
+          std::chrono::duration<double, std::milli>(acknowledged - requested).count());
+    });
+    constexpr int kTrials = 100;
+    for (int trial = 0; trial < kTrials; ++trial) {
+      QVERIFY(client.EnableSync().ok());
+      client.EmergencyStop();
+      QVERIFY(WaitFor([&] { return !client.health().estop_pending; }));
+      QCOMPARE(device.state(), DeviceState::kEStopped);
+      QVERIFY(client.ClearFaultSync().ok());
+    }
+    std::lock_guard lock(mutex);
+    QCOMPARE(latencies_ms.size(), std::size_t{kTrials});
+    std::sort(latencies_ms.begin(), latencies_ms.end());
+    qInfo("e-stop latency over the pty, %d trials: p50 %.2f ms, p99 %.2f ms, max %.2f ms", kTrials,
+          latencies_ms[kTrials / 2], latencies_ms[kTrials * 99 / 100], latencies_ms.back());
   }
 };
 
