@@ -124,8 +124,9 @@ class LinkClient {
   /// Latched e-stop, see the header comment. Never blocks; callable from any thread (the GUI's
   /// shortcut handler calls it directly).
   void EmergencyStop();
-  /// Called on the I/O thread when the device has acknowledged the e-stop with torques zero;
-  /// `requested` is the steady-clock time EmergencyStop() was called.
+  /// Called on the I/O thread when the device has acknowledged the e-stop with torques zero
+  /// (before health().estop_pending turns false); `requested` is the steady-clock time of the
+  /// first EmergencyStop() call of this stop.
   void OnEmergencyStopAcknowledged(
       std::function<void(std::chrono::steady_clock::time_point requested,
                          std::chrono::steady_clock::time_point acknowledged)> handler);

@@ -147,13 +147,15 @@ void LinkClient::Impl::OnEmergencyStopAck(const Ack& ack, Clock::time_point now)
     return;  // keep re-sending until the device says it is stopped with torques zero
   estop_active = false;
   estop_timer.cancel();
-  std::function<void(Clock::time_point, Clock::time_point)> handler;
   {
+    // The handler runs before health() stops saying "pending": whoever sees the e-stop
+    // acknowledged there also finds the handler's work done.
+    // Under the handler lock like the others; a copy, so that it may replace itself.
     std::lock_guard lock(handler_mutex);
-    handler = estop_handler;
+    const auto handler = estop_handler;
+    if (handler) handler(estop_requested, now);
   }
   Publish();
-  if (handler) handler(estop_requested, now);
 }
 
 }  // namespace bps::link

@@ -124,6 +124,9 @@ class LinkClientTest : public QObject {
     QCOMPARE(health.session_id, device.With([](const DeviceCore& c) { return c.session_id(); }));
     QVERIFY(client.EnableSync().ok());  // and it commands the device again
     std::lock_guard lock(seen_mutex);
+    // WaitConnected may return before the I/O thread has told the handlers of the first
+    // kConnected, so the handler added after it may or may not see that one.
+    if (!seen.empty() && seen.front() == LinkState::kConnected) seen.erase(seen.begin());
     QCOMPARE(seen, (std::vector<LinkState>{LinkState::kLost, LinkState::kConnected}));
   }
 
