@@ -212,9 +212,14 @@ void LinkClient::Impl::OnFrame(const Frame& frame) {
       Telemetry& telemetry = telemetry_buffer;
       if (!DecodeMessage(frame, &telemetry)) break;
       Accept(now, missing);
-      h.device_state = telemetry.state;
-      h.flags = telemetry.samples[telemetry.count - 1].flags;
-      if (telemetry.episode_id != 0) last_episode_seen = telemetry.episode_id;
+      // Resent samples (ResendTelemetry) are older than the latest and carry the state they
+      // were recorded in: history, not the device's state now.
+      if (telemetry.device_time_us >= last_telemetry_time_us) {
+        last_telemetry_time_us = telemetry.device_time_us;
+        h.device_state = telemetry.state;
+        h.flags = telemetry.samples[telemetry.count - 1].flags;
+        if (telemetry.episode_id != 0) last_episode_seen = telemetry.episode_id;
+      }
       telemetry_handlers.Call(telemetry);
       return;
     }
@@ -272,6 +277,7 @@ void LinkClient::Impl::OnHelloReply(const Frame& frame, Clock::time_point now) {
   was_connected = true;
   session_id = reply.session_id;
   device_sequence.Reset();
+  last_telemetry_time_us = 0;
   stats.Clear();
   h.limits = reply.limits;
   h.capabilities = reply.capabilities;

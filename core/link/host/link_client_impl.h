@@ -114,6 +114,7 @@ struct LinkClient::Impl {
   Clock::time_point last_rx, next_attempt, last_hello;
   std::uint64_t device_time_us = 0;  // the device's last heartbeat time, echoed back
   std::uint32_t last_episode_seen = 0;
+  std::uint64_t last_telemetry_time_us = 0;  // the newest live telemetry's device time
   Telemetry telemetry_buffer;  // 800-odd bytes, decoded 100 times a second: not on the stack
   bool ticking = false;
 

@@ -275,6 +275,47 @@ class LinkClientTest : public QObject {
     for (std::size_t i = 0; i < ticks.size(); ++i) QCOMPARE(ticks[i], std::uint32_t(i + 1));
   }
 
+  void resentTelemetryIsHistoryNotTheDevicesState() {
+    FakeDevice device;
+    std::mutex mutex;
+    std::vector<std::uint32_t> ticks;
+    std::vector<DeviceState> states;  // device states the health handler reports
+    std::atomic<bool> ended{false};
+    LinkClient client;
+    QVERIFY(Connect(client, device));
+    client.AddTelemetryHandler([&](const Telemetry& t) {
+      std::lock_guard lock(mutex);
+      if (t.episode_id == 4 && ended)
+        for (int k = 0; k < t.count; ++k) ticks.push_back(t.first_tick + k);
+    });
+    client.AddEpisodeEndHandler([&](const EpisodeEnd&) { ended = true; });
+    QVERIFY(client.EnableSync().ok());
+    QVERIFY(client.HomeSync().ok());
+    QVERIFY(WaitFor([&] { return (client.health().flags & kFlagHomed) != 0; }));
+    QVERIFY(client.SetGainsSync(SetGains()).ok());
+    StartEpisode start;
+    start.episode_id = 4;
+    start.ticks = 100;
+    QVERIFY(client.StartEpisodeSync(start).ok());
+    QVERIFY(WaitFor([&] { return ended.load(); }));
+    QVERIFY(WaitFor([&] { return client.health().device_state == DeviceState::kReady; }));
+    client.AddHealthHandler([&](const LinkHealth& h) {
+      std::lock_guard lock(mutex);
+      states.push_back(h.device_state);
+    });
+    client.ResendTelemetry({4, 11, 16});
+    QVERIFY(WaitFor([&] {
+      std::lock_guard lock(mutex);
+      return ticks.size() == 16;
+    }));
+    std::this_thread::sleep_for(100ms);  // two device heartbeats: time for a wrong state to show
+    std::lock_guard lock(mutex);
+    for (std::size_t i = 0; i < ticks.size(); ++i) QCOMPARE(ticks[i], std::uint32_t(11 + i));
+    // The resent frames say "running" (the state they were recorded in); the device is ready.
+    QVERIFY(std::find(states.begin(), states.end(), DeviceState::kRunning) == states.end());
+    QCOMPARE(client.health().device_state, DeviceState::kReady);
+  }
+
   void theStatusRequestIsAnsweredByStatus() {
     FakeDevice device;
     LinkClient client;
