@@ -42,6 +42,13 @@ struct UdpState : std::enable_shared_from_this<UdpState> {
 
   std::string Name() const { return address.ToString(); }
 
+  // The device's endpoint; a device addressed as 0.0.0.0 (this machine) answers from a real
+  // address, so then the port alone must match.
+  bool FromDevice() const {
+    if (sender == remote) return true;
+    return remote.address().is_unspecified() && sender.port() == remote.port();
+  }
+
   void Close() {
     ++generation;
     open = false;
@@ -113,7 +120,7 @@ struct UdpState : std::enable_shared_from_this<UdpState> {
                                                       std::size_t size) {
           if (gen != self->generation || !self->open) return;
           if (!ec) {
-            if (self->sender == self->remote) {
+            if (self->FromDevice()) {
               if (self->on_receive) self->on_receive(self->rx.data(), size, true);
             } else {
               ++self->foreign_datagrams;

@@ -142,6 +142,23 @@ class UdpTransportTest : public QObject {
     QCOMPARE(received.datagrams[0], Pattern(21, 2));
   }
 
+  void aDeviceAddressedAsAnyIsHeard() {
+    // udp://0.0.0.0:PORT reaches this machine; the answer comes from 127.0.0.1:PORT.
+    asio::io_context io;
+    Peer peer(io);
+    Received received;
+    auto transport = Make(io, "udp://0.0.0.0:" + std::to_string(peer.port()), &received);
+    std::string error;
+    QVERIFY2(transport->Open(&error), error.c_str());
+    transport->Send(Pattern(8, 9));
+    QVERIFY(RunUntil(io, [&] { return transport->queued_bytes() == 0; }));
+    udp::endpoint ours;
+    QCOMPARE(peer.Receive(&ours), Pattern(8, 9));
+    peer.socket.send_to(asio::buffer(Pattern(12, 3)), ours);
+    QVERIFY(RunUntil(io, [&] { return received.datagrams.size() == 1; }));
+    QCOMPARE(received.datagrams[0], Pattern(12, 3));
+  }
+
   void bindOptionChoosesOurEndpoint() {
     asio::io_context io;
     Peer peer(io);
