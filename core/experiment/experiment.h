@@ -24,6 +24,7 @@
 /// "", groups [].
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -111,6 +112,11 @@ class ExperimentModel {
   /// experiment's policy and horizon).
   explicit ExperimentModel(const Experiment& experiment,
                            std::unique_ptr<EpisodeSource> source = nullptr);
+  /// Builds the source after the plant, policy and reward, from them: a device's source
+  /// computes returns with this model's reward (link/host/device_episode_source.h). `factory`
+  /// is called once, here; it must not return null.
+  using SourceFactory = std::function<std::unique_ptr<EpisodeSource>(const ExperimentModel&)>;
+  ExperimentModel(const Experiment& experiment, const SourceFactory& factory);
   ~ExperimentModel();
   ExperimentModel(const ExperimentModel&) = delete;
   ExperimentModel& operator=(const ExperimentModel&) = delete;

@@ -1,4 +1,7 @@
 #include "experiment/experiment.h"
+
+#include <stdexcept>
+
 #include "experiment/types/registry.h"
 #include "rollout/plant.h"
 #include "rollout/policy.h"
@@ -15,6 +18,15 @@ ExperimentModel::ExperimentModel(const Experiment& experiment,
   policy_ = internal::FindPolicyType(experiment_.policy.type()).Make(experiment_.policy, *plant_);
   reward_ = internal::FindRewardType(experiment_.reward.type()).Make(experiment_.reward, *plant_);
   if (!source_) source_ = std::make_unique<SimulatedEpisodeSource>(episode());
+}
+
+ExperimentModel::ExperimentModel(const Experiment& experiment, const SourceFactory& factory)
+    : ExperimentModel(experiment) {
+  // The delegated constructor built the simulator as a placeholder; the factory's source
+  // replaces it before anyone can have used it.
+  std::unique_ptr<EpisodeSource> source = factory ? factory(*this) : nullptr;
+  if (!source) throw std::invalid_argument("ExperimentModel: the source factory returned null");
+  source_ = std::move(source);
 }
 
 ExperimentModel::~ExperimentModel() = default;

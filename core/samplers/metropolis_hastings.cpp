@@ -217,6 +217,62 @@ const ChainSample& MetropolisHastings::Step() {
   return samples_.back();
 }
 
+MetropolisHastingsState MetropolisHastings::SaveState() const {
+  if (samples_.empty()) throw std::logic_error("MetropolisHastings::SaveState before Initialize");
+  MetropolisHastingsState state;
+  state.samples = samples_;
+  state.accepted = accepted_;
+  state.nan_count = nan_count_;
+  state.aborted_count = aborted_count_;
+  std::ostringstream rng;
+  rng << rng_;
+  state.rng = rng.str();
+  state.proposal = proposal_->SaveState();
+  return state;
+}
+
+void MetropolisHastings::Restore(const MetropolisHastingsState& state) {
+  const auto refuse = [](const std::string& problem) {
+    throw std::invalid_argument("chain state: " + problem);
+  };
+  const int rows = static_cast<int>(state.samples.size());
+  if (rows < 1) refuse("no samples (not even the initial state)");
+  if (rows > options_.iterations + 1) {
+    refuse(std::to_string(rows - 1) + " iterations done, more than the run's " +
+           std::to_string(options_.iterations));
+  }
+  for (int i = 0; i < rows; ++i) {
+    const ChainSample& sample = state.samples[i];
+    if (sample.iteration != i) {
+      refuse("sample " + std::to_string(i) + " has iteration " + std::to_string(sample.iteration));
+    }
+    if (sample.theta.size() != options_.dimension() || !sample.theta.allFinite()) {
+      refuse("sample " + std::to_string(i) + ": theta must have " +
+             std::to_string(options_.dimension()) + " finite entries");
+    }
+    if (sample.chain != options_.chain) {
+      refuse("sample " + std::to_string(i) + " is of chain " + std::to_string(sample.chain) +
+             ", this is chain " + std::to_string(options_.chain));
+    }
+  }
+  if (state.accepted < 0 || state.accepted > rows - 1 || state.nan_count < 0 ||
+      state.aborted_count < 0 || state.aborted_count > rows) {
+    refuse("counts out of range");
+  }
+  Rng rng;
+  std::istringstream rng_text(state.rng);
+  rng_text >> rng;
+  if (rng_text.fail()) refuse("unreadable generator state");
+  proposal_->Reset(options_.initial_theta);
+  proposal_->RestoreState(state.proposal);
+  rng_ = rng;
+  samples_ = state.samples;
+  samples_.reserve(static_cast<std::size_t>(options_.iterations) + 1);
+  accepted_ = state.accepted;
+  nan_count_ = state.nan_count;
+  aborted_count_ = state.aborted_count;
+}
+
 ChainSummary MetropolisHastings::Summarize(double seconds) const {
   const int rows = static_cast<int>(samples_.size());
   Eigen::MatrixXd draws(rows, options_.dimension());

@@ -58,6 +58,18 @@ struct ChainSample {
   int chain = 0;             ///< MetropolisHastingsOptions::chain
 };
 
+/// Everything a chain needs to continue exactly where it stopped: a checkpoint of a tuning
+/// session (link/host/tuning_session.h). Restoring it and stepping on gives the same chain as
+/// never having stopped, for the same estimates.
+struct MetropolisHastingsState {
+  std::vector<ChainSample> samples;  ///< iteration 0 .. the last one done
+  int accepted = 0;
+  int nan_count = 0;
+  int aborted_count = 0;
+  std::string rng;       ///< the generator's state as text (operator<< of std::mt19937_64)
+  std::string proposal;  ///< Proposal::SaveState()
+};
+
 class MetropolisHastings {
  public:
   /// Options must be valid (check IsValid first); throws std::invalid_argument otherwise.
@@ -78,6 +90,14 @@ class MetropolisHastings {
   /// One proposal and accept/reject; returns the new sample. Requires !done().
   const ChainSample& Step();
   bool done() const;
+
+  /// The chain so far; requires Initialize() (or Restore()).
+  MetropolisHastingsState SaveState() const;
+  /// Instead of Initialize(): continues from `state`. Throws std::invalid_argument, naming
+  /// what does not fit, when `state` is not a state of this chain (no samples, more than
+  /// iterations + 1, a theta of the wrong dimension or another chain's index, counts out of
+  /// range, an unreadable generator or proposal state).
+  void Restore(const MetropolisHastingsState& state);
 
   int iterations_done() const { return static_cast<int>(samples_.size()) - 1; }
   const std::vector<ChainSample>& samples() const { return samples_; }

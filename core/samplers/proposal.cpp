@@ -1,5 +1,7 @@
 #include "samplers/proposal.h"
 
+#include <stdexcept>
+
 namespace bps {
 
 void Proposal::Reset(const Eigen::VectorXd& /*initial_theta*/) {}
@@ -10,5 +12,14 @@ double Proposal::LogRatio(const Eigen::VectorXd& /*current*/,
 }
 
 void Proposal::Observe(const IterationInfo& /*info*/) {}
+
+std::string Proposal::SaveState() const { return ""; }
+
+void Proposal::RestoreState(const std::string& state) {
+  if (!state.empty()) {
+    throw std::invalid_argument("proposal state: this proposal keeps no state, got '" +
+                                state.substr(0, 40) + "'");
+  }
+}
 
 }  // namespace bps

@@ -7,6 +7,8 @@
 /// A proposal belongs to one chain (it may keep adaptation state) and draws only from the
 /// chain's generator, so a chain stays reproducible from its seed.
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "rollout/random.h"
@@ -49,6 +51,13 @@ class Proposal {
 
   /// After every iteration (accepted, rejected or aborted). The default does nothing.
   virtual void Observe(const IterationInfo& info);
+
+  /// The proposal's state (adaptation, correlated noise) as text, for a checkpoint; a stateless
+  /// proposal returns "" (the default).
+  virtual std::string SaveState() const;
+  /// Restores a SaveState() text. The default accepts only "" and throws
+  /// std::invalid_argument otherwise.
+  virtual void RestoreState(const std::string& state);
 };
 
 }  // namespace bps

@@ -1,5 +1,7 @@
 #include "experiment/run/experiment_runner.h"
 
+#include <stdexcept>
+
 #include "experiment/types/registry.h"
 
 namespace bps {
@@ -10,6 +12,14 @@ std::vector<std::string> ExperimentRunner::theta_columns() const {
     columns.push_back("theta_" + std::to_string(k));
   }
   return columns;
+}
+
+std::string ExperimentRunner::SaveCheckpoint() const {
+  throw std::logic_error("this algorithm's runs cannot be checkpointed");
+}
+
+void ExperimentRunner::RestoreCheckpoint(const std::string& /*checkpoint*/) {
+  throw std::invalid_argument("this algorithm's runs cannot be checkpointed");
 }
 
 std::unique_ptr<ExperimentRunner> ExperimentRunner::Make(

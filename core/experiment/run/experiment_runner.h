@@ -61,6 +61,18 @@ class ExperimentRunner {
   virtual const IterationRecord& Step() = 0;
   virtual bool done() const = 0;
 
+  /// Whether SaveCheckpoint/RestoreCheckpoint work for this algorithm (PMMH: yes).
+  virtual bool can_checkpoint() const { return false; }
+  /// The run so far as the text of one JSON object: enough for RestoreCheckpoint to continue
+  /// exactly where it stopped (the chain, its stored estimate, the generator's and the
+  /// proposal's states). Requires Initialize() (or RestoreCheckpoint) and can_checkpoint();
+  /// throws std::logic_error otherwise.
+  virtual std::string SaveCheckpoint() const;
+  /// Instead of Initialize(): continues a run of the same experiment from SaveCheckpoint's
+  /// text, so that Step() then gives what it would have given had the run not stopped (for the
+  /// same episode results). Throws std::invalid_argument naming what does not fit.
+  virtual void RestoreCheckpoint(const std::string& checkpoint);
+
   /// Iterations completed by Step() (PMMH's initial state does not count).
   virtual int iterations_done() const = 0;
   virtual int iterations_total() const = 0;

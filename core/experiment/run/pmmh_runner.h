@@ -25,6 +25,13 @@ class PmmhRunner final : public ExperimentRunner {
   const IterationRecord& Step() override;
   bool done() const override;
 
+  bool can_checkpoint() const override { return true; }
+  /// {"samples": [{iteration, theta, log_j_hat, log_prior, accepted, aborted}...], "accepted",
+  /// "nan_count", "aborted_count", "rng", "proposal"}; non-finite numbers as "inf", "-inf",
+  /// "nan" (JSON has none).
+  std::string SaveCheckpoint() const override;
+  void RestoreCheckpoint(const std::string& checkpoint) override;
+
   int iterations_done() const override;
   int iterations_total() const override;
   const std::vector<IterationRecord>& records() const override { return records_; }
