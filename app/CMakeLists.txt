@@ -7,3 +7,4 @@ target_link_libraries(bps PRIVATE bps_core nlohmann_json::nlohmann_json bps_warn
 target_compile_definitions(bps PRIVATE BPS_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(workbench)
+add_subdirectory(emulator)
