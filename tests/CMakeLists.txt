@@ -52,3 +52,18 @@ if(BPS_DPKG AND BPS_APT_CACHE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/check_cmake_packages_test.sh
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
+
+# The emulator's safety tests (tests/app/emulator) run bps-pantograph-emulator as a child
+# process and talk to it over UDP and a pseudo-terminal with their own small client.
+file(GLOB BPS_EMULATOR_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/*_test.cpp)
+file(GLOB BPS_EMULATOR_TEST_SUPPORT CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/emulator_*.cpp)
+list(FILTER BPS_EMULATOR_TEST_SUPPORT EXCLUDE REGEX "_test\\.cpp$")
+foreach(source ${BPS_EMULATOR_TEST_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  target_sources(app_emulator_${stem} PRIVATE ${BPS_EMULATOR_TEST_SUPPORT})
+  add_dependencies(app_emulator_${stem} bps-pantograph-emulator)
+  target_compile_definitions(app_emulator_${stem} PRIVATE
+                             BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
+endforeach()
