@@ -47,12 +47,18 @@ struct LinkHealth {
   double frames_per_second_in = 0.0;   ///< over the last second
   double frames_per_second_out = 0.0;
   double loss_percent = 0.0;           ///< device frames missing by sequence, last 5 s
-  double rtt_ms = 0.0;                 ///< heartbeat round trip, latest
+  /// Heartbeat round trip, latest: now minus the host time the device's heartbeat echoes. The
+  /// device echoes the last host heartbeat it received, so this is an upper bound, high by up
+  /// to one host heartbeat period (20 ms).
+  double rtt_ms = 0.0;
   double rtt_ms_max = 0.0;             ///< over the last 5 s
   std::uint64_t crc_errors = 0;        ///< all decoder drops are counted; these are the CRC ones
   std::uint64_t truncated = 0;
-  std::uint64_t other_drops = 0;       ///< garbage, bad version, unknown type, malformed, replay
-  std::uint64_t reconnects = 0;
+  /// Frames dropped for anything else: oversized length, bad version, unknown type, malformed
+  /// payload, wrong session id, replayed sequence number.
+  std::uint64_t other_drops = 0;
+  std::uint64_t garbage_bytes = 0;     ///< bytes skipped between frames (line noise)
+  std::uint64_t reconnects = 0;        ///< sessions re-established after a loss
   bool estop_pending = false;          ///< EmergencyStop() called, not yet acknowledged
   std::string last_error;              ///< the latest problem in words, e.g. "link lost: ..."
 };
@@ -71,7 +77,7 @@ using CommandCallback = std::function<void(const CommandResult&)>;
 class LinkClient {
  public:
   struct Options {
-    int heartbeat_ms = 20;        ///< host heartbeat period (<= the device's watchdog / 4)
+    int heartbeat_ms = 20;  ///< host heartbeat period; at most the device's watchdog / 4
     int link_loss_ms = 300;       ///< device silence that counts as link loss
     int reconnect_ms = 500;
     int command_timeout_ms = 100;  ///< per attempt; commands are resent with the same payload
@@ -96,8 +102,8 @@ class LinkClient {
 
   // Commands. Each is sent on the I/O thread and resent until acknowledged; `done` (optional)
   // runs on the I/O thread with the result.
-  void SetGains(const SetGains& gains, CommandCallback done = {});
-  void StartEpisode(const StartEpisode& start, CommandCallback done = {});
+  void SetGains(const link::SetGains& gains, CommandCallback done = {});
+  void StartEpisode(const link::StartEpisode& start, CommandCallback done = {});
   void StopEpisode(std::uint32_t episode_id, CommandCallback done = {});
   void Home(CommandCallback done = {});
   void Enable(CommandCallback done = {});
@@ -105,10 +111,10 @@ class LinkClient {
   void ClearFault(CommandCallback done = {});
   void RequestStatus(CommandCallback done = {});
   /// Not acknowledged individually: the device answers with Telemetry frames.
-  void ResendTelemetry(const ResendTelemetry& request);
+  void ResendTelemetry(const link::ResendTelemetry& request);
   /// The same commands, blocking the calling thread (never the GUI's) until the result.
-  CommandResult SetGainsSync(const SetGains& gains);
-  CommandResult StartEpisodeSync(const StartEpisode& start);
+  CommandResult SetGainsSync(const link::SetGains& gains);
+  CommandResult StartEpisodeSync(const link::StartEpisode& start);
   CommandResult StopEpisodeSync(std::uint32_t episode_id);
   CommandResult HomeSync();
   CommandResult EnableSync();
@@ -126,7 +132,11 @@ class LinkClient {
 
   /// Handlers run on the I/O thread; keep them short (copy and signal). Each Add returns an id
   /// for Remove. Telemetry: every valid telemetry frame of the session; EpisodeEnd: every
-  /// episode end; Health: on every change of link or device state.
+  /// episode end; Health: on every change of link or device state. Handlers run under one
+  /// lock that RemoveHandler also takes: once RemoveHandler has returned, the handler is not
+  /// running and will not be called again, so an object may remove its handler in its
+  /// destructor. Hence a handler must never wait for a thread that may be calling Add/Remove
+  /// (no Qt::BlockingQueuedConnection to the GUI thread).
   int AddTelemetryHandler(std::function<void(const Telemetry&)> handler);
   int AddEpisodeEndHandler(std::function<void(const EpisodeEnd&)> handler);
   int AddHealthHandler(std::function<void(const LinkHealth&)> handler);
