@@ -67,3 +67,14 @@ foreach(source ${BPS_EMULATOR_TEST_SOURCES})
   target_compile_definitions(app_emulator_${stem} PRIVATE
                              BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
 endforeach()
+
+# The hardware session's end-to-end tests (tests/app/hw_*_test.cpp) run `bps hw` against the
+# emulator as a child process, with the emulator tests' process wrapper.
+file(GLOB BPS_HW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/hw_*_test.cpp)
+foreach(source ${BPS_HW_TEST_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  target_sources(app_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/emulator_process.cpp)
+  add_dependencies(app_${stem} bps-pantograph-emulator)
+  target_compile_definitions(app_${stem} PRIVATE
+                             BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
+endforeach()

@@ -35,6 +35,7 @@ constexpr char kUsage[] =
     "  gradient   repeated policy-gradient estimates of grad E[R] at theta\n"
     "  simulate   one episode's time response, its IAE and return\n"
     "  bench      speed of the rollout, the particle filter, a PMMH run, a gradient batch\n"
+    "  hw         the pantograph over a serial line or UDP: tune, status, estop-test\n"
     "\n"
     "Run 'bps COMMAND --help' for a command's options.\n"
     "Exit status: 0 success, 1 runtime error (bad experiment file, I/O), 2 bad command line,\n"
@@ -49,7 +50,7 @@ constexpr Command kCommands[] = {
     {"presets", bps::cli::PresetsCommand},   {"run", bps::cli::RunCommand},
     {"estimate", bps::cli::EstimateCommand}, {"simulate", bps::cli::SimulateCommand},
     {"bench", bps::cli::BenchCommand},       {"gradient", bps::cli::GradientCommand},
-    {"compare", bps::cli::CompareCommand},
+    {"compare", bps::cli::CompareCommand},   {"hw", bps::cli::HwCommand},
 };
 
 int PrintError(const std::string& message, int status) {
@@ -75,7 +76,7 @@ int Dispatch(const std::vector<std::string>& words) {
     if (name == command.name) return command.run(Arguments(words.begin() + 1, words.end()));
   }
   throw bps::cli::UsageError(name, "unknown command (commands: presets, run, compare, "
-                                   "estimate, gradient, simulate, bench; see bps --help)");
+                                   "estimate, gradient, simulate, bench, hw; see bps --help)");
 }
 
 }  // namespace

@@ -65,7 +65,8 @@ bool DeviceEpisodeSource::Options::IsValid(std::string* error) const {
   const std::pair<const char*, int> fields[] = {
       {"connect_timeout_ms", connect_timeout_ms}, {"command_timeout_ms", command_timeout_ms},
       {"home_timeout_ms", home_timeout_ms},       {"end_margin_ms", end_margin_ms},
-      {"resend_timeout_ms", resend_timeout_ms},   {"resend_rounds", resend_rounds}};
+      {"resend_timeout_ms", resend_timeout_ms},   {"resend_rounds", resend_rounds},
+      {"max_fault_clears", max_fault_clears}};
   for (const auto& [name, value] : fields) {
     if (value < 0) {
       if (error != nullptr) *error = std::string(name) + ": must be >= 0, got " +
@@ -130,8 +131,10 @@ bool DeviceEpisodeSource::WaitFor(const std::function<bool(const LinkHealth&)>& 
 std::string DeviceEpisodeSource::MakeReady(AbortReason* reason) {
   *reason = AbortReason::kLinkLost;
   if (!WaitFor(Connected, options_.connect_timeout_ms)) return "link_lost";
-  // A few rounds: each command moves the state machine one step (faulted -> idle -> ready).
-  for (int round = 0; round < 6; ++round) {
+  // Each command moves the state machine one step (faulted -> idle -> ready -> homed), and a
+  // cleared fault may come back while homing: room for every allowed clear's three steps.
+  const int rounds = 4 * (options_.max_fault_clears + 2);
+  for (int round = 0; round < rounds; ++round) {
     const LinkHealth health = link_.health();
     if (!Connected(health)) {
       if (!WaitFor(Connected, options_.connect_timeout_ms)) return "link_lost";
@@ -146,14 +149,24 @@ std::string DeviceEpisodeSource::MakeReady(AbortReason* reason) {
         *reason = AbortReason::kEmergencyStop;
         return "emergency_stop";
       case DeviceState::kFaulted:
-        if (health.fault != FaultCause::kWatchdog) {
+        if (health.fault == FaultCause::kNone) {
+          // The state came with telemetry or an Ack; the cause comes with the next heartbeat.
+          WaitFor([](const LinkHealth& h) { return h.fault != FaultCause::kNone ||
+                                                   h.device_state != DeviceState::kFaulted; },
+                  200);
+          continue;
+        }
+        if (health.fault != FaultCause::kWatchdog &&
+            (!options_.clear_device_faults || cleared_in_a_row_ >= options_.max_fault_clears)) {
           operator_needed_ = true;
           operator_message_ = "the device is faulted (" + CauseWord(health.fault) +
                               "): check the robot, clear the fault, then resume the session";
           *reason = AbortReason::kDeviceError;
           return CauseWord(health.fault);
         }
-        // The watchdog fault of a lost link: ours to clear.
+        // The watchdog fault of a lost link is ours to clear; so, within limits, are the
+        // device's own limits tripped by a learning run's bad gains (its torques are zero).
+        if (health.fault != FaultCause::kWatchdog) ++cleared_in_a_row_;
         if (!link_.ClearFault().ok()) continue;
         WaitFor([](const LinkHealth& h) { return h.device_state == DeviceState::kIdle; },
                 options_.command_timeout_ms);
@@ -176,6 +189,7 @@ std::string DeviceEpisodeSource::MakeReady(AbortReason* reason) {
         break;
     }
     if ((health.flags & kFlagHomed) != 0) {
+      cleared_in_a_row_ = 0;
       operator_needed_ = false;
       operator_message_.clear();
       return "";
@@ -222,6 +236,11 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
   entry.theta.assign(theta, theta + 4);
   entry.start_time = WallSeconds();
   if (recording != nullptr) *recording = Trajectory{};
+  {
+    std::lock_guard lock(mutex_);
+    received_ = 0;
+    resent_ = 0;
+  }
   const auto abort = [&](AbortReason reason, const std::string& cause) {
     entry.cause = cause;
     return Finish(entry, EpisodeOutcome::Aborted(reason), start);

@@ -16,9 +16,11 @@
 ///
 /// Readiness before each episode: connected (waits up to connect_timeout for the client to
 /// reconnect), then by the device's state: idle -> Enable; faulted by its watchdog (the link was
-/// lost) -> ClearFault, Enable; any other fault or an e-stop -> not cleared: the episode is
-/// aborted and operator_needed() says why (the session stops for the operator); running (a
-/// stale episode) -> StopEpisode; then Home and wait for the homed flag.
+/// lost) -> ClearFault, Enable; faulted by its own limits (workspace, singularity, sensor: a bad
+/// gain's run, torques already zero) -> cleared likewise up to Options::max_fault_clears times in
+/// a row; an e-stop, or a fault past that limit -> not cleared: the episode is aborted and
+/// operator_needed() says why (the session stops for the operator); running (a stale episode)
+/// -> StopEpisode; then Home and wait for the homed flag.
 ///
 /// Every episode is logged (episode_log.h) at the log's current iteration. The exploration
 /// noise is drawn on the device from a seed this source draws from `rng` (one draw per started
@@ -54,6 +56,11 @@ class DeviceEpisodeSource final : public EpisodeSource {
     int end_margin_ms = 2000;        ///< beyond the episode's duration, for its EpisodeEnd
     int resend_timeout_ms = 300;     ///< per round of ResendTelemetry
     int resend_rounds = 3;
+    /// Clear the device's own limit faults (workspace, singularity, sensor) before the next
+    /// episode, at most max_fault_clears times in a row without a homed, ready device between
+    /// them; then, or with false, they wait for the operator. An e-stop is never cleared.
+    bool clear_device_faults = true;
+    int max_fault_clears = 3;
     bool IsValid(std::string* error) const;
   };
 
@@ -95,6 +102,7 @@ class DeviceEpisodeSource final : public EpisodeSource {
   EpisodeLog* log_;
   Options options_;
   std::uint32_t next_episode_id_ = 1;
+  int cleared_in_a_row_ = 0;  // limit faults cleared since the device was last ready
   bool operator_needed_ = false;
   std::string operator_message_;
   EpisodeLogEntry last_entry_;

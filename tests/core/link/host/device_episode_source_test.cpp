@@ -28,7 +28,7 @@ constexpr double kGood[4] = {300.0, 300.0, 3.0, 3.0};
 constexpr double kBad[4] = {-400.0, -400.0, 0.0, 0.0};  // pushes off the circle: fails
 
 struct Rig {
-  explicit Rig(int horizon = 500) {
+  explicit Rig(int horizon = 500, bool clear_device_faults = true) {
     Experiment experiment = ParseExperiment(*PresetJson("pantograph-ch6-pmmh"));
     experiment.horizon = horizon;
     model = std::make_unique<ExperimentModel>(experiment, [&](const ExperimentModel& m) {
@@ -37,6 +37,7 @@ struct Rig {
       options.connect_timeout_ms = 50;  // a lost link in these tests never comes back
       options.resend_timeout_ms = 20;
       options.end_margin_ms = 200;
+      options.clear_device_faults = clear_device_faults;
       auto made = std::make_unique<DeviceEpisodeSource>(m, *device, &log, options);
       source = made.get();
       return made;
@@ -149,8 +150,24 @@ class DeviceEpisodeSourceTest : public QObject {
     QCOMPARE(rig.device->enables, 1);
   }
 
-  void OtherFaultsWaitForTheOperator() {
+  void LimitFaultsAreClearedWithinALimit() {
     Rig rig;
+    rig.device->SetState(DeviceState::kFaulted, link::FaultCause::kWorkspace);
+    rig.device->fault_on_home = 2;  // homing from where it stopped trips the box twice more
+    Rng rng(9);
+    QCOMPARE(rig.model->episode_source().Run(kGood, rng).status, EpisodeStatus::kCompleted);
+    QCOMPARE(rig.device->clears, 3);
+    // A device that keeps faulting is left to the operator after max_fault_clears in a row.
+    rig.device->SetState(DeviceState::kFaulted, link::FaultCause::kWorkspace);
+    rig.device->fault_on_home = 100;
+    const EpisodeOutcome outcome = rig.model->episode_source().Run(kGood, rng);
+    QVERIFY(outcome.aborted());
+    QCOMPARE(rig.device->clears, 3 + 3);
+    QVERIFY(rig.source->operator_needed());
+  }
+
+  void OtherFaultsWaitForTheOperatorWhenAsked() {
+    Rig rig(500, false);
     rig.device->SetState(DeviceState::kFaulted, link::FaultCause::kWorkspace);
     Rng rng(7);
     const EpisodeOutcome outcome = rig.model->episode_source().Run(kGood, rng);

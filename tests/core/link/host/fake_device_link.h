@@ -37,6 +37,7 @@ class FakeDeviceLink final : public link::DeviceLink {
   int link_lost_at_tick = 0;     ///< the link goes down at this tick of the next episode
   bool stop_on_plant_failure = true;  ///< the device's own box: ends the episode kFailed
   int stop_latency = 5;          ///< ticks from the host's failure tick to its StopEpisode
+  int fault_on_home = 0;         ///< the next this many Homes fault the device (workspace)
 
   // What happened.
   int starts = 0, stops = 0, homes = 0, enables = 0, clears = 0, resend_requests = 0;
@@ -72,6 +73,11 @@ class FakeDeviceLink final : public link::DeviceLink {
   link::CommandResult Home() override {
     ++homes;
     if (health_.device_state != link::DeviceState::kReady) return Refused();
+    if (fault_on_home > 0) {
+      --fault_on_home;
+      SetState(link::DeviceState::kFaulted, link::FaultCause::kWorkspace);
+      return Ok();
+    }
     health_.flags |= link::kFlagHomed;
     return Ok();
   }
