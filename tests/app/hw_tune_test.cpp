@@ -23,6 +23,7 @@
 #include "app/emulator/emulator_process.h"
 #include "experiment/experiment.h"
 #include "experiment/presets/presets.h"
+#include "experiment/types/algorithms/pmmh_type.h"
 #include "support/cli_files.h"
 #include "support/cli_runner.h"
 
@@ -38,11 +39,16 @@ CliResult Bps(const QString& directory, const QStringList& arguments, int timeou
   return bps::testing::RunCli(QStringLiteral(BPS_CLI_PATH), directory, arguments, timeout_ms);
 }
 
-// The chapter 6 experiment with short episodes, written to DIR/experiment.json.
+// The chapter 6 experiment with short episodes, written to DIR/short-ch6.json. Its proposal
+// is 100 times narrower than the preset's (sd 3 N/m and 0.3 N s/m about the initial 100, 1):
+// these tests are about the link, and the preset's wide steps reach gains so unstable that the
+// emulated robot coasts out of the device's workspace box after the host's stop, where it stays
+// faulted (no operator to move it back): the session then rightly stops for the operator.
 QString WriteExperiment(const QString& directory, int iterations) {
   bps::Experiment experiment = bps::ParseExperiment(*bps::PresetJson("pantograph-ch6-pmmh"));
   experiment.horizon = kHorizon;
   experiment.algorithm.set_iterations(iterations);
+  experiment.algorithm.As<bps::PmmhSpec>().mh.proposal_cov *= 0.01;
   const QString path = QDir(directory).filePath("short-ch6.json");
   QFile file(path);
   if (file.open(QIODevice::WriteOnly)) {

@@ -1,6 +1,7 @@
 #include "link/host/device_episode_source.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
@@ -66,13 +67,17 @@ bool DeviceEpisodeSource::Options::IsValid(std::string* error) const {
       {"connect_timeout_ms", connect_timeout_ms}, {"command_timeout_ms", command_timeout_ms},
       {"home_timeout_ms", home_timeout_ms},       {"end_margin_ms", end_margin_ms},
       {"resend_timeout_ms", resend_timeout_ms},   {"resend_rounds", resend_rounds},
-      {"max_fault_clears", max_fault_clears}};
+      {"max_fault_clears", max_fault_clears},     {"settle_timeout_ms", settle_timeout_ms}};
   for (const auto& [name, value] : fields) {
     if (value < 0) {
       if (error != nullptr) *error = std::string(name) + ": must be >= 0, got " +
                                      std::to_string(value);
       return false;
     }
+  }
+  if (!(rest_speed > 0.0)) {
+    if (error != nullptr) *error = "rest_speed: must be > 0 rad/s";
+    return false;
   }
   return true;
 }
@@ -84,6 +89,12 @@ DeviceEpisodeSource::DeviceEpisodeSource(const ExperimentModel& model, DeviceLin
   if (!options_.IsValid(&error)) throw std::invalid_argument("DeviceEpisodeSource: " + error);
   telemetry_handler_ = link_.AddTelemetryHandler([this](const Telemetry& telemetry) {
     std::lock_guard lock(mutex_);
+    if (telemetry.count > 0) {
+      const TelemetrySample& last = telemetry.samples[std::min<int>(telemetry.count,
+                                                                    kMaxSamplesPerTelemetry) - 1];
+      latest_speed_ = std::max(std::abs(last.q1_dot), std::abs(last.q2_dot));
+      latest_time_ = Clock::now();
+    }
     if (telemetry.episode_id == 0 || telemetry.episode_id != episode_id_) return;
     for (int i = 0; i < telemetry.count && i < kMaxSamplesPerTelemetry; ++i) {
       const std::int64_t tick = static_cast<std::int64_t>(telemetry.first_tick) + i;
@@ -194,6 +205,9 @@ std::string DeviceEpisodeSource::MakeReady(AbortReason* reason) {
       operator_message_.clear();
       return "";
     }
+    // Home from rest: after a failed run the robot may still be moving fast, and homing
+    // from there can carry it out of the device's box. Holding (ready) brakes it.
+    WaitForRest();
     if (!link_.Home().ok()) continue;
     WaitFor(
         [](const LinkHealth& h) {
@@ -207,6 +221,20 @@ std::string DeviceEpisodeSource::MakeReady(AbortReason* reason) {
   if (!Connected(health)) return "link_lost";
   *reason = AbortReason::kDeviceError;
   return "not_ready";
+}
+
+void DeviceEpisodeSource::WaitForRest() {
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(options_.settle_timeout_ms);
+  const Clock::time_point asked = Clock::now();
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard lock(mutex_);
+      // A sample newer than the question, below the rest speed.
+      if (latest_time_ > asked && latest_speed_ < options_.rest_speed) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 EpisodeOutcome DeviceEpisodeSource::Finish(EpisodeLogEntry& entry, EpisodeOutcome outcome,
@@ -338,11 +366,7 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
       operator_needed_ = true;
       operator_message_ = "the device was e-stopped during the episode: release it, clear the "
                           "fault and enable it, then resume the session";
-    } else if (end.result == EpisodeResult::kFailed) {
-      operator_needed_ = true;
-      operator_message_ = "the device stopped the episode (" + CauseWord(end.cause) +
-                          "): check the robot, clear the fault, then resume the session";
-    }
+    }  // a device limit fault is MakeReady's to clear (or not) before the next episode
     return abort(ReasonOf(end.cause), CauseWord(end.cause));
   }
 

@@ -61,6 +61,10 @@ class DeviceEpisodeSource final : public EpisodeSource {
     /// them; then, or with false, they wait for the operator. An e-stop is never cleared.
     bool clear_device_faults = true;
     int max_fault_clears = 3;
+    /// Before homing, wait (at most settle_timeout_ms) for telemetry showing both joints
+    /// slower than rest_speed (rad/s).
+    int settle_timeout_ms = 2000;
+    double rest_speed = 0.05;
     bool IsValid(std::string* error) const;
   };
 
@@ -92,6 +96,7 @@ class DeviceEpisodeSource final : public EpisodeSource {
                        Trajectory* recording) override;
   // Returns "" when the device is ready and homed, else the abort cause; sets *reason.
   std::string MakeReady(AbortReason* reason);
+  void WaitForRest();
   bool WaitFor(const std::function<bool(const LinkHealth&)>& condition, int timeout_ms);
   EpisodeOutcome Finish(EpisodeLogEntry& entry, EpisodeOutcome outcome,
                         std::chrono::steady_clock::time_point start);
@@ -118,6 +123,8 @@ class DeviceEpisodeSource final : public EpisodeSource {
   bool resending_ = false;
   bool ended_ = false;
   EpisodeEnd end_;
+  double latest_speed_ = 0.0;  // max |q_dot| of the latest sample, rad/s
+  std::chrono::steady_clock::time_point latest_time_;
   int telemetry_handler_ = -1;
   int end_handler_ = -1;
 };

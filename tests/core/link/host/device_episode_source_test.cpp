@@ -38,6 +38,7 @@ struct Rig {
       options.resend_timeout_ms = 20;
       options.end_margin_ms = 200;
       options.clear_device_faults = clear_device_faults;
+      options.settle_timeout_ms = 0;  // the fake sends no telemetry between episodes
       auto made = std::make_unique<DeviceEpisodeSource>(m, *device, &log, options);
       source = made.get();
       return made;
