@@ -140,7 +140,21 @@ class HwTuneTest : public QObject {
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
     QVERIFY(QFile::exists(QDir(out).filePath("summary.json")));
     QVERIFY(QFile::exists(QDir(out).filePath("experiment.json")));
+    // The drops reached the episodes and were recovered by resends: with 2% of some 800
+    // telemetry frames dropped, none at all would have a probability of 0.98^800 ~ 1e-7.
+    const QStringList episodes = ReadLines(QDir(out).filePath("episodes.csv"));
+    const int resent_column = episodes[0].split(',').indexOf("resent_samples");
+    const int cause_column = episodes[0].split(',').indexOf("cause");
+    int resent = 0;
+    QStringList causes;
+    for (int k = 1; k < episodes.size(); ++k) {
+      const QStringList row = episodes[k].split(',');
+      resent += row[resent_column].toInt();
+      causes << row[cause_column];
+    }
+    QVERIFY2(resent > 0, "no telemetry sample was resent");
     qInfo("%s", qPrintable(result.out));
+    qInfo("resent samples %d; causes: %s", resent, qPrintable(causes.join(' ')));
   }
 
  private slots:
