@@ -15,6 +15,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// After the last tick (or the failure tick) arrived, how long to wait for the EpisodeEnd
+// before asking the device's state instead: ten device heartbeats' worth of frames.
+constexpr int kEndGraceMs = 500;
+
 const PantographPlant& AsPantograph(const ExperimentModel& model) {
   const auto* plant = dynamic_cast<const PantographPlant*>(&model.plant());
   if (plant == nullptr) {
@@ -322,10 +326,12 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
   int checked = 0;  // ticks 1..checked are present and not failures
   int failure = 0;  // the first failure tick seen, 0 none
   bool stop_sent = false;
-  const Clock::time_point deadline =
+  Clock::time_point deadline =
       Clock::now() + std::chrono::milliseconds(static_cast<long long>(n * plant_.dt() * 1000.0) +
                                                options_.end_margin_ms);
   bool ended = false;
+  bool end_due = false;
+  bool end_lost = false;  // no EpisodeEnd arrived; the device's state says the episode is over
   EpisodeEnd end;
   while (true) {
     {
@@ -354,7 +360,26 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
                           "fault and enable it, then resume the session";
       return abort(AbortReason::kEmergencyStop, "emergency_stop");
     }
-    if (Clock::now() >= deadline) return abort(AbortReason::kDeviceError, "no_episode_end");
+    // Every tick there, or the failure found: the EpisodeEnd is due within a few frames.
+    if ((checked == n || failure != 0) && !end_due) {
+      end_due = true;
+      deadline = std::min(deadline, Clock::now() + std::chrono::milliseconds(kEndGraceMs));
+    }
+    if (Clock::now() >= deadline) {
+      // The EpisodeEnd itself may be the frame the line lost (it is sent once). The device's
+      // state tells whether the episode is over: back in ready (not running, not faulted or
+      // e-stopped) it ended normally, completed or stopped by us; the telemetry, resent if
+      // need be, then decides, and nothing is guessed: a missing tick still aborts.
+      const LinkHealth now = link_.health();
+      if (!Connected(now) || now.device_state != DeviceState::kReady) {
+        return abort(AbortReason::kDeviceError, "no_episode_end");
+      }
+      end.episode_id = episode.episode_id;
+      end.result = failure != 0 ? EpisodeResult::kStopped : EpisodeResult::kCompleted;
+      end.cause = failure != 0 ? FaultCause::kHostStop : FaultCause::kNone;
+      end_lost = true;
+      break;
+    }
   }
 
   // The device's word on how it ended. A failure the host found first is a valid result
@@ -413,6 +438,7 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
     return abort(AbortReason::kDeviceError, "missing_telemetry");
   }
   entry.cause = result.episode.failed_at != 0 ? "failure" : "none";
+  if (end_lost) entry.cause += "+episode_end_lost";
   return Finish(entry,
                 EpisodeOutcome::FromReturn(result.episode.discounted_return,
                                            result.episode.failed_at),

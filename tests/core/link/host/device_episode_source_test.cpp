@@ -93,6 +93,23 @@ class DeviceEpisodeSourceTest : public QObject {
     QCOMPARE(lossy.log.entries().at(0).samples, 500);
   }
 
+  void LostEpisodeEndIsReadFromTheDevicesState() {
+    Rig clean, lossy;
+    lossy.device->drop_end = true;
+    lossy.device->dropped_frames = {49};  // the last telemetry frame too
+    Rng a(12), b(12);
+    const EpisodeOutcome x = clean.model->episode_source().Run(kGood, a);
+    const EpisodeOutcome y = lossy.model->episode_source().Run(kGood, b);
+    QCOMPARE(y.status, EpisodeStatus::kCompleted);
+    QCOMPARE(y.discounted_return, x.discounted_return);
+    QCOMPARE(lossy.log.entries().at(0).cause, std::string("none+episode_end_lost"));
+    // Not when the device is not back in ready: an e-stop whose EpisodeEnd is lost.
+    lossy.device->drop_end = true;
+    lossy.device->dropped_frames = {};
+    lossy.device->estop_at_tick = 400;
+    QVERIFY(lossy.model->episode_source().Run(kGood, b).aborted());
+  }
+
   void UnrecoverableLossIsAborted() {
     Rig rig;
     rig.device->dropped_frames = {20};

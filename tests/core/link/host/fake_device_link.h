@@ -37,6 +37,7 @@ class FakeDeviceLink final : public link::DeviceLink {
   int link_lost_at_tick = 0;     ///< the link goes down at this tick of the next episode
   bool stop_on_plant_failure = true;  ///< the device's own box: ends the episode kFailed
   int stop_latency = 5;          ///< ticks from the host's failure tick to its StopEpisode
+  bool drop_end = false;         ///< the next episode's EpisodeEnd frame is lost
   int fault_on_home = 0;         ///< the next this many Homes fault the device (workspace)
 
   // What happened.
@@ -198,10 +199,11 @@ class FakeDeviceLink final : public link::DeviceLink {
       }
       for (auto& [id, handler] : telemetry_) handler(telemetry);
     }
-    if (health_.link == link::LinkState::kConnected) {
+    if (health_.link == link::LinkState::kConnected && !drop_end) {
       end.ticks_run = static_cast<std::uint32_t>(count);
       for (auto& [id, handler] : ends_) handler(end);
     }
+    drop_end = false;
     return Ok();
   }
 
