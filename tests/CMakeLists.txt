@@ -65,3 +65,29 @@ set_target_properties(device_portable_check PROPERTIES AUTOMOC OFF)
 target_link_libraries(device_portable_check PRIVATE bps_device_portable bps_warnings)
 add_test(NAME core.link.device_portable_check COMMAND device_portable_check)
 set_tests_properties(core.link.device_portable_check PROPERTIES TIMEOUT 120)
+
+# The emulator's safety tests (tests/app/emulator) run bps-pantograph-emulator as a child
+# process and talk to it over UDP and a pseudo-terminal with their own small client.
+file(GLOB BPS_EMULATOR_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/*_test.cpp)
+file(GLOB BPS_EMULATOR_TEST_SUPPORT CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/emulator_*.cpp)
+list(FILTER BPS_EMULATOR_TEST_SUPPORT EXCLUDE REGEX "_test\\.cpp$")
+foreach(source ${BPS_EMULATOR_TEST_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  target_sources(app_emulator_${stem} PRIVATE ${BPS_EMULATOR_TEST_SUPPORT})
+  add_dependencies(app_emulator_${stem} bps-pantograph-emulator)
+  target_compile_definitions(app_emulator_${stem} PRIVATE
+                             BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
+endforeach()
+
+# The hardware session's end-to-end tests (tests/app/hw_*_test.cpp) run `bps hw` against the
+# emulator as a child process, with the emulator tests' process wrapper.
+file(GLOB BPS_HW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/hw_*_test.cpp)
+foreach(source ${BPS_HW_TEST_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  target_sources(app_${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/emulator/emulator_process.cpp)
+  add_dependencies(app_${stem} bps-pantograph-emulator)
+  target_compile_definitions(app_${stem} PRIVATE
+                             BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
+endforeach()
