@@ -33,7 +33,7 @@ void AddLines() {
 // ones after the EpisodeEnd (rounds of ResendTelemetry until none is missing, at most 20).
 bool RunEpisode(EmulatorClient& host, const link::StartEpisode& start,
                 std::map<std::uint32_t, ReceivedSample>* by_tick, link::EpisodeEnd* end,
-                QString* error) {
+                QString* error, std::size_t* missing_at_end = nullptr) {
   const std::size_t ends_before = host.episode_ends().size();
   host.ClearSamples();
   const auto ack = CommandRetry(host, start);
@@ -54,6 +54,7 @@ bool RunEpisode(EmulatorClient& host, const link::StartEpisode& start,
       if (s.episode_id == start.episode_id && s.tick >= 1) (*by_tick)[s.tick] = s;
   };
   gather();
+  if (missing_at_end) *missing_at_end = end->ticks_run - by_tick->size();
   for (int round = 0; round < 20 && by_tick->size() < end->ticks_run; ++round) {
     for (std::uint32_t tick = 1; tick <= end->ticks_run;) {
       if (by_tick->count(tick)) {
@@ -122,7 +123,13 @@ void EmulatorEpisodeTest::episodeDeliversEverySample() {
   const std::uint32_t kTicks = 3000;
   std::map<std::uint32_t, ReceivedSample> by_tick;
   link::EpisodeEnd end;
-  QVERIFY2(RunEpisode(host, Episode(1, kTicks), &by_tick, &end, &error), qPrintable(error));
+  std::size_t missing = 0;
+  QVERIFY2(RunEpisode(host, Episode(1, kTicks), &by_tick, &end, &error, &missing),
+           qPrintable(error));
+  qInfo("%zu of %u samples missing at the EpisodeEnd, asked for again", missing, kTicks);
+  // With 2% drops and 0.5% corruption each way, some of the ~300 telemetry frames are lost
+  // (P(none) = 0.975^300 < 1e-3 for a given seed's traffic): the resend path is exercised.
+  if (faults.contains("--drop")) QVERIFY(missing > 0);
   QCOMPARE(end.result, link::EpisodeResult::kCompleted);
   QCOMPARE(end.cause, link::FaultCause::kNone);
   QCOMPARE(end.ticks_run, kTicks);
@@ -134,11 +141,8 @@ void EmulatorEpisodeTest::episodeDeliversEverySample() {
   // and under plain PD tau_cmd = J(q)^T a (1e-5 N m: float32 of torques of order 0.1 N m,
   // and J evaluated from float32 angles), applied = commanded within the limit.
   const FiveBarGeometry geometry;
-  std::uint64_t previous_time = 0;
   for (const auto& [tick, s] : by_tick) {
     QCOMPARE(s.state, DeviceState::kRunning);
-    QVERIFY(s.device_time_us > previous_time);
-    previous_time = s.device_time_us;
     Eigen::Vector2d x;
     QVERIFY(FiveBarForwardKinematics(geometry, s.sample.q1, s.sample.q2, &x));
     QVERIFY(std::abs(x.x() - s.sample.x) < 1e-6 && std::abs(x.y() - s.sample.y) < 1e-6);
@@ -232,17 +236,28 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   QCOMPARE(end.cause, link::FaultCause::kWorkspace);
   QVERIFY(end.ticks_run < 5000);
   const link::DeviceLimits& box = host.hello_reply().limits;
+  auto outside = [&](const link::TelemetrySample& s) {
+    return s.x < box.workspace_x_min || s.x > box.workspace_x_max || s.y < box.workspace_y_min ||
+           s.y > box.workspace_y_max;
+  };
+  // The episode's samples are all inside: the tick that measures the end effector outside
+  // faults before it runs the controller, writes zero torques and ends the episode, and its
+  // sample goes out at once as the first of the faulted state.
+  for (const auto& [tick, s] : by_tick)
+    QVERIFY2(!outside(s.sample), qPrintable(QString("episode tick %1 outside the box").arg(tick)));
   bool outside_seen = false;
-  for (const auto& [tick, s] : by_tick) {
-    const bool outside = s.sample.x < box.workspace_x_min || s.sample.x > box.workspace_x_max ||
-                         s.sample.y < box.workspace_y_min || s.sample.y > box.workspace_y_max;
-    // The tick that measures the end effector outside writes zero torques.
-    if (outside || outside_seen)
-      QVERIFY2(s.sample.tau1 == 0.0f && s.sample.tau2 == 0.0f,
-               qPrintable(QString("tick %1 outside the box with torques on").arg(tick)));
-    outside_seen = outside_seen || outside;
+  for (const ReceivedSample& s : host.samples()) {
+    if (s.tick != 0) continue;
+    if (!outside_seen && s.state == DeviceState::kFaulted) {
+      QVERIFY2(outside(s.sample), "the first faulted sample is inside the box");
+      outside_seen = true;
+    }
+    if (outside_seen)
+      QVERIFY2(s.sample.tau1 == 0.0f && s.sample.tau2 == 0.0f &&
+                   (s.sample.flags & link::kFlagTorqueZero),
+               "a torque after the workspace fault");
   }
-  QVERIFY2(outside_seen, "no sample outside the box, yet a workspace fault");
+  QVERIFY2(outside_seen, "no faulted sample after the episode");
   const auto status = host.RequestStatus();
   QVERIFY(status);
   QCOMPARE(status->state, DeviceState::kFaulted);

@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <QFile>
 #include <QRegularExpression>
 
 namespace bps::test {
@@ -18,6 +19,7 @@ EmulatorProcess::~EmulatorProcess() {
 }
 
 bool EmulatorProcess::Start(const QStringList& arguments, QString* error) {
+  process_.setStandardErrorFile(directory_.filePath("stderr.txt"));
   process_.start(QStringLiteral(BPS_EMULATOR_PATH), arguments);
   if (!process_.waitForStarted(10000)) {
     *error = "cannot start " + QStringLiteral(BPS_EMULATOR_PATH) + ": " + process_.errorString();
@@ -26,8 +28,7 @@ bool EmulatorProcess::Start(const QStringList& arguments, QString* error) {
   // 10 s: generous for a loaded machine; it prints its address before its first tick.
   while (!process_.canReadLine()) {
     if (!process_.waitForReadyRead(10000)) {
-      *error = "the emulator printed no address line; stderr: " +
-               QString::fromUtf8(process_.readAllStandardError());
+      *error = "the emulator printed no address line; stderr: " + StandardError();
       return false;
     }
   }
@@ -64,8 +65,9 @@ QString EmulatorProcess::StandardOutput() {
 }
 
 QString EmulatorProcess::StandardError() {
-  err_ += QString::fromUtf8(process_.readAllStandardError());
-  return err_;
+  QFile file(directory_.filePath("stderr.txt"));
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(file.readAll());
 }
 
 std::vector<std::uint64_t> EmulatorProcess::TransitionTimes(const QString& to_state) {

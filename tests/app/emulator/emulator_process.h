@@ -6,6 +6,7 @@
 #include <QProcess>
 #include <QString>
 #include <QStringList>
+#include <QTemporaryDir>
 
 #include <cstdint>
 #include <vector>
@@ -33,8 +34,11 @@ class EmulatorProcess {
 
  private:
   QProcess process_;
+  // stderr goes to a file: QProcess reads its pipes only in an event loop or a wait, and the
+  // tests pump a socket instead.
+  QTemporaryDir directory_;
   QString address_;
-  QString out_, err_;
+  QString out_;
 };
 
 /// CLOCK_MONOTONIC in microseconds, the emulator's device clock.

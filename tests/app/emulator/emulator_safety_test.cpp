@@ -5,6 +5,8 @@
 
 #include <QTest>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -97,8 +99,13 @@ void EmulatorSafetyTest::secondClientCannotCommand() {
     host.set_sequence(host_next);
     host.set_heartbeats(true);
   }
-  host.Pump(300);
-  if (other) other->Pump(100);
+  // The host keeps its heartbeats going meanwhile (a pause of 100 ms would be the watchdog).
+  host.PumpUntil(
+      [&] {
+        if (other) other->Poll();
+        return false;
+      },
+      300);
   // Nothing the intruder sent was acknowledged, to anyone, and the device is as it was.
   for (const link::Ack& ack : host.acks())
     QVERIFY2(std::find(intruder_sequences.begin(), intruder_sequences.end(),
@@ -130,6 +137,7 @@ void EmulatorSafetyTest::watchdogZeroesTorques() {
   QVERIFY2(BringToHomed(host, &error), qPrintable(error));
   QCOMPARE(CommandRetry(host, Chapter6Gains())->result, AckResult::kOk);
   QCOMPARE(CommandRetry(host, Episode(1, 10000))->result, AckResult::kOk);
+  host.ClearSamples();
   host.Pump(300);
   // The host falls silent while the motors are on.
   host.set_heartbeats(false);
@@ -149,21 +157,26 @@ void EmulatorSafetyTest::watchdogZeroesTorques() {
            qPrintable(QString("tripped %1 us after the last frame").arg(trip - silent_from)));
   QVERIFY2(trip <= silent_from + watchdog_us + margin_us,
            qPrintable(QString("tripped %1 us after the last frame").arg(trip - silent_from)));
+  qInfo("watchdog (100 ms) tripped %.1f ms after the host's last frame",
+        static_cast<double>(trip - silent_from) / 1000.0);
   // Not before: while the host was silent but within the watchdog time the episode ran on
-  // with torques on (telemetry still flows to the session's host until the session expires).
-  int running_while_silent = 0;
+  // with torques on (telemetry flows to the session's host until the session expires with
+  // the trip). The last episode sample we get is within 20 ms of the watchdog time: samples
+  // go 10 to a frame and the partial frame at the trip is never sent, and a sample's time is
+  // its frame's plus 1 ms per sample (loop jitter).
+  std::uint64_t last_running_us = 0;
   for (const ReceivedSample& s : host.samples()) {
-    if (s.device_time_us < trip) {
-      QCOMPARE(s.state, DeviceState::kRunning);
-      if (s.device_time_us > silent_from + 50000) {
-        ++running_while_silent;
-        QVERIFY(!TorqueZero(s.sample));
-      }
-    } else {
-      QVERIFY2(TorqueZero(s.sample), "a torque after the watchdog tripped");
+    if (s.tick == 0) {
+      QVERIFY2(TorqueZero(s.sample), "a torque on outside the episode after the silence");
+      continue;
     }
+    QCOMPARE(s.state, DeviceState::kRunning);
+    QVERIFY2(!TorqueZero(s.sample), qPrintable(QString("tick %1: torques zero").arg(s.tick)));
+    last_running_us = std::max(last_running_us, s.device_time_us);
   }
-  QVERIFY2(running_while_silent > 0, "no telemetry between 50 ms of silence and the trip");
+  QVERIFY2(last_running_us + 20000 >= silent_from + watchdog_us,
+           qPrintable(QString("the last episode sample came %1 us into the silence")
+                          .arg(static_cast<long long>(last_running_us - silent_from))));
 
   // A new session (the old one expired with the watchdog) finds the device faulted, torques
   // zero, and it stays so without a ClearFault.
@@ -234,15 +247,18 @@ void EmulatorSafetyTest::emergencyStopLatches() {
   p.workspace_y_max = 0.33;
   const PantographPlant plant(p);
   const ReceivedSample& first = samples.front();
+  // Still coasting from the circle (the check below is not of a robot at rest).
+  QVERIFY(std::max(std::abs(first.sample.q1_dot), std::abs(first.sample.q2_dot)) > 0.01f);
   double state[PantographPlant::kStateDim];
   plant.MakeState(first.sample.q1, first.sample.q2, first.sample.q1_dot, first.sample.q2_dot,
                   0.0, state);
-  std::vector<std::array<double, 2>> coast;  // q at each tick after the first sample
+  std::vector<std::array<double, 4>> coast;  // (q, q_dot) at each tick after the first sample
   Rng rng(1);
   const double zero[2] = {0.0, 0.0};
   const std::uint64_t span = samples.back().device_time_us - first.device_time_us;
   for (std::uint64_t k = 0; k <= span / 1000 + 5; ++k) {
-    coast.push_back({state[PantographPlant::kQ1], state[PantographPlant::kQ2]});
+    coast.push_back({state[PantographPlant::kQ1], state[PantographPlant::kQ2],
+                     state[PantographPlant::kQ1Dot], state[PantographPlant::kQ2Dot]});
     double next[PantographPlant::kStateDim];
     plant.Step(state, zero, next, rng);
     std::copy(next, next + PantographPlant::kStateDim, state);
@@ -251,16 +267,22 @@ void EmulatorSafetyTest::emergencyStopLatches() {
   for (const ReceivedSample& s : samples) {
     QCOMPARE(s.state, DeviceState::kEStopped);
     QVERIFY2(TorqueZero(s.sample), "a torque while e-stopped");
-    // The tick count between samples from their device times, within +-3 ticks of loop
-    // jitter: the best match counts.
+    // Which tick a sample is: about its time since the first one in ms, but the loop drops
+    // ticks when the machine stalls it for over 10 ms (RealtimeLoop's resync), so up to 150
+    // ticks fewer; the tick whose whole state (q and q_dot, the rates scaled by 0.1 s) fits
+    // best counts. A torque would leave the unactuated orbit, not slide along it.
     const auto ticks = static_cast<long>((s.device_time_us - first.device_time_us + 500) / 1000);
     double best = 1e9;
-    for (long k = std::max(0L, ticks - 3); k <= ticks + 3 && k < static_cast<long>(coast.size());
+    for (long k = std::max(0L, ticks - 150); k <= ticks + 3 && k < static_cast<long>(coast.size());
          ++k)
-      best = std::min(best, std::max(std::abs(coast[k][0] - s.sample.q1),
-                                     std::abs(coast[k][1] - s.sample.q2)));
+      best = std::min(best, std::max({std::abs(coast[k][0] - s.sample.q1),
+                                      std::abs(coast[k][1] - s.sample.q2),
+                                      0.1 * std::abs(coast[k][2] - s.sample.q1_dot),
+                                      0.1 * std::abs(coast[k][3] - s.sample.q2_dot)}));
     worst = std::max(worst, best);
   }
+  qInfo("after the e-stop: %zu samples over %.2f s, at most %.2g rad off the unactuated plant",
+        samples.size(), static_cast<double>(span) * 1e-6, worst);
   QVERIFY2(worst < 2e-5, qPrintable(QString("moved %1 rad off the unactuated plant").arg(worst)));
 
   // ClearFault: idle, torques still zero; only Enable turns the motors on again.
