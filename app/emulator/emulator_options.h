@@ -27,6 +27,9 @@ struct EmulatorOptions {
   std::uint64_t seed = 1;  ///< --seed
   double run_for_s = 0.0;  ///< --run-for S; 0: until SIGINT or SIGTERM
   bool quiet = false;      ///< --quiet: only the line's address and the final report
+  /// --realtime: SCHED_FIFO priority 80 and locked memory for the loop's thread (needs the
+  /// privilege; without it a warning, and the loop runs at normal priority).
+  bool realtime = false;
   bool help = false;       ///< --help
 };
 

@@ -3,9 +3,13 @@
 // injection. Options: emulator_options.h (or --help). On exit (SIGINT, SIGTERM, --run-for) it
 // prints the loop's period jitter and the device's counters.
 
+#include <sched.h>
 #include <signal.h>
+#include <sys/mman.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -119,6 +123,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   InstallStopHandlers();
+  if (options->realtime) {
+    sched_param priority = {};
+    priority.sched_priority = 80;
+    if (sched_setscheduler(0, SCHED_FIFO, &priority) != 0 ||
+        mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+      std::fprintf(stderr, "bps-pantograph-emulator: --realtime: %s; running at normal "
+                   "priority\n", std::strerror(errno));
+  }
 
   const std::uint64_t start_us = MonotonicMicroseconds();
   FaultyLine line(*endpoint, options->faults, options->seed);

@@ -92,6 +92,8 @@ class EmulatorEpisodeTest : public QObject {
   void torquesSaturateAtTheLimit();
   void leavingTheWorkspaceFaults_data() { AddLines(); }
   void leavingTheWorkspaceFaults();
+  void disconnectFaultsThenReconnects_data() { AddLines(); }
+  void disconnectFaultsThenReconnects();
   void badOptionsExitWithStatus2_data();
   void badOptionsExitWithStatus2();
 };
@@ -103,6 +105,9 @@ void EmulatorEpisodeTest::episodeDeliversEverySample_data() {
   const QStringList lossy{"--drop", "0.02", "--corrupt", "0.005", "--seed", "7"};
   QTest::newRow("udp-lossy") << QString("udp") << lossy;
   QTest::newRow("pty-lossy") << QString("pty") << lossy;
+  // 5 +- 3 ms each way (within the 100 ms watchdog): acks and telemetry come late, not lost.
+  QTest::newRow("pty-delayed") << QString("pty")
+                               << QStringList{"--delay", "5", "--jitter", "3", "--seed", "3"};
   // The plant section of the chapter 6 preset: the same robot as the default.
   QTest::newRow("udp-ch6-experiment")
       << QString("udp")
@@ -267,6 +272,44 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   QCOMPARE(CommandEmptyRetry(host, MessageType::kEnable)->result, AckResult::kWrongState);
   QCOMPARE(CommandEmptyRetry(host, MessageType::kClearFault)->result, AckResult::kOk);
   QCOMPARE(rig.emulator.Stop(), 0);
+}
+
+void EmulatorEpisodeTest::disconnectFaultsThenReconnects() {
+  QFETCH(QString, line);
+  QFETCH(QStringList, faults);
+  EmulatorRig rig;
+  QString error;
+  // The line goes dead from 2 s to 2.5 s after start: nothing in or out.
+  QVERIFY2(StartRig(rig, line,
+                    faults << "--quiet" << "--disconnect-after" << "2" << "--disconnect-for"
+                           << "0.5",
+                    &error),
+           qPrintable(error));
+  EmulatorClient& host = *rig.client;
+  QVERIFY2(BringToHomed(host, &error), qPrintable(error));
+  QCOMPARE(CommandRetry(host, Chapter6Gains())->result, AckResult::kOk);
+  QCOMPARE(CommandRetry(host, Episode(1, 10000))->result, AckResult::kOk);
+  // Until the line is back (the emulator started before this client's first frame).
+  const std::uint64_t started = MonotonicMicroseconds();
+  QVERIFY(host.PumpUntil([] { return false; }, 2600) == false);
+  const std::uint64_t frames_before = host.frames_received();
+  // Meanwhile the device's watchdog saw a silent host with its motors on; after the line is
+  // back a new session finds it faulted, torques zero, and ClearFault, Enable and Home make
+  // it ready again.
+  bool greeted = false;
+  for (int i = 0; i < 10 && !greeted; ++i) greeted = host.Handshake(500);
+  QVERIFY2(greeted, qPrintable(QString("no handshake %1 ms after the start")
+                                   .arg((MonotonicMicroseconds() - started) / 1000)));
+  QVERIFY(host.frames_received() > frames_before);
+  const auto status = host.RequestStatus();
+  QVERIFY(status);
+  QCOMPARE(status->state, DeviceState::kFaulted);
+  QCOMPARE(status->fault, link::FaultCause::kWatchdog);
+  QVERIFY(status->flags & link::kFlagTorqueZero);
+  QCOMPARE(CommandEmptyRetry(host, MessageType::kClearFault)->result, AckResult::kOk);
+  QVERIFY2(BringToHomed(host, &error), qPrintable(error));
+  QCOMPARE(rig.emulator.Stop(), 0);
+  QVERIFY(rig.emulator.StandardOutput().contains("lost while dead"));
 }
 
 void EmulatorEpisodeTest::badOptionsExitWithStatus2_data() {
