@@ -61,8 +61,8 @@ void PrintCounters(const link::DeviceCore& core, const FaultyLine& line,
   const link::DecoderCounters& d = core.decoder_counters();
   std::printf(
       "device: state %s, fault %s; frames accepted %llu, wrong session %llu, replayed %llu, "
-      "malformed %llu, commands refused %llu, watchdog trips %llu, ticks %llu, frames sent "
-      "%llu, send failures %llu\n",
+      "malformed %llu, commands refused %llu, watchdog trips %llu, sessions opened %llu, "
+      "expired %llu, ticks %llu, frames sent %llu, send failures %llu\n",
       link::DeviceStateName(core.state()), link::FaultCauseName(core.fault()),
       static_cast<unsigned long long>(c.frames_accepted),
       static_cast<unsigned long long>(c.frames_wrong_session),
@@ -70,6 +70,8 @@ void PrintCounters(const link::DeviceCore& core, const FaultyLine& line,
       static_cast<unsigned long long>(c.frames_malformed),
       static_cast<unsigned long long>(c.commands_refused),
       static_cast<unsigned long long>(c.watchdog_trips),
+      static_cast<unsigned long long>(c.sessions_opened),
+      static_cast<unsigned long long>(c.sessions_expired),
       static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.frames_sent),
       static_cast<unsigned long long>(c.send_failures));
   std::printf(

@@ -135,7 +135,10 @@ void EmulatorEpisodeTest::episodeDeliversEverySample() {
   // With 2% drops and 0.5% corruption each way, some of the ~300 telemetry frames are lost
   // (P(none) = 0.975^300 < 1e-3 for a given seed's traffic): the resend path is exercised.
   if (faults.contains("--drop")) QVERIFY(missing > 0);
-  QCOMPARE(end.result, link::EpisodeResult::kCompleted);
+  QVERIFY2(end.result == link::EpisodeResult::kCompleted,
+           qPrintable(QString("episode %1 (%2) after %3 ticks")
+                          .arg(link::EpisodeResultName(end.result))
+                          .arg(link::FaultCauseName(end.cause)).arg(end.ticks_run)));
   QCOMPARE(end.cause, link::FaultCause::kNone);
   QCOMPARE(end.ticks_run, kTicks);
   QCOMPARE(by_tick.size(), std::size_t{kTicks});  // every tick 1..3000, once
@@ -281,8 +284,8 @@ void EmulatorEpisodeTest::disconnectFaultsThenReconnects() {
   QString error;
   // The line goes dead from 2 s to 2.5 s after start: nothing in or out.
   QVERIFY2(StartRig(rig, line,
-                    faults << "--quiet" << "--disconnect-after" << "2" << "--disconnect-for"
-                           << "0.5",
+                    faults << "--quiet" << "--watchdog-ms" << "200" << "--disconnect-after"
+                           << "2" << "--disconnect-for" << "0.5",
                     &error),
            qPrintable(error));
   EmulatorClient& host = *rig.client;

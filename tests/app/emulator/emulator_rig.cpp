@@ -1,6 +1,25 @@
 #include "emulator_rig.h"
 
+#include <QTest>
+
 namespace bps::test {
+
+EmulatorRig::~EmulatorRig() {
+  if (!QTest::currentTestFailed()) return;
+  if (client) {
+    const link::DecoderCounters& d = client->decoder_counters();
+    qWarning("client: %llu frames received; decoder bytes %llu, garbage %llu, crc errors %llu, "
+             "truncated %llu; %s",
+             static_cast<unsigned long long>(client->frames_received()),
+             static_cast<unsigned long long>(d.bytes),
+             static_cast<unsigned long long>(d.garbage_bytes),
+             static_cast<unsigned long long>(d.crc_errors),
+             static_cast<unsigned long long>(d.truncated), qPrintable(Describe(*client)));
+  }
+  emulator.Stop();
+  qWarning("emulator stdout:\n%s\nstderr:\n%s", qPrintable(emulator.StandardOutput()),
+           qPrintable(emulator.StandardError()));
+}
 
 bool StartRig(EmulatorRig& rig, const QString& line, const QStringList& extra, QString* error) {
   rig.line = line;
@@ -9,6 +28,10 @@ bool StartRig(EmulatorRig& rig, const QString& line, const QStringList& extra, Q
     arguments << "--udp" << "127.0.0.1:0";
   else
     arguments << "--pty";
+  // A 100 ms watchdog trips whenever this machine (2 cores, builds alongside) starves the test
+  // process for 100 ms, which has happened here; the tests of other properties must not fail
+  // for it, so they run with 1 s unless they set the watchdog themselves.
+  if (!extra.contains("--watchdog-ms")) arguments << "--watchdog-ms" << "1000";
   arguments << extra;
   if (!rig.emulator.Start(arguments, error)) return false;
   rig.client = ConnectAnother(rig, error);
@@ -58,7 +81,14 @@ bool BringToHomed(EmulatorClient& client, QString* error) {
                (client.device_flags() & link::kFlagHomed) != 0;
       },
       10000);
-  if (!homed) *error = "not homed after 10 s: " + Describe(client);
+  if (!homed) {
+    *error = "not homed after 10 s: " + Describe(client);
+    if (!client.samples().empty()) {
+      const link::TelemetrySample& s = client.samples().back().sample;
+      *error += QString("; last sample q (%1, %2) rad, q_dot (%3, %4) rad/s, tau (%5, %6) N m")
+                    .arg(s.q1).arg(s.q2).arg(s.q1_dot).arg(s.q2_dot).arg(s.tau1).arg(s.tau2);
+    }
+  }
   return homed;
 }
 

@@ -16,12 +16,15 @@
 namespace bps::test {
 
 struct EmulatorRig {
+  /// After a failed test, prints what the emulator and the client counted.
+  ~EmulatorRig();
   EmulatorProcess emulator;
   std::unique_ptr<EmulatorClient> client;
   QString line;  ///< "udp" or "pty"
 };
 
 /// Starts the emulator on `line` with `extra` options and connects a client (no handshake).
+/// The watchdog is 1000 ms unless `extra` sets --watchdog-ms (emulator_rig.cpp says why).
 bool StartRig(EmulatorRig& rig, const QString& line, const QStringList& extra, QString* error);
 /// Another client on the same emulator (a second UDP socket, or a second opening of the pty).
 std::unique_ptr<EmulatorClient> ConnectAnother(EmulatorRig& rig, QString* error);

@@ -131,8 +131,9 @@ void EmulatorSafetyTest::watchdogZeroesTorques() {
   QFETCH(QString, line);
   EmulatorRig rig;
   QString error;
-  // Not --quiet: the test reads the emulator's state-transition log for the fault's time.
-  QVERIFY2(StartRig(rig, line, {}, &error), qPrintable(error));
+  // Not --quiet: the test reads the emulator's state-transition log for the fault's time. The
+  // default watchdog, 100 ms.
+  QVERIFY2(StartRig(rig, line, {"--watchdog-ms", "100"}, &error), qPrintable(error));
   EmulatorClient& host = *rig.client;
   QVERIFY2(BringToHomed(host, &error), qPrintable(error));
   QCOMPARE(CommandRetry(host, Chapter6Gains())->result, AckResult::kOk);
