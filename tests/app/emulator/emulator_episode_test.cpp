@@ -253,6 +253,14 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   // sample goes out at once as the first of the faulted state.
   for (const auto& [tick, s] : by_tick)
     QVERIFY2(!outside(s.sample), qPrintable(QString("episode tick %1 outside the box").arg(tick)));
+  // That sample is sent right after the EpisodeEnd, and may not be here yet.
+  QVERIFY(host.PumpUntil(
+      [&] {
+        for (const ReceivedSample& s : host.samples())
+          if (s.tick == 0 && s.state == DeviceState::kFaulted) return true;
+        return false;
+      },
+      2000));
   bool outside_seen = false;
   for (const ReceivedSample& s : host.samples()) {
     if (s.tick != 0) continue;
