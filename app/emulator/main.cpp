@@ -3,9 +3,13 @@
 // injection. Options: emulator_options.h (or --help). On exit (SIGINT, SIGTERM, --run-for) it
 // prints the loop's period jitter and the device's counters.
 
+#include <sched.h>
 #include <signal.h>
+#include <sys/mman.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -57,8 +61,8 @@ void PrintCounters(const link::DeviceCore& core, const FaultyLine& line,
   const link::DecoderCounters& d = core.decoder_counters();
   std::printf(
       "device: state %s, fault %s; frames accepted %llu, wrong session %llu, replayed %llu, "
-      "malformed %llu, commands refused %llu, watchdog trips %llu, ticks %llu, frames sent "
-      "%llu, send failures %llu\n",
+      "malformed %llu, commands refused %llu, watchdog trips %llu, sessions opened %llu, "
+      "expired %llu, ticks %llu, frames sent %llu, send failures %llu\n",
       link::DeviceStateName(core.state()), link::FaultCauseName(core.fault()),
       static_cast<unsigned long long>(c.frames_accepted),
       static_cast<unsigned long long>(c.frames_wrong_session),
@@ -66,6 +70,8 @@ void PrintCounters(const link::DeviceCore& core, const FaultyLine& line,
       static_cast<unsigned long long>(c.frames_malformed),
       static_cast<unsigned long long>(c.commands_refused),
       static_cast<unsigned long long>(c.watchdog_trips),
+      static_cast<unsigned long long>(c.sessions_opened),
+      static_cast<unsigned long long>(c.sessions_expired),
       static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.frames_sent),
       static_cast<unsigned long long>(c.send_failures));
   std::printf(
@@ -119,6 +125,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   InstallStopHandlers();
+  if (options->realtime) {
+    sched_param priority = {};
+    priority.sched_priority = 80;
+    if (sched_setscheduler(0, SCHED_FIFO, &priority) != 0 ||
+        mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+      std::fprintf(stderr, "bps-pantograph-emulator: --realtime: %s; running at normal "
+                   "priority\n", std::strerror(errno));
+  }
 
   const std::uint64_t start_us = MonotonicMicroseconds();
   FaultyLine line(*endpoint, options->faults, options->seed);

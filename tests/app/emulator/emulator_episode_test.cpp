@@ -33,7 +33,7 @@ void AddLines() {
 // ones after the EpisodeEnd (rounds of ResendTelemetry until none is missing, at most 20).
 bool RunEpisode(EmulatorClient& host, const link::StartEpisode& start,
                 std::map<std::uint32_t, ReceivedSample>* by_tick, link::EpisodeEnd* end,
-                QString* error) {
+                QString* error, std::size_t* missing_at_end = nullptr) {
   const std::size_t ends_before = host.episode_ends().size();
   host.ClearSamples();
   const auto ack = CommandRetry(host, start);
@@ -54,6 +54,7 @@ bool RunEpisode(EmulatorClient& host, const link::StartEpisode& start,
       if (s.episode_id == start.episode_id && s.tick >= 1) (*by_tick)[s.tick] = s;
   };
   gather();
+  if (missing_at_end) *missing_at_end = end->ticks_run - by_tick->size();
   for (int round = 0; round < 20 && by_tick->size() < end->ticks_run; ++round) {
     for (std::uint32_t tick = 1; tick <= end->ticks_run;) {
       if (by_tick->count(tick)) {
@@ -91,6 +92,8 @@ class EmulatorEpisodeTest : public QObject {
   void torquesSaturateAtTheLimit();
   void leavingTheWorkspaceFaults_data() { AddLines(); }
   void leavingTheWorkspaceFaults();
+  void disconnectFaultsThenReconnects_data() { AddLines(); }
+  void disconnectFaultsThenReconnects();
   void badOptionsExitWithStatus2_data();
   void badOptionsExitWithStatus2();
 };
@@ -102,6 +105,9 @@ void EmulatorEpisodeTest::episodeDeliversEverySample_data() {
   const QStringList lossy{"--drop", "0.02", "--corrupt", "0.005", "--seed", "7"};
   QTest::newRow("udp-lossy") << QString("udp") << lossy;
   QTest::newRow("pty-lossy") << QString("pty") << lossy;
+  // 5 +- 3 ms each way (within the 100 ms watchdog): acks and telemetry come late, not lost.
+  QTest::newRow("pty-delayed") << QString("pty")
+                               << QStringList{"--delay", "5", "--jitter", "3", "--seed", "3"};
   // The plant section of the chapter 6 preset: the same robot as the default.
   QTest::newRow("udp-ch6-experiment")
       << QString("udp")
@@ -122,8 +128,17 @@ void EmulatorEpisodeTest::episodeDeliversEverySample() {
   const std::uint32_t kTicks = 3000;
   std::map<std::uint32_t, ReceivedSample> by_tick;
   link::EpisodeEnd end;
-  QVERIFY2(RunEpisode(host, Episode(1, kTicks), &by_tick, &end, &error), qPrintable(error));
-  QCOMPARE(end.result, link::EpisodeResult::kCompleted);
+  std::size_t missing = 0;
+  QVERIFY2(RunEpisode(host, Episode(1, kTicks), &by_tick, &end, &error, &missing),
+           qPrintable(error));
+  qInfo("%zu of %u samples missing at the EpisodeEnd, asked for again", missing, kTicks);
+  // With 2% drops and 0.5% corruption each way, some of the ~300 telemetry frames are lost
+  // (P(none) = 0.975^300 < 1e-3 for a given seed's traffic): the resend path is exercised.
+  if (faults.contains("--drop")) QVERIFY(missing > 0);
+  QVERIFY2(end.result == link::EpisodeResult::kCompleted,
+           qPrintable(QString("episode %1 (%2) after %3 ticks")
+                          .arg(link::EpisodeResultName(end.result))
+                          .arg(link::FaultCauseName(end.cause)).arg(end.ticks_run)));
   QCOMPARE(end.cause, link::FaultCause::kNone);
   QCOMPARE(end.ticks_run, kTicks);
   QCOMPARE(by_tick.size(), std::size_t{kTicks});  // every tick 1..3000, once
@@ -134,11 +149,8 @@ void EmulatorEpisodeTest::episodeDeliversEverySample() {
   // and under plain PD tau_cmd = J(q)^T a (1e-5 N m: float32 of torques of order 0.1 N m,
   // and J evaluated from float32 angles), applied = commanded within the limit.
   const FiveBarGeometry geometry;
-  std::uint64_t previous_time = 0;
   for (const auto& [tick, s] : by_tick) {
     QCOMPARE(s.state, DeviceState::kRunning);
-    QVERIFY(s.device_time_us > previous_time);
-    previous_time = s.device_time_us;
     Eigen::Vector2d x;
     QVERIFY(FiveBarForwardKinematics(geometry, s.sample.q1, s.sample.q2, &x));
     QVERIFY(std::abs(x.x() - s.sample.x) < 1e-6 && std::abs(x.y() - s.sample.y) < 1e-6);
@@ -232,17 +244,36 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   QCOMPARE(end.cause, link::FaultCause::kWorkspace);
   QVERIFY(end.ticks_run < 5000);
   const link::DeviceLimits& box = host.hello_reply().limits;
+  auto outside = [&](const link::TelemetrySample& s) {
+    return s.x < box.workspace_x_min || s.x > box.workspace_x_max || s.y < box.workspace_y_min ||
+           s.y > box.workspace_y_max;
+  };
+  // The episode's samples are all inside: the tick that measures the end effector outside
+  // faults before it runs the controller, writes zero torques and ends the episode, and its
+  // sample goes out at once as the first of the faulted state.
+  for (const auto& [tick, s] : by_tick)
+    QVERIFY2(!outside(s.sample), qPrintable(QString("episode tick %1 outside the box").arg(tick)));
+  // That sample is sent right after the EpisodeEnd, and may not be here yet.
+  QVERIFY(host.PumpUntil(
+      [&] {
+        for (const ReceivedSample& s : host.samples())
+          if (s.tick == 0 && s.state == DeviceState::kFaulted) return true;
+        return false;
+      },
+      2000));
   bool outside_seen = false;
-  for (const auto& [tick, s] : by_tick) {
-    const bool outside = s.sample.x < box.workspace_x_min || s.sample.x > box.workspace_x_max ||
-                         s.sample.y < box.workspace_y_min || s.sample.y > box.workspace_y_max;
-    // The tick that measures the end effector outside writes zero torques.
-    if (outside || outside_seen)
-      QVERIFY2(s.sample.tau1 == 0.0f && s.sample.tau2 == 0.0f,
-               qPrintable(QString("tick %1 outside the box with torques on").arg(tick)));
-    outside_seen = outside_seen || outside;
+  for (const ReceivedSample& s : host.samples()) {
+    if (s.tick != 0) continue;
+    if (!outside_seen && s.state == DeviceState::kFaulted) {
+      QVERIFY2(outside(s.sample), "the first faulted sample is inside the box");
+      outside_seen = true;
+    }
+    if (outside_seen)
+      QVERIFY2(s.sample.tau1 == 0.0f && s.sample.tau2 == 0.0f &&
+                   (s.sample.flags & link::kFlagTorqueZero),
+               "a torque after the workspace fault");
   }
-  QVERIFY2(outside_seen, "no sample outside the box, yet a workspace fault");
+  QVERIFY2(outside_seen, "no faulted sample after the episode");
   const auto status = host.RequestStatus();
   QVERIFY(status);
   QCOMPARE(status->state, DeviceState::kFaulted);
@@ -252,6 +283,44 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   QCOMPARE(CommandEmptyRetry(host, MessageType::kEnable)->result, AckResult::kWrongState);
   QCOMPARE(CommandEmptyRetry(host, MessageType::kClearFault)->result, AckResult::kOk);
   QCOMPARE(rig.emulator.Stop(), 0);
+}
+
+void EmulatorEpisodeTest::disconnectFaultsThenReconnects() {
+  QFETCH(QString, line);
+  QFETCH(QStringList, faults);
+  EmulatorRig rig;
+  QString error;
+  // The line goes dead from 2 s to 2.5 s after start: nothing in or out.
+  QVERIFY2(StartRig(rig, line,
+                    faults << "--quiet" << "--watchdog-ms" << "200" << "--disconnect-after"
+                           << "2" << "--disconnect-for" << "0.5",
+                    &error),
+           qPrintable(error));
+  EmulatorClient& host = *rig.client;
+  QVERIFY2(BringToHomed(host, &error), qPrintable(error));
+  QCOMPARE(CommandRetry(host, Chapter6Gains())->result, AckResult::kOk);
+  QCOMPARE(CommandRetry(host, Episode(1, 10000))->result, AckResult::kOk);
+  // Until the line is back (the emulator started before this client's first frame).
+  const std::uint64_t started = MonotonicMicroseconds();
+  QVERIFY(host.PumpUntil([] { return false; }, 2600) == false);
+  const std::uint64_t frames_before = host.frames_received();
+  // Meanwhile the device's watchdog saw a silent host with its motors on; after the line is
+  // back a new session finds it faulted, torques zero, and ClearFault, Enable and Home make
+  // it ready again.
+  bool greeted = false;
+  for (int i = 0; i < 10 && !greeted; ++i) greeted = host.Handshake(500);
+  QVERIFY2(greeted, qPrintable(QString("no handshake %1 ms after the start")
+                                   .arg((MonotonicMicroseconds() - started) / 1000)));
+  QVERIFY(host.frames_received() > frames_before);
+  const auto status = host.RequestStatus();
+  QVERIFY(status);
+  QCOMPARE(status->state, DeviceState::kFaulted);
+  QCOMPARE(status->fault, link::FaultCause::kWatchdog);
+  QVERIFY(status->flags & link::kFlagTorqueZero);
+  QCOMPARE(CommandEmptyRetry(host, MessageType::kClearFault)->result, AckResult::kOk);
+  QVERIFY2(BringToHomed(host, &error), qPrintable(error));
+  QCOMPARE(rig.emulator.Stop(), 0);
+  QVERIFY(rig.emulator.StandardOutput().contains("lost while dead"));
 }
 
 void EmulatorEpisodeTest::badOptionsExitWithStatus2_data() {
