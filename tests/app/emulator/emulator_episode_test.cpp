@@ -248,11 +248,17 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
     return s.x < box.workspace_x_min || s.x > box.workspace_x_max || s.y < box.workspace_y_min ||
            s.y > box.workspace_y_max;
   };
-  // The episode's samples are all inside: the tick that measures the end effector outside
-  // faults before it runs the controller, writes zero torques and ends the episode, and its
-  // sample goes out at once as the first of the faulted state.
-  for (const auto& [tick, s] : by_tick)
+  // The tick that measures the end effector outside faults before it runs the controller,
+  // writes zero torques and ends the episode; it is recorded as the episode's last sample
+  // (PROTOCOL.md 10: ticks_run includes it). Every earlier sample is inside.
+  for (const auto& [tick, s] : by_tick) {
+    if (tick == end.ticks_run) {
+      QVERIFY2(outside(s.sample), "the faulting tick's sample is inside the box");
+      QVERIFY(s.sample.tau1 == 0.0f && s.sample.tau2 == 0.0f);
+      continue;
+    }
     QVERIFY2(!outside(s.sample), qPrintable(QString("episode tick %1 outside the box").arg(tick)));
+  }
   // That sample is sent right after the EpisodeEnd, and may not be here yet.
   QVERIFY(host.PumpUntil(
       [&] {

@@ -165,6 +165,10 @@ void EmulatorSafetyTest::watchdogZeroesTorques() {
   // the trip). The last episode sample we get is within 20 ms of the watchdog time: samples
   // go 10 to a frame and the partial frame at the trip is never sent, and a sample's time is
   // its frame's plus 1 ms per sample (loop jitter).
+  // The faulting tick is recorded as the episode's last sample, with its torques zero
+  // (PROTOCOL.md 10); every earlier one ran with torques on.
+  std::uint32_t last_tick = 0;
+  for (const ReceivedSample& s : host.samples()) last_tick = std::max(last_tick, s.tick);
   std::uint64_t last_running_us = 0;
   for (const ReceivedSample& s : host.samples()) {
     if (s.tick == 0) {
@@ -172,6 +176,11 @@ void EmulatorSafetyTest::watchdogZeroesTorques() {
       continue;
     }
     QCOMPARE(s.state, DeviceState::kRunning);
+    if (s.tick == last_tick && TorqueZero(s.sample)) {
+      QVERIFY2(s.device_time_us + 1000 >= silent_from + watchdog_us,
+               "the faulting tick's sample came before the watchdog time");
+      continue;
+    }
     QVERIFY2(!TorqueZero(s.sample), qPrintable(QString("tick %1: torques zero").arg(s.tick)));
     last_running_us = std::max(last_running_us, s.device_time_us);
   }
