@@ -386,7 +386,15 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
   // whatever stopped the device after it (our StopEpisode, usually).
   const bool host_failure_first = failure != 0 && (end.result == EpisodeResult::kStopped ||
                                                    end.result == EpisodeResult::kCompleted);
-  if (!host_failure_first && end.result != EpisodeResult::kCompleted) {
+  // A device limit fault (workspace box, singularity) that came after the reward's failure
+  // region or the plant's failure does not cut the estimate short: the return was decided at
+  // that earlier tick, as in simulation (the state is frozen or the episode over), so the
+  // episode is a valid failed one. Which came first is decided below from the telemetry of
+  // ticks 1..ticks_run, resent if need be; if no such failure is there, it is aborted.
+  const bool limit_fault =
+      !host_failure_first && end.result == EpisodeResult::kFailed &&
+      (end.cause == FaultCause::kWorkspace || end.cause == FaultCause::kSingularity);
+  if (!host_failure_first && end.result != EpisodeResult::kCompleted && !limit_fault) {
     if (end.cause == FaultCause::kEmergencyStop) {
       operator_needed_ = true;
       operator_message_ = "the device was e-stopped during the episode: release it, clear the "
@@ -396,7 +404,8 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
   }
 
   // Ask again for what is missing among the ticks the return needs.
-  const int needed = failure != 0 ? failure : n;
+  int needed = failure != 0 ? failure : n;
+  if (limit_fault) needed = std::clamp(static_cast<int>(end.ticks_run), 0, n);
   for (int round = 0; round <= options_.resend_rounds; ++round) {
     std::vector<std::pair<int, int>> missing;  // (first tick, count)
     {
@@ -423,6 +432,21 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
     });
   }
 
+  if (limit_fault) {
+    std::lock_guard lock(mutex_);
+    while (failure == 0 && checked < needed && have_[checked]) {
+      if (IsFailureTick(plant_, reward, checked + 1, ToTick(ticks_[checked]))) {
+        failure = checked + 1;
+      } else {
+        ++checked;
+      }
+    }
+  }
+  if (limit_fault) {
+    if (failure == 0) return abort(ReasonOf(end.cause), CauseWord(end.cause));
+    needed = failure;
+  }
+
   std::vector<EpisodeTick> ticks;
   {
     std::lock_guard lock(mutex_);
@@ -438,6 +462,7 @@ EpisodeOutcome DeviceEpisodeSource::DoRun(const double* theta, const EpisodeRequ
     return abort(AbortReason::kDeviceError, "missing_telemetry");
   }
   entry.cause = result.episode.failed_at != 0 ? "failure" : "none";
+  if (limit_fault) entry.cause += std::string("+then_") + CauseWord(end.cause);
   if (end_lost) entry.cause += "+episode_end_lost";
   return Finish(entry,
                 EpisodeOutcome::FromReturn(result.episode.discounted_return,

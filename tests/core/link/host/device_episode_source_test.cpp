@@ -135,6 +135,39 @@ class DeviceEpisodeSourceTest : public QObject {
     QCOMPARE(rig.log.entries().at(0).failed_step, expected.episode.failed_at);
   }
 
+  void LimitFaultAfterTheFailureKeepsTheFailedReturn() {
+    // The arm runs off the circle; the device's workspace box trips 2 ticks after the first
+    // tick the host counts as a failure, before its StopEpisode (5 ticks) arrives. The return
+    // was decided at the failure tick (as in simulation), so the episode is a valid failure,
+    // also when the frames around the failure were lost and must be asked for again.
+    for (const bool lossy : {false, true}) {
+      Rig rig(3000);
+      rig.device->workspace_fault_after_failure = 2;
+      if (lossy) rig.device->dropped_frames = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                              15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26};
+      Rng rng(4);
+      const EpisodeOutcome outcome = rig.model->episode_source().Run(kBad, rng);
+      QCOMPARE(outcome.status, EpisodeStatus::kFailed);
+      const link::TelemetryReturn expected = rig.Expected();
+      QVERIFY(expected.episode.failed_at > 1);
+      QCOMPARE(outcome.failed_at, expected.episode.failed_at);
+      QCOMPARE(outcome.discounted_return, expected.episode.discounted_return);
+      QCOMPARE(rig.log.entries().at(0).cause, std::string("failure+then_workspace"));
+      QCOMPARE(rig.log.entries().at(0).resent_samples > 0, lossy);
+    }
+  }
+
+  void LimitFaultWithoutAFailureIsAborted() {
+    // Good gains, no failure in the telemetry, yet the device's box trips: the episode was cut
+    // short, so it is no estimate.
+    Rig rig(500);
+    rig.device->workspace_fault_at_tick = 300;
+    Rng rng(5);
+    const EpisodeOutcome outcome = rig.model->episode_source().Run(kGood, rng);
+    QVERIFY(outcome.aborted());
+    QCOMPARE(rig.log.entries().at(0).cause, std::string("workspace"));
+  }
+
   void EmergencyStopAbortsAndIsNeverCleared() {
     Rig rig;
     rig.device->estop_at_tick = 250;

@@ -39,6 +39,11 @@ class FakeDeviceLink final : public link::DeviceLink {
   int stop_latency = 5;          ///< ticks from the host's failure tick to its StopEpisode
   bool drop_end = false;         ///< the next episode's EpisodeEnd frame is lost
   int fault_on_home = 0;         ///< the next this many Homes fault the device (workspace)
+  /// The device's workspace box trips at this tick of the next episode (0 never)...
+  int workspace_fault_at_tick = 0;
+  /// ... or this many ticks after the first tick the host sees as a failure, before the host's
+  /// StopEpisode arrives (-1 never; below stop_latency to come first).
+  int workspace_fault_after_failure = -1;
 
   // What happened.
   int starts = 0, stops = 0, homes = 0, enables = 0, clears = 0, resend_requests = 0;
@@ -150,6 +155,15 @@ class FakeDeviceLink final : public link::DeviceLink {
         ticks = t - 1;
         break;
       }
+      if ((workspace_fault_at_tick != 0 && t == workspace_fault_at_tick) ||
+          (host_failure != 0 && workspace_fault_after_failure >= 0 &&
+           t > host_failure + workspace_fault_after_failure)) {
+        end.result = link::EpisodeResult::kFailed;
+        end.cause = link::FaultCause::kWorkspace;
+        SetState(link::DeviceState::kFaulted, link::FaultCause::kWorkspace);
+        ticks = t - 1;
+        break;
+      }
       if (estop_at_tick != 0 && t == estop_at_tick) {
         end.result = link::EpisodeResult::kAborted;
         end.cause = link::FaultCause::kEmergencyStop;
@@ -186,6 +200,8 @@ class FakeDeviceLink final : public link::DeviceLink {
     }
     estop_at_tick = 0;
     link_lost_at_tick = 0;
+    workspace_fault_at_tick = 0;
+    workspace_fault_after_failure = -1;
     // Frames of 10 samples; the dropped ones never arrive.
     const int count = static_cast<int>(last_samples.size());
     for (int frame = 0; frame * 10 < count; ++frame) {
