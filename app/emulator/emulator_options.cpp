@@ -31,7 +31,7 @@ std::string EmulatorUsage() {
          "           [--drop P] [--corrupt P] [--delay MS] [--jitter MS]\n"
          "           [--disconnect-after S [--disconnect-for S]]\n"
          "           [--sensor-noise RAD] [--encoder-counts N] [--seed N]\n"
-         "           [--run-for S] [--quiet] [--realtime]\n"
+         "           [--run-for S] [--leave-arm] [--quiet] [--realtime]\n"
          "The simulated chapter 6 pantograph behind the device core, at 1 kHz in real time.\n"
          "  --udp HOST:PORT      listen there (port 0: a free port); prints \"udp: HOST:PORT\"\n"
          "  --pty                create a pseudo-terminal; prints \"pty: /dev/pts/N\"\n"
@@ -46,6 +46,8 @@ std::string EmulatorUsage() {
          "  --encoder-counts N   quantise the angles to N counts per revolution\n"
          "  --seed N             seeds the faults and the sensor noise (default 1)\n"
          "  --run-for S          exit after S seconds (default: on SIGINT or SIGTERM)\n"
+         "  --leave-arm          a cleared workspace or singularity fault leaves the arm where\n"
+         "                       it coasted (default: the operator puts it back at home first)\n"
          "  --quiet              print only the line's address and the final report\n"
          "  --realtime           SCHED_FIFO priority 80 and locked memory (needs privilege)\n";
 }
@@ -153,6 +155,8 @@ std::optional<EmulatorOptions> ParseEmulatorOptions(const std::vector<std::strin
       options.seed = static_cast<std::uint64_t>(n);
     } else if (name == "--run-for") {
       if (!number(0, 1e7, "a time in seconds >= 0", &options.run_for_s)) return std::nullopt;
+    } else if (name == "--leave-arm") {
+      options.leave_arm = true;
     } else if (name == "--quiet") {
       options.quiet = true;
     } else if (name == "--realtime") {

@@ -26,6 +26,9 @@ struct EmulatorOptions {
   SensorOptions sensor;
   std::uint64_t seed = 1;  ///< --seed
   double run_for_s = 0.0;  ///< --run-for S; 0: until SIGINT or SIGTERM
+  /// --leave-arm: clearing a workspace or singularity fault leaves the simulated arm where it
+  /// coasted (by default the emulator plays the operator who puts it back at home first).
+  bool leave_arm = false;
   bool quiet = false;      ///< --quiet: only the line's address and the final report
   /// --realtime: SCHED_FIFO priority 80 and locked memory for the loop's thread (needs the
   /// privilege; without it a warning, and the loop runs at normal priority).

@@ -37,6 +37,11 @@ SimulatedHal::SimulatedHal(const PantographParameters& plant, const SensorOption
   plant_.MakeState(home.x() + 0.05, home.y() - 0.03, 0.0, 0.0, 0.0, state_);
 }
 
+void SimulatedHal::PutBackAtHome() {
+  const Eigen::Vector2d home = plant_.HomeAngles();
+  plant_.MakeState(home.x(), home.y(), 0.0, 0.0, 0.0, state_);
+}
+
 double SimulatedHal::Measure(double angle) {
   if (sensor_.noise_sd > 0.0) angle += sensor_.noise_sd * StandardNormal(rng_);
   if (sensor_.encoder_counts > 0) {

@@ -39,6 +39,10 @@ class SimulatedHal final : public link::DeviceHal {
 
   /// One control period with the torques last written (zero-order hold).
   void StepPlant();
+  /// The operator's hands: the arm put back at rest at home (as a lab does before clearing a
+  /// workspace or singularity fault, when the arm has coasted where the motors cannot bring it
+  /// back under the device's own limits).
+  void PutBackAtHome();
   double q1() const { return state_[PantographPlant::kQ1]; }
   double q2() const { return state_[PantographPlant::kQ2]; }
   double tau1() const { return tau1_; }

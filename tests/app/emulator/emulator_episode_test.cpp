@@ -288,6 +288,13 @@ void EmulatorEpisodeTest::leavingTheWorkspaceFaults() {
   // Faulted: nothing but ClearFault is taken.
   QCOMPARE(CommandEmptyRetry(host, MessageType::kEnable)->result, AckResult::kWrongState);
   QCOMPARE(CommandEmptyRetry(host, MessageType::kClearFault)->result, AckResult::kOk);
+  // Clearing a limit fault: the emulator's operator has put the arm back at home, so it can be
+  // enabled and stays ready (left outside the box, Enable would fault it again at once).
+  QCOMPARE(CommandEmptyRetry(host, MessageType::kEnable)->result, AckResult::kOk);
+  host.Pump(300);
+  const auto after = host.RequestStatus();
+  QVERIFY(after);
+  QCOMPARE(after->state, DeviceState::kReady);
   QCOMPARE(rig.emulator.Stop(), 0);
 }
 
