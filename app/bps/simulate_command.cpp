@@ -12,11 +12,11 @@
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
-#include "io/csv_writer.h"
 #include "experiment/experiment.h"
 #include "experiment_source.h"
 #include "metrics/test_run.h"
 #include "rollout/plant.h"
+#include "time_response_csv.h"
 #include "tracking_metrics.h"
 
 namespace bps::cli {
@@ -59,41 +59,6 @@ bool StaysInRegion(const PlantTask& task, const Trajectory& trajectory, int hori
          KeepsBounds(task.region_bounds, trajectory.states.data(),
                      static_cast<int>(trajectory.states.size()) / trajectory.state_dim,
                      trajectory.state_dim);
-}
-
-// The states, actions, reward and then the plant's own output signals (the pantograph's
-// torques, end effector and reference), one row per step.
-void WriteTrajectory(std::FILE* file, const Trajectory& trajectory, const Plant& plant) {
-  CsvWriter csv(file);
-  const std::vector<std::string> state_names = plant.state_names();
-  const std::vector<std::string> action_names = plant.action_names();
-  const std::vector<SignalInfo> outputs = plant.OutputSignals();
-  // A plant whose state carries its time (the pantograph's "t") gets no second "t" column.
-  const bool time_is_state =
-      std::find(state_names.begin(), state_names.end(), "t") != state_names.end();
-  std::vector<std::string> header;
-  if (!time_is_state) header.push_back("t");
-  header.insert(header.end(), state_names.begin(), state_names.end());
-  header.insert(header.end(), action_names.begin(), action_names.end());
-  header.push_back("r");
-  for (const SignalInfo& output : outputs) header.push_back(output.name);
-  csv.Header(header);
-  const int ds = trajectory.state_dim;
-  const int da = trajectory.action_dim;
-  std::vector<double> values(outputs.size());
-  for (int i = 0; i < trajectory.steps(); ++i) {
-    if (!time_is_state) csv.Double(i * trajectory.dt);  // step i + 1 starts at (step - 1) dt
-    const double* s = &trajectory.states[i * ds];
-    const double* a = &trajectory.actions[i * da];
-    for (int k = 0; k < ds; ++k) csv.Double(s[k]);
-    for (int j = 0; j < da; ++j) csv.Double(a[j]);
-    csv.Double(trajectory.rewards[i]);
-    if (!values.empty()) {
-      plant.Outputs(s, a, values.data());
-      for (double value : values) csv.Double(value);
-    }
-    csv.EndRow();
-  }
 }
 
 void PrintIae(const std::vector<SignalIae>& signals) {
@@ -150,7 +115,7 @@ int SimulateCommand(const Arguments& arguments) {
   const Trajectory trajectory = SimulateEpisode(episode, theta.data(), rng, options);
 
   AtomicOutputFile file(out);
-  WriteTrajectory(file.file(), trajectory, model.plant());
+  WriteTimeResponseCsv(file.file(), trajectory, model.plant());
   file.Commit();
 
   const double dt = trajectory.dt;
