@@ -2,7 +2,9 @@
 // link/host/device_episode_source.h). Outputs as `bps run` (samples.csv, summary.json,
 // experiment.json, written when the session completes) plus episodes.csv (every episode and its
 // outcome) and checkpoint.json, both rewritten atomically after every iteration: a crash or
-// kill -9 loses at most the running episode, and --resume DIR continues exactly there.
+// kill -9 loses at most the running episode, and --resume DIR continues exactly there. A
+// completed session ends with a noise-free test run of its point estimate on the device and its
+// tracking RMSE (hw_test_run.h: summary.json's device_test_run, test_run.csv).
 //
 // Ctrl-C and an e-stop stop the session between iterations with the checkpoint kept; the
 // message says how to resume. A lost link is waited for (the client reconnects on its own); the
@@ -22,6 +24,7 @@
 #include "experiment_run.h"
 #include "experiment_source.h"
 #include "hw_link.h"
+#include "hw_test_run.h"
 #include "interrupt.h"
 #include "link/host/atomic_file.h"
 #include "link/host/device_episode_source.h"
@@ -50,7 +53,11 @@ const char kHwTuneUsage[] =
     "                   (completed|failed|aborted),cause,return,failed_step,samples,\n"
     "                   resent_samples,start_time,duration\n"
     "and, when the session completes, as 'bps run': samples.csv, summary.json,\n"
-    "experiment.json. An aborted episode (link lost, e-stop, device fault, telemetry missing\n"
+    "experiment.json; then one noise-free test run on the device with the point estimate\n"
+    "(as 'bps run' reports it), whose tracking RMSE sqrt(mean(e_x^2 + e_y^2)) is printed in mm\n"
+    "and added to summary.json as device_test_run (rmse_m, ticks, outcome), with its time\n"
+    "response in test_run.csv (as 'bps simulate --out'; none when the test run is aborted).\n"
+    "An aborted episode (link lost, e-stop, device fault, telemetry missing\n"
     "after resends) is an iteration marked aborted whose state is the previous one.\n"
     "\n"
     "Options:\n"
@@ -204,8 +211,20 @@ int HwTuneCommand(const Arguments& arguments) {
   outputs.Write(session.runner(), experiment, source, seconds);
   std::fputs(session.runner().Report(seconds).c_str(), stdout);
   std::printf("%d of %zu episodes aborted (no sample)\n", aborted, log.size());
-  std::printf("wrote %s/{%s,summary.json,experiment.json,episodes.csv,checkpoint.json}\n",
-              directory.path().c_str(), table.c_str());
+
+  // The test run (hw_test_run.h): not a session episode, so episodes.csv and the checkpoint
+  // stay the session's.
+  if (show) std::fputs("bps hw tune: test run on the device with the point estimate\n", stderr);
+  const DeviceTestRun test_run =
+      RunDeviceTestRun(model, *device_source, session.runner().PointEstimate());
+  WriteDeviceTestRun(directory.path(), model, test_run);
+  std::printf("%s\n", DescribeDeviceTestRun(test_run).c_str());
+  if (device_source->operator_needed()) {
+    std::fprintf(stderr, "bps: %s\n", device_source->operator_message().c_str());
+  }
+  std::printf("wrote %s/{%s,summary.json,experiment.json,episodes.csv,checkpoint.json%s}\n",
+              directory.path().c_str(), table.c_str(),
+              test_run.aborted() ? "" : ",test_run.csv");
   return kExitSuccess;
 }
 
