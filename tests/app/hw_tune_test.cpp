@@ -6,7 +6,8 @@
 // counts has all its telemetry (no recorded sample lost). Then kill -9 of `bps hw tune` in the
 // middle of a session and --resume: the run completes, and its chain starts with the killed
 // run's checkpointed chain bit for bit. Also `bps hw status` and `bps hw estop-test`, whose
-// figures are printed (not asserted: timing on a shared machine).
+// figures are printed (not asserted: timing on a shared machine). And the test run that ends a
+// completed session: its RMSE printed, in summary.json's device_test_run and test_run.csv.
 
 #include <QDir>
 #include <QFile>
@@ -14,10 +15,12 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
 
+#include <cmath>
 #include <csignal>
 
 #include "app/emulator/emulator_process.h"
@@ -140,6 +143,9 @@ class HwTuneTest : public QObject {
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
     QVERIFY(QFile::exists(QDir(out).filePath("summary.json")));
     QVERIFY(QFile::exists(QDir(out).filePath("experiment.json")));
+    // The closing test run happened (its outcome may be an abort under the injected faults).
+    QVERIFY2(result.out.contains("test run on the device: "), qPrintable(result.out));
+    QVERIFY(ReadJson(QDir(out).filePath("summary.json")).contains("device_test_run"));
     // The drops reached the episodes and were recovered by resends: with 2% of some 800
     // telemetry frames dropped, none at all would have a probability of 0.98^800 ~ 1e-7.
     const QStringList episodes = ReadLines(QDir(out).filePath("episodes.csv"));
@@ -202,6 +208,64 @@ class HwTuneTest : public QObject {
       QCOMPARE(QJsonDocument(chain[i].toObject()).toJson(),
                QJsonDocument(killed_chain[i].toObject()).toJson());
     }
+  }
+
+  // The test run that ends a completed session (app/bps/hw_test_run.h): noise-free, the point
+  // estimate, on the device; its RMSE printed, in summary.json and from test_run.csv's errors.
+  void TuneEndsWithATestRun() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const int iterations = 3;
+    const QString experiment = WriteExperiment(dir.path(), iterations);
+    EmulatorProcess emulator;
+    QString error;
+    QVERIFY2(emulator.Start({"--udp", "127.0.0.1:0", "--experiment", experiment}, &error),
+             qPrintable(error));
+    const QString out = dir.filePath("session");
+    const CliResult result = Bps(dir.path(), {"hw", "tune", experiment, "--link",
+                                              LinkOf(emulator, false), "--out", out, "--quiet"});
+    QVERIFY2(result.exit_code == 0, qPrintable(result.err + result.out));
+    // The test episode is no session episode: episodes.csv and samples.csv as before.
+    const QString problem = SessionProblem(out, iterations);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    const QRegularExpression line(
+        "test run on the device: RMSE ([0-9.eE+-]+) mm over ([0-9]+) ticks, completed");
+    const QRegularExpressionMatch printed = line.match(result.out);
+    QVERIFY2(printed.hasMatch(), qPrintable(result.out));
+    qInfo("%s", qPrintable(printed.captured(0)));
+
+    const QJsonObject summary = ReadJson(QDir(out).filePath("summary.json"));
+    QVERIFY2(summary.contains("complete"), "summary.json lost its run fields");
+    const QJsonObject test_run = summary.value("device_test_run").toObject();
+    QCOMPARE(test_run.value("outcome").toString(), QString("completed"));
+    const int ticks = test_run.value("ticks").toInt();
+    QCOMPARE(ticks, kHorizon);  // a completed episode has every tick of the horizon
+    QCOMPARE(printed.captured(2).toInt(), ticks);
+    const double rmse_m = test_run.value("rmse_m").toDouble(-1.0);
+    QVERIFY2(std::isfinite(rmse_m) && rmse_m > 0.0, qPrintable(QString::number(rmse_m)));
+    // Printed with 3 significant digits: within 0.5% of the stored figure.
+    QVERIFY(std::abs(printed.captured(1).toDouble() - 1000.0 * rmse_m) <= 0.005 * 1000.0 * rmse_m);
+    // The point estimate it ran with, one gain per parameter.
+    QCOMPARE(test_run.value("theta").toArray().size(), 4);
+
+    const QStringList rows = ReadLines(QDir(out).filePath("test_run.csv"));
+    QCOMPARE(rows.size(), ticks + 1);  // the header and one row per tick
+    const QStringList header = rows[0].split(',');
+    for (const char* column : {"t", "e_x", "e_y", "x", "y", "x_ref", "y_ref", "tau1", "tau2"}) {
+      QVERIFY2(header.contains(column), column);
+    }
+    const int e_x = header.indexOf("e_x");
+    const int e_y = header.indexOf("e_y");
+    double sum = 0.0;
+    for (int k = 1; k < rows.size(); ++k) {
+      const QStringList row = rows[k].split(',');
+      sum += row[e_x].toDouble() * row[e_x].toDouble() + row[e_y].toDouble() * row[e_y].toDouble();
+    }
+    // The same ticks and formula on the CSV's exact doubles (%.17g); the stored figure went
+    // through mm and back and was summed in the same order: rounding only, far below 1e-9.
+    const double from_csv = std::sqrt(sum / ticks);
+    QVERIFY2(std::abs(from_csv - rmse_m) <= 1e-9 * rmse_m,
+             qPrintable(QString("%1 vs %2").arg(from_csv).arg(rmse_m)));
   }
 
   void StatusAndEstopTest() {
