@@ -57,6 +57,7 @@ const char kHwTuneUsage[] =
     "(as 'bps run' reports it), whose tracking RMSE sqrt(mean(e_x^2 + e_y^2)) is printed in mm\n"
     "and added to summary.json as device_test_run (rmse_m, ticks, outcome), with its time\n"
     "response in test_run.csv (as 'bps simulate --out'; none when the test run is aborted).\n"
+    "No test run when the last iteration left the device e-stopped or faulted.\n"
     "An aborted episode (link lost, e-stop, device fault, telemetry missing\n"
     "after resends) is an iteration marked aborted whose state is the previous one.\n"
     "\n"
@@ -213,18 +214,25 @@ int HwTuneCommand(const Arguments& arguments) {
   std::printf("%d of %zu episodes aborted (no sample)\n", aborted, log.size());
 
   // The test run (hw_test_run.h): not a session episode, so episodes.csv and the checkpoint
-  // stay the session's.
-  if (show) std::fputs("bps hw tune: test run on the device with the point estimate\n", stderr);
-  const DeviceTestRun test_run =
-      RunDeviceTestRun(model, *device_source, session.runner().PointEstimate());
-  WriteDeviceTestRun(directory.path(), model, test_run);
-  std::printf("%s\n", DescribeDeviceTestRun(test_run).c_str());
+  // stay the session's. Not when the last iteration left the device for the operator (an
+  // e-stop, a fault it will not clear): nothing is run on a robot the operator must see to.
+  bool tested = false;
   if (device_source->operator_needed()) {
-    std::fprintf(stderr, "bps: %s\n", device_source->operator_message().c_str());
+    std::fprintf(stderr, "bps: no test run on the device: %s\n",
+                 device_source->operator_message().c_str());
+  } else {
+    if (show) std::fputs("bps hw tune: test run on the device with the point estimate\n", stderr);
+    const DeviceTestRun test_run =
+        RunDeviceTestRun(model, *device_source, session.runner().PointEstimate());
+    WriteDeviceTestRun(directory.path(), model, test_run);
+    std::printf("%s\n", DescribeDeviceTestRun(test_run).c_str());
+    if (device_source->operator_needed()) {
+      std::fprintf(stderr, "bps: %s\n", device_source->operator_message().c_str());
+    }
+    tested = !test_run.aborted();
   }
   std::printf("wrote %s/{%s,summary.json,experiment.json,episodes.csv,checkpoint.json%s}\n",
-              directory.path().c_str(), table.c_str(),
-              test_run.aborted() ? "" : ",test_run.csv");
+              directory.path().c_str(), table.c_str(), tested ? ",test_run.csv" : "");
   return kExitSuccess;
 }
 

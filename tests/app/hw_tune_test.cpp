@@ -143,9 +143,14 @@ class HwTuneTest : public QObject {
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
     QVERIFY(QFile::exists(QDir(out).filePath("summary.json")));
     QVERIFY(QFile::exists(QDir(out).filePath("experiment.json")));
-    // The closing test run happened (its outcome may be an abort under the injected faults).
-    QVERIFY2(result.out.contains("test run on the device: "), qPrintable(result.out));
-    QVERIFY(ReadJson(QDir(out).filePath("summary.json")).contains("device_test_run"));
+    // The closing test run happened (its outcome may be an abort under the injected faults),
+    // or was refused, saying why, because the last iteration left the device to the operator.
+    if (result.err.contains("no test run on the device: ")) {
+      QVERIFY(!ReadJson(QDir(out).filePath("summary.json")).contains("device_test_run"));
+    } else {
+      QVERIFY2(result.out.contains("test run on the device: "), qPrintable(result.out));
+      QVERIFY(ReadJson(QDir(out).filePath("summary.json")).contains("device_test_run"));
+    }
     // The drops reached the episodes and were recovered by resends: with 2% of some 800
     // telemetry frames dropped, none at all would have a probability of 0.98^800 ~ 1e-7.
     const QStringList episodes = ReadLines(QDir(out).filePath("episodes.csv"));
