@@ -68,9 +68,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&controller_, &RunController::failed, this, [this](const QString& message) {
     reason_label_->setText(tr("Run failed: %1").arg(message));
   });
-  refresh_timer_.setInterval(kRefreshIntervalMs);
-  connect(&refresh_timer_, &QTimer::timeout, this, &MainWindow::RefreshPlots);
-  refresh_timer_.start();
+  refresh_pacing_.Start();
 
   resize(1400, 900);
   QSettings settings;

@@ -9,6 +9,7 @@
 #include <QMainWindow>
 #include <QTimer>
 
+#include "adaptive_refresh.h"
 #include "experiment/experiment.h"
 #include "run_buffer.h"
 #include "run_controller.h"
@@ -69,8 +70,8 @@ class MainWindow : public QMainWindow {
 
   /// Plot refreshes done so far (the benchmark's refresh rate).
   long long refresh_count() const { return refresh_count_; }
-  /// Interval of the plot refresh timer (ms).
-  static constexpr int kRefreshIntervalMs = 30;
+  /// The plots' refresh, paced by the redraw's cost (adaptive_refresh.h); the benchmark reads it.
+  const AdaptiveRefresh& refresh_pacing() const { return refresh_pacing_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -106,7 +107,7 @@ class MainWindow : public QMainWindow {
   std::uint64_t test_run_serial_ = 0;
   bool rows_dirty_ = false;
   long long refresh_count_ = 0;
-  QTimer refresh_timer_;
+  AdaptiveRefresh refresh_pacing_{[this] { RefreshPlots(); }};
 
   bps::widgets::ExperimentForm* form_ = nullptr;
   QComboBox* preset_box_ = nullptr;

@@ -33,6 +33,13 @@ TracePlot::TracePlot(QWidget* parent)
   AddSeries(burn_in_area_);
   AddSeries(trace_);
   AddSeries(running_mean_);
+  // The theme's 2 px pen makes Qt stroke the min/max zigzag with joins (QStroker, atan2 per
+  // vertex): measured, that was most of a redraw. A 1 px cosmetic pen takes the raster
+  // engine's fast line path and draws a min/max envelope just as well.
+  QPen trace_pen = trace_->pen();
+  trace_pen.setWidthF(1.0);
+  trace_pen.setCosmetic(true);
+  trace_->setPen(trace_pen);
   SetAxisTitles(tr("iteration"), tr("value"));
 }
 
