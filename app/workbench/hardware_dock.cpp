@@ -443,3 +443,35 @@ QString HardwareDock::health_text(const QString& row) const {
 bool HardwareDock::connected() const { return health_.link == LinkState::kConnected; }
 
 }  // namespace bps::workbench
+
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QMenu>
+#include <QScrollArea>
+
+namespace bps::workbench {
+
+QDockWidget* AddHardwareDock(QMainWindow& window, HardwareDock* dock, QMenu* view_menu) {
+  auto* frame = new QDockWidget(HardwareDock::tr("Hardware"), &window);
+  frame->setObjectName(QStringLiteral("hardware_dock"));
+  auto* scroll = new QScrollArea(frame);
+  scroll->setWidgetResizable(true);
+  scroll->setWidget(dock);
+  frame->setWidget(scroll);
+  frame->setMinimumWidth(420);
+  window.addDockWidget(Qt::RightDockWidgetArea, frame);
+  if (view_menu != nullptr) view_menu->addAction(frame->toggleViewAction());
+  QObject::connect(dock, &HardwareDock::linkStateChanged, frame, [frame](bool linked) {
+    frame->setFeatures(linked ? QDockWidget::DockWidgetMovable
+                              : QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable |
+                                    QDockWidget::DockWidgetFloatable);
+    frame->toggleViewAction()->setEnabled(!linked);
+    if (linked) {
+      frame->show();
+      frame->raise();
+    }
+  });
+  return frame;
+}
+
+}  // namespace bps::workbench

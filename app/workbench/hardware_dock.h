@@ -124,3 +124,16 @@ class HardwareDock : public QWidget {
 };
 
 }  // namespace bps::workbench
+
+class QMainWindow;
+class QMenu;
+class QDockWidget;
+
+namespace bps::workbench {
+
+/// Adds the Hardware dock to `window` on the right, with its toggle in `view_menu`. While the
+/// link is up (or trying) the dock cannot be closed, and it is shown and raised, so that the
+/// emergency stop stays in view; when disconnected it may be closed like any dock.
+QDockWidget* AddHardwareDock(QMainWindow& window, HardwareDock* dock, QMenu* view_menu);
+
+}  // namespace bps::workbench

@@ -20,6 +20,8 @@
 #include "experiment/presets/presets.h"
 #include "experiment_file.h"
 #include "forms/experiment_form.h"
+#include "hardware_dock.h"
+#include "link_client_hardware_link.h"
 #include "language.h"
 #include "recent_files.h"
 #include "results_view.h"
@@ -78,7 +80,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   OnStateChanged(controller_.state());
 }
 
-MainWindow::~MainWindow() = default;
+// The dock's bridge removes its handlers from the link: the dock goes first.
+MainWindow::~MainWindow() { delete hardware_frame_; }
 
 void MainWindow::CreateActions() {
   auto make = [this](const QString& text, QStyle::StandardPixmap icon, const QKeySequence& keys) {
@@ -175,6 +178,9 @@ void MainWindow::CreateMenus() {
   run->addActions({start_, pause_, step_, stop_});
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(compare_action_);
+  hardware_link_ = std::make_unique<LinkClientHardwareLink>();
+  hardware_ = new HardwareDock(*hardware_link_, this);
+  hardware_frame_ = AddHardwareDock(*this, hardware_, view);
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* language = settings->addMenu(tr("&Language (applies on restart)"));
   const QString current = ResolveLanguage(QString());

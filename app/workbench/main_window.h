@@ -16,6 +16,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -27,6 +28,8 @@ class ExperimentForm;
 namespace bps::workbench {
 
 class CompareWindow;
+class HardwareDock;
+class HardwareLink;
 class ResultsView;
 
 class MainWindow : public QMainWindow {
@@ -56,6 +59,8 @@ class MainWindow : public QMainWindow {
   ResultsView* results() const { return results_; }
   bps::widgets::ExperimentForm* form() const { return form_; }
   CompareWindow* compare_window();
+  /// The Hardware dock (hardware_dock.h) and its link to the device.
+  HardwareDock* hardware() const { return hardware_; }
   QAction* start_action() const { return start_; }
   QAction* pause_action() const { return pause_; }
   QAction* step_action() const { return step_; }
@@ -113,6 +118,9 @@ class MainWindow : public QMainWindow {
   QComboBox* preset_box_ = nullptr;
   ResultsView* results_ = nullptr;
   CompareWindow* compare_ = nullptr;
+  std::unique_ptr<HardwareLink> hardware_link_;  // outlives hardware_ (see ~MainWindow)
+  HardwareDock* hardware_ = nullptr;
+  QDockWidget* hardware_frame_ = nullptr;
   QAction* new_ = nullptr;
   QAction* open_ = nullptr;
   QAction* save_ = nullptr;
