@@ -172,7 +172,7 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   layout->addWidget(device_box);
   layout->addWidget(telemetry_box, 1);
 
-  poll_.setInterval(kPollMs);
+  poll_.setInterval(kIdlePollMs);
   connect(&poll_, &QTimer::timeout, this, &HardwareDock::Poll);
   poll_.start();
   ShowHealth(link_.health());
@@ -401,6 +401,7 @@ void HardwareDock::ShowHealth(const bps::link::LinkHealth& health) {
   }
   UpdateButtons();
   const bool is = health_.link != LinkState::kDisconnected;
+  poll_.setInterval(is ? kPollMs : kIdlePollMs);
   if (was != is) emit linkStateChanged(is);
 }
 

@@ -40,7 +40,9 @@ class HardwareDock : public QWidget {
   Q_OBJECT
 
  public:
+  /// The poll period while a link is up or trying (>= 25 Hz for the telemetry), and while not.
   static constexpr int kPollMs = 30;
+  static constexpr int kIdlePollMs = 250;
   /// Asks the operator to confirm `question` (Yes/No, No the default); replaceable for tests.
   using Confirm = std::function<bool(QWidget* parent, const QString& title, const QString& text)>;
 

@@ -5,6 +5,8 @@
 #include <QIcon>
 
 #include "compare_window.h"
+#include "estop_benchmark.h"
+#include "hardware_dock.h"
 #include "language.h"
 #include "main_window.h"
 #include "results_view.h"
@@ -57,6 +59,20 @@ int main(int argc, char** argv) {
   }
   window.show();
 
+  if (options.estop_benchmark) {
+    bps::workbench::EStopBenchmark::Options estop;
+    estop.trials = options.estop_trials;
+    estop.link = options.link;
+    estop.emulator = options.emulator;
+    estop.keep_open = options.keep_open;
+    bps::workbench::EStopBenchmark benchmark(window, estop);
+    benchmark.Begin();
+    return application.exec();
+  }
+  if (!options.link.isEmpty()) {
+    window.hardware()->SetAddressText(options.link);
+    window.hardware()->ConnectLink();
+  }
   if (options.benchmark) {
     bps::workbench::WorkbenchBenchmark benchmark(window, options.benchmark_iterations);
     benchmark.Begin();

@@ -322,6 +322,7 @@ void MainWindow::OnStateChanged(RunController::State state) {
   pause_->setIcon(style()->standardIcon(state == RunController::State::kPaused
                                             ? QStyle::SP_MediaPlay
                                             : QStyle::SP_MediaPause));
+  results_->SetLive(state == RunController::State::kRunning);
   if (state != RunController::State::kRunning) RefreshPlots();  // show the last rows at once
   UpdateActions();
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <QChartView>
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -201,6 +202,12 @@ bool ResultsView::ShowPage(const QString& name) {
     return true;
   }
   return false;
+}
+
+void ResultsView::SetLive(bool live) {
+  for (QChartView* view : findChildren<QChartView*>()) {
+    view->setRenderHint(QPainter::Antialiasing, !live);
+  }
 }
 
 void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }

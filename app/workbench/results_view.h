@@ -49,6 +49,10 @@ class ResultsView : public QWidget {
   /// Redraws every stale page (before an export).
   void RefreshAllPages();
   void ShowTestRun(const TestRun& test_run);
+  /// While a run is live the charts are drawn without antialiasing: measured, that cuts a
+  /// redraw's hold on the GUI thread by about a third (adaptive_refresh.h), and so the wait of
+  /// an e-stop key press that lands in one. Smooth again when the run stops (and for export).
+  void SetLive(bool live);
 
   /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
   /// "animation"; false for another name or a hidden tab.

@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 
 #include "experiment/presets/presets.h"
+#include "link/transport/link_address.h"
 
 namespace bps::workbench {
 namespace {
@@ -65,8 +66,32 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("runs"),
       QCoreApplication::translate("WorkbenchOptions", "Runs per algorithm for --compare."),
       QStringLiteral("k"));
+  const QCommandLineOption link(
+      QStringLiteral("link"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Connect the Hardware dock to <link> (udp://HOST:PORT or "
+                                  "serial:PATH?baud=B)."),
+      QStringLiteral("link"));
+  const QCommandLineOption estop_benchmark(
+      QStringLiteral("estop-benchmark"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Measure the emergency stop from the key press to the device's "
+                                  "acknowledged zero torque against the emulator, print and exit."));
+  const QCommandLineOption trials(
+      QStringLiteral("trials"),
+      QCoreApplication::translate("WorkbenchOptions", "E-stop presses for --estop-benchmark."),
+      QStringLiteral("n"));
+  const QCommandLineOption emulator(
+      QStringLiteral("emulator"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "The bps-pantograph-emulator to start for --estop-benchmark."),
+      QStringLiteral("path"));
+  const QCommandLineOption keep_open(
+      QStringLiteral("keep-open"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "After --estop-benchmark, keep the window open."));
   parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language, view,
-                     compare, runs});
+                     compare, runs, link, estop_benchmark, trials, emulator, keep_open});
   parser.addPositionalArgument(
       QStringLiteral("file"),
       QCoreApplication::translate("WorkbenchOptions", "An experiment file to open."),
@@ -162,6 +187,26 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
                       .arg(parser.value(runs)));
     }
   }
+  options.link = parser.value(link);
+  if (!options.link.isEmpty()) {
+    std::string error;
+    if (!bps::link::ParseLinkAddress(options.link.toStdString(), &error)) {
+      return fail(QCoreApplication::translate("WorkbenchOptions", "--link: %1")
+                      .arg(QString::fromStdString(error)));
+    }
+  }
+  options.estop_benchmark = parser.isSet(estop_benchmark);
+  if (parser.isSet(trials)) {
+    bool ok = false;
+    options.estop_trials = parser.value(trials).toInt(&ok);
+    if (!ok || options.estop_trials < 1 || options.estop_trials > 1000) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--trials: expected an integer from 1 to 1000, got '%1'")
+                      .arg(parser.value(trials)));
+    }
+  }
+  options.emulator = parser.value(emulator);
+  options.keep_open = parser.isSet(keep_open);
   parsed.options = options;
   return parsed;
 }

@@ -7,6 +7,9 @@
 /// speed and prints the figures (workbench_benchmark.h). `--view NAME` opens a results tab
 /// (traces, histograms, return, acceptance, time, path, animation); `--compare GROUP [--runs K]`
 /// opens the Compare window on a preset group and starts it (with --iterations if given).
+/// `--link LINK` connects the Hardware dock at start (udp://HOST:PORT, serial:PATH?baud=B);
+/// `--estop-benchmark [--trials N] [--emulator PATH] [--keep-open]` measures the e-stop from
+/// the key press (estop_benchmark.h).
 
 #include <optional>
 
@@ -28,6 +31,11 @@ struct WorkbenchOptions {
   QString view;                ///< results tab to show first (ResultsView::ShowPage names)
   QString compare_group;       ///< open the Compare window on this group and start it
   int compare_runs = 5;        ///< --runs for --compare
+  QString link;                ///< --link LINK: connect the Hardware dock at start
+  bool estop_benchmark = false;  ///< --estop-benchmark (estop_benchmark.h)
+  int estop_trials = 30;       ///< --trials N for --estop-benchmark, 1..1000
+  QString emulator;            ///< --emulator PATH for --estop-benchmark
+  bool keep_open = false;      ///< --keep-open: the e-stop benchmark leaves the window open
 };
 
 struct ParsedOptions {

@@ -47,6 +47,15 @@ TelemetryPanel::TelemetryPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void TelemetryPanel::SetLimits(const bps::link::DeviceLimits& limits) {
+  // Called on every poll of the link's health: repaint only when the limits change.
+  const bool same = limits.torque_limit == limits_.torque_limit &&
+                    limits.workspace_x_min == limits_.workspace_x_min &&
+                    limits.workspace_x_max == limits_.workspace_x_max &&
+                    limits.workspace_y_min == limits_.workspace_y_min &&
+                    limits.workspace_y_max == limits_.workspace_y_max &&
+                    limits.control_rate_hz == limits_.control_rate_hz;
+  if (same && limits_set_) return;
+  limits_set_ = true;
   limits_ = limits;
   torques_->SetRange(-limits.torque_limit, limits.torque_limit);
   path_->SetWorkspace(QRectF(QPointF(limits.workspace_x_min, limits.workspace_y_min),

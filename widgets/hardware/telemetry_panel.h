@@ -49,6 +49,7 @@ class TelemetryPanel : public QWidget {
   void StartEpisode(std::uint32_t episode_id);
 
   bps::link::DeviceLimits limits_;
+  bool limits_set_ = false;
   bps::link::ReferenceParameters reference_;
   std::uint32_t episode_id_ = 0;
   std::uint32_t latest_tick_ = 0;
