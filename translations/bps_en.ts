@@ -958,6 +958,34 @@
         <source>--runs: expected an integer from 1 to 100, got &apos;%1&apos;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Connect the Hardware dock to &lt;link&gt; (udp://HOST:PORT or serial:PATH?baud=B).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure the emergency stop from the key press to the device&apos;s acknowledged zero torque against the emulator, print and exit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E-stop presses for --estop-benchmark.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The bps-pantograph-emulator to start for --estop-benchmark.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After --estop-benchmark, keep the window open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--link: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--trials: expected an integer from 1 to 1000, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1086,6 +1114,36 @@
     </message>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::EStopButton</name>
+    <message>
+        <source>EMERGENCY STOP
+no device connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP  [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP
+sending… waiting for the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E-STOPPED (latched): torques zero
+Clear fault, then Enable, to move again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop: torques to zero at once, latched on the device until Clear fault and Enable. Shortcut %1, from any window of the workbench.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1240,6 +1298,48 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::StripChart</name>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TelemetryPanel</name>
+    <message>
+        <source>No episode yet: telemetry appears here while the device runs one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracking error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|e| [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>applied torques</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>τ1 [N m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>τ2 [N m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episode %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episode %1: %2 s of telemetry, tracking error %3 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::TextEditor</name>
     <message>
         <source>expected a whole number from 0 to %1, got &apos;%2&apos;</source>
@@ -1297,6 +1397,13 @@
     </message>
     <message>
         <source>%1 [%2]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::XyPathView</name>
+    <message>
+        <source>path (blue) against the reference (grey)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1431,6 +1538,339 @@
     </message>
     <message>
         <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::HardwareDock</name>
+    <message>
+        <source>not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>LOST: no frames, reconnecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>refused: another host holds the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>idle (motors off)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ready (holding)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running an episode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FAULTED (torques zero)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E-STOPPED (latched)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>watchdog: the host was silent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left the workspace box</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>near a singularity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensor fault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped by the host</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disabled by the host</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Link health</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Link:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames/s in / out:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loss (last 5 s):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CRC errors / other drops:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Round trip:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last problem:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motors on, holding position (from idle)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move to the home point cw and hold; episodes start from there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End the running episode and hold position (not an emergency stop)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motors off, back to idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear fault…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave the faulted or e-stopped state for idle (asks first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> N/m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> N s/m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run test episode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One 5 s episode of plain PD with these gains on both axes, no exploration noise (needs Home first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live telemetry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UDP (network)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>host:port of the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The device&apos;s address, as in udp://HOST:PORT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A serial device (a pseudo-terminal path such as /dev/pts/7 works too)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List the serial ports again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baud rate (8N1, no flow control)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the link. The device&apos;s watchdog then turns its torques off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP sent; it is re-sent until the device confirms zero torque.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear fault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear the device&apos;s fault or emergency stop?
+
+The device goes to idle with its motors off; nothing moves until you press Enable. Make sure the robot and its workspace are safe first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear fault cancelled; the device stays stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set gains</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start episode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Episode %1 ended: %2 after %3 ticks%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: done (device %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no answer from the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 refused: %2 (device %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP confirmed by the device in %1 ms: torques zero, latched.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, homed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ms (max %2 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hardware</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

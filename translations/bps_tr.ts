@@ -958,6 +958,34 @@
         <source>--runs: expected an integer from 1 to 100, got &apos;%1&apos;</source>
         <translation>--runs: 1 ile 100 arasında bir tamsayı bekleniyordu, &apos;%1&apos; verildi</translation>
     </message>
+    <message>
+        <source>Connect the Hardware dock to &lt;link&gt; (udp://HOST:PORT or serial:PATH?baud=B).</source>
+        <translation>Donanım panelini &lt;link&gt; bağlantısına bağla (udp://HOST:PORT veya serial:PATH?baud=B).</translation>
+    </message>
+    <message>
+        <source>Measure the emergency stop from the key press to the device&apos;s acknowledged zero torque against the emulator, print and exit.</source>
+        <translation>Acil durdurmayı, tuşa basılmasından cihazın sıfır torku onaylamasına kadar emülatöre karşı ölç, yazdır ve çık.</translation>
+    </message>
+    <message>
+        <source>E-stop presses for --estop-benchmark.</source>
+        <translation>--estop-benchmark için acil durdurma basışı sayısı.</translation>
+    </message>
+    <message>
+        <source>The bps-pantograph-emulator to start for --estop-benchmark.</source>
+        <translation>--estop-benchmark için başlatılacak bps-pantograph-emulator.</translation>
+    </message>
+    <message>
+        <source>After --estop-benchmark, keep the window open.</source>
+        <translation>--estop-benchmark bittikten sonra pencereyi açık tut.</translation>
+    </message>
+    <message>
+        <source>--link: %1</source>
+        <translation>--link: %1</translation>
+    </message>
+    <message>
+        <source>--trials: expected an integer from 1 to 1000, got &apos;%1&apos;</source>
+        <translation>--trials: 1 ile 1000 arasında bir tamsayı bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1086,6 +1114,39 @@
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>PNG görüntüsü (*.png);;SVG çizimi (*.svg);;PDF belgesi (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::EStopButton</name>
+    <message>
+        <source>EMERGENCY STOP
+no device connected</source>
+        <translation>ACİL DURDURMA
+bağlı cihaz yok</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>ACİL DURDURMA</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP  [%1]</source>
+        <translation>ACİL DURDURMA  [%1]</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP
+sending… waiting for the device</source>
+        <translation>ACİL DURDURMA
+gönderiliyor… cihaz bekleniyor</translation>
+    </message>
+    <message>
+        <source>E-STOPPED (latched): torques zero
+Clear fault, then Enable, to move again</source>
+        <translation>ACİL DURDURULDU (kilitli): torklar sıfır
+Yeniden hareket için önce Arızayı temizle, sonra Etkinleştir</translation>
+    </message>
+    <message>
+        <source>Emergency stop: torques to zero at once, latched on the device until Clear fault and Enable. Shortcut %1, from any window of the workbench.</source>
+        <translation>Acil durdurma: torklar hemen sıfıra iner; cihazda Arızayı temizle ve Etkinleştir yapılana dek kilitli kalır. Kısayol %1, tezgâhın her penceresinden çalışır.</translation>
     </message>
 </context>
 <context>
@@ -1239,6 +1300,48 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::StripChart</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::TelemetryPanel</name>
+    <message>
+        <source>No episode yet: telemetry appears here while the device runs one.</source>
+        <translation>Henüz bölüm yok: cihaz bir bölüm çalıştırırken telemetri burada görünür.</translation>
+    </message>
+    <message>
+        <source>tracking error</source>
+        <translation>izleme hatası</translation>
+    </message>
+    <message>
+        <source>|e| [mm]</source>
+        <translation>|e| [mm]</translation>
+    </message>
+    <message>
+        <source>applied torques</source>
+        <translation>uygulanan torklar</translation>
+    </message>
+    <message>
+        <source>τ1 [N m]</source>
+        <translation>τ1 [N m]</translation>
+    </message>
+    <message>
+        <source>τ2 [N m]</source>
+        <translation>τ2 [N m]</translation>
+    </message>
+    <message>
+        <source>Episode %1</source>
+        <translation>Bölüm %1</translation>
+    </message>
+    <message>
+        <source>Episode %1: %2 s of telemetry, tracking error %3 mm</source>
+        <translation>Bölüm %1: %2 s telemetri, izleme hatası %3 mm</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::TextEditor</name>
     <message>
         <source>expected a whole number from 0 to %1, got &apos;%2&apos;</source>
@@ -1297,6 +1400,13 @@
     <message>
         <source>%1 [%2]</source>
         <translation>%1 [%2]</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::XyPathView</name>
+    <message>
+        <source>path (blue) against the reference (grey)</source>
+        <translation>yol (mavi) ve referans (gri)</translation>
     </message>
 </context>
 <context>
@@ -1431,6 +1541,341 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::HardwareDock</name>
+    <message>
+        <source>not connected</source>
+        <translation>bağlı değil</translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation>bağlanıyor…</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>bağlı</translation>
+    </message>
+    <message>
+        <source>LOST: no frames, reconnecting</source>
+        <translation>KOPTU: çerçeve gelmiyor, yeniden bağlanıyor</translation>
+    </message>
+    <message>
+        <source>refused: another host holds the device</source>
+        <translation>reddedildi: cihaz başka bir bilgisayarda</translation>
+    </message>
+    <message>
+        <source>idle (motors off)</source>
+        <translation>boşta (motorlar kapalı)</translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation>başlangıç konumuna gidiyor</translation>
+    </message>
+    <message>
+        <source>ready (holding)</source>
+        <translation>hazır (konumu tutuyor)</translation>
+    </message>
+    <message>
+        <source>running an episode</source>
+        <translation>bölüm çalışıyor</translation>
+    </message>
+    <message>
+        <source>FAULTED (torques zero)</source>
+        <translation>ARIZALI (torklar sıfır)</translation>
+    </message>
+    <message>
+        <source>E-STOPPED (latched)</source>
+        <translation>ACİL DURDURULDU (kilitli)</translation>
+    </message>
+    <message>
+        <source>watchdog: the host was silent</source>
+        <translation>bekçi zamanlayıcı: bilgisayardan ses çıkmadı</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>acil durdurma</translation>
+    </message>
+    <message>
+        <source>left the workspace box</source>
+        <translation>çalışma alanı kutusunun dışına çıktı</translation>
+    </message>
+    <message>
+        <source>near a singularity</source>
+        <translation>tekilliğe yakın</translation>
+    </message>
+    <message>
+        <source>sensor fault</source>
+        <translation>sensör arızası</translation>
+    </message>
+    <message>
+        <source>stopped by the host</source>
+        <translation>bilgisayar tarafından durduruldu</translation>
+    </message>
+    <message>
+        <source>disabled by the host</source>
+        <translation>bilgisayar tarafından devre dışı bırakıldı</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Bağlantı</translation>
+    </message>
+    <message>
+        <source>Link health</source>
+        <translation>Bağlantı sağlığı</translation>
+    </message>
+    <message>
+        <source>Link:</source>
+        <translation>Bağlantı:</translation>
+    </message>
+    <message>
+        <source>Device:</source>
+        <translation>Cihaz:</translation>
+    </message>
+    <message>
+        <source>Frames/s in / out:</source>
+        <translation>Çerçeve/s gelen / giden:</translation>
+    </message>
+    <message>
+        <source>Loss (last 5 s):</source>
+        <translation>Kayıp (son 5 s):</translation>
+    </message>
+    <message>
+        <source>CRC errors / other drops:</source>
+        <translation>CRC hataları / diğer atılanlar:</translation>
+    </message>
+    <message>
+        <source>Round trip:</source>
+        <translation>Gidiş-dönüş süresi:</translation>
+    </message>
+    <message>
+        <source>Last problem:</source>
+        <translation>Son sorun:</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Cihaz</translation>
+    </message>
+    <message>
+        <source>Enable</source>
+        <translation>Etkinleştir</translation>
+    </message>
+    <message>
+        <source>Motors on, holding position (from idle)</source>
+        <translation>Motorlar açık, konum tutulur (boşta durumundan)</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Başlangıca git</translation>
+    </message>
+    <message>
+        <source>Move to the home point cw and hold; episodes start from there</source>
+        <translation>Başlangıç noktası cw’ye git ve orada dur; bölümler oradan başlar</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Durdur</translation>
+    </message>
+    <message>
+        <source>End the running episode and hold position (not an emergency stop)</source>
+        <translation>Çalışan bölümü bitir ve konumu tut (acil durdurma değildir)</translation>
+    </message>
+    <message>
+        <source>Disable</source>
+        <translation>Devre dışı bırak</translation>
+    </message>
+    <message>
+        <source>Motors off, back to idle</source>
+        <translation>Motorlar kapalı, boşta durumuna dön</translation>
+    </message>
+    <message>
+        <source>Clear fault…</source>
+        <translation>Arızayı temizle…</translation>
+    </message>
+    <message>
+        <source>Leave the faulted or e-stopped state for idle (asks first)</source>
+        <translation>Arızalı ya da acil durdurulmuş durumdan boşta durumuna geç (önce sorar)</translation>
+    </message>
+    <message>
+        <source> N/m</source>
+        <translation> N/m</translation>
+    </message>
+    <message>
+        <source> N s/m</source>
+        <translation> N s/m</translation>
+    </message>
+    <message>
+        <source>Run test episode</source>
+        <translation>Deneme bölümü çalıştır</translation>
+    </message>
+    <message>
+        <source>One 5 s episode of plain PD with these gains on both axes, no exploration noise (needs Home first)</source>
+        <translation>Her iki eksende bu kazançlarla, keşif gürültüsü olmadan 5 s’lik tek bir düz PD bölümü (önce Başlangıca git gerekir)</translation>
+    </message>
+    <message>
+        <source>kp</source>
+        <translation>kp</translation>
+    </message>
+    <message>
+        <source>kd</source>
+        <translation>kd</translation>
+    </message>
+    <message>
+        <source>Live telemetry</source>
+        <translation>Canlı telemetri</translation>
+    </message>
+    <message>
+        <source>UDP (network)</source>
+        <translation>UDP (ağ)</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>Seri port</translation>
+    </message>
+    <message>
+        <source>host:port of the device</source>
+        <translation>cihazın sunucu:port adresi</translation>
+    </message>
+    <message>
+        <source>The device&apos;s address, as in udp://HOST:PORT</source>
+        <translation>Cihazın adresi, udp://HOST:PORT biçiminde</translation>
+    </message>
+    <message>
+        <source>A serial device (a pseudo-terminal path such as /dev/pts/7 works too)</source>
+        <translation>Bir seri cihaz (/dev/pts/7 gibi bir sözde uçbirim yolu da olur)</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Yenile</translation>
+    </message>
+    <message>
+        <source>List the serial ports again</source>
+        <translation>Seri portları yeniden listele</translation>
+    </message>
+    <message>
+        <source>Baud rate (8N1, no flow control)</source>
+        <translation>Baud hızı (8N1, akış denetimi yok)</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Bağlan</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Bağlantıyı kes</translation>
+    </message>
+    <message>
+        <source>Close the link. The device&apos;s watchdog then turns its torques off.</source>
+        <translation>Bağlantıyı kapat. Cihazın bekçi zamanlayıcısı ardından torkları kapatır.</translation>
+    </message>
+    <message>
+        <source>Line:</source>
+        <translation>Hat:</translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation>Adres:</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>Bağlanılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>%1 adresine bağlanılıyor…</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Bağlantı kesildi.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP sent; it is re-sent until the device confirms zero torque.</source>
+        <translation>ACİL DURDURMA gönderildi; cihaz sıfır torku onaylayana dek yeniden gönderilir.</translation>
+    </message>
+    <message>
+        <source>Clear fault</source>
+        <translation>Arızayı temizle</translation>
+    </message>
+    <message>
+        <source>Clear the device&apos;s fault or emergency stop?
+
+The device goes to idle with its motors off; nothing moves until you press Enable. Make sure the robot and its workspace are safe first.</source>
+        <translation>Cihazın arızası ya da acil durdurması temizlensin mi?
+
+Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana dek hiçbir şey hareket etmez. Önce robotun ve çalışma alanının güvenli olduğundan emin olun.</translation>
+    </message>
+    <message>
+        <source>Clear fault cancelled; the device stays stopped.</source>
+        <translation>Arıza temizleme iptal edildi; cihaz durmuş olarak kalır.</translation>
+    </message>
+    <message>
+        <source>Set gains</source>
+        <translation>Kazançları gönder</translation>
+    </message>
+    <message>
+        <source>Start episode</source>
+        <translation>Bölümü başlat</translation>
+    </message>
+    <message>
+        <source>Episode %1 ended: %2 after %3 ticks%4</source>
+        <translation>Bölüm %1 bitti: %3 adımdan sonra %2%4</translation>
+    </message>
+    <message>
+        <source>%1: done (device %2)</source>
+        <translation>%1: tamam (cihaz %2)</translation>
+    </message>
+    <message>
+        <source>%1: no answer from the device</source>
+        <translation>%1: cihazdan yanıt yok</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2 (device %3)</source>
+        <translation>%1 reddedildi: %2 (cihaz %3)</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP confirmed by the device in %1 ms: torques zero, latched.</source>
+        <translation>ACİL DURDURMA cihaz tarafından %1 ms içinde onaylandı: torklar sıfır, kilitli.</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>, homed</source>
+        <translation>, başlangıçta</translation>
+    </message>
+    <message>
+        <source> — %1</source>
+        <translation> — %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%%1</translation>
+    </message>
+    <message>
+        <source>%1 ms (max %2 ms)</source>
+        <translation>%1 ms (en çok %2 ms)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>yok</translation>
+    </message>
+    <message>
+        <source>Hardware</source>
+        <translation>Donanım</translation>
     </message>
 </context>
 <context>

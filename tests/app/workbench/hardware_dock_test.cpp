@@ -13,6 +13,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTranslator>
 #include <QVBoxLayout>
 #include <QtTest>
 
@@ -23,6 +24,7 @@
 #include "hardware/telemetry_panel.h"
 #include "hardware/xy_path_view.h"
 #include "hardware_dock.h"
+#include "language.h"
 #include "plants/pantograph/circle_reference.h"
 
 using bps::widgets::EStopButton;
@@ -323,6 +325,24 @@ class HardwareDockTest : public QObject {
     h.dock->Poll();
     QCOMPARE(panel->episode_id(), 8u);
     QCOMPARE(panel->path_view()->actual_count(), 1);
+  }
+
+  void TurkishIsShown() {
+    QVERIFY(bps::workbench::InstallTranslations(*QCoreApplication::instance(), "tr"));
+    {
+      Harness h;
+      PushFromIoThread(h.link, Connected(bps::link::DeviceState::kReady, bps::link::kFlagHomed));
+      h.dock->Poll();
+      QVERIFY2(h.dock->estop_button()->text().startsWith(QStringLiteral("ACİL DURDURMA")),
+               qPrintable(h.dock->estop_button()->text()));
+      QCOMPARE(h.dock->health_text(QStringLiteral("device")),
+               QStringLiteral("bps-pantograph-emulator: hazır (konumu tutuyor), başlangıçta"));
+      QCOMPARE(h.dock->health_text(QStringLiteral("loss")), QStringLiteral("%2.5"));
+    }
+    for (QTranslator* translator : QCoreApplication::instance()->findChildren<QTranslator*>()) {
+      QCoreApplication::removeTranslator(translator);
+      delete translator;
+    }
   }
 
   void HandlersAreRemovedWithTheDock() {
