@@ -160,6 +160,25 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   connect(clear_fault_, &QPushButton::clicked, this, [this] { ClearFaultConfirmed(); });
   connect(test_episode_, &QPushButton::clicked, this, &HardwareDock::RunTestEpisode);
 
+  auto* session_box = new QGroupBox(tr("Tuning session (chapter 6)"), this);
+  auto* session_layout = new QVBoxLayout(session_box);
+  auto* session_row = new QHBoxLayout;
+  tune_ = new QPushButton(tr("Tune on the device…"), session_box);
+  tune_->setToolTip(tr("Run the experiment in the form (the pantograph, task-space PD, PMMH) "
+                       "with its episodes on the device; checkpointed into a folder you choose "
+                       "after every iteration"));
+  resume_ = new QPushButton(tr("Resume session…"), session_box);
+  resume_->setToolTip(tr("Continue a session from its folder's checkpoint, where it stopped"));
+  session_row->addWidget(tune_);
+  session_row->addWidget(resume_);
+  session_layout->addLayout(session_row);
+  session_label_ = new QLabel(tr("The plots in the middle show the session like a simulated "
+                                 "run; Stop in the tool bar ends it."), session_box);
+  session_label_->setWordWrap(true);
+  session_layout->addWidget(session_label_);
+  connect(tune_, &QPushButton::clicked, this, [this] { emit tuningRequested(false); });
+  connect(resume_, &QPushButton::clicked, this, [this] { emit tuningRequested(true); });
+
   auto* telemetry_box = new QGroupBox(tr("Live telemetry"), this);
   auto* telemetry_layout = new QVBoxLayout(telemetry_box);
   telemetry_ = new bps::widgets::TelemetryPanel(telemetry_box);
@@ -170,6 +189,7 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   layout->addWidget(link_box);
   layout->addWidget(health_box);
   layout->addWidget(device_box);
+  layout->addWidget(session_box);
   layout->addWidget(telemetry_box, 1);
 
   poll_.setInterval(kIdlePollMs);
@@ -422,6 +442,13 @@ void HardwareDock::UpdateButtons() {
                                   state == DeviceState::kEStopped));
   test_episode_->setEnabled(up && state == DeviceState::kReady &&
                             (health_.flags & bps::link::kFlagHomed) != 0);
+  tune_->setEnabled(up);
+  resume_->setEnabled(up);
+}
+
+void HardwareDock::SetSessionStatus(const QString& text, bool problem) {
+  session_label_->setText(text);
+  session_label_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QString());
 }
 
 void HardwareDock::Note(const QString& text, bool problem) {

@@ -78,6 +78,12 @@ class HardwareDock : public QWidget {
   /// The link state changed (the main window shows the dock and forbids closing it while
   /// connected).
   void linkStateChanged(bool connected_or_trying);
+  /// The operator asked for a tuning session: a new one (`resume` false) or a checkpointed one.
+  void tuningRequested(bool resume);
+
+ public:
+  /// A line about the tuning session (iteration, the operator's message).
+  void SetSessionStatus(const QString& text, bool problem);
 
  private:
   void BuildLinkGroup(QWidget* parent, QFormLayout* form);
@@ -122,6 +128,9 @@ class HardwareDock : public QWidget {
   QDoubleSpinBox* test_kd_ = nullptr;
   QPushButton* test_episode_ = nullptr;
   QLabel* note_label_ = nullptr;
+  QPushButton* tune_ = nullptr;
+  QPushButton* resume_ = nullptr;
+  QLabel* session_label_ = nullptr;
   bps::widgets::TelemetryPanel* telemetry_ = nullptr;
 };
 

@@ -21,6 +21,7 @@
 #include "experiment_file.h"
 #include "forms/experiment_form.h"
 #include "hardware_dock.h"
+#include "hardware_tuning.h"
 #include "link_client_hardware_link.h"
 #include "language.h"
 #include "recent_files.h"
@@ -178,9 +179,7 @@ void MainWindow::CreateMenus() {
   run->addActions({start_, pause_, step_, stop_});
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(compare_action_);
-  hardware_link_ = std::make_unique<LinkClientHardwareLink>();
-  hardware_ = new HardwareDock(*hardware_link_, this);
-  hardware_frame_ = AddHardwareDock(*this, hardware_, view);
+  CreateHardware(view);
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* language = settings->addMenu(tr("&Language (applies on restart)"));
   const QString current = ResolveLanguage(QString());
@@ -306,6 +305,7 @@ bool MainWindow::StartRun() {
   cursor_ = RunCursor();
   reason_label_->clear();
   if (!controller_.Start(experiment_)) return false;
+  tuning_run_ = false;
   run_experiment_ = experiment_;
   results_->BeginRun(experiment_, controller_.buffer().info());
   rows_dirty_ = true;  // redraw from the rows read before BeginRun

@@ -29,7 +29,8 @@ namespace bps::workbench {
 
 class CompareWindow;
 class HardwareDock;
-class HardwareLink;
+class HardwareTuning;
+class LinkClientHardwareLink;
 class ResultsView;
 
 class MainWindow : public QMainWindow {
@@ -73,6 +74,11 @@ class MainWindow : public QMainWindow {
   /// of the current run into `directory` (created if needed).
   bool ExportAll(const QString& directory, QString* error);
 
+  /// Starts the chapter 6 tuning session of the form's experiment on the connected device,
+  /// checkpointed into `directory`, or (`resume`) continues the session whose checkpoint is
+  /// there (main_window_hardware.cpp). False with the reason in the status bar and *error.
+  bool StartHardwareSession(const QString& directory, bool resume, QString* error = nullptr);
+
   /// Plot refreshes done so far (the benchmark's refresh rate).
   long long refresh_count() const { return refresh_count_; }
   /// The plots' refresh, paced by the redraw's cost (adaptive_refresh.h); the benchmark reads it.
@@ -98,7 +104,16 @@ class MainWindow : public QMainWindow {
   void SaveWithDialog();
   void ExportWithDialog();
   void ChooseLanguage(const QString& code);
+  void CreateHardware(QMenu* view_menu);
+  void ChooseHardwareSession(bool resume);
+  void CheckOperatorNeeded();
 
+  // The link and the tuning session's device objects outlive the run controller (declared
+  // before it): the run's model refers to them until the controller's worker is joined.
+  std::unique_ptr<LinkClientHardwareLink> hardware_link_;
+  std::unique_ptr<HardwareTuning> tuning_;
+  bool tuning_run_ = false;  // the run shown is a hardware session
+  QTimer operator_poll_;
   RunController controller_;
   bps::Experiment experiment_;
   bool experiment_valid_ = true;
@@ -118,7 +133,6 @@ class MainWindow : public QMainWindow {
   QComboBox* preset_box_ = nullptr;
   ResultsView* results_ = nullptr;
   CompareWindow* compare_ = nullptr;
-  std::unique_ptr<HardwareLink> hardware_link_;  // outlives hardware_ (see ~MainWindow)
   HardwareDock* hardware_ = nullptr;
   QDockWidget* hardware_frame_ = nullptr;
   QAction* new_ = nullptr;
