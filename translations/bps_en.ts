@@ -1873,6 +1873,30 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
         <source>Hardware</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tuning session (chapter 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune on the device…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the experiment in the form (the pantograph, task-space PD, PMMH) with its episodes on the device; checkpointed into a folder you choose after every iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume session…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue a session from its folder&apos;s checkpoint, where it stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plots in the middle show the session like a simulated run; Stop in the tool bar ends it.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::MainWindow</name>
@@ -2144,6 +2168,50 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     </message>
     <message>
         <source>there is no run to export yet: start one first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume the tuning session in a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A folder for the tuning session&apos;s checkpoint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tuning session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a run is in progress: stop it first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the experiment is not valid: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no device connected: connect in the Hardware dock first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session did not start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resumed from %1 after iteration %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tuning on the device; checkpoint in %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot start the tuning session: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused for the operator: %1 Then press Resume in the tool bar.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

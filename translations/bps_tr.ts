@@ -1877,6 +1877,30 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
         <source>Hardware</source>
         <translation>Donanım</translation>
     </message>
+    <message>
+        <source>Tuning session (chapter 6)</source>
+        <translation>Ayar oturumu (6. bölüm)</translation>
+    </message>
+    <message>
+        <source>Tune on the device…</source>
+        <translation>Cihazda ayarla…</translation>
+    </message>
+    <message>
+        <source>Run the experiment in the form (the pantograph, task-space PD, PMMH) with its episodes on the device; checkpointed into a folder you choose after every iteration</source>
+        <translation>Formdaki deneyi (pantograf, görev uzayı PD, PMMH) bölümleri cihazda çalışarak yürüt; her yinelemeden sonra seçtiğiniz klasöre kontrol noktası yazılır</translation>
+    </message>
+    <message>
+        <source>Resume session…</source>
+        <translation>Oturumu sürdür…</translation>
+    </message>
+    <message>
+        <source>Continue a session from its folder&apos;s checkpoint, where it stopped</source>
+        <translation>Bir oturumu klasöründeki kontrol noktasından, kaldığı yerden sürdür</translation>
+    </message>
+    <message>
+        <source>The plots in the middle show the session like a simulated run; Stop in the tool bar ends it.</source>
+        <translation>Ortadaki grafikler oturumu benzetimli bir koşu gibi gösterir; araç çubuğundaki Durdur onu bitirir.</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::MainWindow</name>
@@ -2151,6 +2175,50 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>there is no run to export yet: start one first</source>
         <translation>dışa aktarılacak bir koşu henüz yok: önce bir koşu başlatın</translation>
+    </message>
+    <message>
+        <source>Resume the tuning session in a folder</source>
+        <translation>Bir klasördeki ayar oturumunu sürdür</translation>
+    </message>
+    <message>
+        <source>A folder for the tuning session&apos;s checkpoint</source>
+        <translation>Ayar oturumunun kontrol noktası için bir klasör</translation>
+    </message>
+    <message>
+        <source>Tuning session</source>
+        <translation>Ayar oturumu</translation>
+    </message>
+    <message>
+        <source>a run is in progress: stop it first</source>
+        <translation>bir koşu sürüyor: önce onu durdurun</translation>
+    </message>
+    <message>
+        <source>the experiment is not valid: %1</source>
+        <translation>deney geçerli değil: %1</translation>
+    </message>
+    <message>
+        <source>no device connected: connect in the Hardware dock first</source>
+        <translation>bağlı cihaz yok: önce Donanım panelinden bağlanın</translation>
+    </message>
+    <message>
+        <source>the session did not start</source>
+        <translation>oturum başlamadı</translation>
+    </message>
+    <message>
+        <source>Resumed from %1 after iteration %2.</source>
+        <translation>%1 klasöründen %2. yinelemeden sonra sürdürüldü.</translation>
+    </message>
+    <message>
+        <source>Tuning on the device; checkpoint in %1.</source>
+        <translation>Cihazda ayarlanıyor; kontrol noktası %1 içinde.</translation>
+    </message>
+    <message>
+        <source>Cannot start the tuning session: %1</source>
+        <translation>Ayar oturumu başlatılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>Paused for the operator: %1 Then press Resume in the tool bar.</source>
+        <translation>Operatör için duraklatıldı: %1 Ardından araç çubuğunda Sürdür’e basın.</translation>
     </message>
 </context>
 <context>
