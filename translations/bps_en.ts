@@ -986,6 +986,14 @@
         <source>--trials: expected an integer from 1 to 1000, got &apos;%1&apos;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>With --link: once connected, tune the experiment on the device, checkpointed into &lt;dir&gt; (resumed if &lt;dir&gt; holds a checkpoint).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--tune needs --link</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1138,12 +1146,12 @@ sending… waiting for the device</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>E-STOPPED (latched): torques zero
-Clear fault, then Enable, to move again</source>
+        <source>Emergency stop: torques to zero at once, latched on the device until Clear fault and Enable. Shortcut %1, from any window of the workbench.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Emergency stop: torques to zero at once, latched on the device until Clear fault and Enable. Shortcut %1, from any window of the workbench.</source>
+        <source>E-STOPPED (latched)
+torques zero · Clear fault, then Enable</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2211,7 +2219,8 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Paused for the operator: %1 Then press Resume in the tool bar.</source>
+        <source>Paused for the operator: %1
+(Resume in the tool bar continues the session.)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -986,6 +986,14 @@
         <source>--trials: expected an integer from 1 to 1000, got &apos;%1&apos;</source>
         <translation>--trials: 1 ile 1000 arasında bir tamsayı bekleniyordu, &apos;%1&apos; verildi</translation>
     </message>
+    <message>
+        <source>With --link: once connected, tune the experiment on the device, checkpointed into &lt;dir&gt; (resumed if &lt;dir&gt; holds a checkpoint).</source>
+        <translation>--link ile: bağlanınca deneyi cihazda ayarla, kontrol noktası &lt;dir&gt; içine yazılır (&lt;dir&gt; bir kontrol noktası içeriyorsa sürdürülür).</translation>
+    </message>
+    <message>
+        <source>--tune needs --link</source>
+        <translation>--tune için --link gerekir</translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1139,14 +1147,14 @@ sending… waiting for the device</source>
 gönderiliyor… cihaz bekleniyor</translation>
     </message>
     <message>
-        <source>E-STOPPED (latched): torques zero
-Clear fault, then Enable, to move again</source>
-        <translation>ACİL DURDURULDU (kilitli): torklar sıfır
-Yeniden hareket için önce Arızayı temizle, sonra Etkinleştir</translation>
-    </message>
-    <message>
         <source>Emergency stop: torques to zero at once, latched on the device until Clear fault and Enable. Shortcut %1, from any window of the workbench.</source>
         <translation>Acil durdurma: torklar hemen sıfıra iner; cihazda Arızayı temizle ve Etkinleştir yapılana dek kilitli kalır. Kısayol %1, tezgâhın her penceresinden çalışır.</translation>
+    </message>
+    <message>
+        <source>E-STOPPED (latched)
+torques zero · Clear fault, then Enable</source>
+        <translation>ACİL DURDURULDU (kilitli)
+torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     </message>
 </context>
 <context>
@@ -2217,8 +2225,10 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
         <translation>Ayar oturumu başlatılamıyor: %1</translation>
     </message>
     <message>
-        <source>Paused for the operator: %1 Then press Resume in the tool bar.</source>
-        <translation>Operatör için duraklatıldı: %1 Ardından araç çubuğunda Sürdür’e basın.</translation>
+        <source>Paused for the operator: %1
+(Resume in the tool bar continues the session.)</source>
+        <translation>Operatör için duraklatıldı: %1
+(Araç çubuğundaki Sürdür oturumu devam ettirir.)</translation>
     </message>
 </context>
 <context>

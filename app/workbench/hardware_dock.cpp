@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -82,12 +83,13 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   auto* link_form = new QFormLayout(link_box);
   BuildLinkGroup(link_box, link_form);
 
-  // Health.
+  // Health: the link and the device on full rows, the figures two to a row.
   auto* health_box = new QGroupBox(tr("Link health"), this);
-  auto* health_form = new QFormLayout(health_box);
+  auto* health_grid = new QGridLayout(health_box);
   auto label = [health_box] {
     auto* l = new QLabel(health_box);
     l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    l->setWordWrap(true);
     return l;
   };
   link_label_ = label();
@@ -97,15 +99,23 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   crc_label_ = label();
   rtt_label_ = label();
   problem_label_ = label();
-  problem_label_->setWordWrap(true);
-  problem_label_->setStyleSheet(QStringLiteral("color: #b00020;"));
-  health_form->addRow(tr("Link:"), link_label_);
-  health_form->addRow(tr("Device:"), device_label_);
-  health_form->addRow(tr("Frames/s in / out:"), rates_label_);
-  health_form->addRow(tr("Loss (last 5 s):"), loss_label_);
-  health_form->addRow(tr("CRC errors / other drops:"), crc_label_);
-  health_form->addRow(tr("Round trip:"), rtt_label_);
-  health_form->addRow(tr("Last problem:"), problem_label_);
+  auto name = [health_box](const QString& text) { return new QLabel(text, health_box); };
+  health_grid->addWidget(name(tr("Link:")), 0, 0);
+  health_grid->addWidget(link_label_, 0, 1, 1, 3);
+  health_grid->addWidget(name(tr("Device:")), 1, 0);
+  health_grid->addWidget(device_label_, 1, 1, 1, 3);
+  health_grid->addWidget(name(tr("Frames/s in / out:")), 2, 0);
+  health_grid->addWidget(rates_label_, 2, 1);
+  health_grid->addWidget(name(tr("Loss (last 5 s):")), 2, 2);
+  health_grid->addWidget(loss_label_, 2, 3);
+  health_grid->addWidget(name(tr("CRC errors / other drops:")), 3, 0);
+  health_grid->addWidget(crc_label_, 3, 1);
+  health_grid->addWidget(name(tr("Round trip:")), 3, 2);
+  health_grid->addWidget(rtt_label_, 3, 3);
+  health_grid->addWidget(name(tr("Last problem:")), 4, 0);
+  health_grid->addWidget(problem_label_, 4, 1, 1, 3);
+  health_grid->setColumnStretch(1, 1);
+  health_grid->setColumnStretch(3, 1);
 
   // Device commands.
   auto* device_box = new QGroupBox(tr("Device"), this);
@@ -121,10 +131,15 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   disable_->setToolTip(tr("Motors off, back to idle"));
   clear_fault_ = new QPushButton(tr("Clear fault…"), device_box);
   clear_fault_->setToolTip(tr("Leave the faulted or e-stopped state for idle (asks first)"));
-  for (QPushButton* button : {enable_, home_, stop_, disable_, clear_fault_}) {
-    row->addWidget(button);
-  }
+  // Two rows: what moves the robot, then what turns it off or recovers it.
+  row->addWidget(enable_);
+  row->addWidget(home_);
+  row->addWidget(stop_);
+  auto* row2 = new QHBoxLayout;
+  row2->addWidget(disable_);
+  row2->addWidget(clear_fault_);
   device_layout->addLayout(row);
+  device_layout->addLayout(row2);
   auto* test_row = new QHBoxLayout;
   test_kp_ = new QDoubleSpinBox(device_box);
   test_kp_->setRange(0.0, 5000.0);
@@ -237,6 +252,7 @@ void HardwareDock::BuildLinkGroup(QWidget* parent, QFormLayout* form) {
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(connect_);
   buttons->addWidget(disconnect_);
+  link_form_ = form;
   form->addRow(tr("Line:"), kind_);
   form->addRow(tr("Address:"), address_stack_);
   form->addRow(buttons);
@@ -353,7 +369,8 @@ void HardwareDock::Poll() {
              .arg(QString::fromLatin1(bps::link::EpisodeResultName(end.result)))
              .arg(end.ticks_run)
              .arg(cause.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(cause)),
-         end.result != bps::link::EpisodeResult::kCompleted);
+         end.result == bps::link::EpisodeResult::kFailed ||
+             end.result == bps::link::EpisodeResult::kAborted);
   }
   for (const CommandNote& note : batch.commands) {
     if (note.result.ok()) {
@@ -405,6 +422,8 @@ void HardwareDock::ShowHealth(const bps::link::LinkHealth& health) {
                           .arg(health.rtt_ms_max, 0, 'f', 1));
   problem_label_->setText(health.last_error.empty() ? tr("none")
                                                     : QString::fromStdString(health.last_error));
+  problem_label_->setStyleSheet(health.last_error.empty() ? QString()
+                                                          : QStringLiteral("color: #b00020;"));
   telemetry_->SetLimits(health.limits);
 
   using EState = bps::widgets::EStopButton::State;
@@ -442,8 +461,16 @@ void HardwareDock::UpdateButtons() {
                                   state == DeviceState::kEStopped));
   test_episode_->setEnabled(up && state == DeviceState::kReady &&
                             (health_.flags & bps::link::kFlagHomed) != 0);
-  tune_->setEnabled(up);
-  resume_->setEnabled(up);
+  tune_->setEnabled(up && tuning_allowed_);
+  resume_->setEnabled(up && tuning_allowed_);
+  // While linked the address cannot change: its rows give their room to the telemetry.
+  link_form_->setRowVisible(kind_, !linked);
+  link_form_->setRowVisible(address_stack_, !linked);
+}
+
+void HardwareDock::SetTuningAllowed(bool allowed) {
+  tuning_allowed_ = allowed;
+  UpdateButtons();
 }
 
 void HardwareDock::SetSessionStatus(const QString& text, bool problem) {
@@ -484,9 +511,12 @@ QDockWidget* AddHardwareDock(QMainWindow& window, HardwareDock* dock, QMenu* vie
   frame->setObjectName(QStringLiteral("hardware_dock"));
   auto* scroll = new QScrollArea(frame);
   scroll->setWidgetResizable(true);
+  // The contents wrap to the dock's width: a sideways scroll would hide the right-hand buttons
+  // (Clear fault among them).
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setWidget(dock);
   frame->setWidget(scroll);
-  frame->setMinimumWidth(420);
+  frame->setMinimumWidth(460);
   window.addDockWidget(Qt::RightDockWidgetArea, frame);
   if (view_menu != nullptr) view_menu->addAction(frame->toggleViewAction());
   QObject::connect(dock, &HardwareDock::linkStateChanged, frame, [frame](bool linked) {

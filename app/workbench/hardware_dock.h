@@ -84,6 +84,8 @@ class HardwareDock : public QWidget {
  public:
   /// A line about the tuning session (iteration, the operator's message).
   void SetSessionStatus(const QString& text, bool problem);
+  /// Whether a tuning session may be started (not while a run is active).
+  void SetTuningAllowed(bool allowed);
 
  private:
   void BuildLinkGroup(QWidget* parent, QFormLayout* form);
@@ -131,6 +133,8 @@ class HardwareDock : public QWidget {
   QPushButton* tune_ = nullptr;
   QPushButton* resume_ = nullptr;
   QLabel* session_label_ = nullptr;
+  QFormLayout* link_form_ = nullptr;
+  bool tuning_allowed_ = true;
   bps::widgets::TelemetryPanel* telemetry_ = nullptr;
 };
 

@@ -2,12 +2,14 @@
 #include <cstdio>
 
 #include <QApplication>
+#include <QTimer>
 #include <QIcon>
 
 #include "compare_window.h"
 #include "estop_benchmark.h"
 #include "hardware_dock.h"
 #include "language.h"
+#include "link/host/tuning_session.h"
 #include "main_window.h"
 #include "results_view.h"
 #include "scripted_run.h"
@@ -72,6 +74,21 @@ int main(int argc, char** argv) {
   if (!options.link.isEmpty()) {
     window.hardware()->SetAddressText(options.link);
     window.hardware()->ConnectLink();
+  }
+  QTimer tune_when_connected;
+  if (!options.tune_directory.isEmpty()) {
+    tune_when_connected.setInterval(100);
+    QObject::connect(&tune_when_connected, &QTimer::timeout, [&] {
+      if (!window.hardware()->connected()) return;
+      tune_when_connected.stop();
+      const bool resume =
+          bps::link::TuningSession::HasCheckpoint(options.tune_directory.toStdString());
+      QString error;
+      if (!window.StartHardwareSession(options.tune_directory, resume, &error)) {
+        std::fprintf(stderr, "bps-workbench: %s\n", qPrintable(error));
+      }
+    });
+    tune_when_connected.start();
   }
   if (options.benchmark) {
     bps::workbench::WorkbenchBenchmark benchmark(window, options.benchmark_iterations);

@@ -373,6 +373,7 @@ void MainWindow::UpdateActions() {
   preset_box_->setEnabled(!active);
   for (QAction* action : {new_, open_}) action->setEnabled(!active);
   recent_menu_->setEnabled(!active);
+  if (hardware_ != nullptr) hardware_->SetTuningAllowed(!active);
 }
 
 void MainWindow::UpdateRecentMenu() {

@@ -88,7 +88,7 @@ void MainWindow::CheckOperatorNeeded() {
   if (!tuning_->operator_needed()) return;
   controller_.Pause();
   hardware_->SetSessionStatus(
-      tr("Paused for the operator: %1 Then press Resume in the tool bar.")
+      tr("Paused for the operator: %1\n(Resume in the tool bar continues the session.)")
           .arg(QString::fromStdString(tuning_->operator_message())),
       true);
 }

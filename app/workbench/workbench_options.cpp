@@ -90,8 +90,14 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("keep-open"),
       QCoreApplication::translate("WorkbenchOptions",
                                   "After --estop-benchmark, keep the window open."));
+  const QCommandLineOption tune(
+      QStringLiteral("tune"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "With --link: once connected, tune the experiment on the device, "
+                                  "checkpointed into <dir> (resumed if <dir> holds a checkpoint)."),
+      QStringLiteral("dir"));
   parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language, view,
-                     compare, runs, link, estop_benchmark, trials, emulator, keep_open});
+                     compare, runs, link, estop_benchmark, trials, emulator, keep_open, tune});
   parser.addPositionalArgument(
       QStringLiteral("file"),
       QCoreApplication::translate("WorkbenchOptions", "An experiment file to open."),
@@ -207,6 +213,10 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
   }
   options.emulator = parser.value(emulator);
   options.keep_open = parser.isSet(keep_open);
+  options.tune_directory = parser.value(tune);
+  if (!options.tune_directory.isEmpty() && options.link.isEmpty()) {
+    return fail(QCoreApplication::translate("WorkbenchOptions", "--tune needs --link"));
+  }
   parsed.options = options;
   return parsed;
 }

@@ -9,7 +9,8 @@
 /// opens the Compare window on a preset group and starts it (with --iterations if given).
 /// `--link LINK` connects the Hardware dock at start (udp://HOST:PORT, serial:PATH?baud=B);
 /// `--estop-benchmark [--trials N] [--emulator PATH] [--keep-open]` measures the e-stop from
-/// the key press (estop_benchmark.h).
+/// the key press (estop_benchmark.h). `--link LINK --tune DIR` starts the tuning session of
+/// the experiment on the device once connected (or resumes the one in DIR).
 
 #include <optional>
 
@@ -36,6 +37,8 @@ struct WorkbenchOptions {
   int estop_trials = 30;       ///< --trials N for --estop-benchmark, 1..1000
   QString emulator;            ///< --emulator PATH for --estop-benchmark
   bool keep_open = false;      ///< --keep-open: the e-stop benchmark leaves the window open
+  QString tune_directory;      ///< --tune DIR (with --link): the tuning session, resumed if DIR
+                               ///< holds a checkpoint
 };
 
 struct ParsedOptions {

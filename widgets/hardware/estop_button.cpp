@@ -46,7 +46,7 @@ void EStopButton::Restyle() {
       colours = QStringLiteral("background: #ff6d00; color: white;");
       break;
     case State::kLatched:
-      text = tr("E-STOPPED (latched): torques zero\nClear fault, then Enable, to move again");
+      text = tr("E-STOPPED (latched)\ntorques zero · Clear fault, then Enable");
       colours = QStringLiteral("background: #7f0000; color: white;");
       break;
   }

@@ -10,7 +10,7 @@
 namespace bps::widgets {
 
 StripChart::StripChart(QWidget* parent) : QWidget(parent) {
-  setMinimumHeight(110);
+  setMinimumHeight(80);
   setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
@@ -77,19 +77,21 @@ void StripChart::paintEvent(QPaintEvent*) {
   const QFontMetrics metrics = painter.fontMetrics();
   const int line = metrics.height();
   const QRect plot = rect().adjusted(48, line + 4, -8, -line - 2);
-  painter.setPen(palette().text().color());
-  painter.drawText(QRect(4, 2, width() - 8, line), Qt::AlignLeft, title_);
-  // Legend on the title line, right-aligned, with the latest values.
+  // Legend right-aligned on the title line, with the latest values; the title gets what is
+  // left (elided), so the two never overlap.
   int x = width() - 6;
   for (int k = static_cast<int>(names_.size()) - 1; k >= 0; --k) {
     const double v = latest(k);
-    const QString entry = std::isfinite(v) ? QStringLiteral("%1 %2").arg(names_[k]).arg(v, 0, 'g', 3)
+    const QString entry = std::isfinite(v) ? QStringLiteral("%1 %2").arg(names_[k]).arg(v, 0, 'f', 2)
                                            : names_[k];
     x -= metrics.horizontalAdvance(entry);
     painter.setPen(colours_[static_cast<std::size_t>(k)]);
     painter.drawText(x, 2 + metrics.ascent(), entry);
     x -= 12;
   }
+  painter.setPen(palette().text().color());
+  painter.drawText(QRect(4, 2, std::max(0, x - 4), line), Qt::AlignLeft,
+                   metrics.elidedText(title_, Qt::ElideRight, std::max(0, x - 4)));
   painter.setPen(palette().mid().color());
   painter.drawRect(plot.adjusted(0, 0, -1, -1));
   if (plot.width() < 4 || plot.height() < 4) return;
@@ -115,10 +117,11 @@ void StripChart::paintEvent(QPaintEvent*) {
                    QString::number(high, 'g', 3));
   painter.drawText(QRect(0, plot.bottom() - line / 2, 44, line), Qt::AlignRight,
                    QString::number(low, 'g', 3));
-  const double t_end = times_.empty() ? window_ : times_.back();
+  // The first window fills from the left (0 .. window); then the axis scrolls with the data.
+  const double t_end = times_.empty() ? window_ : std::max(times_.back(), window_);
   const double t_start = t_end - window_;
   painter.drawText(QRect(plot.left(), plot.bottom() + 2, plot.width(), line), Qt::AlignLeft,
-                   tr("%1 s").arg(std::max(t_start, 0.0), 0, 'f', 1));
+                   tr("%1 s").arg(t_start, 0, 'f', 1));
   painter.drawText(QRect(plot.left(), plot.bottom() + 2, plot.width(), line), Qt::AlignRight,
                    tr("%1 s").arg(t_end, 0, 'f', 1));
   if (low < 0.0 && high > 0.0) {  // the zero line

@@ -34,7 +34,7 @@ class StripChart : public QWidget {
   /// The latest value of signal `index` (NaN when empty).
   double latest(int index) const;
 
-  QSize sizeHint() const override { return QSize(360, 140); }
+  QSize sizeHint() const override { return QSize(240, 100); }
 
  protected:
   void paintEvent(QPaintEvent* event) override;

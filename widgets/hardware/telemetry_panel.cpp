@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "hardware/strip_chart.h"
@@ -36,12 +37,18 @@ TelemetryPanel::TelemetryPanel(QWidget* parent) : QWidget(parent) {
   torques_ = new StripChart(this);
   torques_->SetTitle(tr("applied torques"));
   torques_->SetSignals({tr("τ1 [N m]"), tr("τ2 [N m]")}, {QColor(25, 90, 200), QColor(0, 140, 70)});
+  // The path beside the two charts: the dock is narrow and tall, and mid-session all three
+  // must be in view without scrolling.
+  auto* charts = new QVBoxLayout;
+  charts->addWidget(error_);
+  charts->addWidget(torques_);
+  auto* row = new QHBoxLayout;
+  row->addWidget(path_, 2);
+  row->addLayout(charts, 3);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(caption_);
-  layout->addWidget(path_, 2);
-  layout->addWidget(error_, 1);
-  layout->addWidget(torques_, 1);
+  layout->addLayout(row, 1);
   SetLimits(limits_);
   SetReference(reference_);
 }

@@ -8,7 +8,7 @@
 namespace bps::widgets {
 
 XyPathView::XyPathView(QWidget* parent) : QWidget(parent) {
-  setMinimumSize(160, 140);
+  setMinimumSize(140, 140);
   setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
@@ -76,7 +76,7 @@ void XyPathView::paintEvent(QPaintEvent*) {
     painter.drawEllipse(map(actual_.back()), 3.5, 3.5);
   }
   painter.setPen(palette().text().color());
-  painter.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop,
+  painter.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
                    tr("path (blue) against the reference (grey)"));
 }
 
