@@ -21,6 +21,7 @@
 #include "plots/path_plot.h"
 #include "plots/return_curve_plot.h"
 #include "plots/time_response_plot.h"
+#include "plots/trace_plot.h"
 
 namespace bps::workbench {
 namespace {
@@ -113,7 +114,7 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
   stale_pages_ = kAllPages;
-  RefreshVisiblePage();
+  RefreshVisiblePage(/*full=*/!live_);
 }
 
 void ResultsView::RefreshAllPages() {
@@ -122,9 +123,9 @@ void ResultsView::RefreshAllPages() {
   }
 }
 
-void ResultsView::RefreshVisiblePage() {
+void ResultsView::RefreshVisiblePage(bool full) {
   QWidget* current = tabs_->currentWidget();
-  if (current == traces_page_) RefreshPage(kTracesPage);
+  if (current == traces_page_) RefreshPage(kTracesPage, full);
   if (current == histograms_) RefreshPage(kHistogramsPage);
   if (current == return_curve_) RefreshPage(kReturnPage);
   if (current == acceptance_page_) RefreshPage(kAcceptancePage);
@@ -132,9 +133,24 @@ void ResultsView::RefreshVisiblePage() {
 
 // Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
 // shown (or exported): a 50,000-row run then costs one page's decimation per tick, not four.
-void ResultsView::RefreshPage(unsigned page) {
+void ResultsView::RefreshPage(unsigned page, bool full) {
   if ((stale_pages_ & page) == 0 || source_ == nullptr || source_->size() == 0) return;
   stale_pages_ &= ~page;
+  const int trace_count = traces_->plot_count();
+  if (page == kTracesPage && !full && trace_count > 1) {
+    const RunRows& rows = *source_;
+    rows_ = rows.size();
+    const int k = next_trace_++ % trace_count;
+    if (k < static_cast<int>(rows.theta.size())) {
+      traces_->plot(k)->SetData(rows.theta[k].data(), static_cast<int>(rows.theta[k].size()),
+                                first_iteration_);
+      traces_->plot(k)->SetBurnIn(first_iteration_ + rows_ * burn_in_->value() / 100);
+    }
+    // The others are a refresh or three behind until their turn; the page stays stale so that
+    // a full refresh (the run's end, an export, the tab shown) redraws them all.
+    stale_pages_ |= kTracesPage;
+    return;
+  }
   rows_ = source_->size();  // the caller may have cleared its rows since RefreshRows
   const RunRows& rows = *source_;
   const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
@@ -205,8 +221,13 @@ bool ResultsView::ShowPage(const QString& name) {
 }
 
 void ResultsView::SetLive(bool live) {
+  live_ = live;
   for (QChartView* view : findChildren<QChartView*>()) {
     view->setRenderHint(QPainter::Antialiasing, !live);
+  }
+  if (!live && source_ != nullptr) {
+    stale_pages_ = kAllPages;
+    RefreshVisiblePage(/*full=*/true);
   }
 }
 

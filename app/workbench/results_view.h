@@ -49,9 +49,12 @@ class ResultsView : public QWidget {
   /// Redraws every stale page (before an export).
   void RefreshAllPages();
   void ShowTestRun(const TestRun& test_run);
-  /// While a run is live the charts are drawn without antialiasing: measured, that cuts a
-  /// redraw's hold on the GUI thread by about a third (adaptive_refresh.h), and so the wait of
-  /// an e-stop key press that lands in one. Smooth again when the run stops (and for export).
+  /// While a run is live the charts are drawn without antialiasing (measured: a third less of
+  /// a redraw's hold on the GUI thread, adaptive_refresh.h) and the traces page redraws one
+  /// parameter's plot per refresh, in turn: each hold is then a quarter of the page's for the
+  /// cart-pole's four gains, so an e-stop key press that lands in a redraw waits a quarter as
+  /// long, and the adaptive refresh comes four times as often, so each plot refreshes about as
+  /// often as the whole page did. Smooth and whole again when the run stops (and for export).
   void SetLive(bool live);
 
   /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
@@ -82,14 +85,17 @@ class ResultsView : public QWidget {
   static constexpr unsigned kTracesPage = 1, kHistogramsPage = 2, kReturnPage = 4,
                             kAcceptancePage = 8, kAllPages = 15;
   void ApplyBurnIn();
-  void RefreshVisiblePage();
-  void RefreshPage(unsigned page);
+  // `full`: every plot of the page; otherwise, while live, one trace plot per call (below).
+  void RefreshVisiblePage(bool full = true);
+  void RefreshPage(unsigned page, bool full = true);
   void ShowPath(const TestRun& test_run);
 
   bps::Experiment experiment_;
   const RunRows* source_ = nullptr;  // the caller's rows (RefreshRows)
   bool autoplay_ = false;  // play the animation when the run's first test run arrives
   unsigned stale_pages_ = 0;
+  bool live_ = false;
+  int next_trace_ = 0;  // the trace plot the next live refresh redraws
   int rows_ = 0;
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
