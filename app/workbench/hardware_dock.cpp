@@ -318,6 +318,9 @@ void HardwareDock::DisconnectLink() {
 }
 
 void HardwareDock::EmergencyStop() {
+  // Not connected, nothing to stop: a stray press must not e-stop the next device connected.
+  // (While the link is lost or connecting it is sent: the client delivers it once back.)
+  if (health_.link == LinkState::kDisconnected) return;
   // First the stop, then the display: nothing stands between the press and the link.
   link_.EmergencyStop();
   if (estop_->state() != bps::widgets::EStopButton::State::kLatched) {

@@ -91,6 +91,9 @@ class HardwareDockTest : public QObject {
  private slots:
   void KeyStopsWhicheverWidgetHasFocus() {
     Harness h;
+    // Nothing connected: nothing to stop, nothing queued for the next device.
+    QTest::keyClick(h.line, Qt::Key_F1);
+    QCOMPARE(h.link.estops.load(), 0);
     PushFromIoThread(h.link, Connected(bps::link::DeviceState::kRunning));
     h.dock->Poll();
     const QKeySequence key = bps::widgets::EStopKeyFilter::DefaultKey();
