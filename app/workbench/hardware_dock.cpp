@@ -99,7 +99,11 @@ HardwareDock::HardwareDock(HardwareLink& link, QWidget* parent)
   crc_label_ = label();
   rtt_label_ = label();
   problem_label_ = label();
-  auto name = [health_box](const QString& text) { return new QLabel(text, health_box); };
+  auto name = [health_box](const QString& text) {
+    auto* l = new QLabel(text, health_box);
+    l->setWordWrap(true);  // longer in Turkish; the dock never scrolls sideways
+    return l;
+  };
   health_grid->addWidget(name(tr("Link:")), 0, 0);
   health_grid->addWidget(link_label_, 0, 1, 1, 3);
   health_grid->addWidget(name(tr("Device:")), 1, 0);

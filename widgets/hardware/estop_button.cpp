@@ -1,6 +1,10 @@
 #include "hardware/estop_button.h"
 
+#include <algorithm>
+
 #include <QFont>
+#include <QFontMetrics>
+#include <QResizeEvent>
 
 namespace bps::widgets {
 
@@ -9,7 +13,6 @@ EStopButton::EStopButton(QWidget* parent) : QPushButton(parent) {
   setMinimumHeight(72);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   QFont big = font();
-  big.setPointSizeF(big.pointSizeF() * 1.6);
   big.setBold(true);
   setFont(big);
   // pressed, not clicked: the stop must not wait for the mouse button to come up.
@@ -51,6 +54,7 @@ void EStopButton::Restyle() {
       break;
   }
   setText(text);
+  FitFont();
   setEnabled(state_ != State::kDisconnected);
   setToolTip(tr("Emergency stop: torques to zero at once, latched on the device until Clear "
                 "fault and Enable. Shortcut %1, from any window of the workbench.")
@@ -58,6 +62,28 @@ void EStopButton::Restyle() {
   setStyleSheet(QStringLiteral("QPushButton#emergency_stop { %1 border: 3px solid #4a0000; "
                                "border-radius: 8px; padding: 6px; }")
                     .arg(colours));
+}
+
+void EStopButton::resizeEvent(QResizeEvent* event) {
+  QPushButton::resizeEvent(event);
+  FitFont();
+}
+
+void EStopButton::FitFont() {
+  // 1.6 times the application's font, smaller (down to its size) until every line fits.
+  const double base = QFont().pointSizeF() > 0 ? QFont().pointSizeF() : 10.0;
+  QFont fitted = font();
+  const int room = std::max(40, width() - 24);
+  for (double size = base * 1.6; size >= base; size -= 0.5) {
+    fitted.setPointSizeF(size);
+    const QFontMetrics metrics(fitted);
+    int widest = 0;
+    for (const QString& line : text().split(QLatin1Char('\n'))) {
+      widest = std::max(widest, metrics.horizontalAdvance(line));
+    }
+    if (widest <= room) break;
+  }
+  if (fitted != font()) setFont(fitted);
 }
 
 }  // namespace bps::widgets

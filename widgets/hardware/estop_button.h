@@ -27,6 +27,11 @@ class EStopButton : public QPushButton {
   void SetShortcutText(const QKeySequence& keys);
   void SetState(State state);
   State state() const { return state_; }
+  QSize minimumSizeHint() const override { return QSize(160, 72); }
+
+ protected:
+  /// The text's font shrinks to the button's width (a narrow dock, a longer language).
+  void resizeEvent(QResizeEvent* event) override;
 
  signals:
   /// Emitted on the mouse press (or Space/Enter while focused), before release.
@@ -34,6 +39,7 @@ class EStopButton : public QPushButton {
 
  private:
   void Restyle();
+  void FitFont();
 
   State state_ = State::kDisconnected;
   QKeySequence keys_;
