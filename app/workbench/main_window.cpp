@@ -344,7 +344,10 @@ void MainWindow::RefreshPlots() {
     rows_.Append(fresh);
     rows_dirty_ = true;
   }
-  if (!rows_dirty_) return;
+  if (!rows_dirty_) {
+    if (results_->RefreshPending()) ++refresh_count_;  // a trace plot catching up
+    return;
+  }
   rows_dirty_ = false;
   results_->RefreshRows(rows_);
   ++refresh_count_;

@@ -114,7 +114,14 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
   stale_pages_ = kAllPages;
+  traces_behind_ = traces_->plot_count();
   RefreshVisiblePage(/*full=*/!live_);
+}
+
+bool ResultsView::RefreshPending() {
+  if (!live_ || traces_behind_ <= 0 || tabs_->currentWidget() != traces_page_) return false;
+  RefreshPage(kTracesPage, /*full=*/false);
+  return true;
 }
 
 void ResultsView::RefreshAllPages() {
@@ -141,6 +148,7 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
     const RunRows& rows = *source_;
     rows_ = rows.size();
     const int k = next_trace_++ % trace_count;
+    traces_behind_ = std::max(0, traces_behind_ - 1);
     if (k < static_cast<int>(rows.theta.size())) {
       traces_->plot(k)->SetData(rows.theta[k].data(), static_cast<int>(rows.theta[k].size()),
                                 first_iteration_);
@@ -155,6 +163,7 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
   const RunRows& rows = *source_;
   const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
   if (page == kTracesPage) {
+    traces_behind_ = 0;
     traces_->SetParameterColumns(rows.theta, first_iteration_);
     traces_->SetBurnIn(burn_in);
   } else if (page == kHistogramsPage) {
@@ -226,6 +235,7 @@ void ResultsView::SetLive(bool live) {
     view->setRenderHint(QPainter::Antialiasing, !live);
   }
   if (!live && source_ != nullptr) {
+    traces_behind_ = 0;
     stale_pages_ = kAllPages;
     RefreshVisiblePage(/*full=*/true);
   }

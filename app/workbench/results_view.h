@@ -56,6 +56,10 @@ class ResultsView : public QWidget {
   /// long, and the adaptive refresh comes four times as often, so each plot refreshes about as
   /// often as the whole page did. Smooth and whole again when the run stops (and for export).
   void SetLive(bool live);
+  /// While live: redraws the next trace plot still behind the rows (a slow run, such as one on
+  /// the device, brings a new row only every few seconds, and every plot must catch up with
+  /// it); false when none is behind.
+  bool RefreshPending();
 
   /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
   /// "animation"; false for another name or a hidden tab.
@@ -95,7 +99,8 @@ class ResultsView : public QWidget {
   bool autoplay_ = false;  // play the animation when the run's first test run arrives
   unsigned stale_pages_ = 0;
   bool live_ = false;
-  int next_trace_ = 0;  // the trace plot the next live refresh redraws
+  int next_trace_ = 0;    // the trace plot the next live refresh redraws
+  int traces_behind_ = 0;  // trace plots not redrawn since the rows last grew
   int rows_ = 0;
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
