@@ -1616,10 +1616,6 @@ torques zero · Clear fault, then Enable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>stopped by the host</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>disabled by the host</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1903,6 +1899,10 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     </message>
     <message>
         <source>The plots in the middle show the session like a simulated run; Stop in the tool bar ends it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped by the host: the session&apos;s failure stop, or Stop</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

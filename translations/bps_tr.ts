@@ -1618,10 +1618,6 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
         <translation>sensör arızası</translation>
     </message>
     <message>
-        <source>stopped by the host</source>
-        <translation>bilgisayar tarafından durduruldu</translation>
-    </message>
-    <message>
         <source>disabled by the host</source>
         <translation>bilgisayar tarafından devre dışı bırakıldı</translation>
     </message>
@@ -1908,6 +1904,10 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>The plots in the middle show the session like a simulated run; Stop in the tool bar ends it.</source>
         <translation>Ortadaki grafikler oturumu benzetimli bir koşu gibi gösterir; araç çubuğundaki Durdur onu bitirir.</translation>
+    </message>
+    <message>
+        <source>stopped by the host: the session&apos;s failure stop, or Stop</source>
+        <translation>bilgisayar durdurdu: oturumun başarısızlık durdurması ya da Durdur</translation>
     </message>
 </context>
 <context>

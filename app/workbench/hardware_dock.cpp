@@ -56,7 +56,7 @@ QString FaultText(bps::link::FaultCause cause) {
     case bps::link::FaultCause::kWorkspace: return HardwareDock::tr("left the workspace box");
     case bps::link::FaultCause::kSingularity: return HardwareDock::tr("near a singularity");
     case bps::link::FaultCause::kSensor: return HardwareDock::tr("sensor fault");
-    case bps::link::FaultCause::kHostStop: return HardwareDock::tr("stopped by the host");
+    case bps::link::FaultCause::kHostStop: return HardwareDock::tr("stopped by the host: the session's failure stop, or Stop");
     case bps::link::FaultCause::kDisabled: return HardwareDock::tr("disabled by the host");
   }
   return QString();
