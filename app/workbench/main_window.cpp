@@ -20,6 +20,9 @@
 #include "experiment/presets/presets.h"
 #include "experiment_file.h"
 #include "forms/experiment_form.h"
+#include "hardware_dock.h"
+#include "hardware_tuning.h"
+#include "link_client_hardware_link.h"
 #include "language.h"
 #include "recent_files.h"
 #include "results_view.h"
@@ -68,9 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&controller_, &RunController::failed, this, [this](const QString& message) {
     reason_label_->setText(tr("Run failed: %1").arg(message));
   });
-  refresh_timer_.setInterval(kRefreshIntervalMs);
-  connect(&refresh_timer_, &QTimer::timeout, this, &MainWindow::RefreshPlots);
-  refresh_timer_.start();
+  refresh_pacing_.Start();
 
   resize(1400, 900);
   QSettings settings;
@@ -80,7 +81,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   OnStateChanged(controller_.state());
 }
 
-MainWindow::~MainWindow() = default;
+// The dock's bridge removes its handlers from the link: the dock goes first.
+MainWindow::~MainWindow() { delete hardware_frame_; }
 
 void MainWindow::CreateActions() {
   auto make = [this](const QString& text, QStyle::StandardPixmap icon, const QKeySequence& keys) {
@@ -177,6 +179,7 @@ void MainWindow::CreateMenus() {
   run->addActions({start_, pause_, step_, stop_});
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(compare_action_);
+  CreateHardware(view);
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* language = settings->addMenu(tr("&Language (applies on restart)"));
   const QString current = ResolveLanguage(QString());
@@ -302,6 +305,7 @@ bool MainWindow::StartRun() {
   cursor_ = RunCursor();
   reason_label_->clear();
   if (!controller_.Start(experiment_)) return false;
+  tuning_run_ = false;
   run_experiment_ = experiment_;
   results_->BeginRun(experiment_, controller_.buffer().info());
   rows_dirty_ = true;  // redraw from the rows read before BeginRun
@@ -318,6 +322,7 @@ void MainWindow::OnStateChanged(RunController::State state) {
   pause_->setIcon(style()->standardIcon(state == RunController::State::kPaused
                                             ? QStyle::SP_MediaPlay
                                             : QStyle::SP_MediaPause));
+  results_->SetLive(state == RunController::State::kRunning);
   if (state != RunController::State::kRunning) RefreshPlots();  // show the last rows at once
   UpdateActions();
 }
@@ -339,7 +344,10 @@ void MainWindow::RefreshPlots() {
     rows_.Append(fresh);
     rows_dirty_ = true;
   }
-  if (!rows_dirty_) return;
+  if (!rows_dirty_) {
+    if (results_->RefreshPending()) ++refresh_count_;  // a trace plot catching up
+    return;
+  }
   rows_dirty_ = false;
   results_->RefreshRows(rows_);
   ++refresh_count_;
@@ -368,6 +376,7 @@ void MainWindow::UpdateActions() {
   preset_box_->setEnabled(!active);
   for (QAction* action : {new_, open_}) action->setEnabled(!active);
   recent_menu_->setEnabled(!active);
+  if (hardware_ != nullptr) hardware_->SetTuningAllowed(!active);
 }
 
 void MainWindow::UpdateRecentMenu() {

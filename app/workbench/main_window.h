@@ -9,12 +9,14 @@
 #include <QMainWindow>
 #include <QTimer>
 
+#include "adaptive_refresh.h"
 #include "experiment/experiment.h"
 #include "run_buffer.h"
 #include "run_controller.h"
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -26,6 +28,9 @@ class ExperimentForm;
 namespace bps::workbench {
 
 class CompareWindow;
+class HardwareDock;
+class HardwareTuning;
+class LinkClientHardwareLink;
 class ResultsView;
 
 class MainWindow : public QMainWindow {
@@ -55,6 +60,8 @@ class MainWindow : public QMainWindow {
   ResultsView* results() const { return results_; }
   bps::widgets::ExperimentForm* form() const { return form_; }
   CompareWindow* compare_window();
+  /// The Hardware dock (hardware_dock.h) and its link to the device.
+  HardwareDock* hardware() const { return hardware_; }
   QAction* start_action() const { return start_; }
   QAction* pause_action() const { return pause_; }
   QAction* step_action() const { return step_; }
@@ -67,10 +74,15 @@ class MainWindow : public QMainWindow {
   /// of the current run into `directory` (created if needed).
   bool ExportAll(const QString& directory, QString* error);
 
+  /// Starts the chapter 6 tuning session of the form's experiment on the connected device,
+  /// checkpointed into `directory`, or (`resume`) continues the session whose checkpoint is
+  /// there (main_window_hardware.cpp). False with the reason in the status bar and *error.
+  bool StartHardwareSession(const QString& directory, bool resume, QString* error = nullptr);
+
   /// Plot refreshes done so far (the benchmark's refresh rate).
   long long refresh_count() const { return refresh_count_; }
-  /// Interval of the plot refresh timer (ms).
-  static constexpr int kRefreshIntervalMs = 30;
+  /// The plots' refresh, paced by the redraw's cost (adaptive_refresh.h); the benchmark reads it.
+  const AdaptiveRefresh& refresh_pacing() const { return refresh_pacing_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -92,7 +104,16 @@ class MainWindow : public QMainWindow {
   void SaveWithDialog();
   void ExportWithDialog();
   void ChooseLanguage(const QString& code);
+  void CreateHardware(QMenu* view_menu);
+  void ChooseHardwareSession(bool resume);
+  void CheckOperatorNeeded();
 
+  // The link and the tuning session's device objects outlive the run controller (declared
+  // before it): the run's model refers to them until the controller's worker is joined.
+  std::unique_ptr<LinkClientHardwareLink> hardware_link_;
+  std::unique_ptr<HardwareTuning> tuning_;
+  bool tuning_run_ = false;  // the run shown is a hardware session
+  QTimer operator_poll_;
   RunController controller_;
   bps::Experiment experiment_;
   bool experiment_valid_ = true;
@@ -106,12 +127,14 @@ class MainWindow : public QMainWindow {
   std::uint64_t test_run_serial_ = 0;
   bool rows_dirty_ = false;
   long long refresh_count_ = 0;
-  QTimer refresh_timer_;
+  AdaptiveRefresh refresh_pacing_{[this] { RefreshPlots(); }};
 
   bps::widgets::ExperimentForm* form_ = nullptr;
   QComboBox* preset_box_ = nullptr;
   ResultsView* results_ = nullptr;
   CompareWindow* compare_ = nullptr;
+  HardwareDock* hardware_ = nullptr;
+  QDockWidget* hardware_frame_ = nullptr;
   QAction* new_ = nullptr;
   QAction* open_ = nullptr;
   QAction* save_ = nullptr;

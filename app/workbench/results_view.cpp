@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <QChartView>
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -20,6 +21,7 @@
 #include "plots/path_plot.h"
 #include "plots/return_curve_plot.h"
 #include "plots/time_response_plot.h"
+#include "plots/trace_plot.h"
 
 namespace bps::workbench {
 namespace {
@@ -112,7 +114,14 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
   stale_pages_ = kAllPages;
-  RefreshVisiblePage();
+  traces_behind_ = traces_->plot_count();
+  RefreshVisiblePage(/*full=*/!live_);
+}
+
+bool ResultsView::RefreshPending() {
+  if (!live_ || traces_behind_ <= 0 || tabs_->currentWidget() != traces_page_) return false;
+  RefreshPage(kTracesPage, /*full=*/false);
+  return true;
 }
 
 void ResultsView::RefreshAllPages() {
@@ -121,9 +130,9 @@ void ResultsView::RefreshAllPages() {
   }
 }
 
-void ResultsView::RefreshVisiblePage() {
+void ResultsView::RefreshVisiblePage(bool full) {
   QWidget* current = tabs_->currentWidget();
-  if (current == traces_page_) RefreshPage(kTracesPage);
+  if (current == traces_page_) RefreshPage(kTracesPage, full);
   if (current == histograms_) RefreshPage(kHistogramsPage);
   if (current == return_curve_) RefreshPage(kReturnPage);
   if (current == acceptance_page_) RefreshPage(kAcceptancePage);
@@ -131,13 +140,30 @@ void ResultsView::RefreshVisiblePage() {
 
 // Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
 // shown (or exported): a 50,000-row run then costs one page's decimation per tick, not four.
-void ResultsView::RefreshPage(unsigned page) {
+void ResultsView::RefreshPage(unsigned page, bool full) {
   if ((stale_pages_ & page) == 0 || source_ == nullptr || source_->size() == 0) return;
   stale_pages_ &= ~page;
+  const int trace_count = traces_->plot_count();
+  if (page == kTracesPage && !full && trace_count > 1) {
+    const RunRows& rows = *source_;
+    rows_ = rows.size();
+    const int k = next_trace_++ % trace_count;
+    traces_behind_ = std::max(0, traces_behind_ - 1);
+    if (k < static_cast<int>(rows.theta.size())) {
+      traces_->plot(k)->SetData(rows.theta[k].data(), static_cast<int>(rows.theta[k].size()),
+                                first_iteration_);
+      traces_->plot(k)->SetBurnIn(first_iteration_ + rows_ * burn_in_->value() / 100);
+    }
+    // The others are a refresh or three behind until their turn; the page stays stale so that
+    // a full refresh (the run's end, an export, the tab shown) redraws them all.
+    stale_pages_ |= kTracesPage;
+    return;
+  }
   rows_ = source_->size();  // the caller may have cleared its rows since RefreshRows
   const RunRows& rows = *source_;
   const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
   if (page == kTracesPage) {
+    traces_behind_ = 0;
     traces_->SetParameterColumns(rows.theta, first_iteration_);
     traces_->SetBurnIn(burn_in);
   } else if (page == kHistogramsPage) {
@@ -201,6 +227,18 @@ bool ResultsView::ShowPage(const QString& name) {
     return true;
   }
   return false;
+}
+
+void ResultsView::SetLive(bool live) {
+  live_ = live;
+  for (QChartView* view : findChildren<QChartView*>()) {
+    view->setRenderHint(QPainter::Antialiasing, !live);
+  }
+  if (!live && source_ != nullptr) {
+    traces_behind_ = 0;
+    stale_pages_ = kAllPages;
+    RefreshVisiblePage(/*full=*/true);
+  }
 }
 
 void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }

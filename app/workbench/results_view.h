@@ -49,6 +49,17 @@ class ResultsView : public QWidget {
   /// Redraws every stale page (before an export).
   void RefreshAllPages();
   void ShowTestRun(const TestRun& test_run);
+  /// While a run is live the charts are drawn without antialiasing (measured: a third less of
+  /// a redraw's hold on the GUI thread, adaptive_refresh.h) and the traces page redraws one
+  /// parameter's plot per refresh, in turn: each hold is then a quarter of the page's for the
+  /// cart-pole's four gains, so an e-stop key press that lands in a redraw waits a quarter as
+  /// long, and the adaptive refresh comes four times as often, so each plot refreshes about as
+  /// often as the whole page did. Smooth and whole again when the run stops (and for export).
+  void SetLive(bool live);
+  /// While live: redraws the next trace plot still behind the rows (a slow run, such as one on
+  /// the device, brings a new row only every few seconds, and every plot must catch up with
+  /// it); false when none is behind.
+  bool RefreshPending();
 
   /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
   /// "animation"; false for another name or a hidden tab.
@@ -78,14 +89,18 @@ class ResultsView : public QWidget {
   static constexpr unsigned kTracesPage = 1, kHistogramsPage = 2, kReturnPage = 4,
                             kAcceptancePage = 8, kAllPages = 15;
   void ApplyBurnIn();
-  void RefreshVisiblePage();
-  void RefreshPage(unsigned page);
+  // `full`: every plot of the page; otherwise, while live, one trace plot per call (below).
+  void RefreshVisiblePage(bool full = true);
+  void RefreshPage(unsigned page, bool full = true);
   void ShowPath(const TestRun& test_run);
 
   bps::Experiment experiment_;
   const RunRows* source_ = nullptr;  // the caller's rows (RefreshRows)
   bool autoplay_ = false;  // play the animation when the run's first test run arrives
   unsigned stale_pages_ = 0;
+  bool live_ = false;
+  int next_trace_ = 0;    // the trace plot the next live refresh redraws
+  int traces_behind_ = 0;  // trace plots not redrawn since the rows last grew
   int rows_ = 0;
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
