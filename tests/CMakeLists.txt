@@ -91,3 +91,8 @@ foreach(source ${BPS_HW_TEST_SOURCES})
   target_compile_definitions(app_${stem} PRIVATE
                              BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
 endforeach()
+
+# The workbench's hardware session test runs the emulator as a child process.
+add_dependencies(app_workbench_hardware_session_test bps-pantograph-emulator)
+target_compile_definitions(app_workbench_hardware_session_test PRIVATE
+                           BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
