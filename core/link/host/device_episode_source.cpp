@@ -32,19 +32,10 @@ const PantographPlant& AsPantograph(const ExperimentModel& model) {
   return *plant;
 }
 
-// The log's word for a device fault.
+// The log's word for a device fault: the protocol's name, except that a host stop seen here
+// (one the session did not send for a failure) is the operator's.
 std::string CauseWord(FaultCause cause) {
-  switch (cause) {
-    case FaultCause::kNone: return "none";
-    case FaultCause::kWatchdog: return "watchdog";
-    case FaultCause::kEmergencyStop: return "emergency_stop";
-    case FaultCause::kWorkspace: return "workspace";
-    case FaultCause::kSingularity: return "singularity";
-    case FaultCause::kSensor: return "sensor";
-    case FaultCause::kHostStop: return "operator_stop";
-    case FaultCause::kDisabled: return "disabled";
-  }
-  return "device_fault";
+  return cause == FaultCause::kHostStop ? "operator_stop" : FaultCauseName(cause);
 }
 
 AbortReason ReasonOf(FaultCause cause) {
