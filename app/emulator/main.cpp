@@ -156,7 +156,6 @@ int main(int argc, char** argv) {
   const std::uint64_t run_for_us = static_cast<std::uint64_t>(options->run_for_s * 1e6);
   RealtimeLoop loop(period_ns);
   link::DeviceState last_state = core->state();
-  link::FaultCause last_fault = core->fault();
   loop.Run([&]() {
     if (stop_requested.load(std::memory_order_relaxed)) return false;
     const std::uint64_t now_us = MonotonicMicroseconds();
@@ -178,19 +177,20 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long long>(tick_us),
                      link::DeviceStateName(last_state), link::DeviceStateName(core->state()),
                      link::FaultCauseName(core->fault()), hal.tau1(), hal.tau2());
-      // A limit fault cleared: the lab's operator has put the arm back by hand first (the
-      // motors could not: outside the box, or at a singularity, the device refuses to move).
-      const bool limit_fault = last_fault == link::FaultCause::kWorkspace ||
-                               last_fault == link::FaultCause::kSingularity;
-      if (last_state == link::DeviceState::kFaulted && core->state() == link::DeviceState::kIdle &&
-          limit_fault && !options->leave_arm) {
+      // A fault cleared (a limit, the watchdog, an e-stop) with the arm where the motors cannot
+      // bring it back (outside the box or at a singularity: it coasted there with the torques
+      // zero; the device refuses to move from there): the lab's operator has put it back by
+      // hand first.
+      const bool cleared = (last_state == link::DeviceState::kFaulted ||
+                            last_state == link::DeviceState::kEStopped) &&
+                           core->state() == link::DeviceState::kIdle;
+      if (cleared && !options->leave_arm && !hal.ArmWhereTheDeviceWorks(setup->device)) {
         hal.PutBackAtHome();
         if (!options->quiet)
           std::fprintf(stderr, "t %llu us: the operator put the arm back at home\n",
                        static_cast<unsigned long long>(tick_us));
       }
       last_state = core->state();
-      last_fault = core->fault();
     }
     return true;
   });

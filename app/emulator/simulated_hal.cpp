@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "link/device/device_limits.h"
 #include "plants/pantograph/five_bar_kinematics.h"
 
 namespace bps::emulator {
@@ -40,6 +41,17 @@ SimulatedHal::SimulatedHal(const PantographParameters& plant, const SensorOption
 void SimulatedHal::PutBackAtHome() {
   const Eigen::Vector2d home = plant_.HomeAngles();
   plant_.MakeState(home.x(), home.y(), 0.0, 0.0, 0.0, state_);
+}
+
+bool SimulatedHal::ArmWhereTheDeviceWorks(const link::DeviceConfig& device) const {
+  link::EncoderReading truth;
+  truth.q1 = state_[PantographPlant::kQ1];
+  truth.q2 = state_[PantographPlant::kQ2];
+  truth.q1_dot = state_[PantographPlant::kQ1Dot];
+  truth.q2_dot = state_[PantographPlant::kQ2Dot];
+  Eigen::Vector2d position;
+  return link::CheckReading(device.plant.geometry, device.plant.singularity_margin, device.limits,
+                            truth, &position) == link::FaultCause::kNone;
 }
 
 double SimulatedHal::Measure(double angle) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "faulty_line.h"
+#include "link/device/device_core.h"
 #include "link/device/device_hal.h"
 #include "plants/pantograph/pantograph.h"
 #include "rollout/random.h"
@@ -43,6 +44,9 @@ class SimulatedHal final : public link::DeviceHal {
   /// workspace or singularity fault, when the arm has coasted where the motors cannot bring it
   /// back under the device's own limits).
   void PutBackAtHome();
+  /// Whether the true arm (not the noisy measurement) is inside the device's workspace box and
+  /// away from its singularities (device_limits.h's test).
+  bool ArmWhereTheDeviceWorks(const link::DeviceConfig& device) const;
   double q1() const { return state_[PantographPlant::kQ1]; }
   double q2() const { return state_[PantographPlant::kQ2]; }
   double tau1() const { return tau1_; }
