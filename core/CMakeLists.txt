@@ -17,7 +17,8 @@ add_custom_command(
 
 # Hot loops over particles and lanes: -O3 vectorises them (measured with `bps bench`).
 set_source_files_properties(
-  plants/cart_pole.cpp filters/particle_filter.cpp filters/resampling.cpp
+  plants/cart_pole.cpp plants/ballbot/ballbot.cpp filters/particle_filter.cpp
+  filters/resampling.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
 
 add_library(bps_core STATIC ${BPS_CORE_SOURCES} ${BPS_PRESET_SOURCE})

@@ -96,3 +96,12 @@ endforeach()
 add_dependencies(app_workbench_hardware_session_test bps-pantograph-emulator)
 target_compile_definitions(app_workbench_hardware_session_test PRIVATE
                            BPS_EMULATOR_PATH="$<TARGET_FILE:bps-pantograph-emulator>")
+
+# The ballbot's generated equations are current: the generator (Debian's python3-sympy) run
+# into the build tree must reproduce the committed core/plants/ballbot/ballbot_equations.inc.
+add_test(NAME core.plants.ballbot_equations_current
+         COMMAND bash -c "/usr/bin/python3 \"$0\" \"$1\" && cmp \"$1\" \"$2\" || { echo 'core/plants/ballbot/ballbot_equations.inc is stale: run core/plants/ballbot/generate_ballbot_equations.py' >&2; exit 1; }"
+                 ${PROJECT_SOURCE_DIR}/core/plants/ballbot/generate_ballbot_equations.py
+                 ${PROJECT_BINARY_DIR}/ballbot_equations_check.inc
+                 ${PROJECT_SOURCE_DIR}/core/plants/ballbot/ballbot_equations.inc)
+set_tests_properties(core.plants.ballbot_equations_current PROPERTIES TIMEOUT 300)
