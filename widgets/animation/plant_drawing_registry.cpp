@@ -4,8 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "animation/ballbot_drawing.h"
 #include "animation/cart_pole_drawing.h"
 #include "animation/five_bar_drawing.h"
+#include "plants/ballbot/ballbot.h"
 #include "plants/cart_pole.h"
 #include "plants/pantograph/pantograph.h"
 
@@ -40,6 +42,10 @@ const std::vector<DrawingEntry>& Drawings() {
        [](const bps::Experiment& experiment) {
          return std::make_unique<FiveBarDrawing>(
              experiment.plant.As<bps::PantographParameters>());
+       }},
+      {"ballbot",
+       [](const bps::Experiment& experiment) {
+         return std::make_unique<BallbotDrawing>(experiment.plant.As<bps::BallbotParameters>());
        }},
   };
   return drawings;
