@@ -7,16 +7,20 @@
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "adaptation_settings.h"
 #include "animation/animation_view.h"
 #include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
 #include "pantograph_path.h"
 #include "plots/acceptance_plot.h"
+#include "plots/adaptation_plot.h"
 #include "plots/parameter_histogram_panel.h"
+#include "plots/parameter_picker.h"
 #include "plots/parameter_trace_panel.h"
 #include "plots/path_plot.h"
 #include "plots/return_curve_plot.h"
@@ -36,6 +40,31 @@ bool PlantHasPlanarPath(const bps::Experiment& experiment) {
   }
 }
 
+// A plant with more states than this shows its task's reported signals first in the time
+// response (the ballbot's tilts and torques, the pantograph's tracking errors), not all of them.
+constexpr int kManyStates = 6;
+
+QStringList DefaultTimeSignals(const bps::Experiment& experiment) {
+  try {
+    const bps::ExperimentModel model(experiment);
+    if (model.plant().state_dim() <= kManyStates) return {};
+    return ToQStringList(model.plant().task().reported_signals);
+  } catch (const bps::ExperimentError&) {
+    return {};
+  }
+}
+
+// Each row of traces or histograms at least this tall (px): many plots scroll, not shrink.
+constexpr int kMinimumPlotRowHeight = 170;
+
+QScrollArea* Scrolling(QWidget* content, QWidget* parent) {
+  auto* area = new QScrollArea(parent);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setWidget(content);
+  return area;
+}
+
 }  // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
@@ -43,6 +72,9 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   histograms_ = new bps::widgets::ParameterHistogramPanel(this);
   return_curve_ = new bps::widgets::ReturnCurvePlot(this);
   acceptance_ = new bps::widgets::AcceptancePlot(this);
+  adaptation_ = new bps::widgets::AdaptationPlot(this);
+  picker_ = new bps::widgets::ParameterPicker(this);
+  picker_->hide();  // until a run has more parameters than fit (BeginRun)
   time_response_ = new bps::widgets::TimeResponsePlot(this);
   path_ = new bps::widgets::PathPlot(this);
   animation_ = new bps::widgets::AnimationView(this);
@@ -57,15 +89,22 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Burn-in (traces and histograms):"), this));
   controls->addWidget(burn_in_);
+  controls->addSpacing(24);
+  controls->addWidget(picker_);
   controls->addStretch(1);
 
   tabs_ = new QTabWidget(this);
-  traces_page_ = traces_;
+  traces_->SetMinimumRowHeight(kMinimumPlotRowHeight);
+  histograms_->SetMinimumRowHeight(kMinimumPlotRowHeight);
+  traces_page_ = Scrolling(traces_, this);
+  histograms_page_ = Scrolling(histograms_, this);
   tabs_->addTab(traces_page_, tr("Traces"));
-  tabs_->addTab(histograms_, tr("Histograms"));
+  tabs_->addTab(histograms_page_, tr("Histograms"));
   tabs_->addTab(return_curve_, tr("Return"));
   acceptance_page_ = acceptance_;
   tabs_->addTab(acceptance_, tr("Acceptance"));
+  adaptation_page_ = adaptation_;
+  tabs_->addTab(adaptation_page_, tr("Adaptation"));
   tabs_->addTab(time_response_, tr("Time response"));
   path_page_ = path_;
   tabs_->addTab(path_, tr("Path"));
@@ -77,6 +116,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this] { RefreshVisiblePage(); });
   connect(burn_in_, &QSpinBox::valueChanged, this, [this] { ApplyBurnIn(); });
+  connect(picker_, &bps::widgets::ParameterPicker::SelectionChanged, this,
+          [this] { ApplyParameterSelection(); });
 }
 
 void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& info) {
@@ -88,6 +129,8 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   const QStringList names = ToQStringList(info.parameter_names);
   traces_->SetParameters(names);
   histograms_->SetParameters(names);
+  picker_->SetParameters(names);  // -> ApplyParameterSelection
+  picker_->setVisible(picker_->needed());
   // The runner says what its curve is (title and axes, translated here).
   first_iteration_ = info.first_iteration;
   const auto translate = [](const char* text) {
@@ -99,6 +142,14 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
+  // The adaptation page: every MCMC run; the scale and the pre-run's end when it adapts.
+  has_scale_ = info.has_scale;
+  const AdaptationSettings adaptation = ReadAdaptationSettings(experiment);
+  adaptation_->SetPreRunEnd(has_scale_ ? adaptation.pre_run : 0);
+  adaptation_->SetTargetAcceptance(has_scale_ ? adaptation.target_acceptance : -1.0);
+  adaptation_->SetData(nullptr, nullptr, 0, 1);
+  tabs_->setTabVisible(tabs_->indexOf(adaptation_page_), info.has_acceptance);
+  time_response_->SetDefaultSignals(DefaultTimeSignals(experiment));
   tabs_->setTabVisible(tabs_->indexOf(path_page_), PlantHasPlanarPath(experiment));
   // The previous run's test run belongs to another plant (another state size): drop it before
   // the new drawing sees it.
@@ -114,7 +165,7 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
   stale_pages_ = kAllPages;
-  traces_behind_ = traces_->plot_count();
+  traces_behind_ = traces_->shown_count();
   RefreshVisiblePage(/*full=*/!live_);
 }
 
@@ -125,7 +176,8 @@ bool ResultsView::RefreshPending() {
 }
 
 void ResultsView::RefreshAllPages() {
-  for (unsigned page : {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage}) {
+  for (unsigned page :
+       {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage, kAdaptationPage}) {
     RefreshPage(page);
   }
 }
@@ -133,9 +185,28 @@ void ResultsView::RefreshAllPages() {
 void ResultsView::RefreshVisiblePage(bool full) {
   QWidget* current = tabs_->currentWidget();
   if (current == traces_page_) RefreshPage(kTracesPage, full);
-  if (current == histograms_) RefreshPage(kHistogramsPage);
+  if (current == histograms_page_) RefreshPage(kHistogramsPage);
   if (current == return_curve_) RefreshPage(kReturnPage);
   if (current == acceptance_page_) RefreshPage(kAcceptancePage);
+  if (current == adaptation_page_) RefreshPage(kAdaptationPage);
+}
+
+int ResultsView::NextShownTrace() {
+  const int count = traces_->plot_count();
+  for (int step = 0; step < count; ++step) {
+    const int k = next_trace_++ % count;
+    if (traces_->plot_shown(k)) return k;
+  }
+  return -1;
+}
+
+void ResultsView::ApplyParameterSelection() {
+  traces_->SetShown(picker_->selection());
+  histograms_->SetShown(picker_->selection());
+  // The plots shown now may never have been drawn (hidden plots are skipped).
+  stale_pages_ |= kTracesPage | kHistogramsPage;
+  traces_behind_ = traces_->shown_count();
+  RefreshVisiblePage();
 }
 
 // Only the page in view is redrawn on each refresh; the others are marked stale and drawn when
@@ -143,13 +214,12 @@ void ResultsView::RefreshVisiblePage(bool full) {
 void ResultsView::RefreshPage(unsigned page, bool full) {
   if ((stale_pages_ & page) == 0 || source_ == nullptr || source_->size() == 0) return;
   stale_pages_ &= ~page;
-  const int trace_count = traces_->plot_count();
-  if (page == kTracesPage && !full && trace_count > 1) {
+  if (page == kTracesPage && !full && traces_->shown_count() > 1) {
     const RunRows& rows = *source_;
     rows_ = rows.size();
-    const int k = next_trace_++ % trace_count;
+    const int k = NextShownTrace();
     traces_behind_ = std::max(0, traces_behind_ - 1);
-    if (k < static_cast<int>(rows.theta.size())) {
+    if (k >= 0 && k < static_cast<int>(rows.theta.size())) {
       traces_->plot(k)->SetData(rows.theta[k].data(), static_cast<int>(rows.theta[k].size()),
                                 first_iteration_);
       traces_->plot(k)->SetBurnIn(first_iteration_ + rows_ * burn_in_->value() / 100);
@@ -171,13 +241,21 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
     histograms_->SetBurnIn(burn_in);
   } else if (page == kReturnPage) {
     return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
-  } else if (page == kAcceptancePage && tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
+  } else if (page == kAcceptancePage || page == kAdaptationPage) {
+    QWidget* tab = page == kAcceptancePage ? acceptance_page_ : adaptation_page_;
+    if (!tabs_->isTabVisible(tabs_->indexOf(tab))) return;
     // Proposals only: PMMH's row 0 is the initial state.
     const int skip = std::min(first_iteration_ == 0 ? 1 : 0, rows_);
     const int count = rows_ - skip;
     std::unique_ptr<bool[]> flags(new bool[count + 1]);
     for (int i = 0; i < count; ++i) flags[i] = rows.accepted[skip + i] != 0;
-    acceptance_->SetData(flags.get(), count, first_iteration_ + skip);
+    if (page == kAcceptancePage) {
+      acceptance_->SetData(flags.get(), count, first_iteration_ + skip);
+    } else {
+      const bool scaled = has_scale_ && static_cast<int>(rows.scale.size()) == rows_;
+      adaptation_->SetData(flags.get(), scaled ? rows.scale.data() + skip : nullptr, count,
+                           first_iteration_ + skip);
+    }
   }
 }
 
@@ -215,8 +293,9 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
 
 bool ResultsView::ShowPage(const QString& name) {
   const std::vector<std::pair<QString, QWidget*>> pages = {
-      {QStringLiteral("traces"), traces_page_},       {QStringLiteral("histograms"), histograms_},
+      {QStringLiteral("traces"), traces_page_},       {QStringLiteral("histograms"), histograms_page_},
       {QStringLiteral("return"), return_curve_},      {QStringLiteral("acceptance"), acceptance_page_},
+      {QStringLiteral("adaptation"), adaptation_page_},
       {QStringLiteral("time"), time_response_},       {QStringLiteral("path"), path_page_},
       {QStringLiteral("animation"), animation_}};
   for (const auto& [page_name, page] : pages) {
@@ -258,6 +337,12 @@ void ResultsView::LayOutHiddenPages() const {
     page->resize(size);
     if (page->layout() != nullptr) page->layout()->activate();
   }
+  // A hidden scroll area resizes its content only when shown: size the grids as it would.
+  for (QWidget* grid : {static_cast<QWidget*>(traces_), static_cast<QWidget*>(histograms_)}) {
+    if (grid->isVisible()) continue;
+    grid->resize(size.width(), std::max(size.height(), grid->minimumSizeHint().height()));
+    if (grid->layout() != nullptr) grid->layout()->activate();
+  }
 }
 
 std::vector<NamedPlot> ResultsView::plots() const {
@@ -266,6 +351,9 @@ std::vector<NamedPlot> ResultsView::plots() const {
                                {QStringLiteral("return_curve"), return_curve_}};
   if (tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
     plots.push_back({QStringLiteral("acceptance"), acceptance_});
+  }
+  if (tabs_->isTabVisible(tabs_->indexOf(adaptation_page_))) {
+    plots.push_back({QStringLiteral("adaptation"), adaptation_});
   }
   plots.push_back({QStringLiteral("time_response"), time_response_});
   if (tabs_->isTabVisible(tabs_->indexOf(path_page_))) {

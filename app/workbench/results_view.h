@@ -1,9 +1,12 @@
 #pragma once
 /// The run's live results as tabs: parameter traces (burn-in shaded, running mean), histograms
-/// after burn-in, the return curve, the acceptance rate, the time response of the latest test run,
+/// after burn-in, the return curve, the acceptance rate, the adaptation of an MCMC run's proposal
+/// (acceptance in a growing window, the adaptive scale), the time response of the latest test run,
 /// the end-effector path when the plant says it tracks a planar path (the pantograph), and the
 /// plant animation. MainWindow feeds it the rows it read from the RunBuffer on its refresh timer
 /// (RefreshRows) and each new test run (ShowTestRun); every plot is reachable for export (plots()).
+/// A policy with many gains (the ballbot's 30) shows the traces and histograms of the parameters
+/// chosen in a picker above the tabs (four at a time to start), in pages that scroll.
 
 #include <vector>
 
@@ -19,8 +22,10 @@ class QTabWidget;
 
 namespace bps::widgets {
 class AcceptancePlot;
+class AdaptationPlot;
 class AnimationView;
 class ParameterHistogramPanel;
+class ParameterPicker;
 class ParameterTracePanel;
 class PathPlot;
 class ReturnCurvePlot;
@@ -61,8 +66,8 @@ class ResultsView : public QWidget {
   /// it); false when none is behind.
   bool RefreshPending();
 
-  /// Shows the tab named "traces", "histograms", "return", "acceptance", "time", "path" or
-  /// "animation"; false for another name or a hidden tab.
+  /// Shows the tab named "traces", "histograms", "return", "acceptance", "adaptation", "time",
+  /// "path" or "animation"; false for another name or a hidden tab.
   bool ShowPage(const QString& name);
 
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
@@ -80,6 +85,8 @@ class ResultsView : public QWidget {
   bps::widgets::ParameterHistogramPanel* histograms() const { return histograms_; }
   bps::widgets::ReturnCurvePlot* return_curve() const { return return_curve_; }
   bps::widgets::AcceptancePlot* acceptance() const { return acceptance_; }
+  bps::widgets::AdaptationPlot* adaptation() const { return adaptation_; }
+  bps::widgets::ParameterPicker* parameter_picker() const { return picker_; }
   bps::widgets::TimeResponsePlot* time_response() const { return time_response_; }
   bps::widgets::PathPlot* path() const { return path_; }
   bps::widgets::AnimationView* animation() const { return animation_; }
@@ -87,12 +94,16 @@ class ResultsView : public QWidget {
  private:
   // Pages whose plots are drawn from the rows (bits of stale_pages_).
   static constexpr unsigned kTracesPage = 1, kHistogramsPage = 2, kReturnPage = 4,
-                            kAcceptancePage = 8, kAllPages = 15;
+                            kAcceptancePage = 8, kAdaptationPage = 16, kAllPages = 31;
   void ApplyBurnIn();
   // `full`: every plot of the page; otherwise, while live, one trace plot per call (below).
   void RefreshVisiblePage(bool full = true);
   void RefreshPage(unsigned page, bool full = true);
   void ShowPath(const TestRun& test_run);
+  // The picker's choice: shows those traces and histograms and redraws them.
+  void ApplyParameterSelection();
+  // The next shown trace plot at or after next_trace_ (round robin); -1 when none is shown.
+  int NextShownTrace();
 
   bps::Experiment experiment_;
   const RunRows* source_ = nullptr;  // the caller's rows (RefreshRows)
@@ -109,11 +120,16 @@ class ResultsView : public QWidget {
   bps::widgets::ParameterHistogramPanel* histograms_ = nullptr;
   bps::widgets::ReturnCurvePlot* return_curve_ = nullptr;
   bps::widgets::AcceptancePlot* acceptance_ = nullptr;
+  bps::widgets::AdaptationPlot* adaptation_ = nullptr;
+  bps::widgets::ParameterPicker* picker_ = nullptr;
+  bool has_scale_ = false;
   bps::widgets::TimeResponsePlot* time_response_ = nullptr;
   bps::widgets::PathPlot* path_ = nullptr;
   bps::widgets::AnimationView* animation_ = nullptr;
   QWidget* traces_page_ = nullptr;
   QWidget* acceptance_page_ = nullptr;
+  QWidget* histograms_page_ = nullptr;
+  QWidget* adaptation_page_ = nullptr;
   QWidget* path_page_ = nullptr;
 };
 

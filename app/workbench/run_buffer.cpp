@@ -33,16 +33,19 @@ void RunRows::Append(const RunRows& more) {
   AppendColumn(objective, more.objective);
   AppendColumn(accepted, more.accepted);
   AppendColumn(running_acceptance, more.running_acceptance);
+  AppendColumn(scale, more.scale);
 }
 
 void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjective objective,
                       bool has_acceptance, int first_iteration, int iterations_total,
-                      int expected_rows) {
+                      int expected_rows, int scale_column) {
   std::lock_guard lock(mutex_);
   info_.run += 1;
   info_.objective_name = objective.name;
   info_.objective = std::move(objective);
   info_.has_acceptance = has_acceptance;
+  info_.has_scale = scale_column >= 0;
+  scale_column_ = scale_column;
   info_.first_iteration = first_iteration;
   info_.iterations_total = iterations_total;
   rows_ = RunRows{};
@@ -54,6 +57,7 @@ void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjectiv
   rows_.objective.reserve(reserve);
   rows_.accepted.reserve(reserve);
   rows_.running_acceptance.reserve(reserve);
+  if (info_.has_scale) rows_.scale.reserve(reserve);
   accepted_count_ = 0;
   test_run_.reset();
 }
@@ -78,6 +82,12 @@ void RunBuffer::Append(const IterationRecord& record) {
                                       : 0.0;
   }
   rows_.running_acceptance.push_back(acceptance);
+  if (scale_column_ >= 0) {
+    const auto column = static_cast<std::size_t>(scale_column_);
+    rows_.scale.push_back(column < record.values.size()
+                              ? record.values[column]
+                              : std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 void RunBuffer::SetTestRun(TestRun test_run) {
@@ -95,6 +105,7 @@ RunRows RunBuffer::CopyRows(int first) const {
   copy.objective = Tail(rows_.objective, first);
   copy.accepted = Tail(rows_.accepted, first);
   copy.running_acceptance = Tail(rows_.running_acceptance, first);
+  if (info_.has_scale) copy.scale = Tail(rows_.scale, first);
   return copy;
 }
 

@@ -29,6 +29,9 @@ struct RunRows {
   /// Accepted proposals / iterations up to and including the row (0 at PMMH's iteration 0);
   /// NaN throughout for an algorithm without acceptance (a gradient method).
   std::vector<double> running_acceptance;
+  /// The adaptive proposal's global scale the row's iteration used (the runner's "scale" value
+  /// column; NaN where a record lacks it); empty for a run without one (RunInfo::has_scale).
+  std::vector<double> scale;
 
   int size() const { return static_cast<int>(iteration.size()); }
   /// Appends `more`, which must continue these rows (more.first_row == first_row + size());
@@ -49,6 +52,7 @@ struct RunInfo {
   std::string objective_name;  ///< objective.name: "log_J_hat", "average_return", ...
   bps::RunObjective objective;  ///< the runner's: name, unit and the texts a view shows
   bool has_acceptance = false;
+  bool has_scale = false;       ///< the runner has a "scale" value column (adaptive MCMC)
   int first_iteration = 0;      ///< the first record's iteration (PMMH 0: its initial state)
   int iterations_total = 0;
 };
@@ -64,9 +68,11 @@ struct TestRun {
 class RunBuffer {
  public:
   /// Starts a new run: clears the rows and the test run. `expected_rows` reserves the
-  /// columns so that appends never reallocate mid-run.
+  /// columns so that appends never reallocate mid-run. `scale_column`, if >= 0, is the index
+  /// in IterationRecord::values of the proposal scale (RunRows::scale).
   void Reset(std::vector<std::string> parameter_names, bps::RunObjective objective,
-             bool has_acceptance, int first_iteration, int iterations_total, int expected_rows);
+             bool has_acceptance, int first_iteration, int iterations_total, int expected_rows,
+             int scale_column = -1);
   /// The worker's side: one iteration's record (theta of the run's dimension).
   void Append(const IterationRecord& record);
   /// The worker's side: replaces the test run; its serial is assigned here.
@@ -91,6 +97,7 @@ class RunBuffer {
   RunInfo info_;
   RunRows rows_;
   int accepted_count_ = 0;
+  int scale_column_ = -1;
   std::optional<TestRun> test_run_;
   std::uint64_t test_run_serial_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "run_controller.h"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -76,8 +77,13 @@ bool RunController::StartRunner(std::unique_ptr<const ExperimentModel> model,
   // PMMH records its initial state too: total + 1 rows at most.
   const int first_iteration =
       bps::DescribeAlgorithm(model->experiment()).evaluates_initial_state ? 0 : 1;
+  // An adaptive run names its proposal scale among its columns; the GUI plots it.
+  const std::vector<std::string> columns = runner->value_columns();
+  const auto scale = std::find(columns.begin(), columns.end(), "scale");
+  const int scale_column =
+      scale == columns.end() ? -1 : static_cast<int>(scale - columns.begin());
   buffer_.Reset(runner->parameter_names(), runner->objective(), runner->acceptance() >= 0.0,
-                first_iteration, total, total + 1);
+                first_iteration, total, total + 1, scale_column);
   last_progress_ = RunProgress{};
   last_progress_.total = total;
   worker_ = std::make_unique<RunWorker>(std::move(model), std::move(runner), &buffer_, options_,

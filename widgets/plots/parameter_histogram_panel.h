@@ -23,7 +23,9 @@ class ParameterHistogramPanel : public PlotGrid {
 
   /// samples is count x dimension, row-major (row i = iteration first_iteration + i).
   void SetSamples(const double* samples, int count, int dimension, int first_iteration);
-  /// The same from columns[k][i] (parameter k, iteration first_iteration + i).
+  /// The same from columns[k][i] (parameter k, iteration first_iteration + i). Plots hidden
+  /// by SetShown are skipped (30 decimations a refresh for plots nobody sees): call again after
+  /// showing them.
   void SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration);
 
   void SetBurnIn(int burn_in_iterations);

@@ -28,6 +28,7 @@ void ParameterTracePanel::SetSamples(const double* samples, int count, int dimen
 void ParameterTracePanel::SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration) {
   const int plots = std::min(static_cast<int>(columns.size()), plot_count());
   for (int k = 0; k < plots; ++k) {
+    if (!plot_shown(k)) continue;  // a hidden plot is drawn when it is shown again
     plot(k)->SetData(columns[k].data(), static_cast<int>(columns[k].size()), first_iteration);
   }
 }

@@ -20,6 +20,14 @@ class PlotGrid : public QWidget {
   void SetColumns(int columns);
   int columns() const { return columns_; }
   int plot_count() const { return static_cast<int>(plots_.size()); }
+  /// Lays out only the plots with shown[k] true (entries past its end count as shown), in
+  /// order, and hides the others (a parameter picker's choice); new plots start shown.
+  void SetShown(const std::vector<bool>& shown);
+  bool plot_shown(int index) const;
+  int shown_count() const;
+  /// Each row at least this tall (px, 0 by default), so that in a scroll area many plots
+  /// scroll rather than shrink to stamps.
+  void SetMinimumRowHeight(int pixels);
 
  protected:
   /// Replaces the plots by `plots` (the grid takes ownership; the old ones are deleted).
@@ -31,7 +39,9 @@ class PlotGrid : public QWidget {
 
   QGridLayout* grid_ = nullptr;
   std::vector<QWidget*> plots_;
+  std::vector<bool> shown_;
   int columns_ = 2;
+  int minimum_row_height_ = 0;
 };
 
 /// The columns of a count x dimension row-major array (the panels' SetSamples takes rows; the

@@ -17,7 +17,7 @@
 namespace bps::widgets {
 
 TimeResponsePlot::TimeResponsePlot(QWidget* parent)
-    : ChartPlot(parent), list_(new QListWidget(this)) {
+    : ChartPlot(parent), list_(new QListWidget(this)), action_axis_(new QValueAxis(this)) {
   // The chart on the left, the list of signals on the right.
   auto* outer = static_cast<QBoxLayout*>(layout());
   outer->removeWidget(chart_view());
@@ -28,6 +28,9 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent)
   list_->setToolTip(tr("Tick the signals to show"));
   list_->setMaximumWidth(180);
   connect(list_, &QListWidget::itemChanged, this, &TimeResponsePlot::OnItemChanged);
+  chart()->addAxis(action_axis_, Qt::AlignRight);
+  action_axis_->setTitleText(tr("action (SI units)"));
+  action_axis_->setVisible(false);
   SetTitle(tr("Test run"));
   SetAxisTitles(tr("time [s]"), tr("value (SI units)"));
 }
@@ -54,19 +57,41 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
     const QSignalBlocker blocker(list_);
     list_->clear();
     names_ = names;
+    state_dim_ = trajectory.state_dim;
+    action_dim_ = trajectory.action_dim;
+    bool any_default = false;
+    for (const QString& name : default_signals_) any_default = any_default || names_.contains(name);
     for (int s = 0; s < names_.size(); ++s) {
       const bool is_reward = s == names_.size() - 1;
+      const bool is_action = s >= state_dim_ && !is_reward;
       auto* series = new QLineSeries(this);
       const QString label = s < units.size() ? SignalLabel(names_[s], units[s])
                                              : SignalLabel(names_[s]);
       series->setName(is_reward ? tr("reward") : label);
-      AddSeries(series);
-      series->setVisible(!is_reward);
+      if (is_action) {
+        chart()->addSeries(series);
+        series->attachAxis(x_axis());
+        series->attachAxis(action_axis_);
+      } else {
+        AddSeries(series);
+      }
+      const bool shown = !is_reward && (!any_default || default_signals_.contains(names_[s]));
+      series->setVisible(shown);
       series_.push_back(series);
       auto* item = new QListWidgetItem(series->name(), list_);
       item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
-      item->setCheckState(is_reward ? Qt::Unchecked : Qt::Checked);
+      item->setCheckState(shown ? Qt::Checked : Qt::Unchecked);
     }
+    // The action axis names the actions' unit when they share one.
+    QStringList action_units;
+    for (int j = 0; j < action_dim_; ++j) {
+      const int s = state_dim_ + j;
+      action_units.append(s < units.size() ? units[s] : SignalUnit(names_[s]));
+    }
+    action_units.removeDuplicates();
+    action_axis_->setTitleText(action_units.size() == 1 && !action_units.front().isEmpty()
+                                   ? tr("action [%1]").arg(action_units.front())
+                                   : tr("action (SI units)"));
   }
 
   const int steps = trajectory.steps();
@@ -94,6 +119,8 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
   FitVisible();
 }
 
+void TimeResponsePlot::SetDefaultSignals(const QStringList& names) { default_signals_ = names; }
+
 void TimeResponsePlot::SetSource(int iteration, const std::vector<double>& theta) {
   QStringList parts;
   for (double value : theta) parts.append(QString::number(value, 'g', 4));
@@ -116,14 +143,23 @@ void TimeResponsePlot::OnItemChanged(QListWidgetItem* item) {
 }
 
 void TimeResponsePlot::FitVisible() {
+  // Left: the states and the reward; right: the actions.
   double low = std::numeric_limits<double>::infinity();
   double high = -low;
+  double action_low = low;
+  double action_high = high;
+  bool any_action = false;
   for (int s = 0; s < signal_count(); ++s) {
-    if (!series_[s]->isVisible() || !(low_[s] <= high_[s])) continue;  // skips NaN ranges
-    low = std::min(low, low_[s]);
-    high = std::max(high, high_[s]);
+    if (!series_[s]->isVisible()) continue;
+    const bool is_action = s >= state_dim_ && s < state_dim_ + action_dim_;
+    any_action = any_action || is_action;
+    if (!(low_[s] <= high_[s])) continue;  // skips NaN ranges
+    (is_action ? action_low : low) = std::min(is_action ? action_low : low, low_[s]);
+    (is_action ? action_high : high) = std::max(is_action ? action_high : high, high_[s]);
   }
   SetPaddedRange(y_axis(), low, high);
+  action_axis_->setVisible(any_action);
+  SetPaddedRange(action_axis_, action_low, action_high);
   SetNiceRange(x_axis(), 0.0, duration_ > 0.0 ? duration_ : 1.0);
 }
 

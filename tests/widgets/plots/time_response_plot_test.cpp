@@ -1,5 +1,6 @@
 // TimeResponsePlot: each signal's series holds the trajectory's column against t = i * dt, with
-// its unit in the name; ticking signals shows them and the y axis fits the visible ones.
+// its unit in the name; ticking signals shows them and the y axes (states left, actions right)
+// fit the visible ones; a plant's default signals are the ones ticked at first.
 
 #include <vector>
 
@@ -57,16 +58,21 @@ class TimeResponsePlotTest : public QObject {
   void ChoosingSignalsRefitsTheAxis() {
     TimeResponsePlot plot;
     plot.SetTrajectory(MakeTrajectory(), {"phi", "p"}, {"a"});
-    // The reward starts hidden, the rest shown: the axis reaches a = 200.
+    // The reward starts hidden, the rest shown: the states' axis holds phi and p, the
+    // action's own right axis reaches a = 200 (and the states are not flattened by it).
     QVERIFY(!plot.signal_visible(3));
     QVERIFY(plot.signal_visible(0));
-    QVERIFY(plot.y_axis()->max() >= 200.0);
+    QVERIFY(plot.action_axis()->isVisible());
+    QVERIFY(plot.action_axis()->max() >= 200.0);
+    QVERIFY(plot.y_axis()->max() < 10.0 && plot.y_axis()->min() <= -4.0);
+    QCOMPARE(plot.action_axis()->titleText(), QStringLiteral("action [N]"));
     // Only phi: the axis fits [0, 0.4] (5 % padding), far below a's values.
     plot.SetSignalVisible(1, false);
     plot.SetSignalVisible(2, false);
     QCOMPARE(plot.signal_list()->item(2)->checkState(), Qt::Unchecked);
     QVERIFY(plot.y_axis()->max() < 1.0);
     QVERIFY(plot.y_axis()->min() <= 0.0 && plot.y_axis()->max() >= 0.4);
+    QVERIFY(!plot.action_axis()->isVisible());  // no action shown
     // Ticking in the list is the same as the setter.
     plot.signal_list()->item(3)->setCheckState(Qt::Checked);
     QVERIFY(plot.signal_visible(3));
@@ -82,6 +88,42 @@ class TimeResponsePlotTest : public QObject {
     plot.SetSource(1200, {1.5, -0.25});
     QVERIFY(plot.chart()->title().contains(QStringLiteral("1200")));
     QVERIFY(plot.chart()->title().contains(QStringLiteral("1.5, -0.25")));
+  }
+
+  void DefaultSignalsPickTheTiltsOfTenStates() {
+    // A ballbot-like run: 10 states, 3 torques; the plant reports phi_x, phi_y and the torques.
+    bps::Trajectory trajectory;
+    trajectory.state_dim = 10;
+    trajectory.action_dim = 3;
+    trajectory.dt = 0.01;
+    for (int i = 0; i < 4; ++i) {
+      for (int k = 0; k < 10; ++k) trajectory.states.push_back(0.01 * (k + 1) * i);
+      trajectory.actions.insert(trajectory.actions.end(), {1.0 * i, -2.0 * i, 0.5});
+      trajectory.rewards.push_back(-1.0);
+    }
+    const QStringList states = {"phi_x", "phi_x_dot", "phi_y", "phi_y_dot", "phi_z",
+                                "phi_z_dot", "theta_x", "theta_x_dot", "theta_y", "theta_y_dot"};
+    const QStringList actions = {"tau_1", "tau_2", "tau_3"};
+    QStringList units(10, QStringLiteral("rad"));
+    units << "N m" << "N m" << "N m";
+    TimeResponsePlot plot;
+    plot.SetDefaultSignals({"phi_x", "phi_y", "tau_1", "tau_2", "tau_3", "not_a_signal"});
+    plot.SetTrajectory(trajectory, states, actions, units);
+    QCOMPARE(plot.signal_count(), 14);
+    for (int s = 0; s < plot.signal_count(); ++s) {
+      const bool expected = s == 0 || s == 2 || (s >= 10 && s <= 12);
+      QCOMPARE(plot.signal_visible(s), expected);
+      QCOMPARE(plot.signal_list()->item(s)->checkState(),
+               expected ? Qt::Checked : Qt::Unchecked);
+    }
+    QCOMPARE(plot.action_axis()->titleText(), QStringLiteral("action [N m]"));
+    // The left axis fits phi_x and phi_y only (up to 0.03 * 3 = 0.09), not theta_y_dot's 0.3.
+    QVERIFY(plot.y_axis()->max() >= 0.09 && plot.y_axis()->max() < 0.2);
+    // Defaults naming none of the signals: every state and action, as without defaults.
+    TimeResponsePlot other;
+    other.SetDefaultSignals({"e_x"});
+    other.SetTrajectory(trajectory, states, actions, units);
+    QVERIFY(other.signal_visible(5) && other.signal_visible(12) && !other.signal_visible(13));
   }
 
   void MissingNamesAreNumbered() {
