@@ -5,6 +5,7 @@
 #include "experiment/types/algorithms/adaptive_pd_type.h"
 #include "experiment/types/algorithms/pmmh_type.h"
 #include "experiment/types/algorithms/policy_gradient_type.h"
+#include "experiment/types/plants/ballbot_type.h"
 #include "experiment/types/plants/cart_pole_type.h"
 #include "experiment/types/plants/linear_gaussian_type.h"
 #include "experiment/types/plants/pantograph/pantograph_type.h"
@@ -22,6 +23,7 @@ const std::vector<const PlantType*>& PlantTypes() {
       &CartPolePlantType(),
       &LinearGaussianPlantType(),
       &PantographPlantType(),
+      &BallbotPlantType(),
   };
   return types;
 }

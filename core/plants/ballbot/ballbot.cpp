@@ -249,8 +249,8 @@ void Ballbot::StepBatch(const double* s, const double* a, int count, double* s_n
 void Ballbot::SampleInitialState(double* s, Rng& rng) const {
   auto uniform = [&rng](double half_width) { return half_width * (2.0 * Uniform01(rng) - 1.0); };
   std::fill(s, s + kStateDim, 0.0);
-  s[kPhiX] = uniform(parameters_.initial_tilt_half_width);
-  s[kPhiY] = uniform(parameters_.initial_tilt_half_width);
+  s[kPhiX] = parameters_.initial_phi_x + uniform(parameters_.initial_tilt_half_width);
+  s[kPhiY] = parameters_.initial_phi_y + uniform(parameters_.initial_tilt_half_width);
   s[kPhiZ] = uniform(parameters_.initial_yaw_half_width);
 }
 

@@ -48,8 +48,12 @@ struct BallbotParameters {
   double gravity = 9.81;            ///< g (m/s^2)
   double dt = 0.01;                 ///< sampling time (s), thesis 5.4
   double max_tilt = 0.3490658503988659;  ///< |phi_x|, |phi_y| beyond this fail (rad, 20 deg)
-  /// Initial-state distribution eta: phi_x, phi_y uniform in +-this (rad, 5 deg), phi_z uniform
-  /// in +-initial_yaw_half_width, everything else zero (the ball at the origin, at rest).
+  /// Initial-state distribution eta: phi_x, phi_y uniform in initial_phi_x, initial_phi_y
+  /// +-initial_tilt_half_width (rad; by default +-5 deg about upright), phi_z uniform in
+  /// +-initial_yaw_half_width, everything else zero (the ball at the origin, at rest). A half
+  /// width of 0 with a nonzero centre starts every episode from the same tilt.
+  double initial_phi_x = 0.0;
+  double initial_phi_y = 0.0;
   double initial_tilt_half_width = 0.08726646259971647;
   double initial_yaw_half_width = 0.0;
 };

@@ -209,7 +209,7 @@ class ExperimentErrorsTest : public QObject {
 
     // Unknown or missing types.
     row("unknown plant type", cart, R"("type": "cart_pole")", R"("type": "foo")", "plant.type",
-        "unknown plant type 'foo' (known: cart_pole, linear_gaussian, pantograph)");
+        "unknown plant type 'foo' (known: cart_pole, linear_gaussian, pantograph, ballbot)");
     row("missing plant type", cart, R"("type": "cart_pole", )", "", "plant.type", "required");
     row("missing plant", cart,
         R"("plant": {"type": "cart_pole", "pole_mass": 0.5, "dt": 0.01, "gravity": 9.81},)", "",

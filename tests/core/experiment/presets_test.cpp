@@ -189,7 +189,7 @@ class PresetsTest : public QObject {
     QVERIFY(PresetGroups() ==
             std::vector<std::string>({"thesis-5.1-absolute", "thesis-5.1-interval",
                                       "thesis-5.2-interval", "thesis-5.2-quadratic",
-                                      "thesis-5.3", "thesis-6"}));
+                                      "thesis-5.3", "thesis-5.4", "thesis-6"}));
     QVERIFY(PresetsInGroup("thesis-5.2-quadratic") ==
             std::vector<std::string>({"cartpole-quadratic-enac", "cartpole-quadratic-gpomdp",
                                       "cartpole-quadratic-n1", "cartpole-quadratic-reinforce"}));

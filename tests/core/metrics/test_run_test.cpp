@@ -38,6 +38,8 @@ std::vector<std::string> OldReportedSignals(const ExperimentModel& model) {
   const std::string& type = model.experiment().plant.type();
   if (type == "cart_pole") return {"phi", "p", "a"};
   if (type == "pantograph") return {"e_x", "e_y"};
+  // Added with the ballbot (thesis 5.4 reports its tilts and motor torques).
+  if (type == "ballbot") return {"phi_x", "phi_y", "tau_1", "tau_2", "tau_3"};
   std::vector<std::string> names = model.plant().state_names();
   for (const std::string& name : model.plant().action_names()) names.push_back(name);
   return names;
