@@ -55,7 +55,7 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("view"),
       QCoreApplication::translate("WorkbenchOptions",
                                   "Show the results tab <name> (traces, histograms, return, "
-                                  "acceptance, time, path, animation)."),
+                                  "acceptance, adaptation, time, path, animation)."),
       QStringLiteral("name"));
   const QCommandLineOption compare(
       QStringLiteral("compare"),
@@ -169,7 +169,7 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
   }
   options.view = parser.value(view);
   static const QStringList kViews = {"traces", "histograms", "return", "acceptance",
-                                     "time", "path", "animation"};
+                                     "adaptation", "time", "path", "animation"};
   if (!options.view.isEmpty() && !kViews.contains(options.view)) {
     return fail(QCoreApplication::translate("WorkbenchOptions", "--view: expected one of %1, got '%2'")
                     .arg(kViews.join(QStringLiteral(", ")), options.view));

@@ -204,7 +204,7 @@ void BallbotDrawing::PaintSide(QPainter& painter, const QRectF& viewport, const 
   painter.setPen(QPen(QColor(style::kStructure), 1.0));
   double spacing = 1.0;
   for (double candidate : {0.5, 0.25, 0.1}) {
-    if (view.Length(candidate) >= 5.0 * font.pixelSize()) spacing = candidate;
+    if (view.Length(candidate) >= 4.2 * font.pixelSize()) spacing = candidate;
   }
   for (double x = std::ceil(side_world_.x_min / spacing) * spacing;
        x <= side_world_.x_max + 1e-9; x += spacing) {

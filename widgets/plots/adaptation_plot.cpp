@@ -47,7 +47,6 @@ AdaptationPlot::AdaptationPlot(QWidget* parent)
   scale_axis_->setTitleText(tr("proposal scale s"));
   scale_axis_->setLabelsColor(QColor(213, 94, 0));
   scale_axis_->setRange(0.1, 1.0);
-  SetTitle(tr("Acceptance and proposal scale"));
   SetAxisTitles(tr("iteration"), tr("acceptance rate"));
   SetNiceRange(y_axis(), 0.0, 1.0);
   SetData(nullptr, nullptr, 0, 1);
@@ -65,6 +64,9 @@ void AdaptationPlot::SetData(const bool* accepted, const double* scale, int coun
   acceptance_->replace(ToPointList(DecimateMinMax(rate.data(), count, first_iteration, columns)));
 
   const bool adapts = scale != nullptr && count > 0;
+  SetTitle(scale != nullptr || count == 0
+               ? tr("Acceptance and proposal scale")
+               : tr("Acceptance in a window growing with the run (fixed proposal: no scale)"));
   scale_->setVisible(adapts);
   scale_axis_->setVisible(adapts);
   if (adapts) {

@@ -154,7 +154,7 @@ void ParameterPicker::UpdateSummary() {
   QString names = count <= 3 ? shown.join(QStringLiteral(", "))
                              : tr("%1, …, %2").arg(shown.front(), shown.back());
   if (count == 0) names = tr("none");
-  summary_->setText(tr("%1 (%2 of %3) ▾").arg(names).arg(count).arg(total));
+  summary_->setText(tr("%1 (%2 of %3)").arg(names).arg(count).arg(total));
   previous_->setEnabled(total > kBlock);
   next_->setEnabled(total > kBlock);
 }

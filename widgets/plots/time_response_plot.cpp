@@ -1,6 +1,7 @@
 #include "plots/time_response_plot.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <QBoxLayout>
@@ -8,6 +9,7 @@
 #include <QChartView>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QPen>
 #include <QSignalBlocker>
 #include <QValueAxis>
 
@@ -15,6 +17,31 @@
 #include "plots/series_decimation.h"
 
 namespace bps::widgets {
+namespace {
+
+// Colours by role: the states in a ten-colour sequence (so that a 10-state plant's tilts
+// phi_x and phi_y differ), the actions dashed in colours of their own, the reward black. The
+// chart theme's five colours would repeat among 14 signals: phi_x and tau_1 alike.
+QPen SignalPen(int signal, int state_dim, int action_dim) {
+  static const QColor kStates[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+                                   {214, 39, 40},  {148, 103, 189}, {140, 86, 75},
+                                   {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
+                                   {23, 190, 207}};
+  static const QColor kActions[] = {{213, 94, 0}, {204, 121, 167}, {120, 80, 40},
+                                    {0, 158, 115}};
+  if (signal < state_dim) return QPen(kStates[signal % 10], 2.0);
+  if (signal < state_dim + action_dim) {
+    return QPen(kActions[(signal - state_dim) % 4], 2.0, Qt::DashLine);
+  }
+  return QPen(Qt::black, 1.5);
+}
+
+// Half the span of a range that holds [low, high] symmetrically about zero.
+double SymmetricHalf(double low, double high) {
+  return std::max(std::abs(low), std::abs(high));
+}
+
+}  // namespace
 
 TimeResponsePlot::TimeResponsePlot(QWidget* parent)
     : ChartPlot(parent), list_(new QListWidget(this)), action_axis_(new QValueAxis(this)) {
@@ -68,6 +95,7 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
       const QString label = s < units.size() ? SignalLabel(names_[s], units[s])
                                              : SignalLabel(names_[s]);
       series->setName(is_reward ? tr("reward") : label);
+      series->setPen(SignalPen(s, state_dim_, action_dim_));
       if (is_action) {
         chart()->addSeries(series);
         series->attachAxis(x_axis());
@@ -122,8 +150,16 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
 void TimeResponsePlot::SetDefaultSignals(const QStringList& names) { default_signals_ = names; }
 
 void TimeResponsePlot::SetSource(int iteration, const std::vector<double>& theta) {
+  // A long theta (the ballbot's 30 gains) would run off the title: its first four and a count.
+  constexpr std::size_t kShownValues = 6;
   QStringList parts;
-  for (double value : theta) parts.append(QString::number(value, 'g', 4));
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    if (theta.size() > kShownValues && k == 4) {
+      parts.append(tr("… %n values in all", nullptr, static_cast<int>(theta.size())));
+      break;
+    }
+    parts.append(QString::number(theta[k], 'g', 4));
+  }
   SetTitle(tr("Test run at iteration %1, \u03b8 = (%2)").arg(iteration).arg(parts.join(u", ")));
 }
 
@@ -157,9 +193,18 @@ void TimeResponsePlot::FitVisible() {
     (is_action ? action_low : low) = std::min(is_action ? action_low : low, low_[s]);
     (is_action ? action_high : high) = std::max(is_action ? action_high : high, high_[s]);
   }
-  SetPaddedRange(y_axis(), low, high);
   action_axis_->setVisible(any_action);
-  SetPaddedRange(action_axis_, action_low, action_high);
+  if (low <= high && action_low <= action_high) {
+    // Both axes in use: each symmetric about zero, so that their zeros share one line and a
+    // torque at 0 N m is not read as a tilt of 0.02 rad.
+    const double half = SymmetricHalf(low, high);
+    const double action_half = SymmetricHalf(action_low, action_high);
+    SetPaddedRange(y_axis(), -half, half);
+    SetPaddedRange(action_axis_, -action_half, action_half);
+  } else {
+    SetPaddedRange(y_axis(), low, high);
+    SetPaddedRange(action_axis_, action_low, action_high);
+  }
   SetNiceRange(x_axis(), 0.0, duration_ > 0.0 ? duration_ : 1.0);
 }
 

@@ -43,7 +43,8 @@ class TimeResponsePlot : public ChartPlot {
   /// always starts hidden.
   void SetDefaultSignals(const QStringList& names);
 
-  /// Names the policy in the title: "Test run at iteration k, theta = (...)".
+  /// Names the policy in the title: "Test run at iteration k, theta = (...)"; a theta of more
+  /// than six values shows its first four and the count.
   void SetSource(int iteration, const std::vector<double>& theta);
 
   int signal_count() const { return static_cast<int>(series_.size()); }

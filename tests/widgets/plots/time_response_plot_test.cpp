@@ -6,6 +6,7 @@
 
 #include <QChart>
 #include <QLineSeries>
+#include <QPen>
 #include <QListWidget>
 #include <QValueAxis>
 #include <QtTest>
@@ -88,6 +89,13 @@ class TimeResponsePlotTest : public QObject {
     plot.SetSource(1200, {1.5, -0.25});
     QVERIFY(plot.chart()->title().contains(QStringLiteral("1200")));
     QVERIFY(plot.chart()->title().contains(QStringLiteral("1.5, -0.25")));
+    // 30 gains: the first four and the count, not a title wider than the window.
+    std::vector<double> gains(30, 7.0);
+    gains[3] = 2.5;
+    gains[4] = 9.75;
+    plot.SetSource(5, gains);
+    QVERIFY(plot.chart()->title().contains(QStringLiteral("7, 7, 7, 2.5, … 30 values in all")));
+    QVERIFY(!plot.chart()->title().contains(QStringLiteral("9.75")));
   }
 
   void DefaultSignalsPickTheTiltsOfTenStates() {
@@ -117,8 +125,16 @@ class TimeResponsePlotTest : public QObject {
                expected ? Qt::Checked : Qt::Unchecked);
     }
     QCOMPARE(plot.action_axis()->titleText(), QStringLiteral("action [N m]"));
-    // The left axis fits phi_x and phi_y only (up to 0.03 * 3 = 0.09), not theta_y_dot's 0.3.
+    // The left axis fits phi_x and phi_y only (up to 0.03 * 3 = 0.09), not theta_y_dot's 0.3;
+    // with the torques on the right, both axes are symmetric about zero (one zero line).
     QVERIFY(plot.y_axis()->max() >= 0.09 && plot.y_axis()->max() < 0.2);
+    QCOMPARE(plot.y_axis()->min(), -plot.y_axis()->max());
+    QVERIFY(plot.action_axis()->max() >= 6.0);  // tau_2 = -2 i reaches -6
+    QCOMPARE(plot.action_axis()->min(), -plot.action_axis()->max());
+    // Each shown signal has its own colour, the torques dashed.
+    QVERIFY(plot.signal_series(0)->pen().color() != plot.signal_series(2)->pen().color());
+    QVERIFY(plot.signal_series(0)->pen().color() != plot.signal_series(10)->pen().color());
+    QCOMPARE(plot.signal_series(10)->pen().style(), Qt::DashLine);
     // Defaults naming none of the signals: every state and action, as without defaults.
     TimeResponsePlot other;
     other.SetDefaultSignals({"e_x"});
