@@ -1,0 +1,176 @@
+// ResultsView on the ballbot's 30-gain run: the picker is offered and starts on the first four
+// gains, its choice shows and hides the same traces and histograms (and only the shown traces
+// are drawn); the Adaptation tab draws the "scale" column when the run has one and the
+// acceptance alone when not; the time response starts on the tilts and torques; the animation
+// has the ballbot's drawing. A 4-gain cart-pole run offers no picker.
+
+#include <cmath>
+#include <vector>
+
+#include <QChart>
+#include <QLineSeries>
+#include <QTabWidget>
+#include <QtTest>
+
+#include "animation/animation_view.h"
+#include "experiment/experiment.h"
+#include "experiment/presets/presets.h"
+#include "plots/adaptation_plot.h"
+#include "plots/histogram_plot.h"
+#include "plots/parameter_histogram_panel.h"
+#include "plots/parameter_picker.h"
+#include "plots/parameter_trace_panel.h"
+#include "plots/time_response_plot.h"
+#include "plots/trace_plot.h"
+#include "results_view.h"
+
+using bps::workbench::ResultsView;
+using bps::workbench::RunInfo;
+using bps::workbench::RunRows;
+using bps::workbench::TestRun;
+
+namespace {
+
+bps::Experiment Ballbot() { return bps::ParseExperiment(*bps::PresetJson("ballbot-5p4-pmmh")); }
+
+RunInfo InfoOf(const bps::Experiment& experiment, bool has_scale) {
+  const bps::ExperimentModel model(experiment);
+  RunInfo info;
+  info.run = 1;
+  info.parameter_names = model.policy().parameter_names();
+  info.has_acceptance = true;
+  info.has_scale = has_scale;
+  info.first_iteration = 0;
+  info.iterations_total = 200;
+  return info;
+}
+
+// 201 rows (PMMH's iteration 0 and 200 proposals) of `dimension` parameters: theta_k = k + i,
+// every other proposal accepted, the scale 2.38^2 / 30 halving at iteration 100.
+RunRows Rows(int dimension, bool with_scale) {
+  RunRows rows;
+  rows.restarted = true;
+  rows.theta.resize(dimension);
+  for (int i = 0; i <= 200; ++i) {
+    rows.iteration.push_back(i);
+    for (int k = 0; k < dimension; ++k) rows.theta[k].push_back(k + i);
+    rows.objective.push_back(-1.0);
+    rows.accepted.push_back(i > 0 && i % 2 == 0 ? 1 : 0);
+    rows.running_acceptance.push_back(0.5);
+    if (with_scale) rows.scale.push_back(i <= 100 ? 2.38 * 2.38 / 30 : 2.38 * 2.38 / 60);
+  }
+  return rows;
+}
+
+std::vector<int> ShownTraces(const ResultsView& view) {
+  std::vector<int> shown;
+  for (int k = 0; k < view.traces()->plot_count(); ++k) {
+    if (view.traces()->plot_shown(k) != view.histograms()->plot_shown(k)) return {-1};
+    if (view.traces()->plot_shown(k)) shown.push_back(k);
+  }
+  return shown;
+}
+
+}  // namespace
+
+class ResultsViewTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void PickerChoosesTheTracesOfThirtyGains() {
+    ResultsView view;
+    view.resize(1200, 800);
+    view.show();
+    const bps::Experiment experiment = Ballbot();
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    QCOMPARE(view.traces()->plot_count(), 30);
+    QVERIFY(view.parameter_picker()->isVisibleTo(&view));
+    QCOMPARE(ShownTraces(view), std::vector<int>({0, 1, 2, 3}));
+    QCOMPARE(view.traces()->plot(0)->chart()->title(), QStringLiteral("k1_phi_x"));
+
+    const RunRows rows = Rows(30, false);
+    view.RefreshRows(rows);
+    QVERIFY(view.ShowPage(QStringLiteral("traces")));
+    // Drawn (decimated to the plot's width: some points, ending at the last row).
+    QVERIFY(view.traces()->plot(3)->trace_series()->count() > 0);
+    QCOMPARE(view.traces()->plot(3)->trace_series()->points().back().y(), 3.0 + 200.0);
+    QCOMPARE(view.traces()->plot(4)->trace_series()->count(), 0);  // hidden: not drawn
+    // The next four: shown, and drawn at once from the rows already read.
+    view.parameter_picker()->ShowNextBlock();
+    QCOMPARE(ShownTraces(view), std::vector<int>({4, 5, 6, 7}));
+    QVERIFY(view.traces()->plot(4)->trace_series()->count() > 0);
+    QCOMPARE(view.traces()->plot(4)->trace_series()->points().back().y(), 4.0 + 200.0);
+    QVERIFY(view.traces()->plot(0)->isHidden());
+    // The histograms follow the same choice.
+    QVERIFY(view.ShowPage(QStringLiteral("histograms")));
+    QVERIFY(!view.histograms()->plot(5)->isHidden());
+    QVERIFY(view.histograms()->plot(0)->isHidden());
+  }
+
+  void AdaptationTabDrawsTheScaleColumn() {
+    ResultsView view;
+    view.resize(1200, 800);
+    view.show();
+    const bps::Experiment experiment = Ballbot();
+    view.BeginRun(experiment, InfoOf(experiment, true));
+    const RunRows rows = Rows(30, true);
+    view.RefreshRows(rows);
+    QVERIFY(view.ShowPage(QStringLiteral("adaptation")));
+    // Proposals 1..200 (row 0 is the initial state).
+    const QList<QPointF> scale = view.adaptation()->scale_series()->points();
+    QCOMPARE(scale.size(), 200);
+    QCOMPARE(scale.front(), QPointF(1.0, 2.38 * 2.38 / 30));
+    QCOMPARE(scale.back(), QPointF(200.0, 2.38 * 2.38 / 60));
+    QVERIFY(view.adaptation()->scale_series()->isVisible());
+    // Every other proposal accepted: the window's rate at the end is a half.
+    QCOMPARE(view.adaptation()->acceptance_series()->points().back().y(), 0.5);
+
+    // Plain PMMH: the tab still shows the acceptance, no scale.
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    const RunRows plain = Rows(30, false);
+    view.RefreshRows(plain);
+    QVERIFY(view.ShowPage(QStringLiteral("adaptation")));
+    QVERIFY(!view.adaptation()->scale_series()->isVisible());
+    QCOMPARE(view.adaptation()->acceptance_series()->count(), 200);
+  }
+
+  void TimeResponseStartsOnTheTiltsAndTorques() {
+    ResultsView view;
+    const bps::Experiment experiment = Ballbot();
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    QVERIFY(view.animation()->has_drawing());
+    const bps::ExperimentModel model(experiment);
+    TestRun test_run;
+    test_run.trajectory.state_dim = 10;
+    test_run.trajectory.action_dim = 3;
+    test_run.trajectory.dt = 0.01;
+    for (int i = 0; i < 5; ++i) {
+      for (int k = 0; k < 10; ++k) test_run.trajectory.states.push_back(0.01 * i);
+      test_run.trajectory.actions.insert(test_run.trajectory.actions.end(), {0.1, 0.2, 0.3});
+      test_run.trajectory.rewards.push_back(-1.0);
+    }
+    test_run.theta = Eigen::VectorXd::Zero(30);
+    test_run.iteration = 10;
+    view.ShowTestRun(test_run);
+    const bps::widgets::TimeResponsePlot* plot = view.time_response();
+    QCOMPARE(plot->signal_count(), 14);
+    const QStringList names = plot->signal_names();
+    for (int s = 0; s < plot->signal_count(); ++s) {
+      const bool expected = names[s] == "phi_x" || names[s] == "phi_y" || names[s].startsWith("tau_");
+      QCOMPARE(plot->signal_visible(s), expected);
+    }
+  }
+
+  void FewGainsNeedNoPicker() {
+    ResultsView view;
+    view.show();
+    const bps::Experiment experiment = bps::DefaultExperiment();
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    QCOMPARE(view.traces()->plot_count(), 4);
+    QVERIFY(!view.parameter_picker()->isVisibleTo(&view));
+    QCOMPARE(ShownTraces(view), std::vector<int>({0, 1, 2, 3}));
+  }
+};
+
+QTEST_MAIN(ResultsViewTest)
+#include "results_view_test.moc"
