@@ -43,6 +43,7 @@ AdaptationPlot::AdaptationPlot(QWidget* parent)
   scale_->attachAxis(x_axis());
   scale_->attachAxis(scale_axis_);
   scale_axis_->setBase(10.0);
+  scale_axis_->setMinorTickCount(8);  // 2, 3, ..., 9 within each decade
   scale_axis_->setLabelFormat(QStringLiteral("%.3g"));
   scale_axis_->setTitleText(tr("proposal scale s"));
   scale_axis_->setLabelsColor(QColor(213, 94, 0));
@@ -84,7 +85,8 @@ void AdaptationPlot::SetData(const bool* accepted, const double* scale, int coun
       const double bottom = std::pow(10.0, std::floor(std::log10(low)));
       double top = std::pow(10.0, std::ceil(std::log10(high)));
       if (top <= bottom) top = 10.0 * bottom;
-      scale_axis_->setRange(bottom, top);
+      // A hair wider, so that rounding in the axis' own log10 keeps the end decades labelled.
+      scale_axis_->setRange(bottom * 0.999, top * 1.001);
     }
   } else {
     scale_->clear();

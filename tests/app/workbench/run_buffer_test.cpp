@@ -120,6 +120,39 @@ class RunBufferTest : public QObject {
     QCOMPARE(cursor.rows, 1);
   }
 
+  void ScaleColumnIsKeptWhenTheRunHasOne() {
+    // An adaptive run: values (log_J_hat, log_prior, accepted, scale), scale at index 3.
+    RunBuffer buffer;
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4, 3);
+    QVERIFY(buffer.info().has_scale);
+    for (int i = 0; i < 3; ++i) {
+      IterationRecord record = Record(i, 1.0, 2.0, -1.0, i > 0);
+      record.values = {-1.0, 0.0, i > 0 ? 1.0 : 0.0, 0.5 / (i + 1)};
+      buffer.Append(record);
+    }
+    IterationRecord short_record = Record(3, 1.0, 2.0, -1.0, false);
+    short_record.values = {-1.0};  // no scale in it: NaN, not a crash
+    buffer.Append(short_record);
+    RunCursor cursor;
+    RunRows rows = buffer.ReadNew(&cursor);
+    QCOMPARE(rows.scale.size(), std::size_t{4});
+    QCOMPARE(rows.scale[0], 0.5);
+    QCOMPARE(rows.scale[2], 0.5 / 3);
+    QVERIFY(std::isnan(rows.scale[3]));
+    // The GUI's copy grows by appends, scale included.
+    IterationRecord more = Record(4, 1.0, 2.0, -1.0, true);
+    more.values = {-1.0, 0.0, 1.0, 0.125};
+    buffer.Append(more);
+    rows.Append(buffer.ReadNew(&cursor));
+    QCOMPARE(rows.scale.size(), std::size_t{5});
+    QCOMPARE(rows.scale[4], 0.125);
+    // A plain run has no scale column at all.
+    buffer.Reset({"k1", "k2"}, Objective("log_J_hat"), true, 0, 3, 4);
+    QVERIFY(!buffer.info().has_scale);
+    buffer.Append(Record(0, 1.0, 2.0, -1.0, false));
+    QVERIFY(buffer.ReadAll().scale.empty());
+  }
+
   void WrongThetaSizeIsRefused() {
     RunBuffer buffer;
     buffer.Reset({"k1", "k2", "k3"}, Objective("log_J_hat"), true, 0, 3, 4);

@@ -60,9 +60,9 @@ class AdaptationPlotTest : public QObject {
     QCOMPARE(s[119], QPointF(120.0, 0.5 * std::pow(0.5, 8)));
     QVERIFY(plot.scale_series()->isVisible());
     QVERIFY(plot.scale_axis()->isVisible());
-    // Whole decades around [0.5 / 256, 1]: 1e-3 .. 1.
-    QCOMPARE(plot.scale_axis()->min(), 1e-3);
-    QCOMPARE(plot.scale_axis()->max(), 1.0);
+    // Whole decades around [0.5 / 256, 1]: 1e-3 .. 1 (widened by 0.1 % so both are labelled).
+    QCOMPARE(plot.scale_axis()->min(), 1e-3 * 0.999);
+    QCOMPARE(plot.scale_axis()->max(), 1.0 * 1.001);
     // The pre-run ends at iteration 30: a vertical line across the acceptance axis.
     QVERIFY(plot.pre_run_series()->isVisible());
     QCOMPARE(plot.pre_run_series()->points(), QList<QPointF>({{30.0, 0.0}, {30.0, 1.0}}));
@@ -93,8 +93,8 @@ class AdaptationPlotTest : public QObject {
     plot.SetData(accepted, scale, 3, 1);
     QVERIFY(!plot.pre_run_series()->isVisible());
     // A constant scale still gets a decade of axis.
-    QCOMPARE(plot.scale_axis()->min(), 1.0);
-    QCOMPARE(plot.scale_axis()->max(), 10.0);
+    QCOMPARE(plot.scale_axis()->min(), 1.0 * 0.999);
+    QCOMPARE(plot.scale_axis()->max(), 10.0 * 1.001);
   }
 
   void BadScalesAreGaps() {
