@@ -142,13 +142,14 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
-  // The adaptation page: every MCMC run; the scale and the pre-run's end when it adapts.
+  // The adaptation page: an MCMC run that adapts its proposal (it has a scale column). A plain
+  // run's acceptance is the Acceptance tab's; one more tab would crowd a narrow window.
   has_scale_ = info.has_scale;
   const AdaptationSettings adaptation = ReadAdaptationSettings(experiment);
-  adaptation_->SetPreRunEnd(has_scale_ ? adaptation.pre_run : 0);
-  adaptation_->SetTargetAcceptance(has_scale_ ? adaptation.target_acceptance : -1.0);
+  adaptation_->SetPreRunEnd(adaptation.pre_run);
+  adaptation_->SetTargetAcceptance(adaptation.target_acceptance);
   adaptation_->SetData(nullptr, nullptr, 0, 1);
-  tabs_->setTabVisible(tabs_->indexOf(adaptation_page_), info.has_acceptance);
+  tabs_->setTabVisible(tabs_->indexOf(adaptation_page_), info.has_acceptance && has_scale_);
   time_response_->SetDefaultSignals(DefaultTimeSignals(experiment));
   tabs_->setTabVisible(tabs_->indexOf(path_page_), PlantHasPlanarPath(experiment));
   // The previous run's test run belongs to another plant (another state size): drop it before

@@ -1,7 +1,7 @@
 #pragma once
 /// The run's live results as tabs: parameter traces (burn-in shaded, running mean), histograms
-/// after burn-in, the return curve, the acceptance rate, the adaptation of an MCMC run's proposal
-/// (acceptance in a growing window, the adaptive scale), the time response of the latest test run,
+/// after burn-in, the return curve, the acceptance rate, the adaptation of an adaptive MCMC run's
+/// proposal (acceptance in a growing window, the scale), the time response of the latest test run,
 /// the end-effector path when the plant says it tracks a planar path (the pantograph), and the
 /// plant animation. MainWindow feeds it the rows it read from the RunBuffer on its refresh timer
 /// (RefreshRows) and each new test run (ShowTestRun); every plot is reachable for export (plots()).

@@ -1,7 +1,7 @@
 // ResultsView on the ballbot's 30-gain run: the picker is offered and starts on the first four
 // gains, its choice shows and hides the same traces and histograms (and only the shown traces
-// are drawn); the Adaptation tab draws the "scale" column when the run has one and the
-// acceptance alone when not; the time response starts on the tilts and torques; the animation
+// are drawn); the Adaptation tab draws the "scale" column when the run has one and is hidden
+// when not; the time response starts on the tilts and torques; the animation
 // has the ballbot's drawing. A 4-gain cart-pole run offers no picker.
 
 #include <cmath>
@@ -125,13 +125,12 @@ class ResultsViewTest : public QObject {
     // Every other proposal accepted: the window's rate at the end is a half.
     QCOMPARE(view.adaptation()->acceptance_series()->points().back().y(), 0.5);
 
-    // Plain PMMH: the tab still shows the acceptance, no scale.
+    // Plain PMMH: no scale, no Adaptation tab (its acceptance is the Acceptance tab's).
     view.BeginRun(experiment, InfoOf(experiment, false));
     const RunRows plain = Rows(30, false);
     view.RefreshRows(plain);
-    QVERIFY(view.ShowPage(QStringLiteral("adaptation")));
-    QVERIFY(!view.adaptation()->scale_series()->isVisible());
-    QCOMPARE(view.adaptation()->acceptance_series()->count(), 200);
+    QVERIFY(!view.ShowPage(QStringLiteral("adaptation")));
+    QVERIFY(view.ShowPage(QStringLiteral("acceptance")));
   }
 
   void TimeResponseStartsOnTheTiltsAndTorques() {
