@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -58,12 +59,19 @@ std::string PmmhRunner::SaveCheckpoint() const {
                        {"aborted", sample.aborted},
                        {"chain", sample.chain}});
   }
-  const nlohmann::json json = {{"samples", samples},
-                               {"accepted", state.accepted},
-                               {"nan_count", state.nan_count},
-                               {"aborted_count", state.aborted_count},
-                               {"rng", state.rng},
-                               {"proposal", state.proposal}};
+  nlohmann::json json = {{"samples", samples},
+                         {"accepted", state.accepted},
+                         {"nan_count", state.nan_count},
+                         {"aborted_count", state.aborted_count},
+                         {"rng", state.rng},
+                         {"proposal", state.proposal}};
+  // An adaptive run's scale column: what each row's proposal was drawn with cannot be
+  // recomputed from the chain, so the checkpoint carries it (the last column of each record).
+  if (adaptive_proposal() != nullptr) {
+    nlohmann::json scales = nlohmann::json::array();
+    for (const IterationRecord& record : records_) scales.push_back(Number(record.values.back()));
+    json["scales"] = scales;
+  }
   return json.dump();
 }
 
@@ -75,6 +83,7 @@ void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
     throw std::invalid_argument(std::string("checkpoint: malformed JSON: ") + error.what());
   }
   MetropolisHastingsState state;
+  std::vector<double> scales;
   try {
     const nlohmann::json& samples = Field(json, "samples", "");
     if (!samples.is_array()) throw std::invalid_argument("checkpoint: samples: expected an array");
@@ -100,15 +109,35 @@ void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
     state.aborted_count = Field(json, "aborted_count", "").get<int>();
     state.rng = Field(json, "rng", "").get<std::string>();
     state.proposal = Field(json, "proposal", "").get<std::string>();
+    if (json.contains("scales")) {
+      const nlohmann::json& list = json.at("scales");
+      if (!list.is_array()) throw std::invalid_argument("checkpoint: scales: expected an array");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        scales.push_back(ReadNumber(list[i], "scales[" + std::to_string(i) + "]"));
+      }
+    }
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("checkpoint: wrong type: ") + error.what());
   }
   if (!sampler_is_fresh_) sampler_ = MakePmmhSampler(model_, seed_override_);
   sampler_is_fresh_ = false;
+  const bool adaptive = adaptive_proposal() != nullptr;
+  if (adaptive && scales.size() != state.samples.size()) {
+    throw std::invalid_argument("checkpoint: an adaptive run needs \"scales\", one per sample (" +
+                                std::to_string(state.samples.size()) + "), got " +
+                                std::to_string(scales.size()));
+  }
+  if (!adaptive && !scales.empty()) {
+    throw std::invalid_argument("checkpoint: \"scales\" of an adaptive run, but this run is "
+                                "plain PMMH");
+  }
   sampler_->Restore(state);
   records_.clear();
   records_.reserve(static_cast<std::size_t>(iterations_total()) + 1);
-  for (const ChainSample& sample : sampler_->samples()) records_.push_back(ToRecord(sample));
+  const std::vector<ChainSample>& restored = sampler_->samples();
+  for (std::size_t i = 0; i < restored.size(); ++i) {
+    records_.push_back(ToRecord(restored[i], adaptive ? scales[i] : 0.0));
+  }
   initialized_ = true;
 }
 

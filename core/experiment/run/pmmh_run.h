@@ -1,6 +1,8 @@
 #pragma once
 /// Builds the sampler an experiment asks for: PMMH with the particle filter of the experiment's
-/// model as its log-target (Alg. 6; with one particle the hardware-style Alg. 10/11).
+/// model as its log-target (Alg. 6; with one particle the hardware-style Alg. 10/11), and the
+/// fixed random walk N(theta, Sigma_q) or, for "adaptive": true, adaptive MCMC (Alg. 8) as its
+/// proposal: one sampler, whichever the proposal and the estimator.
 
 #include <cstdint>
 #include <memory>

@@ -1,7 +1,10 @@
 #include "experiment/run/pmmh_runner.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,14 +25,25 @@ PmmhRunner::PmmhRunner(const ExperimentModel& model, std::optional<std::uint64_t
   parameter_names_ = model.policy().parameter_names();
 }
 
-IterationRecord PmmhRunner::ToRecord(const ChainSample& sample) {
+const AdaptiveMetropolis* PmmhRunner::adaptive_proposal() const {
+  return dynamic_cast<const AdaptiveMetropolis*>(&sampler_->proposal());
+}
+
+IterationRecord PmmhRunner::ToRecord(const ChainSample& sample, double scale) const {
   IterationRecord record;
   record.iteration = sample.iteration;
   record.theta = sample.theta;
   record.objective = sample.log_j_hat;
   record.accepted = sample.accepted;
   record.values = {sample.log_j_hat, sample.log_prior, sample.accepted ? 1.0 : 0.0};
+  if (adaptive_proposal() != nullptr) record.values.push_back(scale);
   return record;
+}
+
+std::optional<AdaptationSnapshot> PmmhRunner::adaptation() const {
+  const AdaptiveMetropolis* proposal = adaptive_proposal();
+  if (proposal == nullptr) return std::nullopt;
+  return SnapshotAdaptation(*proposal, sampler_->samples());
 }
 
 RunObjective PmmhRunner::objective() const {
@@ -38,7 +52,9 @@ RunObjective PmmhRunner::objective() const {
 }
 
 std::vector<std::string> PmmhRunner::value_columns() const {
-  return {"log_J_hat", "log_prior", "accepted"};
+  std::vector<std::string> columns = {"log_J_hat", "log_prior", "accepted"};
+  if (adaptive_proposal() != nullptr) columns.push_back("scale");
+  return columns;
 }
 
 std::string PmmhRunner::SummaryFields(double seconds) const {
@@ -74,6 +90,26 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
          {"posterior_sd", internal::ToStdVector(window.posterior_sd)},
          {"ess", internal::ToStdVector(window.ess)}});
   }
+  if (const std::optional<AdaptationSnapshot> adaptation = this->adaptation()) {
+    const AdaptiveMetropolisOptions& options = adaptation->options;
+    const Eigen::MatrixXd& covariance = adaptation->proposal_covariance;
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < covariance.rows(); ++i) {
+      rows.push_back(internal::ToStdVector(covariance.row(i).transpose()));
+    }
+    // NaN (a phase without iterations) becomes null in the dump.
+    json["adaptation"] = {{"pre_run", options.pre_run},
+                          {"target_acceptance", options.target_acceptance},
+                          {"step_exponent", options.step_exponent},
+                          {"initial_scale", options.initial_scale},
+                          {"jitter", options.jitter},
+                          {"freeze_after", options.freeze_after},
+                          {"final_scale", adaptation->scale},
+                          {"final_mean", internal::ToStdVector(adaptation->mean)},
+                          {"final_covariance", rows},
+                          {"acceptance_pre_run", adaptation->acceptance_pre_run},
+                          {"acceptance_after_pre_run", adaptation->acceptance_after_pre_run}};
+  }
   return json.dump();
 }
 
@@ -92,6 +128,9 @@ std::string PmmhRunner::Report(double seconds) const {
     report += Format("  %-14s %14.6g %14.6g %10.1f\n", parameter_names_[k].c_str(),
                      summary.posterior_mean[k], summary.posterior_sd[k], summary.ess[k]);
   }
+  if (const std::optional<AdaptationSnapshot> adaptation = this->adaptation()) {
+    report += AdaptationReportLine(*adaptation);
+  }
   return report;
 }
 
@@ -101,13 +140,17 @@ void PmmhRunner::Initialize() {
   sampler_->Initialize();
   records_.clear();
   records_.reserve(static_cast<std::size_t>(iterations_total()) + 1);
-  records_.push_back(ToRecord(sampler_->samples().front()));
+  const AdaptiveMetropolis* proposal = adaptive_proposal();
+  records_.push_back(ToRecord(sampler_->samples().front(), proposal ? proposal->scale() : 0.0));
   initialized_ = true;
 }
 
 const IterationRecord& PmmhRunner::Step() {
   if (!initialized_) throw std::logic_error("PmmhRunner::Step before Initialize");
-  records_.push_back(ToRecord(sampler_->Step()));  // the sampler checks !done()
+  // The scale this iteration's proposal is drawn with: read before Step() adapts it.
+  const AdaptiveMetropolis* proposal = adaptive_proposal();
+  const double scale = proposal ? proposal->scale() : 0.0;
+  records_.push_back(ToRecord(sampler_->Step(), scale));  // the sampler checks !done()
   return records_.back();
 }
 

@@ -1,11 +1,15 @@
 #include "experiment/types/algorithms/pmmh_type.h"
 
+#include <algorithm>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "experiment/experiment.h"
 #include "experiment/json/value_checks.h"
 #include "experiment/run/pmmh_runner.h"
 #include "experiment/schema/general_options.h"
+#include "experiment/types/algorithms/pmmh_adaptive_fields.h"
 #include "experiment/types/descriptors.h"
 #include "experiment/types/number_fields.h"
 #include "experiment/types/registry.h"
@@ -30,7 +34,7 @@ const std::vector<std::string>& ResamplingNames() {
   return names;
 }
 
-enum Row { kIterations, kParticles, kResampling, kEssThreshold };
+enum Row { kIterations, kParticles, kResampling, kEssThreshold, kProposalCov };
 
 const std::vector<OptionEntry>& Rows() {
   static const std::vector<OptionEntry> rows = {
@@ -80,7 +84,11 @@ class PmmhType final : public AlgorithmType {
   }
   const std::vector<OptionEntry>& options() const override {
     static const std::vector<OptionEntry> rows = [] {
-      std::vector<OptionEntry> all = Rows();
+      // The adaptive keys follow proposal_cov, the pre-run's covariance.
+      std::vector<OptionEntry> all(Rows().begin(), Rows().begin() + kProposalCov + 1);
+      const std::vector<OptionEntry>& adaptive = internal::AdaptiveRows();
+      all.insert(all.end(), adaptive.begin(), adaptive.end());
+      all.insert(all.end(), Rows().begin() + kProposalCov + 1, Rows().end());
       all.push_back(internal::GeneralOptionRow("algorithm.initial_theta"));
       return all;
     }();
@@ -89,9 +97,12 @@ class PmmhType final : public AlgorithmType {
 
   AlgorithmSpec Read(const internal::ObjectFields& fields,
                      const AlgorithmContext& context) const override {
-    fields.RejectUnknownKeys({"type", "iterations", "particles", "resampling", "ess_threshold",
-                              "proposal_cov", "prior_mean", "prior_cov", "initial_theta"},
-                             "for type 'pmmh'");
+    std::vector<std::string> keys = {"type",         "iterations", "particles", "resampling",
+                                     "ess_threshold", "proposal_cov"};
+    const std::vector<std::string>& adaptive_keys = internal::AdaptiveKeys();
+    keys.insert(keys.end(), adaptive_keys.begin(), adaptive_keys.end());
+    keys.insert(keys.end(), {"prior_mean", "prior_cov", "initial_theta"});
+    fields.RejectUnknownKeys(keys, "for type 'pmmh'");
     const auto read = [&fields](const char* key, auto& target, auto reader) {
       if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
     };
@@ -121,6 +132,7 @@ class PmmhType final : public AlgorithmType {
                          " plant (no default)");
     }
     read("proposal_cov", mh.proposal_cov, internal::ReadMatrix);
+    spec.adaptive = internal::ReadAdaptive(fields, d);
     mh.prior_mean = Eigen::VectorXd::Zero(d);
     read("prior_mean", mh.prior_mean, internal::ReadVector);
     mh.prior_cov = kDefaultPriorVariance * Eigen::MatrixXd::Identity(d, d);
@@ -137,6 +149,7 @@ class PmmhType final : public AlgorithmType {
     json["resampling"] = ResamplingName(spec.filter.resampling);
     json["ess_threshold"] = spec.filter.ess_threshold;
     json["proposal_cov"] = internal::MatrixToJson(spec.mh.proposal_cov);
+    internal::WriteAdaptive(spec.adaptive, json);
     json["prior_mean"] = internal::VectorToJson(spec.mh.prior_mean);
     json["prior_cov"] = internal::MatrixToJson(spec.mh.prior_cov);
     json["initial_theta"] = internal::VectorToJson(spec.mh.initial_theta);
@@ -158,9 +171,11 @@ class PmmhType final : public AlgorithmType {
     internal::CheckSymmetricPd(mh.prior_cov, "algorithm.prior_cov");
     internal::CheckSize(mh.initial_theta, d, "algorithm.initial_theta");
     internal::CheckFinite(mh.initial_theta, "algorithm.initial_theta");
+    if (spec.adaptive) internal::ValidateAdaptive(*spec.adaptive);
     // The options' own checks, as a guard should they learn rules this file does not know.
     std::string error;
-    if (!spec.filter.IsValid(&error) || !mh.IsValid(&error)) {
+    if (!spec.filter.IsValid(&error) || !mh.IsValid(&error) ||
+        (spec.adaptive && !spec.adaptive->IsValid(&error))) {
       throw ExperimentError("algorithm", error);
     }
   }
@@ -190,6 +205,12 @@ class PmmhType final : public AlgorithmType {
 };
 
 }  // namespace
+
+AdaptiveMetropolisOptions DefaultAdaptiveOptions(int dimension) {
+  AdaptiveMetropolisOptions options;
+  options.initial_scale = 2.38 * 2.38 / std::max(dimension, 1);
+  return options;
+}
 
 const AlgorithmType& PmmhAlgorithmType() {
   static const PmmhType type;

@@ -5,8 +5,17 @@
 /// "prior_cov", "initial_theta"}. Defaults: 5000 iterations, 1 particle (thesis 5.2), multinomial
 /// resampling at every step (ess_threshold 1), prior N(0, 1000 I), initial theta 0; Sigma_q
 /// the plant's default for the policy (PlantType::DefaultProposalCov), required without one.
+///
+/// With "adaptive": true the proposal is adaptive MCMC (thesis Alg. 8) instead of the fixed
+/// random walk, and the keys "pre_run", "target_acceptance", "step_exponent", "initial_scale",
+/// "jitter", "freeze_after" are allowed (pmmh_adaptive_fields.h gives their defaults and
+/// ranges); "proposal_cov" is then the pre-run's Sigma_q. Everything else, the estimator of
+/// log J included, is the same sampler.
+
+#include <optional>
 
 #include "filters/particle_filter.h"
+#include "samplers/adaptive_metropolis.h"
 #include "samplers/metropolis_hastings.h"
 
 namespace bps {
@@ -15,8 +24,14 @@ class AlgorithmType;
 const AlgorithmType& PmmhAlgorithmType();
 
 struct PmmhSpec {
-  MetropolisHastingsOptions mh;
+  MetropolisHastingsOptions mh;  ///< mh.proposal_cov: Sigma_q (adaptive: the pre-run's)
   ParticleFilterOptions filter;
+  /// Set: adaptive MCMC with these options ("adaptive": true); nullopt: plain PMMH.
+  std::optional<AdaptiveMetropolisOptions> adaptive;
 };
+
+/// The file's defaults for an adaptive section of a d-parameter policy: the struct's defaults
+/// with initial_scale resolved to 2.38^2 / d (what a file without "initial_scale" reads as).
+AdaptiveMetropolisOptions DefaultAdaptiveOptions(int dimension);
 
 }  // namespace bps
