@@ -20,7 +20,9 @@ struct AdaptationSnapshot {
   bool adapting = false;    ///< the adaptation is running (after the pre-run, before freezing)
   /// s, the global scale. In the pre-run (where proposals use Sigma_q) its starting value.
   double scale = 0.0;
-  Eigen::VectorXd mean;     ///< mu, the adaptation's running mean (d)
+  /// mu, the adaptation's running mean (d); the initial theta until the pre-run ends (then
+  /// the pre-run's mean).
+  Eigen::VectorXd mean;
   /// The covariance the next proposal is drawn with (d x d): Sigma_q in the pre-run, s Sigma
   /// after it.
   Eigen::MatrixXd proposal_covariance;

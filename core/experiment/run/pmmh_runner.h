@@ -57,7 +57,7 @@ class PmmhRunner final : public ExperimentRunner {
   /// acceptance, posterior mean, sd and ESS over the last quarter (and over all samples and
   /// the last half, "other_windows"), NaN estimates, particles, kappa; an adaptive run adds
   /// "adaptation": {pre_run, target_acceptance, step_exponent, initial_scale, jitter,
-  /// freeze_after, final_scale, final_mean, final_covariance (s Sigma, what the last proposals
+  /// freeze_after, final_scale, final_mean (mu), final_covariance (s Sigma, what the last proposals
   /// were drawn with; Sigma_q if the run ended in the pre-run), acceptance_pre_run,
   /// acceptance_after_pre_run (null for a phase without iterations)}.
   std::string SummaryFields(double seconds) const override;
@@ -66,7 +66,7 @@ class PmmhRunner final : public ExperimentRunner {
 
   /// The adaptation so far for an adaptive run (the scale and the covariance the next proposal
   /// is drawn with, the running mean, the acceptance before and after the pre-run); nullopt
-  /// for plain PMMH. Before Initialize() it describes the starting proposal. Not thread-safe:
+  /// for plain PMMH. Meaningful from Initialize() (or RestoreCheckpoint) on. Not thread-safe:
   /// call it between Step()s from the thread that steps (a GUI worker copies it out with the
   /// records it publishes). O(iterations) for the acceptance counts.
   std::optional<AdaptationSnapshot> adaptation() const;

@@ -223,7 +223,8 @@ class PmmhAdaptiveTest : public QObject {
     // random walk does (the same normals, the same Cholesky factor of Sigma_q), so a run that
     // never leaves its pre-run is the plain run bit for bit (the scale column aside).
     const Experiment plain = ParseExperiment(ShortDocument(""));
-    const Experiment adaptive = ParseExperiment(ShortDocument(R"("adaptive": true, "pre_run": 60)"));
+    const Experiment adaptive =
+        ParseExperiment(ShortDocument(R"("adaptive": true, "pre_run": 60)"));
     const ExperimentModel plain_model(plain);
     const ExperimentModel adaptive_model(adaptive);
     const auto a = ExperimentRunner::Make(plain_model);

@@ -32,12 +32,14 @@ void CheckInterval(double value, const OptionEntry& row, bool open_maximum) {
   const bool above = row.exclusive_minimum ? value > row.minimum : value >= row.minimum;
   const bool below = open_maximum ? value < row.maximum : value <= row.maximum;
   if (std::isfinite(value) && above && below) return;
-  throw ExperimentError(row.path,
-                        "must be in " + RangeText(row, open_maximum) + ", got " + FormatNumber(value));
+  throw ExperimentError(row.path, "must be in " + RangeText(row, open_maximum) + ", got " +
+                                     FormatNumber(value));
 }
 
 bool ReadFlag(const Json& json, const std::string& path) {
-  if (!json.is_boolean()) throw ExperimentError(path, "expected true or false, got " + Describe(json));
+  if (!json.is_boolean()) {
+    throw ExperimentError(path, "expected true or false, got " + Describe(json));
+  }
   return json.get<bool>();
 }
 
