@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/rollout/fake_episode_source.h"
 #include "experiment/experiment.h"
 #include "experiment/presets/presets.h"
 #include "experiment/run/experiment_runner.h"
@@ -357,6 +359,31 @@ class PmmhAdaptiveTest : public QObject {
     const nlohmann::json early_summary = nlohmann::json::parse(early_runner->SummaryFields(1.0));
     QVERIFY(early_summary["adaptation"]["acceptance_after_pre_run"].is_null());
     QVERIFY(early_runner->Report(1.0).find("ended in the pre-run") != std::string::npos);
+  }
+
+  void AbortedIterationsAreNotPartOfThePreRun() {
+    // A device-like source (N = 1) aborts calls 3 and 5, i.e. iterations 3 and 5 (call 0 is the
+    // initial state): they teach the proposal nothing, so the 5-iteration pre-run is made of
+    // the decided iterations 1, 2, 4, 6, 7; iteration 8 is the first drawn from s Sigma.
+    const Experiment experiment =
+        ParseExperiment(ShortDocument(R"("adaptive": true, "pre_run": 5)", 30, 1));
+    const ExperimentModel simulated(experiment);
+    const ExperimentModel model(experiment, std::make_unique<ScriptedDeviceSource>(
+                                                simulated.episode(), std::set<int>{3, 5}));
+    const auto runner = MakeRunner(model);
+    RunAll(*runner);
+    const AdaptationSnapshot snapshot = *runner->adaptation();
+    QCOMPARE(snapshot.decided_pre_run, 5);
+    QCOMPARE(snapshot.decided_after_pre_run, 30 - 2 - 5);
+    const std::vector<IterationRecord>& records = runner->records();
+    const double start = records.front().values.back();
+    // Rows 1..8 were drawn before any Robbins-Monro step; the first one, after iteration 8,
+    // changes the scale of row 9's proposal.
+    for (int i = 1; i <= 8; ++i) QCOMPARE(records[i].values.back(), start);
+    QVERIFY(records[9].values.back() != start);
+    int accepted_pre = 0;
+    for (const int i : {1, 2, 4, 6, 7}) accepted_pre += records[i].accepted;
+    QCOMPARE(snapshot.acceptance_pre_run, accepted_pre / 5.0);
   }
 
   void CheckpointsContinueBitForBit() {
