@@ -4,7 +4,8 @@
 // "adaptive": true are refused; a plain section is written as before. The runner is the same
 // sampler (an adaptive run still in its pre-run is the plain chain bit for bit), on every
 // preset's plant; an adaptive run's records carry the scale each proposal was drawn with, its
-// summary the adaptation, its report a line; its checkpoint continues bit for bit.
+// summary the adaptation, its report a line; aborted device episodes are outside the pre-run
+// count as they are for the proposal; its checkpoint continues bit for bit.
 #include <cmath>
 #include <memory>
 #include <optional>
