@@ -17,9 +17,12 @@ add_custom_command(
 
 # Hot loops over particles and lanes: -O3 vectorises them (measured with `bps bench`).
 set_source_files_properties(
-  plants/cart_pole.cpp plants/ballbot/ballbot.cpp filters/particle_filter.cpp
-  filters/resampling.cpp
+  plants/cart_pole.cpp filters/particle_filter.cpp filters/resampling.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
+# The ballbot's Cholesky solve takes square roots of positive pivots: without errno, sqrt is one
+# instruction that vectorises across particles (nothing reads errno).
+set_source_files_properties(plants/ballbot/ballbot.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CONFIG:Release,RelWithDebInfo>:-O3;-fno-math-errno>")
 
 add_library(bps_core STATIC ${BPS_CORE_SOURCES} ${BPS_PRESET_SOURCE})
 target_include_directories(bps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

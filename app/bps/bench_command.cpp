@@ -9,7 +9,10 @@
 //     (CollectEpisodes: discounted rewards and cumulative grad log h per step) against 100
 //     plain rollouts (RunEpisode), and their ratio (target >= 0.85);
 // (e) issue 4: pantograph plant steps per second (dt = 0.001, computed torque) and the wall time
-//     of one 5 s episode (target < 2 ms), bench_pantograph.cpp.
+//     of one 5 s episode (target < 2 ms), bench_pantograph.cpp;
+// (f) issue 11: ballbot plant steps per second (Step and StepBatch), the wall time of one 5 s
+//     episode, and of the thesis' 5.4 preset extrapolated from 2,000 iterations (target < 2
+//     minutes), bench_ballbot.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -23,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_ballbot.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "cli_error.h"
@@ -56,7 +60,13 @@ const char kBenchUsage[] =
     "  (e) the pantograph (default plant, computed torque, dt = 0.001 s, task-space PD at\n"
     "      400,400,40,40): plant steps/s, and the wall time of one 5 s episode (5000 steps\n"
     "      through RunEpisode; target < 2 ms)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 25 s.\n"
+    "  (f) the ballbot (thesis 5.4, dt = 0.01 s, RK4; linear policy at the LQR gain of its\n"
+    "      linearisation): plant steps/s one state at a time (Step) and 100 at a time\n"
+    "      (StepBatch), the wall time of one 5 s episode (500 steps through RunEpisode), and\n"
+    "      the wall time of the preset ballbot-5p4-adaptive (50,000 iterations, N = 1)\n"
+    "      extrapolated from 2,000 iterations started at that gain, so that no episode ends\n"
+    "      early (an upper bound; target < 120 s)\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 40 s.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each (a smoke test; the figures are noisy)\n"
@@ -298,6 +308,21 @@ int BenchCommand(const Arguments& arguments) {
               pantograph.steps_per_second * 1e-6);
   std::printf("    one 5 s episode wall time:         %8.3f ms    target < 2 ms   %s\n",
               pantograph.episode_seconds * 1e3, Verdict(pantograph.episode_seconds < 2e-3));
+  std::fflush(stdout);
+
+  // (f) the ballbot.
+  const BallbotBenchFigures ballbot = BenchBallbot(
+      settings.repeats, settings.seconds, settings.pmmh_iterations, settings.pmmh_repeats);
+  std::printf("(f) ballbot plant steps/s (dt = 0.01, RK4): %8.3f M steps/s (Step), %8.3f M "
+              "particle-steps/s (StepBatch, 100 particles)\n",
+              ballbot.scalar_steps_per_second * 1e-6, ballbot.batch_steps_per_second * 1e-6);
+  std::printf("    one 5 s episode wall time:         %8.3f ms\n", ballbot.episode_seconds * 1e3);
+  std::printf("    preset ballbot-5p4-adaptive, %d iterations: %.3f s measured (acceptance "
+              "%.1f%%)\n",
+              ballbot.preset_iterations, ballbot.preset_seconds, 100.0 * ballbot.preset_acceptance);
+  std::printf("    extrapolated to %d iterations:   %8.2f s     target < 120 s  %s\n",
+              ballbot.full_iterations, ballbot.extrapolated_seconds,
+              Verdict(ballbot.extrapolated_seconds < 120.0));
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

@@ -13,6 +13,9 @@ using std::pow;
 using std::sqrt;
 
 // The generated functions take every angle and rate, whether or not an expression uses it.
+// They, the solve and the derivative are inlined into the lane loop (a call there stops GCC
+// vectorising it, and would leave the AVX2 clone of Rk4Lanes calling baseline code).
+#define BPS_BALLBOT_INLINE inline __attribute__((always_inline))
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-parameter"
 #include "plants/ballbot/ballbot_equations.inc"
@@ -27,42 +30,53 @@ constexpr int kRateIndex[kDof] = {Ballbot::kPhiXDot, Ballbot::kPhiYDot, Ballbot:
 
 // Solves M x = b for the symmetric positive definite 5 x 5 M given by its upper triangle row by
 // row (the generated order), by Cholesky M = L L^T. M is a kinetic-energy Hessian, positive
-// definite at every configuration, so no pivoting is needed.
-inline void SolveMass(const double* upper, const double* b, double* x) {
+// definite at every configuration, so no pivoting is needed. The loops are unrolled completely
+// (a loop left inside the lane loop of DerivativeLanes stops it vectorising).
+BPS_BALLBOT_INLINE void SolveMass(const double* upper, const double* b, double* x) {
   double a[kDof][kDof];
   int index = 0;
+  #pragma GCC unroll 8
   for (int i = 0; i < kDof; ++i) {
+    #pragma GCC unroll 8
     for (int j = i; j < kDof; ++j) a[j][i] = upper[index++];  // lower triangle of M
   }
   double l[kDof][kDof] = {};
   double inverse_diagonal[kDof];
+  #pragma GCC unroll 8
   for (int j = 0; j < kDof; ++j) {
     double diagonal = a[j][j];
+    #pragma GCC unroll 8
     for (int k = 0; k < j; ++k) diagonal -= l[j][k] * l[j][k];
     const double root = std::sqrt(diagonal);
     l[j][j] = root;
     inverse_diagonal[j] = 1.0 / root;
+    #pragma GCC unroll 8
     for (int i = j + 1; i < kDof; ++i) {
       double value = a[i][j];
+      #pragma GCC unroll 8
       for (int k = 0; k < j; ++k) value -= l[i][k] * l[j][k];
       l[i][j] = value * inverse_diagonal[j];
     }
   }
   double y[kDof];
+  #pragma GCC unroll 8
   for (int i = 0; i < kDof; ++i) {
     double value = b[i];
+    #pragma GCC unroll 8
     for (int k = 0; k < i; ++k) value -= l[i][k] * y[k];
     y[i] = value * inverse_diagonal[i];
   }
+  #pragma GCC unroll 8
   for (int i = kDof - 1; i >= 0; --i) {
     double value = y[i];
+    #pragma GCC unroll 8
     for (int k = i + 1; k < kDof; ++k) value -= l[k][i] * x[k];
     x[i] = value * inverse_diagonal[i];
   }
 }
 
 // q_dd at (sin, cos of the body angles, q_dot, tau).
-inline void Accelerations(const double* k, double sx, double cx, double sy, double cy, double sz,
+BPS_BALLBOT_INLINE void Accelerations(const double* k, double sx, double cx, double sy, double cy, double sz,
                           double cz, const double* qd, const double* tau, double* qdd) {
   double m[15], rhs[kDof];
   BallbotMassMatrix(k, sx, cx, sy, cy, sz, cz, m);
@@ -101,7 +115,7 @@ constexpr int kLanes = 8;
 using Lanes = double[Ballbot::kStateDim][kLanes];
 
 // ds/dt of every lane, with VectorSinCos so that the loop over lanes may vectorise.
-inline void DerivativeLanes(const double* k, const double (&tau)[Ballbot::kActionDim][kLanes],
+BPS_BALLBOT_INLINE void DerivativeLanes(const double* k, const double (&tau)[Ballbot::kActionDim][kLanes],
                             const Lanes& y, Lanes& dy) {
   for (int lane = 0; lane < kLanes; ++lane) {
     double sx, cx, sy, cy, sz, cz;
@@ -109,9 +123,11 @@ inline void DerivativeLanes(const double* k, const double (&tau)[Ballbot::kActio
     VectorSinCos(y[Ballbot::kPhiY][lane], sy, cy);
     VectorSinCos(y[Ballbot::kPhiZ][lane], sz, cz);
     double qd[kDof], qdd[kDof];
+#pragma GCC unroll 8
     for (int i = 0; i < kDof; ++i) qd[i] = y[kRateIndex[i]][lane];
     const double torque[Ballbot::kActionDim] = {tau[0][lane], tau[1][lane], tau[2][lane]};
     Accelerations(k, sx, cx, sy, cy, sz, cz, qd, torque, qdd);
+#pragma GCC unroll 8
     for (int i = 0; i < kDof; ++i) {
       dy[kAngleIndex[i]][lane] = qd[i];
       dy[kRateIndex[i]][lane] = qdd[i];
