@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "experiment/experiment.h"
 #include "experiment_source.h"
+#include "metrics/regulation.h"
 #include "metrics/test_run.h"
 #include "rollout/plant.h"
 #include "time_response_csv.h"
@@ -65,6 +66,34 @@ void PrintIae(const std::vector<SignalIae>& signals) {
   std::printf("  %-12s %18s %18s\n", "signal", "IAE = sum|x| dt", "sum|x| (no dt)");
   for (const SignalIae& signal : signals) {
     std::printf("  %-12s %18.6g %18.6g\n", signal.name.c_str(), signal.iae, signal.step_sum);
+  }
+}
+
+// Settling time and overshoot of the task's reported states that start away from 0 (a
+// regulation test run: the ballbot's tilts, the cart-pole's angle).
+void PrintRegulation(const Trajectory& trajectory, const PlantTask& task,
+                     const std::vector<std::string>& state_names) {
+  const int steps = trajectory.steps();
+  bool header = false;
+  for (const std::string& name : task.reported_signals) {
+    const auto found = std::find(state_names.begin(), state_names.end(), name);
+    if (found == state_names.end() || steps == 0) continue;
+    const int index = static_cast<int>(found - state_names.begin());
+    std::vector<double> signal(steps);
+    for (int k = 0; k < steps; ++k) signal[k] = trajectory.states[k * trajectory.state_dim + index];
+    const RegulationFigures figures = Regulation(signal, trajectory.dt);
+    if (figures.start == 0.0) continue;
+    if (!header) {
+      std::printf("  regulation to 0 (settling: within 2%% of the start to the end):\n");
+      header = true;
+    }
+    if (figures.settled) {
+      std::printf("  %-12s settles after %.3g s, overshoot %.3g%%\n", name.c_str(),
+                  figures.settling_time, 100.0 * figures.overshoot);
+    } else {
+      std::printf("  %-12s does not settle within the run, overshoot %.3g%%\n", name.c_str(),
+                  100.0 * figures.overshoot);
+    }
   }
 }
 
@@ -137,6 +166,7 @@ int SimulateCommand(const Arguments& arguments) {
     signals.push_back(CombinedIae(signals, task.combined_signals));
   }
   PrintIae(signals);
+  PrintRegulation(trajectory, task, state_names);
   if (task.tracking) PrintTracking(stdout, ComputeTracking(trajectory, *task.tracking));
 
   if (episodes > 1) {
