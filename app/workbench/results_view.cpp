@@ -54,8 +54,11 @@ QStringList DefaultTimeSignals(const bps::Experiment& experiment) {
   }
 }
 
-// Each row of traces or histograms at least this tall (px): many plots scroll, not shrink.
-constexpr int kMinimumPlotRowHeight = 170;
+// Each row of traces or histograms at least this tall (px): many plots scroll, not shrink
+// (below about 250 px a chart's title, legend and axes leave no room for its data).
+constexpr int kMinimumPlotRowHeight = 260;
+// More plots shown than this: three columns, not two, so that 30 scroll through 10 rows.
+constexpr int kTwoColumnPlots = 8;
 
 QScrollArea* Scrolling(QWidget* content, QWidget* parent) {
   auto* area = new QScrollArea(parent);
@@ -94,8 +97,6 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   controls->addStretch(1);
 
   tabs_ = new QTabWidget(this);
-  traces_->SetMinimumRowHeight(kMinimumPlotRowHeight);
-  histograms_->SetMinimumRowHeight(kMinimumPlotRowHeight);
   traces_page_ = Scrolling(traces_, this);
   histograms_page_ = Scrolling(histograms_, this);
   tabs_->addTab(traces_page_, tr("Traces"));
@@ -131,6 +132,9 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   histograms_->SetParameters(names);
   picker_->SetParameters(names);  // -> ApplyParameterSelection
   picker_->setVisible(picker_->needed());
+  // Few parameters share the page as before; many keep a readable height and scroll.
+  traces_->SetMinimumRowHeight(picker_->needed() ? kMinimumPlotRowHeight : 0);
+  histograms_->SetMinimumRowHeight(picker_->needed() ? kMinimumPlotRowHeight : 0);
   // The runner says what its curve is (title and axes, translated here).
   first_iteration_ = info.first_iteration;
   const auto translate = [](const char* text) {
@@ -202,6 +206,9 @@ int ResultsView::NextShownTrace() {
 }
 
 void ResultsView::ApplyParameterSelection() {
+  const int columns = picker_->selected_count() > kTwoColumnPlots ? 3 : 2;
+  traces_->SetColumns(columns);
+  histograms_->SetColumns(columns);
   traces_->SetShown(picker_->selection());
   histograms_->SetShown(picker_->selection());
   // The plots shown now may never have been drawn (hidden plots are skipped).

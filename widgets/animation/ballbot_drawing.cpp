@@ -290,7 +290,8 @@ void BallbotDrawing::PaintTop(QPainter& painter, const QRectF& viewport, const d
   painter.drawText(QRectF(pane.right() - 3.0 * font.pixelSize() - pad, origin.y(),
                           3.0 * font.pixelSize(), 1.4 * font.pixelSize()),
                    Qt::AlignRight | Qt::AlignTop, QStringLiteral("+x"));
-  painter.drawText(QRectF(origin.x() + 0.3 * font.pixelSize(), pane.top() + pad,
+  // Below the pane's two title lines.
+  painter.drawText(QRectF(origin.x() + 0.3 * font.pixelSize(), pane.top() + pad + 3.0 * font.pixelSize(),
                           3.0 * font.pixelSize(), 1.4 * font.pixelSize()),
                    Qt::AlignLeft | Qt::AlignTop, QStringLiteral("+y"));
 
