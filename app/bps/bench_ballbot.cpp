@@ -28,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kEpisodeSteps = 500;  // 5 s at dt = 0.01 (thesis 5.4)
 constexpr int kBatchParticles = 100;
-constexpr char kPreset[] = "ballbot-5p4-pmmh";
+constexpr char kPreset[] = "ballbot-5p4-adaptive";
 
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();

@@ -17,6 +17,7 @@ using Kind = bps::OptionEditorKind;
 // The kind the JSON value itself suggests, for keys the schema leaves to kAuto or does not know.
 Kind KindOfValue(const QJsonValue& value) {
   if (value.isDouble()) return Kind::kNumber;
+  if (value.isBool()) return Kind::kFlag;
   if (value.isObject()) return Kind::kBox;
   if (value.isArray()) {
     const QJsonArray array = value.toArray();
@@ -71,6 +72,7 @@ OptionEditor* MakeOptionEditor(const QString& path, const QJsonValue& value,
     kind = KindOfValue(value);
   }
   if (kind == Kind::kInteger && !FitsInt(value)) kind = Kind::kNumber;
+  if (kind == Kind::kFlag && !value.isBool()) kind = KindOfValue(value);
   switch (kind) {
     case Kind::kNumber:
       return new NumberEditor(path, tooltip, DisplayUnitFor(info.unit), value.toDouble(),
@@ -90,6 +92,8 @@ OptionEditor* MakeOptionEditor(const QString& path, const QJsonValue& value,
     case Kind::kVector:
     case Kind::kMatrix:
       return new MatrixEditor(path, tooltip, value, info.symmetric, parent);
+    case Kind::kFlag:
+      return new FlagEditor(path, tooltip, value.toBool(), parent);
     case Kind::kBox:
       return new BoxEditor(path, tooltip, value, context.states, context.state_units, parent);
     case Kind::kAuto:

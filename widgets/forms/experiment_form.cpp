@@ -148,6 +148,44 @@ void ExperimentForm::OnEdited(OptionEditor* option) {
     OnTypeChosen(section, type->toString());
     return;
   }
+  if (qobject_cast<FlagEditor*>(option) != nullptr) {
+    OnFlagToggled(option);
+    return;
+  }
+  Revalidate();
+}
+
+void ExperimentForm::OnFlagToggled(OptionEditor* option) {
+  QJsonObject document;
+  QString problem;
+  OptionEditor* culprit = nullptr;
+  if (!Assemble(&document, &problem, &culprit)) {
+    Reject(problem, culprit);
+    return;
+  }
+  // Switched on, the keys it enables are absent and take their defaults; switched off, the
+  // check names each key that needs the flag ("algorithm.pre_run: ... set \"adaptive\": true"):
+  // drop it and try again. Either way the form is rebuilt from the written document, so the
+  // dependent keys appear with their defaults or disappear.
+  const QString section = option->path().section(QLatin1Char('.'), 0, 0);
+  const QString flag = option->path().section(QLatin1Char('.'), 1);
+  QJsonObject values = document.value(section).toObject();
+  for (qsizetype attempt = 0; attempt <= values.size(); ++attempt) {
+    try {
+      SetExperiment(ParseExperimentObject(document));
+      return;
+    } catch (const bps::ExperimentError& error) {
+      const QString field = QString::fromStdString(error.field());
+      const QString key = field.section(QLatin1Char('.'), 1);
+      if (field.section(QLatin1Char('.'), 0, 0) != section || key == flag ||
+          !values.contains(key)) {
+        Reject(QString::fromStdString(error.what()), EditorFor(field));
+        return;
+      }
+      values.remove(key);
+      document.insert(section, values);
+    }
+  }
   Revalidate();
 }
 

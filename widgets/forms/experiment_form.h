@@ -58,6 +58,8 @@ class ExperimentForm : public QWidget {
 
  private:
   void Rebuild(const QJsonObject& document);
+  /// A FlagEditor was toggled: re-parse and rebuild the section (see the .cpp).
+  void OnFlagToggled(OptionEditor* option);
   QGroupBox* BuildGroup(const QString& title, const QString& section, const QJsonObject& values,
                         const std::string& type);
   void OnEdited(OptionEditor* editor);

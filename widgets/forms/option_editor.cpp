@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleValidator>
 #include <QHBoxLayout>
@@ -121,6 +122,18 @@ IntegerEditor::IntegerEditor(const QString& path, const QString& tooltip, const 
 
 std::optional<QJsonValue> IntegerEditor::Value(QString*) const {
   return QJsonValue(spin_->value());
+}
+
+FlagEditor::FlagEditor(const QString& path, const QString& tooltip, bool value, QWidget* parent)
+    : OptionEditor(path, tooltip, parent), check_(new QCheckBox(this)) {
+  check_->setChecked(value);
+  SetContent(check_, QString());
+  // clicked, not toggled: only the user's changes are edits.
+  connect(check_, &QCheckBox::clicked, this, &OptionEditor::edited);
+}
+
+std::optional<QJsonValue> FlagEditor::Value(QString*) const {
+  return QJsonValue(check_->isChecked());
 }
 
 TextEditor::TextEditor(const QString& path, const QString& tooltip, Mode mode,

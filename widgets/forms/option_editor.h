@@ -12,6 +12,7 @@
 #include <QString>
 #include <QStringList>
 
+class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QSpinBox;
@@ -99,6 +100,20 @@ class IntegerEditor : public OptionEditor {
 
  private:
   QSpinBox* spin_;
+};
+
+/// true or false in a check box ("adaptive"). Toggling it may add or remove the keys that
+/// depend on it: the form rebuilds its section (ExperimentForm).
+class FlagEditor : public OptionEditor {
+  Q_OBJECT
+
+ public:
+  FlagEditor(const QString& path, const QString& tooltip, bool value, QWidget* parent = nullptr);
+  std::optional<QJsonValue> Value(QString* problem) const override;
+  QCheckBox* check_box() const { return check_; }
+
+ private:
+  QCheckBox* check_;
 };
 
 /// Free text, an unsigned integer (digits only) or a comma-separated list of strings.

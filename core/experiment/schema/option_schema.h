@@ -32,6 +32,7 @@ enum class OptionEditorKind {
   kVector,       ///< an array of numbers
   kMatrix,       ///< an array of rows
   kBox,          ///< {"state": [lower, upper], ...}
+  kFlag,         ///< true or false (algorithm.adaptive)
 };
 
 inline constexpr double kNoLimit = std::numeric_limits<double>::quiet_NaN();

@@ -130,17 +130,24 @@ class PmmhAdaptiveTest : public QObject {
   }
 
   void PlainSectionsAreUnchanged() {
-    // No preset is adaptive yet, and none of them writes an adaptive key.
+    // A plain preset writes "adaptive": false (so that a form offers the switch) and none of
+    // the adaptive options; the ballbot's adaptive presets write them all.
+    int plain = 0, adaptive = 0;
     for (const PresetInfo& preset : ListPresets()) {
       const Experiment experiment = ParseExperiment(*PresetJson(preset.name));
       if (!experiment.algorithm.Holds<PmmhSpec>()) continue;
-      QVERIFY(!PmmhOf(experiment).adaptive.has_value());
       const nlohmann::json written = nlohmann::json::parse(ExperimentToJson(experiment));
-      QVERIFY2(!written["algorithm"].contains("adaptive"), preset.name.c_str());
+      QVERIFY2(written["algorithm"].contains("adaptive"), preset.name.c_str());
+      const bool is_adaptive = PmmhOf(experiment).adaptive.has_value();
+      QCOMPARE(written["algorithm"]["adaptive"].get<bool>(), is_adaptive);
+      (is_adaptive ? adaptive : plain)++;
       for (const std::string& key : kAdaptiveOptionKeys) {
-        QVERIFY2(!written["algorithm"].contains(key), (preset.name + ": " + key).c_str());
+        QVERIFY2(written["algorithm"].contains(key) == is_adaptive,
+                 (preset.name + ": " + key).c_str());
       }
     }
+    QVERIFY(plain > 0);
+    QVERIFY(adaptive > 0);
     // "adaptive": false is the plain run, written exactly as a file without the key.
     const Experiment absent = ParseExperiment(ShortDocument(""));
     const Experiment off = ParseExperiment(ShortDocument(R"("adaptive": false)"));

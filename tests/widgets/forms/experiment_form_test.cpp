@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -349,6 +350,42 @@ class ExperimentFormTest : public QObject {
     Type(description->line_edit(), "Short");
     QVERIFY(description->toolTip().startsWith("Short"));
     QVERIFY(!description->toolTip().contains(text));
+  }
+
+  void AdaptiveSwitchAddsAndRemovesItsOptions() {
+    // A plain PMMH preset shows "adaptive" unticked and none of its options; ticking it brings
+    // them with their defaults, unticking takes them away; the form stays valid throughout.
+    ExperimentForm form;
+    form.SetExperiment(Preset("ballbot-5p4-pmmh"));
+    auto* flag = EditorAs<FlagEditor>(form, "algorithm.adaptive");
+    QVERIFY(flag != nullptr);
+    QVERIFY(!flag->check_box()->isChecked());
+    QVERIFY(form.editor("algorithm.pre_run") == nullptr);
+    flag->check_box()->click();
+    QVERIFY2(form.is_valid(), qPrintable(form.problem()));
+    auto* pre_run = EditorAs<IntegerEditor>(form, "algorithm.pre_run");
+    QVERIFY(pre_run != nullptr);
+    QCOMPARE(pre_run->spin_box()->value(), 5000);
+    QVERIFY(form.editor("algorithm.target_acceptance") != nullptr);
+    QVERIFY(form.document()["algorithm"].toObject()["adaptive"].toBool());
+    // Off again (the editor was rebuilt with the section).
+    flag = EditorAs<FlagEditor>(form, "algorithm.adaptive");
+    QVERIFY(flag->check_box()->isChecked());
+    flag->check_box()->click();
+    QVERIFY2(form.is_valid(), qPrintable(form.problem()));
+    QVERIFY(form.editor("algorithm.pre_run") == nullptr);
+    QCOMPARE(ExperimentToJson(form.experiment()), ExperimentToJson(Preset("ballbot-5p4-pmmh")));
+  }
+
+  void AdaptivePresetRoundTripsThroughTheForm() {
+    // The flag stays a JSON bool through the editors (a text editor would turn it into "").
+    ExperimentForm form;
+    form.SetExperiment(Preset("ballbot-5p4-adaptive"));
+    QVERIFY(form.is_valid());
+    QVERIFY(form.document()["algorithm"].toObject()["adaptive"].isBool());
+    Type(EditorAs<NumberEditor>(form, "gamma")->line_edit(), "0.99");
+    QVERIFY2(form.is_valid(), qPrintable(form.problem()));
+    QCOMPARE(ExperimentToJson(form.experiment()), ExperimentToJson(Preset("ballbot-5p4-adaptive")));
   }
 };
 

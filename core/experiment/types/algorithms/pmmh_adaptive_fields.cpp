@@ -61,7 +61,7 @@ const std::vector<OptionEntry>& AdaptiveRows() {
                          "true: adaptive MCMC (Algorithm 8), a pre-run with the fixed Sigma_q, "
                          "then Robbins-Monro adaptation of the proposal's scale and covariance "
                          "(thesis 5.4); false: plain PMMH with Sigma_q throughout."),
-       Kind::kAuto},
+       Kind::kFlag},
       {"algorithm.pre_run", QT_TRANSLATE_NOOP("OptionSchema", "Pre-run"), "",
        QT_TRANSLATE_NOOP("OptionSchema",
                          "Iterations with the fixed Sigma_q before the adaptation starts "
@@ -124,8 +124,9 @@ std::optional<AdaptiveMetropolisOptions> ReadAdaptive(const ObjectFields& fields
 }
 
 void WriteAdaptive(const std::optional<AdaptiveMetropolisOptions>& options, Json& json) {
+  // A plain run says so, so that a form generated from the written document offers the switch.
+  json["adaptive"] = options.has_value();
   if (!options) return;
-  json["adaptive"] = true;
   json["pre_run"] = options->pre_run;
   json["target_acceptance"] = options->target_acceptance;
   json["step_exponent"] = options->step_exponent;
