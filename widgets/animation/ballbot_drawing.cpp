@@ -122,14 +122,23 @@ QRectF BallbotDrawing::TopRect(const QRectF& viewport) const {
 }
 
 ViewTransform BallbotDrawing::SideTransform(const QRectF& viewport) const {
-  // Margins in pixels hold the labels drawn outside the world box (titles, tick numbers).
-  return ViewTransform(side_world_, SideRect(viewport),
-                       2.2 * style::LabelFont(viewport).pixelSize());
+  // The pane's top holds three lines of text (time, title, angle), its bottom the tick
+  // numbers: the picture fits between them.
+  const double font = style::LabelFont(viewport).pixelSize();
+  const QRectF pane = SideRect(viewport);
+  // A tiny viewport keeps most of its pane for the picture.
+  return ViewTransform(side_world_,
+                       pane.adjusted(0.0, std::min(3.6 * font, 0.4 * pane.height()), 0.0, 0.0),
+                       std::min(1.4 * font, 0.1 * pane.height()));
 }
 
 ViewTransform BallbotDrawing::TopTransform(const QRectF& viewport) const {
-  return ViewTransform(top_world_, TopRect(viewport),
-                       2.2 * style::LabelFont(viewport).pixelSize());
+  // Two lines of title and the +y label at the top.
+  const double font = style::LabelFont(viewport).pixelSize();
+  const QRectF pane = TopRect(viewport);
+  return ViewTransform(top_world_,
+                       pane.adjusted(0.0, std::min(3.4 * font, 0.4 * pane.height()), 0.0, 0.0),
+                       std::min(1.0 * font, 0.1 * pane.height()));
 }
 
 QPointF BallbotDrawing::SideBallCentre(const double* s) const {
@@ -291,8 +300,9 @@ void BallbotDrawing::PaintTop(QPainter& painter, const QRectF& viewport, const d
                           3.0 * font.pixelSize(), 1.4 * font.pixelSize()),
                    Qt::AlignRight | Qt::AlignTop, QStringLiteral("+x"));
   // Below the pane's two title lines.
-  painter.drawText(QRectF(origin.x() + 0.3 * font.pixelSize(), pane.top() + pad + 3.0 * font.pixelSize(),
-                          3.0 * font.pixelSize(), 1.4 * font.pixelSize()),
+  painter.drawText(QRectF(origin.x() + 0.3 * font.pixelSize(),
+                          pane.top() + pad + 3.0 * font.pixelSize(), 3.0 * font.pixelSize(),
+                          1.4 * font.pixelSize()),
                    Qt::AlignLeft | Qt::AlignTop, QStringLiteral("+y"));
 
   // The ball's track so far (a non-finite sample breaks it).
