@@ -43,7 +43,9 @@ AdaptationPlot::AdaptationPlot(QWidget* parent)
   scale_->attachAxis(x_axis());
   scale_->attachAxis(scale_axis_);
   scale_axis_->setBase(10.0);
-  scale_axis_->setMinorTickCount(8);  // 2, 3, ..., 9 within each decade
+  // The grid belongs to the acceptance axis; the scale's decades would cross it with more lines.
+  scale_axis_->setGridLineVisible(false);
+  scale_axis_->setMinorGridLineVisible(false);
   scale_axis_->setLabelFormat(QStringLiteral("%.3g"));
   scale_axis_->setTitleText(tr("proposal scale s"));
   scale_axis_->setLabelsColor(QColor(213, 94, 0));
