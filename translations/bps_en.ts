@@ -794,6 +794,206 @@
         <source>The published figure the comparison shows beside the measured one: figure (what it measures), value (or note, e.g. &quot;did not converge&quot;), unit and source (e.g. thesis table 5.3).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Adaptive MCMC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true: adaptive MCMC (Algorithm 8), a pre-run with the fixed Sigma_q, then Robbins-Monro adaptation of the proposal&apos;s scale and covariance (thesis 5.4); false: plain PMMH with Sigma_q throughout.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iterations with the fixed Sigma_q before the adaptation starts (thesis 5.4: 5000).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target acceptance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha*, the acceptance rate the scale is driven towards, in (0, 1) (Algorithm 8: 0.234).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step-size exponent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a in the Robbins-Monro step lambda_k = (k + 1)^-a, in (0.5, 1] (Algorithm 8: 0.6); larger steps shrink faster.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s at the start of the adaptation; proposals are N(theta, s Sigma); &gt; 0 (default 2.38^2 / d).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Covariance jitter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Added to Sigma&apos;s diagonal, relative to its mean diagonal, until Sigma is positive definite; in (0, 1) (default 1e-9).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Freeze after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The last iteration that adapts, after the pre-run; from then on the proposal is fixed. 0: never freeze.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ball radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r_K of the ETH Rezero (SPEC.md 3.3: 0.125 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ball mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_K (SPEC.md 3.3: 2.29 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ball inertia</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Theta_K about the ball&apos;s centre (SPEC.md 3.3: 0.0239 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Omniwheel radius</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r_W (SPEC.md 3.3: 0.06 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Omniwheel inertia</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Theta_W of one omniwheel with its motor, about its axle (SPEC.md 3.3: 0.00315 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_AW, the body with the wheels&apos; masses (SPEC.md 3.3: 12.2 kg).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body centre-of-mass height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>l, the body&apos;s centre of mass above the ball centre (SPEC.md 3.3: 0.339 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body inertia x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Theta_x about the ball centre, body axes (SPEC.md 3.3: 2.026 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body inertia y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Theta_y about the ball centre (SPEC.md 3.3: 2.025 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body inertia z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Theta_z, the yaw inertia (SPEC.md 3.3: 0.092 kg m²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wheel zenith angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha, the omniwheels&apos; contact points from the ball&apos;s top (SPEC.md 3.3: 45 deg = 0.7854 rad).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>g (9.81 m/s²).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling time of the RK4 integration, the torques held over a step (thesis 5.4: 0.01 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tilt limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|phi_x| or |phi_y| beyond this is a failure (thesis eq. 5.19: 20 deg = 0.349 rad).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The centre of phi_x&apos;s initial distribution (0: upright).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The centre of phi_y&apos;s initial distribution (0: upright).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial tilt spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phi_x, phi_y ~ U(-w, w) at the start of an episode (5 deg = 0.0873 rad), the body at rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Initial yaw spread</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phi_z ~ U(-w, w) (0: the body starts facing x).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A body balancing on a ball driven by three omniwheels, 3D, thesis 5.4 (ETH Rezero parameters, SPEC.md 3.3).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -935,10 +1135,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, time, path, animation).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Open the Compare window on the preset group &lt;group&gt; and start.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -994,6 +1190,10 @@
         <source>--tune needs --link</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1018,6 +1218,48 @@
     </message>
     <message>
         <source>acceptance rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AdaptationPlot</name>
+    <message>
+        <source>proposal scale s (right, log)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>proposal scale s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acceptance rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>acceptance, last %n proposals</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Acceptance and proposal scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Acceptance in a window growing with the run (fixed proposal: no scale)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>end of pre-run (%1)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1073,6 +1315,43 @@
     </message>
     <message>
         <source>No test run to show yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::BallbotDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>side view (x–z)
+φy = %1°   ball x = %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1° fails</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>top view (x–y)
+φx = %1°   φz = %2°   tilt %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>τ%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 N m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ballbot: side view (x–z) with the body (blue, COM dot at %1 m) and the ball (orange, r = %2 m) to scale, tilt from the dashed vertical; top view: the lean arrow (its length the tilt, the dashed ring %3°), wheels 1–3 turned by the yaw, the ball&apos;s track; bars: motor torques (full bar = %4 N m).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1246,6 +1525,53 @@ torques zero · Clear fault, then Enable</source>
     </message>
 </context>
 <context>
+    <name>bps::widgets::ParameterPicker</name>
+    <message>
+        <source>All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the parameters whose traces and histograms are shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>◀ previous %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the %1 parameters before these</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next %1 ▶</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the next %1 parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters shown:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, …, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 of %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::PathPlot</name>
     <message>
         <source>reference</source>
@@ -1379,6 +1705,21 @@ torques zero · Clear fault, then Enable</source>
     <message>
         <source>Test run at iteration %1, θ = (%2)</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>action (SI units)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>action [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>… %n values in all</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2260,6 +2601,10 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     </message>
     <message>
         <source>Burn-in (traces and histograms):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adaptation</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -794,6 +794,206 @@
         <source>The published figure the comparison shows beside the measured one: figure (what it measures), value (or note, e.g. &quot;did not converge&quot;), unit and source (e.g. thesis table 5.3).</source>
         <translation>Karşılaştırmanın ölçülen değerin yanında gösterdiği yayımlanmış değer: figure (neyi ölçtüğü), value (ya da note, örn. &quot;did not converge&quot;), unit ve source (örn. tez tablo 5.3).</translation>
     </message>
+    <message>
+        <source>Adaptive MCMC</source>
+        <translation>Uyarlamalı MCMC</translation>
+    </message>
+    <message>
+        <source>true: adaptive MCMC (Algorithm 8), a pre-run with the fixed Sigma_q, then Robbins-Monro adaptation of the proposal&apos;s scale and covariance (thesis 5.4); false: plain PMMH with Sigma_q throughout.</source>
+        <translation>true: uyarlamalı MCMC (Algoritma 8), önce sabit Sigma_q ile bir ön koşu, ardından önerinin ölçeğinin ve kovaryansının Robbins-Monro uyarlaması (tez 5.4); false: baştan sona Sigma_q ile düz PMMH.</translation>
+    </message>
+    <message>
+        <source>Pre-run</source>
+        <translation>Ön koşu</translation>
+    </message>
+    <message>
+        <source>Iterations with the fixed Sigma_q before the adaptation starts (thesis 5.4: 5000).</source>
+        <translation>Uyarlama başlamadan önce sabit Sigma_q ile yapılan iterasyonlar (tez 5.4: 5000).</translation>
+    </message>
+    <message>
+        <source>Target acceptance</source>
+        <translation>Hedef kabul oranı</translation>
+    </message>
+    <message>
+        <source>alpha*, the acceptance rate the scale is driven towards, in (0, 1) (Algorithm 8: 0.234).</source>
+        <translation>alpha*, ölçeğin yöneltildiği kabul oranı, (0, 1) aralığında (Algoritma 8: 0.234).</translation>
+    </message>
+    <message>
+        <source>Step-size exponent</source>
+        <translation>Adım boyu üssü</translation>
+    </message>
+    <message>
+        <source>a in the Robbins-Monro step lambda_k = (k + 1)^-a, in (0.5, 1] (Algorithm 8: 0.6); larger steps shrink faster.</source>
+        <translation>Robbins-Monro adımı lambda_k = (k + 1)^-a içindeki a, (0.5, 1] aralığında (Algoritma 8: 0.6); büyük değerde adımlar daha hızlı küçülür.</translation>
+    </message>
+    <message>
+        <source>Initial scale</source>
+        <translation>Başlangıç ölçeği</translation>
+    </message>
+    <message>
+        <source>s at the start of the adaptation; proposals are N(theta, s Sigma); &gt; 0 (default 2.38^2 / d).</source>
+        <translation>Uyarlamanın başındaki s; öneriler N(theta, s Sigma); &gt; 0 (varsayılan 2.38^2 / d).</translation>
+    </message>
+    <message>
+        <source>Covariance jitter</source>
+        <translation>Kovaryans titreşimi</translation>
+    </message>
+    <message>
+        <source>Added to Sigma&apos;s diagonal, relative to its mean diagonal, until Sigma is positive definite; in (0, 1) (default 1e-9).</source>
+        <translation>Sigma pozitif tanımlı olana dek, köşegen ortalamasına göre Sigma&apos;nın köşegenine eklenir; (0, 1) aralığında (varsayılan 1e-9).</translation>
+    </message>
+    <message>
+        <source>Freeze after</source>
+        <translation>Dondurma iterasyonu</translation>
+    </message>
+    <message>
+        <source>The last iteration that adapts, after the pre-run; from then on the proposal is fixed. 0: never freeze.</source>
+        <translation>Ön koşudan sonra uyarlama yapan son iterasyon; ondan sonra öneri sabittir. 0: hiç dondurma.</translation>
+    </message>
+    <message>
+        <source>Ball radius</source>
+        <translation>Top yarıçapı</translation>
+    </message>
+    <message>
+        <source>r_K of the ETH Rezero (SPEC.md 3.3: 0.125 m).</source>
+        <translation>ETH Rezero&apos;nun r_K değeri (SPEC.md 3.3: 0.125 m).</translation>
+    </message>
+    <message>
+        <source>Ball mass</source>
+        <translation>Top kütlesi</translation>
+    </message>
+    <message>
+        <source>m_K (SPEC.md 3.3: 2.29 kg).</source>
+        <translation>m_K (SPEC.md 3.3: 2.29 kg).</translation>
+    </message>
+    <message>
+        <source>Ball inertia</source>
+        <translation>Top eylemsizliği</translation>
+    </message>
+    <message>
+        <source>Theta_K about the ball&apos;s centre (SPEC.md 3.3: 0.0239 kg m²).</source>
+        <translation>Topun merkezine göre Theta_K (SPEC.md 3.3: 0.0239 kg m²).</translation>
+    </message>
+    <message>
+        <source>Omniwheel radius</source>
+        <translation>Çok yönlü tekerlek yarıçapı</translation>
+    </message>
+    <message>
+        <source>r_W (SPEC.md 3.3: 0.06 m).</source>
+        <translation>r_W (SPEC.md 3.3: 0.06 m).</translation>
+    </message>
+    <message>
+        <source>Omniwheel inertia</source>
+        <translation>Çok yönlü tekerlek eylemsizliği</translation>
+    </message>
+    <message>
+        <source>Theta_W of one omniwheel with its motor, about its axle (SPEC.md 3.3: 0.00315 kg m²).</source>
+        <translation>Bir çok yönlü tekerleğin motoruyla birlikte, miline göre Theta_W değeri (SPEC.md 3.3: 0.00315 kg m²).</translation>
+    </message>
+    <message>
+        <source>Body mass</source>
+        <translation>Gövde kütlesi</translation>
+    </message>
+    <message>
+        <source>m_AW, the body with the wheels&apos; masses (SPEC.md 3.3: 12.2 kg).</source>
+        <translation>m_AW, tekerleklerin kütleleriyle birlikte gövde (SPEC.md 3.3: 12.2 kg).</translation>
+    </message>
+    <message>
+        <source>Body centre-of-mass height</source>
+        <translation>Gövde kütle merkezi yüksekliği</translation>
+    </message>
+    <message>
+        <source>l, the body&apos;s centre of mass above the ball centre (SPEC.md 3.3: 0.339 m).</source>
+        <translation>l, gövdenin kütle merkezinin top merkezinden yüksekliği (SPEC.md 3.3: 0.339 m).</translation>
+    </message>
+    <message>
+        <source>Body inertia x</source>
+        <translation>Gövde eylemsizliği x</translation>
+    </message>
+    <message>
+        <source>Theta_x about the ball centre, body axes (SPEC.md 3.3: 2.026 kg m²).</source>
+        <translation>Top merkezine göre Theta_x, gövde eksenlerinde (SPEC.md 3.3: 2.026 kg m²).</translation>
+    </message>
+    <message>
+        <source>Body inertia y</source>
+        <translation>Gövde eylemsizliği y</translation>
+    </message>
+    <message>
+        <source>Theta_y about the ball centre (SPEC.md 3.3: 2.025 kg m²).</source>
+        <translation>Top merkezine göre Theta_y (SPEC.md 3.3: 2.025 kg m²).</translation>
+    </message>
+    <message>
+        <source>Body inertia z</source>
+        <translation>Gövde eylemsizliği z</translation>
+    </message>
+    <message>
+        <source>Theta_z, the yaw inertia (SPEC.md 3.3: 0.092 kg m²).</source>
+        <translation>Theta_z, sapma eylemsizliği (SPEC.md 3.3: 0.092 kg m²).</translation>
+    </message>
+    <message>
+        <source>Wheel zenith angle</source>
+        <translation>Tekerlek zenit açısı</translation>
+    </message>
+    <message>
+        <source>alpha, the omniwheels&apos; contact points from the ball&apos;s top (SPEC.md 3.3: 45 deg = 0.7854 rad).</source>
+        <translation>alpha, çok yönlü tekerleklerin temas noktalarının topun tepesinden açısı (SPEC.md 3.3: 45 derece = 0.7854 rad).</translation>
+    </message>
+    <message>
+        <source>g (9.81 m/s²).</source>
+        <translation>g (9.81 m/s²).</translation>
+    </message>
+    <message>
+        <source>Sampling time of the RK4 integration, the torques held over a step (thesis 5.4: 0.01 s).</source>
+        <translation>RK4 integrasyonunun örnekleme süresi; torklar bir adım boyunca sabit tutulur (tez 5.4: 0.01 s).</translation>
+    </message>
+    <message>
+        <source>Tilt limit</source>
+        <translation>Eğim sınırı</translation>
+    </message>
+    <message>
+        <source>|phi_x| or |phi_y| beyond this is a failure (thesis eq. 5.19: 20 deg = 0.349 rad).</source>
+        <translation>|phi_x| veya |phi_y| bunu aşarsa başarısızlıktır (tez denk. 5.19: 20 derece = 0.349 rad).</translation>
+    </message>
+    <message>
+        <source>Initial roll</source>
+        <translation>Başlangıç yuvarlanması</translation>
+    </message>
+    <message>
+        <source>The centre of phi_x&apos;s initial distribution (0: upright).</source>
+        <translation>phi_x&apos;in başlangıç dağılımının merkezi (0: dik).</translation>
+    </message>
+    <message>
+        <source>Initial pitch</source>
+        <translation>Başlangıç yunuslaması</translation>
+    </message>
+    <message>
+        <source>The centre of phi_y&apos;s initial distribution (0: upright).</source>
+        <translation>phi_y&apos;nin başlangıç dağılımının merkezi (0: dik).</translation>
+    </message>
+    <message>
+        <source>Initial tilt spread</source>
+        <translation>Başlangıç eğimi yayılımı</translation>
+    </message>
+    <message>
+        <source>phi_x, phi_y ~ U(-w, w) at the start of an episode (5 deg = 0.0873 rad), the body at rest.</source>
+        <translation>Bölüm başında phi_x, phi_y ~ U(-w, w) (5 derece = 0.0873 rad), gövde durgun.</translation>
+    </message>
+    <message>
+        <source>Initial yaw spread</source>
+        <translation>Başlangıç sapması yayılımı</translation>
+    </message>
+    <message>
+        <source>phi_z ~ U(-w, w) (0: the body starts facing x).</source>
+        <translation>phi_z ~ U(-w, w) (0: gövde x yönüne bakarak başlar).</translation>
+    </message>
+    <message>
+        <source>Ballbot</source>
+        <translation>Top robot (ballbot)</translation>
+    </message>
+    <message>
+        <source>A body balancing on a ball driven by three omniwheels, 3D, thesis 5.4 (ETH Rezero parameters, SPEC.md 3.3).</source>
+        <translation>Üç çok yönlü tekerlekle sürülen bir topun üzerinde dengede duran gövde, 3B, tez 5.4 (ETH Rezero parametreleri, SPEC.md 3.3).</translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -935,10 +1135,6 @@
         <translation>--language: en ya da tr bekleniyordu, &apos;%1&apos; verildi</translation>
     </message>
     <message>
-        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, time, path, animation).</source>
-        <translation>&lt;name&gt; sonuç sekmesini göster (traces, histograms, return, acceptance, time, path, animation).</translation>
-    </message>
-    <message>
         <source>Open the Compare window on the preset group &lt;group&gt; and start.</source>
         <translation>Karşılaştırma penceresini &lt;group&gt; hazır ayar grubuyla aç ve başlat.</translation>
     </message>
@@ -994,6 +1190,10 @@
         <source>--tune needs --link</source>
         <translation>--tune için --link gerekir</translation>
     </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
+        <translation>Sonuçlar sekmesini &lt;name&gt; gösterir (traces, histograms, return, acceptance, adaptation, time, path, animation).</translation>
+    </message>
 </context>
 <context>
     <name>bps::widgets::AcceptancePlot</name>
@@ -1018,6 +1218,47 @@
     <message>
         <source>acceptance rate</source>
         <translation>kabul oranı</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::AdaptationPlot</name>
+    <message>
+        <source>proposal scale s (right, log)</source>
+        <translation>öneri ölçeği s (sağ, log)</translation>
+    </message>
+    <message>
+        <source>proposal scale s</source>
+        <translation>öneri ölçeği s</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iterasyon</translation>
+    </message>
+    <message>
+        <source>acceptance rate</source>
+        <translation>kabul oranı</translation>
+    </message>
+    <message numerus="yes">
+        <source>acceptance, last %n proposals</source>
+        <translation>
+            <numerusform>kabul, son %n öneri</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Acceptance and proposal scale</source>
+        <translation>Kabul oranı ve öneri ölçeği</translation>
+    </message>
+    <message>
+        <source>Acceptance in a window growing with the run (fixed proposal: no scale)</source>
+        <translation>Koşuyla büyüyen bir penceredeki kabul oranı (sabit öneri: ölçek yok)</translation>
+    </message>
+    <message>
+        <source>target %1</source>
+        <translation>hedef %1</translation>
+    </message>
+    <message>
+        <source>end of pre-run (%1)</source>
+        <translation>ön koşunun sonu (%1)</translation>
     </message>
 </context>
 <context>
@@ -1073,6 +1314,45 @@
     <message>
         <source>No test run to show yet</source>
         <translation>Henüz gösterilecek test koşusu yok</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::BallbotDrawing</name>
+    <message>
+        <source>The run diverged here: the state is not finite.</source>
+        <translation>Koşu burada ıraksadı: durum sonlu değil.</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>side view (x–z)
+φy = %1°   ball x = %2 m</source>
+        <translation>yandan görünüş (x–z)
+φy = %1°   top x = %2 m</translation>
+    </message>
+    <message>
+        <source>%1° fails</source>
+        <translation>%1° başarısız</translation>
+    </message>
+    <message>
+        <source>top view (x–y)
+φx = %1°   φz = %2°   tilt %3°</source>
+        <translation>üstten görünüş (x–y)
+φx = %1°   φz = %2°   eğim %3°</translation>
+    </message>
+    <message>
+        <source>τ%1</source>
+        <translation>τ%1</translation>
+    </message>
+    <message>
+        <source>%1 N m</source>
+        <translation>%1 N m</translation>
+    </message>
+    <message>
+        <source>Ballbot: side view (x–z) with the body (blue, COM dot at %1 m) and the ball (orange, r = %2 m) to scale, tilt from the dashed vertical; top view: the lean arrow (its length the tilt, the dashed ring %3°), wheels 1–3 turned by the yaw, the ball&apos;s track; bars: motor torques (full bar = %4 N m).</source>
+        <translation>Top robot: ölçekli yandan görünüş (x–z), gövde (mavi, kütle merkezi noktası %1 m) ve top (turuncu, r = %2 m), eğim kesikli düşeyden; üstten görünüş: eğilme oku (uzunluğu eğim, kesikli halka %3°), sapmayla dönen 1–3 numaralı tekerlekler, topun izi; çubuklar: motor torkları (tam çubuk = %4 N m).</translation>
     </message>
 </context>
 <context>
@@ -1248,6 +1528,53 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     </message>
 </context>
 <context>
+    <name>bps::widgets::ParameterPicker</name>
+    <message>
+        <source>All</source>
+        <translation>Tümü</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Hiçbiri</translation>
+    </message>
+    <message>
+        <source>Choose the parameters whose traces and histograms are shown</source>
+        <translation>İzleri ve histogramları gösterilecek parametreleri seçin</translation>
+    </message>
+    <message>
+        <source>◀ previous %1</source>
+        <translation>◀ önceki %1</translation>
+    </message>
+    <message>
+        <source>Show the %1 parameters before these</source>
+        <translation>Bunlardan önceki %1 parametreyi göster</translation>
+    </message>
+    <message>
+        <source>next %1 ▶</source>
+        <translation>sonraki %1 ▶</translation>
+    </message>
+    <message>
+        <source>Show the next %1 parameters</source>
+        <translation>Sonraki %1 parametreyi göster</translation>
+    </message>
+    <message>
+        <source>Parameters shown:</source>
+        <translation>Gösterilen parametreler:</translation>
+    </message>
+    <message>
+        <source>%1, …, %2</source>
+        <translation>%1, …, %2</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>yok</translation>
+    </message>
+    <message>
+        <source>%1 (%2 of %3)</source>
+        <translation>%1 (%3 içinden %2)</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::PathPlot</name>
     <message>
         <source>reference</source>
@@ -1381,6 +1708,20 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     <message>
         <source>Test run at iteration %1, θ = (%2)</source>
         <translation>%1. iterasyondaki test koşusu, θ = (%2)</translation>
+    </message>
+    <message>
+        <source>action (SI units)</source>
+        <translation>eylem (SI birimleri)</translation>
+    </message>
+    <message>
+        <source>action [%1]</source>
+        <translation>eylem [%1]</translation>
+    </message>
+    <message numerus="yes">
+        <source>… %n values in all</source>
+        <translation>
+            <numerusform>… toplam %n değer</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2268,6 +2609,10 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>Burn-in (traces and histograms):</source>
         <translation>Isınma (burn-in; izler ve histogramlar):</translation>
+    </message>
+    <message>
+        <source>Adaptation</source>
+        <translation>Uyarlama</translation>
     </message>
 </context>
 <context>
