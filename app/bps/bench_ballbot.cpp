@@ -1,4 +1,5 @@
 #include "bench_ballbot.h"
+#include "bench_timing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -24,15 +25,9 @@ namespace bps::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr int kEpisodeSteps = 500;  // 5 s at dt = 0.01 (thesis 5.4)
 constexpr int kBatchParticles = 100;
 constexpr char kPreset[] = "ballbot-5p4-adaptive";
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Thesis 5.4's Q and C.
 Eigen::MatrixXd ThesisQ() {
@@ -104,17 +99,7 @@ BallbotBenchFigures BenchBallbot(int repeats, double seconds, int preset_iterati
   };
   const auto episode_run = [&] { sink += RunEpisode(model, theta.data(), rng).discounted_return; };
   const auto best_per_call = [&](auto&& call) {
-    double best = INFINITY;
-    for (int r = 0; r < repeats; ++r) {
-      const Clock::time_point start = Clock::now();
-      int calls = 0;
-      do {
-        call();
-        ++calls;
-      } while (SecondsSince(start) < seconds);
-      best = std::min(best, SecondsSince(start) / calls);
-    }
-    return best;
+    return BestSecondsPerCall(call, repeats, seconds);
   };
   scalar_run();
   batch_run();
@@ -137,7 +122,7 @@ BallbotBenchFigures BenchBallbot(int repeats, double seconds, int preset_iterati
   figures.preset_iterations = preset_iterations;
   for (int r = 0; r < preset_repeats; ++r) {
     std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(preset_model);
-    const Clock::time_point start = Clock::now();
+    const BenchClock::time_point start = BenchClock::now();
     runner->Initialize();
     while (!runner->done()) runner->Step();
     const double elapsed = SecondsSince(start);

@@ -1,4 +1,5 @@
 #include "bench_pantograph.h"
+#include "bench_timing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -17,15 +18,9 @@ namespace bps::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // Stable gains (1/s^2, 1/s) that track the circle within a fraction of a mm: no early end.
 constexpr double kGains[4] = {400.0, 400.0, 40.0, 40.0};
 constexpr int kEpisodeSteps = 5000;  // 5 s at 1 kHz
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -60,17 +55,7 @@ PantographBenchFigures BenchPantograph(int repeats, double seconds) {
   };
   const auto episode_run = [&] { sink += RunEpisode(model, kGains, rng).discounted_return; };
   const auto best_per_call = [&](auto&& call) {
-    double best = INFINITY;
-    for (int r = 0; r < repeats; ++r) {
-      const Clock::time_point start = Clock::now();
-      int calls = 0;
-      do {
-        call();
-        ++calls;
-      } while (SecondsSince(start) < seconds);
-      best = std::min(best, SecondsSince(start) / calls);
-    }
-    return best;
+    return BestSecondsPerCall(call, repeats, seconds);
   };
   plant_run();
   episode_run();

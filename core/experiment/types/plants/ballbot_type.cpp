@@ -5,6 +5,7 @@
 #include "experiment/experiment.h"
 #include "experiment/types/descriptors.h"
 #include "experiment/types/number_fields.h"
+#include "experiment/types/plants/number_field_plant_type.h"
 #include "experiment/types/policies/linear_gaussian_policy_type.h"
 #include "plants/ballbot/ballbot.h"
 
@@ -109,32 +110,15 @@ TaskDefaults MakeTaskDefaults() {
   return defaults;
 }
 
-class BallbotType final : public PlantType {
+class BallbotType final : public internal::NumberFieldPlantType<P> {
  public:
+  BallbotType() : NumberFieldPlantType(Fields()) {}
   const char* name() const override { return "ballbot"; }
   TypeLabel label() const override {
     return {QT_TRANSLATE_NOOP("OptionSchema", "Ballbot"),
             QT_TRANSLATE_NOOP("OptionSchema",
                               "A body balancing on a ball driven by three omniwheels, 3D, "
                               "thesis 5.4 (ETH Rezero parameters, SPEC.md 3.3).")};
-  }
-  const std::vector<OptionEntry>& options() const override {
-    static const std::vector<OptionEntry> rows = internal::RowsOf(Fields());
-    return rows;
-  }
-  PlantSpec Read(const internal::ObjectFields& fields) const override {
-    std::vector<std::string> keys = internal::KeysOf(Fields());
-    keys.insert(keys.begin(), "type");
-    fields.RejectUnknownKeys(keys);
-    P parameters;
-    internal::ReadNumberFields(Fields(), fields, parameters);
-    return PlantSpec(name(), parameters);
-  }
-  void Write(const PlantSpec& spec, internal::Json& json) const override {
-    internal::WriteNumberFields(Fields(), spec.As<P>(), json);
-  }
-  void Validate(const PlantSpec& spec) const override {
-    internal::CheckNumberFields(Fields(), spec.As<P>());
   }
   PlantDimensions Dimensions(const PlantSpec&) const override {
     return {Ballbot::kStateDim, Ballbot::kActionDim};

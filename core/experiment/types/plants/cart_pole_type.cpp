@@ -5,6 +5,7 @@
 #include "experiment/experiment.h"
 #include "experiment/types/descriptors.h"
 #include "experiment/types/number_fields.h"
+#include "experiment/types/plants/number_field_plant_type.h"
 #include "experiment/types/policies/fuzzy_pd_policy_type.h"
 #include "experiment/types/policies/linear_gaussian_policy_type.h"
 #include "plants/cart_pole.h"
@@ -102,31 +103,14 @@ TaskDefaults MakeTaskDefaults() {
   return defaults;
 }
 
-class CartPoleType final : public PlantType {
+class CartPoleType final : public internal::NumberFieldPlantType<P> {
  public:
+  CartPoleType() : NumberFieldPlantType(Fields()) {}
   const char* name() const override { return "cart_pole"; }
   TypeLabel label() const override {
     return {QT_TRANSLATE_NOOP("OptionSchema", "Cart-pole"),
             QT_TRANSLATE_NOOP("OptionSchema",
                               "Inverted pendulum on a cart, thesis 5.2.1 (table 5.2).")};
-  }
-  const std::vector<OptionEntry>& options() const override {
-    static const std::vector<OptionEntry> rows = internal::RowsOf(Fields());
-    return rows;
-  }
-  PlantSpec Read(const internal::ObjectFields& fields) const override {
-    std::vector<std::string> keys = internal::KeysOf(Fields());
-    keys.insert(keys.begin(), "type");
-    fields.RejectUnknownKeys(keys);
-    P parameters;
-    internal::ReadNumberFields(Fields(), fields, parameters);
-    return PlantSpec(name(), parameters);
-  }
-  void Write(const PlantSpec& spec, internal::Json& json) const override {
-    internal::WriteNumberFields(Fields(), spec.As<P>(), json);
-  }
-  void Validate(const PlantSpec& spec) const override {
-    internal::CheckNumberFields(Fields(), spec.As<P>());
   }
   PlantDimensions Dimensions(const PlantSpec&) const override { return {CartPole::kStateDim, 1}; }
   std::unique_ptr<Plant> Make(const PlantSpec& spec) const override {
