@@ -29,6 +29,7 @@ bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path
   }
   table.objective = rows.objective;
   if (info.has_acceptance) table.accepted.assign(rows.accepted.begin(), rows.accepted.end());
+  if (info.has_scale) table.scale = rows.scale;
   if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
   return true;
 }

@@ -131,7 +131,8 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
   const std::size_t rows = table.iterations.size();
   const std::size_t dimension = static_cast<std::size_t>(table.parameter_names.size());
   if (table.theta.size() != rows * dimension || table.objective.size() != rows ||
-      (!table.accepted.empty() && table.accepted.size() != rows)) {
+      (!table.accepted.empty() && table.accepted.size() != rows) ||
+      (!table.scale.empty() && table.scale.size() != rows)) {
     SetError(error, CsvTable::tr("The sample table's columns have different lengths."));
     return false;
   }
@@ -141,6 +142,7 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
   header += table.parameter_names;
   header.append(table.objective_name);
   if (!table.accepted.empty()) header.append(QStringLiteral("accepted"));
+  if (!table.scale.empty()) header.append(QStringLiteral("scale"));
   writer.WriteRow(header);
   QStringList fields;
   for (std::size_t i = 0; i < rows; ++i) {
@@ -151,6 +153,7 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
     fields.append(CsvNumber(table.objective[i]));
     if (!table.accepted.empty())
       fields.append(table.accepted[i] ? QStringLiteral("1") : QStringLiteral("0"));
+    if (!table.scale.empty()) fields.append(CsvNumber(table.scale[i]));
     writer.WriteRow(fields);
   }
   return writer.Commit(error);

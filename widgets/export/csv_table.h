@@ -51,7 +51,9 @@ bool WriteCsvTable(const QString& path, const QStringList& header,
 
 /// Samples of a run, one row per iteration: "iteration", the parameter names, the objective
 /// (e.g. "log_J_hat" for MCMC, "average_return" for policy gradients) and, when `accepted` is
-/// not empty, "accepted" (1 or 0). theta is row-major, iterations.size() x parameter_names.size().
+/// not empty, "accepted" (1 or 0), and when `scale` is not empty, "scale" (an adaptive MCMC run's
+/// proposal scale, as `bps run` writes it). theta is row-major, iterations.size() x
+/// parameter_names.size().
 struct SampleTable {
   QStringList parameter_names;
   QString objective_name = QStringLiteral("log_J_hat");
@@ -59,6 +61,7 @@ struct SampleTable {
   std::vector<double> theta;
   std::vector<double> objective;
   std::vector<bool> accepted;  ///< empty: no "accepted" column
+  std::vector<double> scale;   ///< empty: no "scale" column
 };
 bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* error);
 /// The same for a Metropolis-Hastings / PMMH chain (objective log_J_hat, with "accepted").

@@ -127,6 +127,25 @@ class CsvTableTest : public QObject {
     QCOMPARE(rows[2], QStringList({"2", "0.75", "-2.5"}));
   }
 
+  void AdaptiveSamplesEndWithTheScale() {
+    // As `bps run` writes an adaptive run: ..., accepted, scale (the proposal's global scale).
+    SampleTable table;
+    table.parameter_names = {"k"};
+    table.iterations = {0, 1};
+    table.theta = {0.0, 0.25};
+    table.objective = {-4.0, -3.5};
+    table.accepted = {false, true};
+    table.scale = {0.1888, 0.2};
+    const QString path = dir_.filePath("adaptive.csv");
+    QString error;
+    QVERIFY2(WriteSamplesCsv(path, table, &error), qPrintable(error));
+    const auto rows = ReadCsv(path);
+    QCOMPARE(rows[0], QStringList({"iteration", "k", "log_J_hat", "accepted", "scale"}));
+    QCOMPARE(rows[2], QStringList({"1", "0.25", "-3.5", "1", "0.2"}));
+    table.scale.pop_back();  // a column of another length is refused, nothing written
+    QVERIFY(!WriteSamplesCsv(dir_.filePath("bad_scale.csv"), table, &error));
+  }
+
   void CurvesLeaveMissingIterationsEmpty() {
     std::vector<NamedCurve> curves(2);
     curves[0] = {"PMMH_mean", {1.0, 2.0, 3.0}, 0};
