@@ -27,7 +27,7 @@ namespace bps::cli {
 
 const char kRunUsage[] =
     "Usage: bps run EXPERIMENT.json|--preset NAME [--iterations K] [--seed S] [--particles N]\n"
-    "               [--kappa KAPPA] [--episodes M] [--quiet] --out DIR\n"
+    "               [--chains K] [--kappa KAPPA] [--episodes M] [--quiet] --out DIR\n"
     "\n"
     "Runs the learning algorithm of the experiment (algorithm.type) and writes, into DIR\n"
     "(created if missing), for \"pmmh\" (pseudo-marginal Metropolis-Hastings, thesis Alg. 6: a\n"
@@ -63,6 +63,8 @@ const char kRunUsage[] =
     "  --seed S          override the experiment's seed (same seed, same run)\n"
     "  --particles N     pmmh: override algorithm.particles (N >= 1; 1 is one rollout per\n"
     "                    iteration)\n"
+    "  --chains K        pmmh: override algorithm.chains (K >= 1 independent chains, run in\n"
+    "                    parallel; chains after the first start at a draw from the prior)\n"
     "  --kappa KAPPA     pmmh: override kappa > 0, the posterior's inverse temperature: the\n"
     "                    target is prior(theta) * E[exp(kappa R)], so a large kappa sharpens the\n"
     "                    posterior around high returns and lowers the acceptance rate; with\n"
@@ -101,6 +103,7 @@ int RunCommand(const Arguments& arguments) {
                               {"--iterations", true},
                               {"--seed", true},
                               {"--particles", true},
+                              {"--chains", true},
                               {"--kappa", true},
                               {"--episodes", true},
                               {"--out", true},
@@ -114,6 +117,7 @@ int RunCommand(const Arguments& arguments) {
   const std::string out = args.RequiredValue("--out");
   Experiment experiment = LoadExperimentSource(args);
   RejectUnless(args, "--particles", experiment, AlgorithmTypesWithCount("particles"));
+  RejectUnless(args, "--chains", experiment, AlgorithmTypesWithCount("chains"));
   RejectUnless(args, "--kappa", experiment, AlgorithmTypesUsingKappa());
   RejectUnless(args, "--episodes", experiment, AlgorithmTypesWithCount("episodes"));
   if (const auto iterations = args.PositiveInt("--iterations")) {
@@ -122,6 +126,9 @@ int RunCommand(const Arguments& arguments) {
   if (const auto seed = args.Seed("--seed")) experiment.seed = *seed;
   if (const auto particles = args.PositiveInt("--particles")) {
     SetAlgorithmCount(experiment, "particles", *particles);
+  }
+  if (const auto chains = args.PositiveInt("--chains")) {
+    SetAlgorithmCount(experiment, "chains", *chains);
   }
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
   if (const auto episodes = args.PositiveInt("--episodes")) {

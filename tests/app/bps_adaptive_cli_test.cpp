@@ -31,7 +31,7 @@ QJsonObject AdaptiveExperiment() {
     "policy": {"type": "linear_gaussian", "sigma": 0.5},
     "reward": {"type": "quadratic", "Q": [[1.0, 0], [0, 0.1]], "C": [[0.01]]},
     "horizon": 30, "gamma": 0.99, "kappa": 1.0, "seed": 7,
-    "algorithm": {"type": "pmmh", "iterations": 200, "particles": 5,
+    "algorithm": {"type": "pmmh", "chains": 1, "iterations": 200, "particles": 5,
                   "proposal_cov": [[0.01, 0], [0, 0.01]], "initial_theta": [-1.0, -1.0],
                   "adaptive": true, "pre_run": 50}})";
   return QJsonDocument::fromJson(text).object();

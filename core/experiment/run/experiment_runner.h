@@ -57,9 +57,13 @@ class ExperimentRunner {
 
   /// Starts (or restarts, repeating the same numbers) the run; PMMH evaluates iteration 0.
   virtual void Initialize() = 0;
-  /// One iteration. Requires Initialize() and !done().
+  /// One iteration (of one chain: a runner of K chains hands out its records one per Step(),
+  /// so K Step()s advance every chain by one iteration). Requires Initialize() and !done().
   virtual const IterationRecord& Step() = 0;
   virtual bool done() const = 0;
+  /// Independent chains (or learners) the run has, >= 1: PMMH's "chains", else 1. records()
+  /// then interleaves them in iteration-then-chain order, IterationRecord::chain saying which.
+  virtual int chains() const { return 1; }
 
   /// Whether SaveCheckpoint/RestoreCheckpoint work for this algorithm (PMMH: yes).
   virtual bool can_checkpoint() const { return false; }
@@ -73,10 +77,11 @@ class ExperimentRunner {
   /// same episode results). Throws std::invalid_argument naming what does not fit.
   virtual void RestoreCheckpoint(const std::string& checkpoint);
 
-  /// Iterations completed by Step() (PMMH's initial state does not count).
+  /// Iterations completed by Step(), per chain (PMMH's initial state does not count).
   virtual int iterations_done() const = 0;
   virtual int iterations_total() const = 0;
-  /// Every record so far, in order (PMMH's first is iteration 0).
+  /// Every record so far, in order (PMMH's first is iteration 0; several chains: iteration
+  /// then chain).
   virtual const std::vector<IterationRecord>& records() const = 0;
 
   /// The meaning of IterationRecord::objective.

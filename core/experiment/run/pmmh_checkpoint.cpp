@@ -46,7 +46,11 @@ const nlohmann::json& Field(const nlohmann::json& object, const char* key,
 
 std::string PmmhRunner::SaveCheckpoint() const {
   if (!initialized_) throw std::logic_error("PmmhRunner::SaveCheckpoint before Initialize");
-  const MetropolisHastingsState state = sampler_->SaveState();
+  if (chains() != 1) {
+    throw std::logic_error("PmmhRunner::SaveCheckpoint: a checkpoint holds one chain, this run "
+                           "has " + std::to_string(chains()));
+  }
+  const MetropolisHastingsState state = samplers_[0]->SaveState();
   nlohmann::json samples = nlohmann::json::array();
   for (const ChainSample& sample : state.samples) {
     nlohmann::json theta = nlohmann::json::array();
@@ -76,6 +80,10 @@ std::string PmmhRunner::SaveCheckpoint() const {
 }
 
 void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
+  if (chains() != 1) {
+    throw std::invalid_argument("checkpoint: a checkpoint holds one chain, but this experiment "
+                                "runs " + std::to_string(chains()) + " (algorithm.chains)");
+  }
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(checkpoint);
@@ -119,8 +127,8 @@ void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("checkpoint: wrong type: ") + error.what());
   }
-  if (!sampler_is_fresh_) sampler_ = MakePmmhSampler(model_, seed_override_);
-  sampler_is_fresh_ = false;
+  Rebuild();
+  pool_.reset();
   const bool adaptive = adaptive_proposal() != nullptr;
   if (adaptive && scales.size() != state.samples.size()) {
     throw std::invalid_argument("checkpoint: an adaptive run needs \"scales\", one per sample (" +
@@ -131,13 +139,16 @@ void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
     throw std::invalid_argument("checkpoint: \"scales\" of an adaptive run, but this run is "
                                 "plain PMMH");
   }
-  sampler_->Restore(state);
+  samplers_[0]->Restore(state);
   records_.clear();
   records_.reserve(static_cast<std::size_t>(iterations_total()) + 1);
-  const std::vector<ChainSample>& restored = sampler_->samples();
+  const std::vector<ChainSample>& restored = samplers_[0]->samples();
   for (std::size_t i = 0; i < restored.size(); ++i) {
     records_.push_back(ToRecord(restored[i], adaptive ? scales[i] : 0.0));
   }
+  queued_.assign(1, {});
+  queue_next_ = 0;
+  queue_size_ = 0;
   initialized_ = true;
 }
 

@@ -2,36 +2,78 @@
 
 #include <memory>
 
+#include <Eigen/Cholesky>
+
 #include "experiment/types/algorithms/pmmh_type.h"
 #include "filters/particle_filter.h"
+#include "rollout/random.h"
 #include "samplers/adaptive_metropolis.h"
 #include "samplers/gaussian_random_walk.h"
 
 namespace bps {
 
-std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model,
-                                                    std::optional<std::uint64_t> seed_override) {
+namespace {
+
+const PmmhSpec& SpecOf(const ExperimentModel& model) {
   const Experiment& experiment = model.experiment();
   if (!experiment.algorithm.Holds<PmmhSpec>()) {
     throw ExperimentError("algorithm.type", "'" + experiment.algorithm.type() + "' is not pmmh");
   }
-  const PmmhSpec& spec = experiment.algorithm.As<PmmhSpec>();
+  return experiment.algorithm.As<PmmhSpec>();
+}
+
+}  // namespace
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t PmmhChainSeed(std::uint64_t seed, int chain) {
+  return chain == 0 ? seed : SplitMix64(seed + static_cast<std::uint64_t>(chain));
+}
+
+Eigen::VectorXd PmmhChainStart(const ExperimentModel& model, std::uint64_t seed, int chain) {
+  const PmmhSpec& spec = SpecOf(model);
+  if (spec.initial_thetas) return spec.initial_thetas->row(chain).transpose();
+  if (chain == 0) return spec.mh.initial_theta;
+  Rng rng(SplitMix64(PmmhChainSeed(seed, chain)));
+  Eigen::VectorXd z(spec.mh.prior_mean.size());
+  for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = StandardNormal(rng);
+  const Eigen::MatrixXd lower = spec.mh.prior_cov.llt().matrixL();
+  return spec.mh.prior_mean + lower * z;
+}
+
+std::unique_ptr<MetropolisHastings> MakePmmhChain(const ExperimentModel& model, std::uint64_t seed,
+                                                  int chain) {
+  const PmmhSpec& spec = SpecOf(model);
+  const Experiment& experiment = model.experiment();
   // The filter owns mutable workspace; the sampler's callback owns the filter, so the sampler
   // (one chain, one thread) is self-contained apart from the shared immutable model.
   // The estimate runs the model's episode source: simulated particles, or one run on a device
   // (N = 1, Alg. 10/11) whose abort leaves the chain where it is.
   auto filter =
       std::make_shared<ParticleFilter>(model.episode_source(), experiment.kappa, spec.filter);
-  // Adaptive MCMC is the same sampler with another proposal (Alg. 8 from Sigma_q).
+  // Adaptive MCMC is the same sampler with another proposal (Alg. 8 from Sigma_q); each chain
+  // adapts its own.
   std::unique_ptr<Proposal> proposal;
   if (spec.adaptive) {
     proposal = std::make_unique<AdaptiveMetropolis>(spec.mh.proposal_cov, *spec.adaptive);
   } else {
     proposal = std::make_unique<GaussianRandomWalk>(spec.mh.proposal_cov);
   }
-  return std::make_unique<MetropolisHastings>(spec.mh, MakePmmhLogTarget(std::move(filter)),
-                                              std::move(proposal),
-                                              seed_override.value_or(experiment.seed));
+  MetropolisHastingsOptions options = spec.mh;
+  options.chain = chain;
+  options.initial_theta = PmmhChainStart(model, seed, chain);
+  return std::make_unique<MetropolisHastings>(options, MakePmmhLogTarget(std::move(filter)),
+                                              std::move(proposal), PmmhChainSeed(seed, chain));
+}
+
+std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model,
+                                                    std::optional<std::uint64_t> seed_override) {
+  return MakePmmhChain(model, seed_override.value_or(model.experiment().seed), 0);
 }
 
 }  // namespace bps

@@ -3,13 +3,27 @@
 /// proposal per Step(), its samples as IterationRecords (iteration 0 the initial state).
 /// Plain or adaptive ("adaptive": true, thesis Alg. 8) alike: only the proposal differs, and
 /// an adaptive run adds its scale to each record and its adaptation to the summary.
+///
+/// Several chains ("chains": K, issue 12): K independent samplers (pmmh_run.h: their seeds and
+/// starts), stepped in parallel on a ChainPool of min(K, threads) threads. The records are in
+/// iteration-then-chain order (iteration 0 of chains 0..K-1, then iteration 1 of each, ...),
+/// one per Step(), as the ExperimentRunner interface has them: the runner computes a block of
+/// kBlock iterations of every chain in parallel when the previous block's records are all
+/// handed out, and each Step() then hands out the next record. So K Step()s advance every
+/// chain by one iteration; a block is short (tens of milliseconds on the cart-pole) so a GUI
+/// between Step()s stays live, and long enough that the threads' hand-over costs nothing
+/// measurable. Each chain owns its generator, so the records do not depend on the thread
+/// count nor on the block size. One chain is stepped on the caller's thread, one iteration per
+/// Step() (a device's episode runs when asked), exactly as before several chains existed.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "experiment/experiment.h"
+#include "experiment/run/chain_pool.h"
 #include "experiment/run/experiment_runner.h"
 #include "experiment/run/pmmh_adaptation.h"
 #include "samplers/metropolis_hastings.h"
@@ -18,17 +32,34 @@ namespace bps {
 
 class PmmhRunner final : public ExperimentRunner {
  public:
-  /// Builds the sampler now, so that a bad experiment throws here (ExperimentError) rather than
-  /// in Initialize(). `model` must outlive the runner.
+  /// Iterations of every chain computed per block when K > 1 (see the file comment).
+  static constexpr int kBlock = 16;
+
+  /// Builds the samplers now, so that a bad experiment throws here (ExperimentError) rather
+  /// than in Initialize(). `model` must outlive the runner.
   PmmhRunner(const ExperimentModel& model, std::optional<std::uint64_t> seed_override);
 
-  /// MetropolisHastings does not reseed its generator, so a restart builds a fresh sampler
-  /// from the same seed: the restarted chain repeats the first one exactly.
+  /// Threads to step K > 1 chains on, >= 1, or 0 (the default): min(K, the hardware's
+  /// concurrency). Takes effect at the next Initialize(); the records are the same for any.
+  /// An episode source other than the simulator (a device: one thread at a time) always has
+  /// its chains stepped in turn on the caller's thread; a tuning session, which checkpoints,
+  /// needs one chain.
+  void set_threads(int threads);
+  /// The threads the chains are stepped on (1 for one chain).
+  int threads() const;
+
+  /// MetropolisHastings does not reseed its generator, so a restart builds fresh samplers
+  /// from the same seed: the restarted chains repeat the first ones exactly. Evaluates every
+  /// chain's initial state (iteration 0); records() then holds K records.
   void Initialize() override;
+  /// The next record (iteration-then-chain order), computing the next block when needed.
   const IterationRecord& Step() override;
   bool done() const override;
+  int chains() const override { return static_cast<int>(samplers_.size()); }
 
-  bool can_checkpoint() const override { return true; }
+  /// One chain only: a checkpoint holds one chain's state (SaveCheckpoint throws
+  /// std::logic_error, RestoreCheckpoint std::invalid_argument for K > 1).
+  bool can_checkpoint() const override { return chains() == 1; }
   /// {"samples": [{iteration, theta, log_j_hat, log_prior, accepted, aborted}...], "accepted",
   /// "nan_count", "aborted_count", "rng", "proposal"}, and for an adaptive run "scales" (the
   /// samples' scale column); non-finite numbers as "inf", "-inf", "nan" (JSON has none). The
@@ -37,20 +68,26 @@ class PmmhRunner final : public ExperimentRunner {
   std::string SaveCheckpoint() const override;
   void RestoreCheckpoint(const std::string& checkpoint) override;
 
+  /// Per chain: iterations whose records every chain has handed out (K chains of n iterations
+  /// are n iterations of progress).
   int iterations_done() const override;
+  /// Per chain: "iterations".
   int iterations_total() const override;
   const std::vector<IterationRecord>& records() const override { return records_; }
 
   RunObjective objective() const override;
-  /// Accepted proposals / iterations; 0 before the first Step().
+  /// Accepted proposals / iterations of the records handed out, all chains pooled; 0 before
+  /// the first Step().
   double acceptance() const override;
-  /// The mean of the last quarter of the chain after its initial state, the window of
-  /// MetropolisHastings::Summarize (the thesis' point estimate); the initial theta before
-  /// Initialize().
+  /// The mean of the last quarter of each chain after its initial state, the window of
+  /// MetropolisHastings::Summarize (the thesis' point estimate), pooled: the mean over all
+  /// chains' windows (equal windows, so the mean of the chains' means); chain 0's initial
+  /// theta before Initialize().
   Eigen::VectorXd PointEstimate() const override;
   int rollouts_per_iteration() const override;
 
-  /// samples.csv: iteration, theta_1..theta_d, log_J_hat, log_prior, accepted (0/1); an
+  /// samples.csv: iteration, theta_1..theta_d, log_J_hat, log_prior, accepted (0/1) (and
+  /// run_writer's "chain"); an
   /// adaptive run adds "scale": the global scale s the row's proposal was drawn with (in the
   /// pre-run, whose proposals use Sigma_q, and at iteration 0 the scale's starting value).
   std::vector<std::string> value_columns() const override;
@@ -60,31 +97,53 @@ class PmmhRunner final : public ExperimentRunner {
   /// freeze_after, final_scale, final_mean (mu), final_covariance (s Sigma, what the last proposals
   /// were drawn with; Sigma_q if the run ended in the pre-run), acceptance_pre_run,
   /// acceptance_after_pre_run (null for a phase without iterations)}.
+  /// Always "chains": K, "pooled_point_estimate" (PointEstimate()) and "per_chain": [{chain,
+  /// initial_theta, acceptance_rate, accepted, nan_count, aborted, posterior_mean,
+  /// posterior_sd, ess}] (each chain's last quarter). For K = 1 the other keys are the
+  /// chain's, as before; for K > 1 they pool the chains: iterations and burn_in per chain,
+  /// acceptance_rate all accepted / all decided, accepted, nan_count, aborted summed,
+  /// posterior_mean and posterior_sd over all chains' windows together, ess the sum of the
+  /// chains' ESS (other_windows likewise), "adaptation" chain 0's.
   std::string SummaryFields(double seconds) const override;
-  /// The brief report and the posterior table; an adaptive run adds one adaptation line.
+  /// The brief report and the posterior table; an adaptive run adds one adaptation line; K > 1
+  /// says K chains, gives each chain's acceptance, and pools the table as SummaryFields.
   std::string Report(double seconds) const override;
 
   /// The adaptation so far for an adaptive run (the scale and the covariance the next proposal
   /// is drawn with, the running mean, the acceptance before and after the pre-run); nullopt
-  /// for plain PMMH. Meaningful from Initialize() (or RestoreCheckpoint) on. Not thread-safe:
+  /// for plain PMMH. Chain 0's for K > 1. Meaningful from Initialize() (or RestoreCheckpoint) on. Not thread-safe:
   /// call it between Step()s from the thread that steps (a GUI worker copies it out with the
   /// records it publishes). O(iterations) for the acceptance counts.
   std::optional<AdaptationSnapshot> adaptation() const;
 
-  /// The chain itself (for a summary or samples.csv), valid until the next Initialize().
-  const MetropolisHastings& sampler() const { return *sampler_; }
+  /// Chain `chain` itself (for a summary or samples.csv), valid until the next Initialize();
+  /// its samples run ahead of records() by up to a block.
+  const MetropolisHastings& sampler(int chain = 0) const { return *samplers_.at(chain); }
 
  private:
   IterationRecord ToRecord(const ChainSample& sample, double scale) const;
-  // The adaptive proposal inside sampler_, or null for plain PMMH.
-  const AdaptiveMetropolis* adaptive_proposal() const;
+  // The adaptive proposal inside chain `chain`'s sampler, or null for plain PMMH.
+  const AdaptiveMetropolis* adaptive_proposal(int chain = 0) const;
+  // Fresh samplers from the seed (unless the ones built are still unused).
+  void Rebuild();
+  // Steps every chain `iterations` times (on the pool for K > 1) and queues the records.
+  void ComputeBlock(int iterations);
+  // Runs task(k) for every chain k, in parallel for K > 1.
+  void ForEachChain(const std::function<void(int)>& task);
 
   const ExperimentModel& model_;
   std::optional<std::uint64_t> seed_override_;
-  std::unique_ptr<MetropolisHastings> sampler_;
-  bool sampler_is_fresh_ = true;  // built and not yet initialised: Initialize can reuse it
+  std::vector<std::unique_ptr<MetropolisHastings>> samplers_;
+  bool sampler_is_fresh_ = true;  // built and not yet initialised: Initialize can reuse them
   bool initialized_ = false;
+  int threads_ = 0;  // set_threads(); 0 for the default
+  std::unique_ptr<ChainPool> pool_;  // K > 1 and threads() > 1 only
   std::vector<IterationRecord> records_;
+  // Computed, not yet handed out: per chain, in iteration order; queue_next_ indexes the
+  // next record in iteration-then-chain order over them.
+  std::vector<std::vector<IterationRecord>> queued_;
+  std::size_t queue_next_ = 0;
+  std::size_t queue_size_ = 0;
 };
 
 }  // namespace bps

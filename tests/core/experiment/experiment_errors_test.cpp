@@ -437,7 +437,7 @@ class ExperimentErrorsTest : public QObject {
         "algorithm", "unknown key 'episodes' for type 'pmmh' (allowed: type, iterations, "
         "particles, resampling, ess_threshold, proposal_cov, adaptive, pre_run, "
         "target_acceptance, step_exponent, initial_scale, jitter, freeze_after, prior_mean, "
-        "prior_cov, initial_theta)");
+        "prior_cov, initial_theta, chains, initial_thetas)");
     row("eps on pmmh", cart, R"("particles": 1)", R"("particles": 1, "eps": 0.1)", "algorithm",
         "unknown key 'eps' for type 'pmmh'");
     row("gradient theta length", enac, R"("initial_theta": [0, 0, 0, 0])",

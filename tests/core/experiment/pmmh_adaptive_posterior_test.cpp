@@ -43,7 +43,7 @@ constexpr char kExperiment[] = R"({
   "policy": {"type": "linear_gaussian", "sigma": 0.3},
   "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
   "horizon": 10, "gamma": 1.0, "kappa": 0.5, "seed": 7,
-  "algorithm": {"type": "pmmh", "iterations": 40000, "particles": 1,
+  "algorithm": {"type": "pmmh", "chains": 1, "iterations": 40000, "particles": 1,
                 "proposal_cov": [[0.01, 0.0], [0.0, 0.01]],
                 "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
                 "initial_theta": [0.0, 0.0],

@@ -34,7 +34,16 @@ const std::vector<std::string>& ResamplingNames() {
   return names;
 }
 
-enum Row { kIterations, kParticles, kResampling, kEssThreshold, kProposalCov };
+enum Row {
+  kIterations,
+  kParticles,
+  kResampling,
+  kEssThreshold,
+  kProposalCov,
+  kPriorMean,
+  kPriorCov,
+  kChains
+};
 
 const std::vector<OptionEntry>& Rows() {
   static const std::vector<OptionEntry> rows = {
@@ -70,6 +79,11 @@ const std::vector<OptionEntry>& Rows() {
        QT_TRANSLATE_NOOP("OptionSchema",
                          "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
        Kind::kMatrix, kNoLimit, kNoLimit, true},
+      {"algorithm.chains", QT_TRANSLATE_NOOP("OptionSchema", "Chains"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "Independent chains run in parallel, each with its own random numbers; "
+                         "chains after the first start at a draw from the prior (the thesis: 1)."),
+       Kind::kInteger, 1},
   };
   return rows;
 }
@@ -101,7 +115,8 @@ class PmmhType final : public AlgorithmType {
                                      "ess_threshold", "proposal_cov"};
     const std::vector<std::string>& adaptive_keys = internal::AdaptiveKeys();
     keys.insert(keys.end(), adaptive_keys.begin(), adaptive_keys.end());
-    keys.insert(keys.end(), {"prior_mean", "prior_cov", "initial_theta"});
+    keys.insert(keys.end(), {"prior_mean", "prior_cov", "initial_theta", "chains",
+                             "initial_thetas"});
     fields.RejectUnknownKeys(keys, "for type 'pmmh'");
     const auto read = [&fields](const char* key, auto& target, auto reader) {
       if (const Json* value = fields.Find(key)) target = reader(*value, fields.PathOf(key));
@@ -139,6 +154,11 @@ class PmmhType final : public AlgorithmType {
     read("prior_cov", mh.prior_cov, internal::ReadMatrix);
     mh.initial_theta = Eigen::VectorXd::Zero(d);
     read("initial_theta", mh.initial_theta, internal::ReadVector);
+    spec.chains = kDefaultChains;
+    read("chains", spec.chains, internal::ReadInt);
+    if (const Json* starts = fields.Find("initial_thetas")) {
+      spec.initial_thetas = internal::ReadMatrix(*starts, fields.PathOf("initial_thetas"));
+    }
     return AlgorithmSpec(name(), spec);
   }
 
@@ -153,6 +173,8 @@ class PmmhType final : public AlgorithmType {
     json["prior_mean"] = internal::VectorToJson(spec.mh.prior_mean);
     json["prior_cov"] = internal::MatrixToJson(spec.mh.prior_cov);
     json["initial_theta"] = internal::VectorToJson(spec.mh.initial_theta);
+    json["chains"] = spec.chains;
+    if (spec.initial_thetas) json["initial_thetas"] = internal::MatrixToJson(*spec.initial_thetas);
   }
 
   void Validate(const AlgorithmSpec& algorithm, const AlgorithmContext& context) const override {
@@ -171,6 +193,11 @@ class PmmhType final : public AlgorithmType {
     internal::CheckSymmetricPd(mh.prior_cov, "algorithm.prior_cov");
     internal::CheckSize(mh.initial_theta, d, "algorithm.initial_theta");
     internal::CheckFinite(mh.initial_theta, "algorithm.initial_theta");
+    internal::CheckInRange(spec.chains, Rows()[kChains], "algorithm.chains");
+    if (spec.initial_thetas) {
+      internal::CheckSize(*spec.initial_thetas, spec.chains, d, "algorithm.initial_thetas");
+      internal::CheckFinite(*spec.initial_thetas, "algorithm.initial_thetas");
+    }
     if (spec.adaptive) internal::ValidateAdaptive(*spec.adaptive);
     // The options' own checks, as a guard should they learn rules this file does not know.
     std::string error;
@@ -192,10 +219,20 @@ class PmmhType final : public AlgorithmType {
   }
   bool evaluates_initial_state() const override { return true; }
   bool uses_kappa() const override { return true; }
-  std::vector<std::string> counts() const override { return {"particles"}; }
+  std::vector<std::string> counts() const override { return {"particles", "chains"}; }
   bool SetCount(AlgorithmSpec& spec, const std::string& key, int value) const override {
-    if (key != "particles") return false;
-    spec.As<PmmhSpec>().filter.particles = value;
+    PmmhSpec& pmmh = spec.As<PmmhSpec>();
+    if (key == "particles") {
+      pmmh.filter.particles = value;
+    } else if (key == "chains") {
+      pmmh.chains = value;
+      // Starts given for another number of chains no longer fit: the defaults take over.
+      if (pmmh.initial_thetas && pmmh.initial_thetas->rows() != value) {
+        pmmh.initial_thetas.reset();
+      }
+    } else {
+      return false;
+    }
     return true;
   }
   std::unique_ptr<ExperimentRunner> MakeRunner(

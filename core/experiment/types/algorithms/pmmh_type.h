@@ -2,9 +2,15 @@
 /// Pseudo-marginal Metropolis-Hastings in an experiment file (Alg. 6 with the particle filter of
 /// Alg. 7; with one particle the hardware-style Alg. 10/11): "algorithm": {"type": "pmmh",
 /// "iterations", "particles", "resampling", "ess_threshold", "proposal_cov", "prior_mean",
-/// "prior_cov", "initial_theta"}. Defaults: 5000 iterations, 1 particle (thesis 5.2), multinomial
-/// resampling at every step (ess_threshold 1), prior N(0, 1000 I), initial theta 0; Sigma_q
-/// the plant's default for the policy (PlantType::DefaultProposalCov), required without one.
+/// "prior_cov", "initial_theta", "chains", "initial_thetas"}. Defaults: 5000 iterations, 1
+/// particle (thesis 5.2), multinomial resampling at every step (ess_threshold 1), prior
+/// N(0, 1000 I), initial theta 0; Sigma_q the plant's default for the policy
+/// (PlantType::DefaultProposalCov), required without one.
+///
+/// "chains": K >= 1 independent chains of the same sampler (issue 12), run in parallel by
+/// PmmhRunner; a file without the key reads as 4 (the shipped presets say 1: the thesis' single
+/// chain). "initial_thetas" (optional): K rows of d, chain k's start; without it chain 0 starts
+/// at "initial_theta" and chains k >= 1 at a draw from the prior (overdispersed starts).
 ///
 /// With "adaptive": true the proposal is adaptive MCMC (thesis Alg. 8) instead of the fixed
 /// random walk, and the keys "pre_run", "target_acceptance", "step_exponent", "initial_scale",
@@ -28,7 +34,15 @@ struct PmmhSpec {
   ParticleFilterOptions filter;
   /// Set: adaptive MCMC with these options ("adaptive": true); nullopt: plain PMMH.
   std::optional<AdaptiveMetropolisOptions> adaptive;
+  /// Independent chains, >= 1. 1 here (code that builds a spec keeps the single chain); a file
+  /// without "chains" reads as kDefaultChains.
+  int chains = 1;
+  /// Set: chain k starts at row k (chains x d); unset: see the file comment.
+  std::optional<Eigen::MatrixXd> initial_thetas;
 };
+
+/// What a PMMH section without "chains" reads as (issue 12: several chains for new files).
+inline constexpr int kDefaultChains = 4;
 
 /// The file's defaults for an adaptive section of a d-parameter policy: the struct's defaults
 /// with initial_scale resolved to 2.38^2 / d (what a file without "initial_scale" reads as).
