@@ -268,7 +268,8 @@ void PmmhRunner::Initialize() {
   records_.reserve(static_cast<std::size_t>(iterations_total() + 1) * k_chains);
   for (int k = 0; k < k_chains; ++k) {
     const AdaptiveMetropolis* proposal = adaptive_proposal(k);
-    records_.push_back(ToRecord(samplers_[k]->samples().front(), proposal ? proposal->scale() : 0.0));
+    const double scale = proposal ? proposal->scale() : 0.0;
+    records_.push_back(ToRecord(samplers_[k]->samples().front(), scale));
   }
   queued_.assign(static_cast<std::size_t>(k_chains), {});
   queue_next_ = 0;

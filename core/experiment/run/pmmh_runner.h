@@ -111,9 +111,9 @@ class PmmhRunner final : public ExperimentRunner {
 
   /// The adaptation so far for an adaptive run (the scale and the covariance the next proposal
   /// is drawn with, the running mean, the acceptance before and after the pre-run); nullopt
-  /// for plain PMMH. Chain 0's for K > 1. Meaningful from Initialize() (or RestoreCheckpoint) on. Not thread-safe:
-  /// call it between Step()s from the thread that steps (a GUI worker copies it out with the
-  /// records it publishes). O(iterations) for the acceptance counts.
+  /// for plain PMMH; chain 0's for K > 1. Meaningful from Initialize() (or RestoreCheckpoint)
+  /// on. Not thread-safe: call it between Step()s from the thread that steps (a GUI worker
+  /// copies it out with the records it publishes). O(iterations) for the acceptance counts.
   std::optional<AdaptationSnapshot> adaptation() const;
 
   /// Chain `chain` itself (for a summary or samples.csv), valid until the next Initialize();

@@ -190,10 +190,12 @@ class PmmhChainsTest : public QObject {
     const ExperimentModel model(experiment);
     PmmhRunner runner(model, std::nullopt);
     QCOMPARE(runner.chains(), 3);
-    QCOMPARE(runner.sampler(0).options().initial_theta, testing::PmmhOf(experiment).mh.initial_theta);
+    const auto start = [&runner](int k) { return runner.sampler(k).options().initial_theta; };
+    QCOMPARE(start(0), testing::PmmhOf(experiment).mh.initial_theta);
     // Prior draws (sd 10 here): distinct, and not the initial theta.
-    QVERIFY(runner.sampler(1).options().initial_theta != runner.sampler(0).options().initial_theta);
-    QVERIFY(runner.sampler(2).options().initial_theta != runner.sampler(1).options().initial_theta);
+    QVERIFY(start(1) != start(0));
+    QVERIFY(start(2) != start(1));
+    QCOMPARE(start(1), PmmhChainStart(model, experiment.seed, 1));
     QCOMPARE(runner.sampler(2).chain(), 2);
     // Given starts win.
     Experiment given = experiment;
@@ -204,7 +206,8 @@ class PmmhChainsTest : public QObject {
     const ExperimentModel given_model(given);
     PmmhRunner given_runner(given_model, std::nullopt);
     for (int k = 0; k < 3; ++k) {
-      QCOMPARE(given_runner.sampler(k).options().initial_theta, Eigen::VectorXd(starts.row(k).transpose()));
+      QCOMPARE(given_runner.sampler(k).options().initial_theta,
+               Eigen::VectorXd(starts.row(k).transpose()));
     }
   }
 
@@ -376,7 +379,9 @@ class PmmhChainsTest : public QObject {
       const std::vector<ChainSample>& samples = runner.sampler(k).samples();
       for (int j = 0; j < 2; ++j) {
         std::vector<double> values;
-        for (std::size_t i = kBurnIn; i < samples.size(); ++i) values.push_back(samples[i].theta[j]);
+        for (std::size_t i = kBurnIn; i < samples.size(); ++i) {
+          values.push_back(samples[i].theta[j]);
+        }
         const double mean = testing::Moments(values).mean;
         const double se = testing::BatchMeansStandardError(values);
         qInfo("chain %d, k_%d: mean %.4f, exact %.4f, SE %.4f", k, j + 1, mean, exact[j], se);
