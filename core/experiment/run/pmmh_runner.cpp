@@ -136,7 +136,7 @@ IterationRecord PmmhRunner::ToRecord(const ChainSample& sample, double scale) co
   record.objective = sample.log_j_hat;
   record.accepted = sample.accepted;
   record.values = {sample.log_j_hat, sample.log_prior, sample.accepted ? 1.0 : 0.0};
-  if (adaptive_proposal() != nullptr) record.values.push_back(scale);
+  if (adaptive_proposal(sample.chain) != nullptr) record.values.push_back(scale);
   return record;
 }
 
