@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "samplers/diagnostics/convergence.h"
+
 namespace bps {
 
 double EffectiveSampleSize(const std::vector<double>& chain) {
@@ -13,22 +15,20 @@ double EffectiveSampleSize(const std::vector<double>& chain) {
   double mean = 0.0;
   for (double x : chain) mean += x;
   mean /= n;
-  std::vector<double> centred(n);
-  for (int i = 0; i < n; ++i) centred[i] = chain[i] - mean;
-  auto autocovariance = [&](int lag) {
-    double sum = 0.0;
-    for (int i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
-    return sum / n;  // the biased (1/n) estimator keeps the sequence positive definite
-  };
-  const double variance = autocovariance(0);
+  double variance = 0.0;
+  for (double x : chain) variance += (x - mean) * (x - mean);
+  variance /= n;
   // A constant chain (a PMMH run stuck at one state) carries the information of one draw.
   if (!(variance > 0.0)) return 1.0;
+  // The biased (1/n) autocorrelations of every lag by FFT, O(n log n) (issue 12, point 7);
+  // they equal the direct sums sum_i c_i c_{i+k} / (n gamma_0) to rounding (~1e-15).
+  const std::vector<double> rho = Autocorrelation(chain, n - 1);
   // Geyer (1992): Gamma_m = rho_{2m} + rho_{2m+1} is positive and decreasing for a reversible
   // chain; sum while positive, forcing monotonicity. tau = -1 + 2 sum_m Gamma_m.
   double tau = -1.0;
   double previous_pair = std::numeric_limits<double>::infinity();
   for (int m = 0; 2 * m + 1 < n; ++m) {
-    double pair = (autocovariance(2 * m) + autocovariance(2 * m + 1)) / variance;
+    double pair = rho[2 * m] + rho[2 * m + 1];
     if (pair <= 0.0) break;
     pair = std::min(pair, previous_pair);
     tau += 2.0 * pair;

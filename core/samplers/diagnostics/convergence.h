@@ -8,6 +8,18 @@
 /// Draws come as one vector per chain, all of the same length n (a caller with chains of
 /// unequal lengths truncates them to the shortest). "Split" halves each chain, so 2 m
 /// half-chains of n / 2 draws enter R-hat and the ESS (an odd n drops the middle draw).
+/// Bad input never throws: no chain, chains of unequal lengths, too few draws or a non-finite
+/// draw give NaN figures.
+///
+/// The figures follow posterior's R code (convergence.R: .ess, .rhat, z_scale, ess_tail; Stan's
+/// src/stan/analyze/mcmc agrees): the ESS needs at least 3 draws per half-chain (chains of 6
+/// draws), and with at most 5 per half it is (draws) / 2, as both give. Where the two differ we
+/// take posterior's choice: Stan's C++ counts the last even lag three times when Geyer's
+/// sequence runs into the end of the chain, folds the tail R-hat about the median of the split
+/// (not all) draws, and takes the 95% tail indicator as x >= q (posterior: x <= q; the ESS of an
+/// indicator and of its complement differ only through ties at q). Unlike both (they return
+/// NaN), draws that are all equal have ESS 1 (the information of one draw, as the single-chain
+/// EffectiveSampleSize in chain_summary.h) and R-hat NaN (0/0).
 
 #include <vector>
 
@@ -18,7 +30,8 @@ using ChainDraws = std::vector<std::vector<double>>;
 
 /// Normalised autocorrelation rho_0 = 1, rho_1, ..., rho_max_lag of one chain (biased
 /// estimator, divided by n, as Stan's autocovariance), by zero-padded FFT. A constant chain
-/// gives rho_0 = 1 and 0 elsewhere. max_lag is clamped to n - 1.
+/// gives rho_0 = 1 and 0 elsewhere. max_lag is clamped to n - 1; an empty chain or a negative
+/// max_lag gives an empty vector, a non-finite draw NaN at every lag.
 std::vector<double> Autocorrelation(const std::vector<double>& x, int max_lag);
 
 /// ESS of the draws as Stan's ess_basic/ess_mean without rank normalisation: the multi-chain
@@ -39,8 +52,9 @@ struct ParameterDiagnostics {
   double mcse_mean = 0.0; ///< sd / sqrt(ESS of the plain draws)
 };
 
-/// Diagnostics of one parameter; needs at least one chain of at least 4 draws (else every
-/// figure is NaN).
+/// Diagnostics of one parameter; needs at least one chain of at least 4 draws, all chains of
+/// the same length and all draws finite (else every figure is NaN). With 4 or 5 draws per
+/// chain the R-hat, mean and sd are figures and the ESS (hence mcse_mean) are NaN.
 ParameterDiagnostics DiagnoseParameter(const ChainDraws& draws);
 
 }  // namespace bps
