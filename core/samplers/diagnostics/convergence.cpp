@@ -5,6 +5,7 @@
 #include <complex>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <utility>
 
@@ -15,6 +16,25 @@ namespace bps {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Phi^-1 in double precision: Boost's default promotes to long double (2-3x slower for an
+// accuracy a rank's normal score has no use for).
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+using Normal = boost::math::normal_distribution<double, DoublePolicy>;
+
+// One FFT engine per thread, rebuilt when the length changes: kissfft's plans (twiddle tables)
+// cost several transforms to build, and the summary transforms chains of one length; holding
+// only the last length bounds the memory (a live summary sees ever-growing lengths).
+Eigen::FFT<double>& ThreadFft(int size) {
+  thread_local int cached_size = -1;
+  thread_local std::unique_ptr<Eigen::FFT<double>> fft;
+  if (size != cached_size || !fft) {
+    fft = std::make_unique<Eigen::FFT<double>>();
+    fft->SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    cached_size = size;
+  }
+  return *fft;
+}
 
 bool IsSmooth235(int k) {
   for (int p : {2, 3, 5})
@@ -64,9 +84,8 @@ double Variance(const std::vector<double>& x) {
   return sum / static_cast<double>(x.size() - 1);
 }
 
-// The type-7 sample quantile (R's and numpy's default; Stan's math::quantile).
-double Quantile(std::vector<double> x, double p) {
-  std::sort(x.begin(), x.end());
+// The type-7 sample quantile (R's and numpy's default; Stan's math::quantile) of sorted draws.
+double SortedQuantile(const std::vector<double>& x, double p) {
   const double h = (static_cast<double>(x.size()) - 1.0) * p;
   const std::size_t lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, x.size() - 1);
@@ -95,7 +114,7 @@ ChainDraws NormalScores(const ChainDraws& draws) {
       sorted.emplace_back(draws[c][i], c * draws[0].size() + i);
   std::sort(sorted.begin(), sorted.end());
   const double total = static_cast<double>(sorted.size());
-  const boost::math::normal_distribution<double> normal;
+  const Normal normal;
   ChainDraws scores = draws;
   for (std::size_t i = 0; i < sorted.size();) {
     std::size_t j = i + 1;
@@ -113,21 +132,28 @@ ChainDraws NormalScores(const ChainDraws& draws) {
 }
 
 // The biased autocovariances gamma_k = sum_i c_i c_{i+k} / n (c the centred draws) for
-// k = 0..n-1, by the Wiener-Khinchin theorem on the zero-padded FFT.
-std::vector<double> Autocovariances(const std::vector<double>& x, Eigen::FFT<double>& fft) {
+// k = 0..n-1, by the Wiener-Khinchin theorem on the zero-padded FFT. The power spectrum is
+// real and even, so its inverse transform is its forward transform / size: one plan serves.
+std::vector<double> Autocovariances(const std::vector<double>& x) {
   const int n = static_cast<int>(x.size());
   const int size = FftSize(n);
+  Eigen::FFT<double>& fft = ThreadFft(size);
   const double mean = Mean(x);
-  std::vector<double> padded(static_cast<std::size_t>(size), 0.0);
-  for (int i = 0; i < n; ++i) padded[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] - mean;
+  std::vector<double> signal(static_cast<std::size_t>(size), 0.0);
+  for (int i = 0; i < n; ++i) signal[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] - mean;
   std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(size / 2 + 1));
-  fft.fwd(spectrum.data(), padded.data(), size);
-  for (std::complex<double>& bin : spectrum) bin = std::norm(bin);
-  // The inverse is scaled by 1/size (Eigen's default), so padded[k] = sum_i c_i c_{i+k}.
-  fft.inv(padded.data(), spectrum.data(), size);
-  padded.resize(static_cast<std::size_t>(n));
-  for (double& g : padded) g /= n;
-  return padded;
+  fft.fwd(spectrum.data(), signal.data(), size);
+  // The full even power spectrum |X_k|^2, k = 0..size-1, as a real signal.
+  for (int k = 0; k <= size / 2; ++k) {
+    const double power = std::norm(spectrum[static_cast<std::size_t>(k)]);
+    signal[static_cast<std::size_t>(k)] = power;
+    if (k > 0) signal[static_cast<std::size_t>(size - k)] = power;
+  }
+  fft.fwd(spectrum.data(), signal.data(), size);
+  // Lags 0..n-1 lie within the half spectrum (size >= 2 n).
+  std::vector<double> gamma(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) gamma[static_cast<std::size_t>(k)] = spectrum[static_cast<std::size_t>(k)].real() / size / n;
+  return gamma;
 }
 
 // posterior's .ess (Vehtari et al. 2021, eqs. 10-13; Stan's ess) on `chains` as given (split
@@ -141,12 +167,10 @@ double EssOfChains(const ChainDraws& chains) {
   // All draws equal (a stuck chain): the information of one draw (posterior returns NA here).
   if (*lowest == *highest) return 1.0;
 
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   std::vector<double> acov_mean(static_cast<std::size_t>(n), 0.0);
   std::vector<double> chain_means;
   for (const std::vector<double>& chain : chains) {
-    const std::vector<double> acov = Autocovariances(chain, fft);
+    const std::vector<double> acov = Autocovariances(chain);
     for (int k = 0; k < n; ++k) acov_mean[static_cast<std::size_t>(k)] += acov[static_cast<std::size_t>(k)] / m;
     chain_means.push_back(Mean(chain));
   }
@@ -214,8 +238,8 @@ double RhatOfChains(const ChainDraws& chains) {
 
 // ESS of the indicator x <= q_p over the split chains, q_p the pooled draws' p quantile
 // (posterior's .ess_quantile).
-double QuantileEss(const ChainDraws& draws, const std::vector<double>& pooled, double p) {
-  const double q = Quantile(pooled, p);
+double QuantileEss(const ChainDraws& draws, const std::vector<double>& sorted, double p) {
+  const double q = SortedQuantile(sorted, p);
   ChainDraws indicator = draws;
   for (std::vector<double>& chain : indicator)
     for (double& x : chain) x = x <= q ? 1.0 : 0.0;
@@ -230,9 +254,7 @@ std::vector<double> Autocorrelation(const std::vector<double>& x, int max_lag) {
   const int lags = std::min(max_lag, n - 1) + 1;
   for (double v : x)
     if (!std::isfinite(v)) return std::vector<double>(static_cast<std::size_t>(lags), kNaN);
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<double> acov = Autocovariances(x, fft);
+  std::vector<double> acov = Autocovariances(x);
   acov.resize(static_cast<std::size_t>(lags));
   const double variance = acov[0];
   // A constant chain: rho_0 = 1 by definition, and no correlation to speak of elsewhere.
@@ -254,16 +276,17 @@ double EffectiveSampleSize(const ChainDraws& draws) {
 ParameterDiagnostics DiagnoseParameter(const ChainDraws& draws) {
   ParameterDiagnostics result{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
   if (!Rectangular(draws) || draws[0].size() < 4 || !AllFinite(draws)) return result;
-  const std::vector<double> pooled = Pooled(draws);
+  std::vector<double> pooled = Pooled(draws);
   result.mean = Mean(pooled);
   result.sd = std::sqrt(Variance(pooled));
+  std::sort(pooled.begin(), pooled.end());
 
   const ChainDraws split = Split(draws);
   const ChainDraws bulk_scores = NormalScores(split);
   const double rhat_bulk = RhatOfChains(bulk_scores);
   // Folded about the median of all draws, then split (posterior's rhat; Stan folds the split
   // draws about their median, which differs only for an odd n).
-  const double median = Quantile(pooled, 0.5);
+  const double median = SortedQuantile(pooled, 0.5);
   ChainDraws folded = draws;
   for (std::vector<double>& chain : folded)
     for (double& x : chain) x = std::abs(x - median);

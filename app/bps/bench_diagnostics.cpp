@@ -1,0 +1,122 @@
+#include "bench_diagnostics.h"
+#include "bench_timing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "rollout/random.h"
+#include "samplers/chain_summary.h"
+#include "samplers/diagnostics/convergence.h"
+
+namespace bps::cli {
+
+namespace {
+
+constexpr int kSamples = 50000;
+constexpr double kRhos[] = {0.5, 0.9, 0.99, 0.999};
+constexpr int kChains = 4;
+
+// The single-chain ESS as chain_summary.cpp computed it before issue 12: the same Geyer
+// truncation, the autocovariances summed directly lag by lag until the sequence stops.
+double DirectEffectiveSampleSize(const std::vector<double>& chain) {
+  const int n = static_cast<int>(chain.size());
+  if (n < 4) return n;
+  double mean = 0.0;
+  for (double x : chain) mean += x;
+  mean /= n;
+  std::vector<double> centred(n);
+  for (int i = 0; i < n; ++i) centred[i] = chain[i] - mean;
+  auto autocovariance = [&](int lag) {
+    double sum = 0.0;
+    for (int i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
+    return sum / n;
+  };
+  const double variance = autocovariance(0);
+  if (!(variance > 0.0)) return 1.0;
+  double tau = -1.0;
+  double previous_pair = std::numeric_limits<double>::infinity();
+  for (int m = 0; 2 * m + 1 < n; ++m) {
+    double pair = (autocovariance(2 * m) + autocovariance(2 * m + 1)) / variance;
+    if (pair <= 0.0) break;
+    pair = std::min(pair, previous_pair);
+    tau += 2.0 * pair;
+    previous_pair = pair;
+  }
+  return n / std::max(tau, 1.0 / n);
+}
+
+std::vector<double> Ar1Chain(double rho, int n, Rng& rng) {
+  std::vector<double> chain(n);
+  double x = StandardNormal(rng);
+  const double innovation = std::sqrt(1.0 - rho * rho);
+  for (double& value : chain) {
+    value = x;
+    x = rho * x + innovation * StandardNormal(rng);
+  }
+  return chain;
+}
+
+}  // namespace
+
+DiagnosticsBenchFigures BenchDiagnostics(int repeats, double seconds) {
+  DiagnosticsBenchFigures figures;
+  figures.samples = kSamples;
+  Rng rng(12);
+  std::vector<std::vector<double>> parameters;
+  for (double rho : kRhos) parameters.push_back(Ar1Chain(rho, kSamples, rng));
+  figures.parameters = static_cast<int>(parameters.size());
+  for (const std::vector<double>& p : parameters)
+    figures.largest_relative_difference =
+        std::max(figures.largest_relative_difference,
+                 std::abs(EffectiveSampleSize(p) / DirectEffectiveSampleSize(p) - 1.0));
+
+  double sink = 0.0;  // consumed below so that no call is optimised away
+  figures.direct_seconds = BestSecondsPerCall(
+      [&] {
+        for (const std::vector<double>& p : parameters) sink += DirectEffectiveSampleSize(p);
+      },
+      repeats, seconds);
+  figures.fft_seconds = BestSecondsPerCall(
+      [&] {
+        for (const std::vector<double>& p : parameters) sink += EffectiveSampleSize(p);
+      },
+      repeats, seconds);
+  figures.slowest_direct_seconds = BestSecondsPerCall(
+      [&] { sink += DirectEffectiveSampleSize(parameters.back()); }, repeats, seconds);
+  figures.slowest_fft_seconds =
+      BestSecondsPerCall([&] { sink += EffectiveSampleSize(parameters.back()); }, repeats, seconds);
+
+  std::vector<ChainDraws> as_chains;
+  const int per_chain = kSamples / kChains;
+  for (const std::vector<double>& p : parameters) {
+    ChainDraws draws;
+    for (int c = 0; c < kChains; ++c)
+      draws.emplace_back(p.begin() + c * per_chain, p.begin() + (c + 1) * per_chain);
+    as_chains.push_back(std::move(draws));
+  }
+  figures.diagnose_seconds = BestSecondsPerCall(
+      [&] {
+        for (const ChainDraws& draws : as_chains) sink += DiagnoseParameter(draws).ess_bulk;
+      },
+      repeats, seconds);
+  if (sink == 42.0) std::printf(" ");
+  return figures;
+}
+
+void PrintDiagnosticsBench(const DiagnosticsBenchFigures& f, const char* label) {
+  std::printf("%s summary ESS, %d parameters x %d samples (AR(1), rho 0.5 to 0.999):\n", label,
+              f.parameters, f.samples);
+  std::printf("    direct sums (before issue 12): %10.3f ms\n", f.direct_seconds * 1e3);
+  std::printf("    FFT (now):                     %10.3f ms  (%.1fx; figures equal to %.1e)\n",
+              f.fft_seconds * 1e3, f.direct_seconds / f.fft_seconds, f.largest_relative_difference);
+  std::printf("    rho = 0.999 alone: direct %.3f ms, FFT %.3f ms (%.1fx)\n",
+              f.slowest_direct_seconds * 1e3, f.slowest_fft_seconds * 1e3,
+              f.slowest_direct_seconds / f.slowest_fft_seconds);
+  std::printf("    diagnostics (R-hat, bulk/tail ESS, MCSE) as 4 chains: %8.3f ms\n",
+              f.diagnose_seconds * 1e3);
+}
+
+}  // namespace bps::cli
