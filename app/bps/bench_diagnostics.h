@@ -14,6 +14,11 @@ struct DiagnosticsBenchFigures {
   double fft_seconds = 0.0;         ///< the same by FFT (today's EffectiveSampleSize)
   double slowest_direct_seconds = 0.0;  ///< the rho = 0.999 parameter alone, direct sums
   double slowest_fft_seconds = 0.0;     ///< the rho = 0.999 parameter alone, FFT
+  /// 4 parameters of a stuck PMMH-like chain (16 moves in 50,000, as the thesis' preset
+  /// cartpole-quadratic-n1 accepts): Geyer's sequence runs over most lags, the direct sums'
+  /// worst case
+  double stuck_direct_seconds = 0.0;
+  double stuck_fft_seconds = 0.0;
   double diagnose_seconds = 0.0;    ///< DiagnoseParameter of all parameters as 4 chains
   double largest_relative_difference = 0.0;  ///< max |ESS_fft / ESS_direct - 1| (rounding)
 };
