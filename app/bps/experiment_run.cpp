@@ -1,8 +1,10 @@
 #include "experiment_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
+#include "experiment/run/cmdstan_output.h"
 #include "experiment/run/experiment_runner.h"
 #include "interrupt.h"
 #include "run_outputs.h"
@@ -36,11 +38,13 @@ void SetIterations(Experiment& experiment, int iterations) {
 }
 
 RunResult RunExperiment(const Experiment& experiment, const std::string& source,
-                        const std::string& directory, const RunObserver& observer) {
+                        const std::string& directory, const RunObserver& observer,
+                        RunFormat format) {
   const ExperimentModel model(experiment);
   const std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
   const std::string table = DescribeAlgorithm(experiment).table_name;
-  RunOutputs outputs(directory, table);
+  if (format == RunFormat::kCmdStan) PmmhCmdStanConfig(experiment, 0.0);  // throws if not MCMC
+  RunOutputs outputs(directory, table, format);
 
   RunResult result;
   result.algorithm = experiment.algorithm.type();
@@ -72,8 +76,14 @@ RunResult RunExperiment(const Experiment& experiment, const std::string& source,
   result.curve_first_iteration = records.empty() ? 0 : records.front().iteration;
   result.curve.reserve(records.size());
   for (const IterationRecord& record : records) result.curve.push_back(record.objective);
+  std::string cmdstan_files;
+  if (format == RunFormat::kCmdStan) {
+    int chains = 0;
+    for (const IterationRecord& record : records) chains = std::max(chains, record.chain + 1);
+    cmdstan_files = chains == 1 ? ",output_1.csv" : ",output_{1.." + std::to_string(chains) + "}.csv";
+  }
   result.report = runner->Report(result.seconds) + "wrote " + directory + "/{" + table +
-                  ",summary.json,experiment.json}\n";
+                  cmdstan_files + ",summary.json,experiment.json}\n";
   return result;
 }
 

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "experiment/experiment.h"
+#include "run_outputs.h"
 
 namespace bps::cli {
 
@@ -60,8 +61,10 @@ void SetIterations(Experiment& experiment, int iterations);
 /// into `directory`, which must exist; `source` ("preset NAME" or the file) goes into
 /// summary.json. Checks InterruptRequested() between steps (the caller installs the handler):
 /// if set, stops and returns complete = false having written nothing. `observer` (may be
-/// empty) is called after every step.
+/// empty) is called after every step. `format` kCmdStan also writes the CmdStan files
+/// (run_outputs.h; an MCMC experiment only, ExperimentError otherwise).
 RunResult RunExperiment(const Experiment& experiment, const std::string& source,
-                        const std::string& directory, const RunObserver& observer);
+                        const std::string& directory, const RunObserver& observer,
+                        RunFormat format = RunFormat::kCsv);
 
 }  // namespace bps::cli

@@ -27,7 +27,7 @@ namespace bps::cli {
 
 const char kRunUsage[] =
     "Usage: bps run EXPERIMENT.json|--preset NAME [--iterations K] [--seed S] [--particles N]\n"
-    "               [--kappa KAPPA] [--episodes M] [--quiet] --out DIR\n"
+    "               [--kappa KAPPA] [--episodes M] [--format csv|cmdstan] [--quiet] --out DIR\n"
     "\n"
     "Runs the learning algorithm of the experiment (algorithm.type) and writes, into DIR\n"
     "(created if missing), for \"pmmh\" (pseudo-marginal Metropolis-Hastings, thesis Alg. 6: a\n"
@@ -39,6 +39,11 @@ const char kRunUsage[] =
     "                   of the samples, the thesis' point estimate), seconds, nan_count, ...;\n"
     "                   adaptive runs add \"adaptation\": the final scale, mean and proposal\n"
     "                   covariance and the acceptance before and after the pre-run\n"
+"  output_1.csv ...  with --format cmdstan: one CmdStan CSV per chain (CmdStan's comment\n"
+"                   header, lp__ = log_J_hat + log_prior, accept_stat__ = the accepted flag\n"
+"                   0/1, log_J_hat__, adaptive: scale__, then the parameters by name; the\n"
+"                   draws are iterations 1..K, num_warmup = 0), for ArviZ's from_cmdstan,\n"
+"                   CmdStanPy, CmdStanR / posterior and ShinyStan\n"
     "for \"reinforce\", \"gpomdp\", \"enac\" (policy gradients, thesis Alg. 1-3: each iteration\n"
     "one batch of algorithm.episodes episodes, then theta += alpha g):\n"
     "  learning.csv     iteration,theta_1,...,theta_d,average_return,step_size; one row per\n"
@@ -70,6 +75,8 @@ const char kRunUsage[] =
     "                    proposals (about 3% for cartpole-quadratic-n1); the default preset\n"
     "                    uses 0.01\n"
     "  --episodes M      policy gradients: override algorithm.episodes, the batch size (M >= 1)\n"
+"  --format F        pmmh: csv (the default: samples.csv) or cmdstan (samples.csv and the\n"
+"                    CmdStan files output_1.csv, ..., beside it)\n"
     "  --out DIR         output directory (required)\n"
     "  --quiet           no progress on stderr\n"
     "  -h, --help        this text\n"
@@ -93,6 +100,14 @@ void RejectUnless(const CommandLineArgs& args, const std::string& option,
                                experiment.algorithm.type() + "'");
 }
 
+// --format: csv (also when absent) or cmdstan; anything else is a usage error naming both.
+RunFormat ParseFormat(const CommandLineArgs& args) {
+  const std::optional<std::string> value = args.Value("--format");
+  if (!value || *value == "csv") return RunFormat::kCsv;
+  if (*value == "cmdstan") return RunFormat::kCmdStan;
+  throw UsageError("--format", "expected csv or cmdstan, got '" + *value + "'");
+}
+
 }  // namespace
 
 int RunCommand(const Arguments& arguments) {
@@ -103,6 +118,7 @@ int RunCommand(const Arguments& arguments) {
                               {"--particles", true},
                               {"--kappa", true},
                               {"--episodes", true},
+                              {"--format", true},
                               {"--out", true},
                               {"--quiet", false}},
                              1);
@@ -116,6 +132,11 @@ int RunCommand(const Arguments& arguments) {
   RejectUnless(args, "--particles", experiment, AlgorithmTypesWithCount("particles"));
   RejectUnless(args, "--kappa", experiment, AlgorithmTypesUsingKappa());
   RejectUnless(args, "--episodes", experiment, AlgorithmTypesWithCount("episodes"));
+  const RunFormat format = ParseFormat(args);
+  // cmdstan needs draws: an MCMC algorithm (they are those that use kappa); csv is for all.
+  if (format == RunFormat::kCmdStan) {
+    RejectUnless(args, "--format", experiment, AlgorithmTypesUsingKappa());
+  }
   if (const auto iterations = args.PositiveInt("--iterations")) {
     SetIterations(experiment, *iterations);
   }
@@ -138,14 +159,17 @@ int RunCommand(const Arguments& arguments) {
   InstallInterruptHandler();
   // The acceptance rate for MCMC, the runner's own figure for the others.
   const RunResult result =
-      RunExperiment(experiment, source, directory.path(), [&](const RunProgress& tick) {
-        last = tick;
-        if (tick.acceptance < 0.0) {
-          progress.Update(tick.iterations_done, tick.detail);
-        } else {
-          progress.Update(tick.iterations_done, tick.acceptance);
-        }
-      });
+      RunExperiment(
+          experiment, source, directory.path(),
+          [&](const RunProgress& tick) {
+            last = tick;
+            if (tick.acceptance < 0.0) {
+              progress.Update(tick.iterations_done, tick.detail);
+            } else {
+              progress.Update(tick.iterations_done, tick.acceptance);
+            }
+          },
+          format);
   if (last.acceptance < 0.0) {
     progress.Finish(result.iterations_done, last.detail);
   } else {

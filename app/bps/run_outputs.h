@@ -2,10 +2,14 @@
 /// The files `bps run` leaves in its output directory, whichever the algorithm (the runner
 /// names its table and fields; experiment/run/run_writer.h writes them):
 ///   samples.csv or learning.csv, summary.json, experiment.json
-/// All three are written to temporary names first and renamed together only when every one was
+/// and with RunFormat::kCmdStan (`--format cmdstan`, MCMC only) also output_1.csv, ... one
+/// CmdStan CSV per chain (experiment/run/cmdstan_output.h).
+/// All are written to temporary names first and renamed together only when every one was
 /// written completely; summary.json is renamed last, so its presence marks a complete run.
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "atomic_output_file.h"
 #include "experiment/experiment.h"
@@ -13,12 +17,17 @@
 
 namespace bps::cli {
 
+/// What `bps run --format` asks for: the table alone, or the table and the CmdStan files.
+enum class RunFormat { kCsv, kCmdStan };
+
 class RunOutputs {
  public:
   /// Opens the three temporary files in `directory` (which must exist) before the run, so an
   /// unwritable directory is reported before any work is done; `table` is the runner's
-  /// table_name(). Throws std::runtime_error.
-  RunOutputs(const std::string& directory, const std::string& table);
+  /// table_name(). The CmdStan files (one per chain, their number known only from the
+  /// records) are opened in Write(). Throws std::runtime_error.
+  RunOutputs(const std::string& directory, const std::string& table,
+             RunFormat format = RunFormat::kCsv);
 
   /// Writes and commits the three files for the finished `runner`. Throws std::runtime_error
   /// on an I/O failure. If this is never called (an error or Ctrl-C), the destructor deletes
@@ -27,6 +36,8 @@ class RunOutputs {
              const std::string& source, double seconds);
 
  private:
+  std::string directory_;
+  RunFormat format_;
   AtomicOutputFile table_;
   AtomicOutputFile experiment_;
   AtomicOutputFile summary_;
