@@ -1,9 +1,14 @@
 #include "run_export.h"
 
+#include <cstdio>
+
 #include <QDir>
+#include <QFile>
 #include <QImage>
 
 #include "animation/animation_view.h"
+#include "experiment/run/cmdstan_output.h"
+#include "experiment/types/algorithms/pmmh_type.h"
 #include "experiment_file.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
@@ -31,6 +36,36 @@ bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path
   if (info.has_acceptance) table.accepted.assign(rows.accepted.begin(), rows.accepted.end());
   if (info.has_scale) table.scale = rows.scale;
   if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
+  return true;
+}
+
+// output_1.csv, the CmdStan file of an MCMC run (experiment/run/cmdstan_output.h), from the
+// rows the buffer has: they carry no chain index (one chain, id 1), no log prior (recomputed
+// from the experiment's prior, as the sampler computes it) and no run time (the timing block
+// says 0 s). Nothing to write for other algorithms or before the first draw.
+bool ExportCmdStan(const bps::Experiment& experiment, const RunRows& rows, const RunInfo& info,
+                   const QDir& dir, QString* error) {
+  if (!info.has_acceptance || !experiment.algorithm.Holds<bps::PmmhSpec>()) return true;
+  bps::CmdStanChain chain = bps::PmmhCmdStanChain(1, info.parameter_names, info.has_scale);
+  Eigen::VectorXd theta(static_cast<Eigen::Index>(rows.theta.size()));
+  for (int i = 0; i < rows.size(); ++i) {
+    if (rows.iteration[i] == 0) continue;  // the initial state, not a draw
+    for (Eigen::Index k = 0; k < theta.size(); ++k) theta[k] = rows.theta[k][i];
+    bps::AppendPmmhDraw(chain, theta, rows.objective[i], bps::PmmhLogPrior(experiment, theta),
+                        rows.accepted[i] != 0, info.has_scale ? rows.scale[i] : 0.0);
+  }
+  if (chain.draws() == 0) return true;
+  const QString path = dir.filePath(QString::fromStdString(bps::CmdStanFileName(chain.id)));
+  std::FILE* file = std::fopen(QFile::encodeName(path).constData(), "w");
+  if (file == nullptr) {
+    *error = QObject::tr("cannot write %1").arg(path);
+    return false;
+  }
+  bps::WriteCmdStanCsv(file, bps::PmmhCmdStanConfig(experiment, 0.0), chain);
+  if (std::fclose(file) != 0) {
+    *error = QObject::tr("cannot write %1").arg(path);
+    return false;
+  }
   return true;
 }
 
@@ -91,6 +126,7 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
   const RunRows rows = buffer.ReadAll();
   const RunInfo info = buffer.info();
   if (!ExportSamples(rows, info, dir.filePath(QStringLiteral("samples.csv")), error)) return false;
+  if (!ExportCmdStan(experiment, rows, info, dir, error)) return false;
   const int first = rows.size() > 0 ? rows.iteration.front() : 0;
   if (!bps::widgets::WriteCurvesCsv(
           dir.filePath(QStringLiteral("return_curve.csv")), QStringLiteral("iteration"),

@@ -1,6 +1,7 @@
 #pragma once
 /// "Export everything" (issue 5, item 6): every plot of the run as PNG, SVG and PDF
-/// (<stem>.png, ...), the samples (samples.csv), the learning curve (return_curve.csv), the latest
+/// (<stem>.png, ...), the samples (samples.csv; for an MCMC run also output_1.csv, the chain as
+/// a CmdStan CSV for ArviZ, CmdStanPy, CmdStanR), the learning curve (return_curve.csv), the latest
 /// test run's time response (time_response.csv; for the pantograph also path.csv with the
 /// end-effector and reference positions), a frame of the plant animation (animation.png) and the
 /// experiment itself (experiment.json) into one folder. CSV files are RFC 4180 with a header row

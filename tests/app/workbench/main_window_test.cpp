@@ -20,6 +20,7 @@
 #include <QLineSeries>
 
 #include "compare_window.h"
+#include "experiment/run/cmdstan_output.h"
 #include "forms/experiment_form.h"
 #include "forms/option_editor.h"
 #include "language.h"
@@ -152,6 +153,29 @@ class MainWindowTest : public QObject {
     // The header, iterations 0..300, and the empty piece after the last row's line end.
     QCOMPARE(lines.size(), 1 + 301 + 1);
     QVERIFY(lines.last().isEmpty());
+    // The chain as a CmdStan file: iterations 1..300 as draws, lp__ = log J_hat + the prior's
+    // log density at the draw's theta (recomputed from the experiment: the buffer has no
+    // log_prior), accept_stat__ the accepted flag of samples.csv.
+    QFile cmdstan(dir.filePath(QStringLiteral("output_1.csv")));
+    QVERIFY(cmdstan.open(QIODevice::ReadOnly));
+    QList<QByteArray> draws;
+    for (const QByteArray& line : cmdstan.readAll().split('\n')) {
+      if (!line.isEmpty() && !line.startsWith('#')) draws.push_back(line);
+    }
+    QCOMPARE(draws.first(),
+             QByteArray("lp__,accept_stat__,log_J_hat__,k_phi,k_phi_dot,k_p,k_p_dot"));
+    QCOMPARE(draws.size(), 1 + 300);
+    for (int i = 1; i <= 300; ++i) {
+      const QList<QByteArray> draw = draws[i].split(',');
+      const QList<QByteArray> row = lines[i + 1].split(',');
+      QCOMPARE(draw.size(), 7);
+      QCOMPARE(draw[1].toDouble(), row[6].toDouble());
+      const Eigen::Vector4d theta(draw[3].toDouble(), draw[4].toDouble(), draw[5].toDouble(),
+                                  draw[6].toDouble());
+      // Exact: both sides are the same doubles through the same arithmetic (17 digits).
+      QCOMPARE(draw[0].toDouble(),
+               draw[2].toDouble() + bps::PmmhLogPrior(window.experiment(), theta));
+    }
     QVERIFY(Head(dir.filePath(QStringLiteral("time_response.csv")), 64).startsWith("t_s,phi_rad"));
     QVERIFY(QFile::exists(dir.filePath(QStringLiteral("experiment.json"))));
     QVERIFY(!QImage(dir.filePath(QStringLiteral("animation.png"))).isNull());
