@@ -12,7 +12,9 @@
 //     of one 5 s episode (target < 2 ms), bench_pantograph.cpp;
 // (f) issue 11: ballbot plant steps per second (Step and StepBatch), the wall time of one 5 s
 //     episode, and of the thesis' 5.4 preset extrapolated from 2,000 iterations (target < 2
-//     minutes), bench_ballbot.cpp.
+//     minutes), bench_ballbot.cpp;
+// (g) issue 12: the chain summary's ESS of 4 x 50,000 samples by direct sums (before) and by
+//     FFT (now), and the multi-chain diagnostics of the same draws, bench_diagnostics.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -27,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_ballbot.h"
+#include "bench_diagnostics.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "cli_error.h"
@@ -66,7 +69,10 @@ const char kBenchUsage[] =
     "      the wall time of the preset ballbot-5p4-adaptive (50,000 iterations, N = 1)\n"
     "      extrapolated from 2,000 iterations started at that gain, so that no episode ends\n"
     "      early (an upper bound; target < 120 s)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 40 s.\n"
+    "  (g) the chain summary: the ESS of 4 parameters x 50,000 samples by the direct sums it\n"
+    "      used before and by FFT (now), on AR(1) draws and on a stuck PMMH-like chain, and the\n"
+    "      rank-normalised R-hat, bulk and tail ESS and MCSE of the same draws as 4 chains\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about a minute.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each (a smoke test; the figures are noisy)\n"
@@ -323,6 +329,10 @@ int BenchCommand(const Arguments& arguments) {
   std::printf("    extrapolated to %d iterations:   %8.2f s     target < 120 s  %s\n",
               ballbot.full_iterations, ballbot.extrapolated_seconds,
               Verdict(ballbot.extrapolated_seconds < 120.0));
+  std::fflush(stdout);
+
+  // (g) the chain summary's diagnostics.
+  PrintDiagnosticsBench(BenchDiagnostics(args.Has("--quick") ? 1 : 3, settings.seconds), "(g)");
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;
