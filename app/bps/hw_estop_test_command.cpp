@@ -79,13 +79,31 @@ int HwEstopTestCommand(const Arguments& arguments) {
   });
   ConnectOrThrow(client, address);
   std::vector<double> latencies;
+  int setup_retries = 0;
   for (int trial = 1; trial <= *trials; ++trial) {
-    const link::DeviceState state = client.health().device_state;
-    if (state == link::DeviceState::kFaulted || state == link::DeviceState::kEStopped) {
-      Require(client.ClearFaultSync(), "clear fault");
-    }
-    if (client.health().device_state != link::DeviceState::kReady) {
-      Require(client.EnableSync(), "enable");
+    // Readying the device between trials: a link lost meanwhile (the client re-handshakes on
+    // its own, e.g. after this process was descheduled past the device's watchdog on a loaded
+    // machine) is waited out and the step repeated, at most 3 times; a refusal is an error.
+    for (int lost = 0, steps = 0;; ++steps) {
+      if (steps > 10) throw std::runtime_error("the device did not become ready for an e-stop");
+      link::CommandResult result;
+      const char* what = "enable";
+      const link::DeviceState state = client.health().device_state;
+      if (state == link::DeviceState::kFaulted || state == link::DeviceState::kEStopped) {
+        what = "clear fault";
+        result = client.ClearFaultSync();
+      } else if (state != link::DeviceState::kReady) {
+        result = client.EnableSync();
+      } else {
+        break;
+      }
+      if (result.ok()) continue;  // the state changed: look again
+      std::string error;
+      if (result.acknowledged || ++lost > 3 ||
+          !client.WaitConnected(std::chrono::seconds(5), &error)) {
+        Require(result, what);
+      }
+      ++setup_retries;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // motors on, holding
     int before = 0;
@@ -108,6 +126,10 @@ int HwEstopTestCommand(const Arguments& arguments) {
   std::printf("e-stop latency over %d trials (%s): p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
               *trials, address.ToString().c_str(), Percentile(latencies, 50.0),
               Percentile(latencies, 99.0), latencies.back());
+  if (setup_retries > 0) {
+    std::printf("readying the device between trials was repeated %d time(s) after a lost link\n",
+                setup_retries);
+  }
   return kExitSuccess;
 }
 
