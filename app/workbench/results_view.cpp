@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <QChartView>
+#include <QCheckBox>
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -13,12 +14,17 @@
 #include <QVBoxLayout>
 
 #include "adaptation_settings.h"
+#include "chain_rows.h"
+#include "diagnostics_refresh.h"
 #include "animation/animation_view.h"
 #include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
 #include "pantograph_path.h"
 #include "plots/acceptance_plot.h"
 #include "plots/adaptation_plot.h"
+#include "plots/autocorrelation_plot.h"
+#include "plots/diagnostics_table.h"
+#include "plots/histogram_plot.h"
 #include "plots/parameter_histogram_panel.h"
 #include "plots/parameter_picker.h"
 #include "plots/parameter_trace_panel.h"
@@ -81,6 +87,16 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   time_response_ = new bps::widgets::TimeResponsePlot(this);
   path_ = new bps::widgets::PathPlot(this);
   animation_ = new bps::widgets::AnimationView(this);
+  diagnostics_ = new bps::widgets::DiagnosticsTable(this);
+  diagnostics_->SetThresholds(kRhatWarning, kEssPerChainWarning);
+  autocorrelation_ = new bps::widgets::AutocorrelationPanel(this);
+  diagnostics_refresh_ = new DiagnosticsRefresh(this);
+  connect(diagnostics_refresh_, &DiagnosticsRefresh::Ready, this,
+          [this](const RunDiagnostics& diagnostics) { ShowDiagnostics(diagnostics); });
+  per_chain_ = new QCheckBox(tr("Histograms per chain"), this);
+  per_chain_->setToolTip(tr("One histogram line per chain instead of the pooled samples"));
+  per_chain_->hide();  // until a run has more than one chain
+  connect(per_chain_, &QCheckBox::toggled, this, [this](bool on) { histograms_->SetPerChain(on); });
 
   burn_in_ = new QSpinBox(this);
   burn_in_->setRange(0, 99);
@@ -94,6 +110,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   controls->addWidget(burn_in_);
   controls->addSpacing(24);
   controls->addWidget(picker_);
+  controls->addSpacing(24);
+  controls->addWidget(per_chain_);
   controls->addStretch(1);
 
   tabs_ = new QTabWidget(this);
@@ -101,6 +119,9 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   histograms_page_ = Scrolling(histograms_, this);
   tabs_->addTab(traces_page_, tr("Traces"));
   tabs_->addTab(histograms_page_, tr("Histograms"));
+  tabs_->addTab(diagnostics_, tr("Diagnostics"));
+  autocorrelation_page_ = Scrolling(autocorrelation_, this);
+  tabs_->addTab(autocorrelation_page_, tr("Autocorrelation"));
   tabs_->addTab(return_curve_, tr("Return"));
   acceptance_page_ = acceptance_;
   tabs_->addTab(acceptance_, tr("Acceptance"));
@@ -128,12 +149,21 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   rows_ = 0;
   stale_pages_ = 0;
   const QStringList names = ToQStringList(info.parameter_names);
+  parameter_names_ = names;
+  chains_ = 0;
+  per_chain_->hide();
+  diagnostics_refresh_->Cancel();
+  diagnostics_result_ = RunDiagnostics{};
+  diagnostics_behind_ = false;
+  diagnostics_->Clear(names);
+  autocorrelation_->SetParameters(names);
   traces_->SetParameters(names);
   histograms_->SetParameters(names);
   picker_->SetParameters(names);  // -> ApplyParameterSelection
   picker_->setVisible(picker_->needed());
   // Few parameters share the page as before; many keep a readable height and scroll.
   traces_->SetMinimumRowHeight(picker_->needed() ? kMinimumPlotRowHeight : 0);
+  autocorrelation_->SetMinimumRowHeight(picker_->needed() ? kMinimumPlotRowHeight : 0);
   histograms_->SetMinimumRowHeight(picker_->needed() ? kMinimumPlotRowHeight : 0);
   // The runner says what its curve is (title and axes, translated here).
   first_iteration_ = info.first_iteration;
@@ -169,6 +199,12 @@ void ResultsView::RefreshRows(const RunRows& rows) {
   rows_ = rows.size();
   if (rows_ == 0) return;
   first_iteration_ = rows.iteration.front();
+  const int chains = ChainCount(rows);
+  if (chains != chains_) {
+    chains_ = chains;
+    per_chain_->setVisible(chains_ > 1);
+  }
+  RequestDiagnostics(/*force=*/false);
   stale_pages_ = kAllPages;
   traces_behind_ = traces_->shown_count();
   RefreshVisiblePage(/*full=*/!live_);
@@ -181,6 +217,7 @@ bool ResultsView::RefreshPending() {
 }
 
 void ResultsView::RefreshAllPages() {
+  RefreshDiagnosticsNow();
   for (unsigned page :
        {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage, kAdaptationPage}) {
     RefreshPage(page);
@@ -209,8 +246,10 @@ void ResultsView::ApplyParameterSelection() {
   const int columns = picker_->selected_count() > kTwoColumnPlots ? 3 : 2;
   traces_->SetColumns(columns);
   histograms_->SetColumns(columns);
+  autocorrelation_->SetColumns(columns);
   traces_->SetShown(picker_->selection());
   histograms_->SetShown(picker_->selection());
+  autocorrelation_->SetShown(picker_->selection());
   // The plots shown now may never have been drawn (hidden plots are skipped).
   stale_pages_ |= kTracesPage | kHistogramsPage;
   traces_behind_ = traces_->shown_count();
@@ -222,6 +261,26 @@ void ResultsView::ApplyParameterSelection() {
 void ResultsView::RefreshPage(unsigned page, bool full) {
   if ((stale_pages_ & page) == 0 || source_ == nullptr || source_->size() == 0) return;
   stale_pages_ &= ~page;
+  if (chains_ > 1 && (page == kTracesPage || page == kHistogramsPage)) {
+    // Several chains: each plot gets one series per chain, the burn-in of each chain's own
+    // iterations (the rows of all chains together would put it K times too late). Whole
+    // pages: the live one-plot-per-refresh turn is for one chain's 30 gains.
+    stale_pages_ &= ~page;
+    rows_ = source_->size();
+    const ChainColumns chains = SplitChains(*source_);
+    const int burn_in = BurnInIteration(chains, burn_in_->value());
+    const int first = *std::min_element(chains.first_iteration.begin(),
+                                        chains.first_iteration.end());
+    if (page == kTracesPage) {
+      traces_behind_ = 0;
+      traces_->SetChainColumns(chains.theta, first);
+      traces_->SetBurnIn(burn_in);
+    } else {
+      histograms_->SetChainColumns(chains.theta, chains.first_iteration);
+      histograms_->SetBurnIn(burn_in);
+    }
+    return;
+  }
   if (page == kTracesPage && !full && traces_->shown_count() > 1) {
     const RunRows& rows = *source_;
     rows_ = rows.size();
@@ -267,6 +326,35 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
   }
 }
 
+void ResultsView::RequestDiagnostics(bool force) {
+  if (source_ == nullptr || source_->size() == 0) return;
+  if (!force && diagnostics_refresh_->busy()) {
+    diagnostics_behind_ = true;  // asked again when this computation is shown
+    return;
+  }
+  diagnostics_behind_ = false;
+  diagnostics_refresh_->Request(*source_, burn_in_->value());
+}
+
+void ResultsView::ShowDiagnostics(const RunDiagnostics& diagnostics) {
+  diagnostics_result_ = diagnostics;
+  diagnostics_->SetDiagnostics(
+      parameter_names_, diagnostics.parameters, diagnostics.chains, diagnostics.draws_per_chain,
+      tr("of %1 rows, burn-in to iteration %2, computed in %3 ms")
+          .arg(diagnostics.rows)
+          .arg(diagnostics.burn_in)
+          .arg(diagnostics.seconds * 1e3, 0, 'f', 0));
+  autocorrelation_->SetData(diagnostics.autocorrelation);
+  if (diagnostics_behind_) RequestDiagnostics(/*force=*/false);
+}
+
+void ResultsView::RefreshDiagnosticsNow() {
+  if (source_ == nullptr || source_->size() == 0) return;
+  diagnostics_refresh_->Cancel();  // a running one would show older rows after this
+  const ChainColumns chains = SplitChains(*source_);
+  ShowDiagnostics(ComputeRunDiagnostics(chains, BurnInIteration(chains, burn_in_->value())));
+}
+
 void ResultsView::ShowTestRun(const TestRun& test_run) {
   const bps::Trajectory& trajectory = test_run.trajectory;
   try {
@@ -302,6 +390,8 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
 bool ResultsView::ShowPage(const QString& name) {
   const std::vector<std::pair<QString, QWidget*>> pages = {
       {QStringLiteral("traces"), traces_page_},       {QStringLiteral("histograms"), histograms_page_},
+      {QStringLiteral("diagnostics"), diagnostics_},
+      {QStringLiteral("autocorrelation"), autocorrelation_page_},
       {QStringLiteral("return"), return_curve_},      {QStringLiteral("acceptance"), acceptance_page_},
       {QStringLiteral("adaptation"), adaptation_page_},
       {QStringLiteral("time"), time_response_},       {QStringLiteral("path"), path_page_},
@@ -325,6 +415,7 @@ void ResultsView::SetLive(bool live) {
     traces_behind_ = 0;
     stale_pages_ = kAllPages;
     RefreshVisiblePage(/*full=*/true);
+    RequestDiagnostics(/*force=*/true);  // the last rows' figures, whatever the interval
   }
 }
 
@@ -332,6 +423,7 @@ void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }
 int ResultsView::burn_in_percent() const { return burn_in_->value(); }
 
 void ResultsView::ApplyBurnIn() {
+  RequestDiagnostics(/*force=*/true);
   stale_pages_ |= kTracesPage | kHistogramsPage;
   RefreshVisiblePage();
 }
@@ -346,7 +438,8 @@ void ResultsView::LayOutHiddenPages() const {
     if (page->layout() != nullptr) page->layout()->activate();
   }
   // A hidden scroll area resizes its content only when shown: size the grids as it would.
-  for (QWidget* grid : {static_cast<QWidget*>(traces_), static_cast<QWidget*>(histograms_)}) {
+  for (QWidget* grid : {static_cast<QWidget*>(traces_), static_cast<QWidget*>(histograms_),
+                        static_cast<QWidget*>(autocorrelation_)}) {
     if (grid->isVisible()) continue;
     grid->resize(size.width(), std::max(size.height(), grid->minimumSizeHint().height()));
     if (grid->layout() != nullptr) grid->layout()->activate();
@@ -356,6 +449,8 @@ void ResultsView::LayOutHiddenPages() const {
 std::vector<NamedPlot> ResultsView::plots() const {
   std::vector<NamedPlot> plots{{QStringLiteral("traces"), traces_},
                                {QStringLiteral("histograms"), histograms_},
+                               {QStringLiteral("diagnostics"), diagnostics_},
+                               {QStringLiteral("autocorrelation"), autocorrelation_},
                                {QStringLiteral("return_curve"), return_curve_}};
   if (tabs_->isTabVisible(tabs_->indexOf(acceptance_page_))) {
     plots.push_back({QStringLiteral("acceptance"), acceptance_});

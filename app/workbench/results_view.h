@@ -15,7 +15,9 @@
 
 #include "experiment/experiment.h"
 #include "run_buffer.h"
+#include "run_diagnostics.h"
 
+class QCheckBox;
 class QLabel;
 class QSpinBox;
 class QTabWidget;
@@ -24,6 +26,8 @@ namespace bps::widgets {
 class AcceptancePlot;
 class AdaptationPlot;
 class AnimationView;
+class AutocorrelationPanel;
+class DiagnosticsTable;
 class ParameterHistogramPanel;
 class ParameterPicker;
 class ParameterTracePanel;
@@ -33,6 +37,8 @@ class TimeResponsePlot;
 }  // namespace bps::widgets
 
 namespace bps::workbench {
+
+class DiagnosticsRefresh;
 
 /// A plot and the file stem it is exported under ("traces", "return_curve", ...).
 struct NamedPlot {
@@ -66,13 +72,22 @@ class ResultsView : public QWidget {
   /// it); false when none is behind.
   bool RefreshPending();
 
-  /// Shows the tab named "traces", "histograms", "return", "acceptance", "adaptation", "time",
-  /// "path" or "animation"; false for another name or a hidden tab.
+  /// Shows the tab named "traces", "histograms", "diagnostics", "autocorrelation", "return",
+  /// "acceptance", "adaptation", "time", "path" or "animation"; false for another name or a
+  /// hidden tab.
   bool ShowPage(const QString& name);
 
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
   void SetBurnInPercent(int percent);
   int burn_in_percent() const;
+
+  /// Computes the diagnostics of the rows now, on this thread, and shows them (before an
+  /// export; a live run has them recomputed on a thread about once a second instead).
+  void RefreshDiagnosticsNow();
+  /// The diagnostics last shown (empty parameters before the first).
+  const RunDiagnostics& diagnostics() const { return diagnostics_result_; }
+  /// Chains in the rows last given (0 before any).
+  int chain_count() const { return chains_; }
 
   /// The plots that are meaningful for the current experiment, for export.
   std::vector<NamedPlot> plots() const;
@@ -88,6 +103,11 @@ class ResultsView : public QWidget {
   bps::widgets::AdaptationPlot* adaptation() const { return adaptation_; }
   bps::widgets::ParameterPicker* parameter_picker() const { return picker_; }
   bps::widgets::TimeResponsePlot* time_response() const { return time_response_; }
+  bps::widgets::DiagnosticsTable* diagnostics_table() const { return diagnostics_; }
+  bps::widgets::AutocorrelationPanel* autocorrelation() const { return autocorrelation_; }
+  DiagnosticsRefresh* diagnostics_refresh() const { return diagnostics_refresh_; }
+  /// "Histograms per chain" (shown when the run has more than one chain).
+  QCheckBox* per_chain_box() const { return per_chain_; }
   bps::widgets::PathPlot* path() const { return path_; }
   bps::widgets::AnimationView* animation() const { return animation_; }
 
@@ -100,6 +120,10 @@ class ResultsView : public QWidget {
   void RefreshVisiblePage(bool full = true);
   void RefreshPage(unsigned page, bool full = true);
   void ShowPath(const TestRun& test_run);
+  // Starts the diagnostics' computation when the refresh may (about once a second); else
+  // remembers that they are behind. `force`: queue it whatever the interval (the run's end).
+  void RequestDiagnostics(bool force);
+  void ShowDiagnostics(const RunDiagnostics& diagnostics);
   // The picker's choice: shows those traces and histograms and redraws them.
   void ApplyParameterSelection();
   // The next shown trace plot at or after next_trace_ (round robin); -1 when none is shown.
@@ -131,6 +155,15 @@ class ResultsView : public QWidget {
   QWidget* histograms_page_ = nullptr;
   QWidget* adaptation_page_ = nullptr;
   QWidget* path_page_ = nullptr;
+  bps::widgets::DiagnosticsTable* diagnostics_ = nullptr;
+  bps::widgets::AutocorrelationPanel* autocorrelation_ = nullptr;
+  QWidget* autocorrelation_page_ = nullptr;
+  DiagnosticsRefresh* diagnostics_refresh_ = nullptr;
+  QCheckBox* per_chain_ = nullptr;
+  QStringList parameter_names_;
+  RunDiagnostics diagnostics_result_;
+  bool diagnostics_behind_ = false;
+  int chains_ = 0;
 };
 
 }  // namespace bps::workbench

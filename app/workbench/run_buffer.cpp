@@ -29,6 +29,7 @@ void RunRows::Append(const RunRows& more) {
     throw std::invalid_argument("RunRows::Append: a different number of parameters");
   }
   AppendColumn(iteration, more.iteration);
+  AppendColumn(chain, more.chain);
   for (std::size_t k = 0; k < theta.size(); ++k) AppendColumn(theta[k], more.theta[k]);
   AppendColumn(objective, more.objective);
   AppendColumn(accepted, more.accepted);
@@ -53,6 +54,7 @@ void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjectiv
   info_.parameter_names = std::move(parameter_names);
   const auto reserve = static_cast<std::size_t>(expected_rows > 0 ? expected_rows : 0);
   rows_.iteration.reserve(reserve);
+  rows_.chain.reserve(reserve);
   for (std::vector<double>& column : rows_.theta) column.reserve(reserve);
   rows_.objective.reserve(reserve);
   rows_.accepted.reserve(reserve);
@@ -69,7 +71,12 @@ void RunBuffer::Append(const IterationRecord& record) {
                                 std::to_string(record.theta.size()) + " entries, expected " +
                                 std::to_string(rows_.theta.size()));
   }
+  if (record.chain < 0) {
+    throw std::invalid_argument("RunBuffer::Append: chain " + std::to_string(record.chain) +
+                                " is negative");
+  }
   rows_.iteration.push_back(record.iteration);
+  rows_.chain.push_back(record.chain);
   for (std::size_t k = 0; k < rows_.theta.size(); ++k) {
     rows_.theta[k].push_back(record.theta[static_cast<Eigen::Index>(k)]);
   }
@@ -100,6 +107,7 @@ RunRows RunBuffer::CopyRows(int first) const {
   RunRows copy;
   copy.first_row = first;
   copy.iteration = Tail(rows_.iteration, first);
+  copy.chain = Tail(rows_.chain, first);
   copy.theta.reserve(rows_.theta.size());
   for (const std::vector<double>& column : rows_.theta) copy.theta.push_back(Tail(column, first));
   copy.objective = Tail(rows_.objective, first);

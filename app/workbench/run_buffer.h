@@ -23,6 +23,9 @@ struct RunRows {
   bool restarted = false;
   int first_row = 0;                      ///< index in the run of the first row here
   std::vector<int> iteration;             ///< PMMH 0, 1, ...; gradient methods 1, 2, ...
+  /// IterationRecord::chain of the row, from 0. Several chains' rows may interleave in any
+  /// order; each chain's own rows come in increasing iteration (chain_rows.h splits them).
+  std::vector<int> chain;
   std::vector<std::vector<double>> theta; ///< theta[k][i]: parameter k of row i
   std::vector<double> objective;          ///< log J_hat (PMMH) or average return (gradient)
   std::vector<std::uint8_t> accepted;     ///< 1 when the row's proposal was accepted

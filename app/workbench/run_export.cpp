@@ -1,15 +1,21 @@
 #include "run_export.h"
 
+#include <algorithm>
+
 #include <QDir>
+#include <QFile>
 #include <QImage>
 
 #include "animation/animation_view.h"
+#include "chain_rows.h"
 #include "experiment_file.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
 #include "pantograph_path.h"
 #include "qt_strings.h"
+#include "plots/diagnostics_table.h"
 #include "results_view.h"
+#include "run_diagnostics.h"
 
 namespace bps::workbench {
 namespace {
@@ -62,6 +68,43 @@ bool ExportTestRun(const bps::Experiment& experiment, const RunBuffer& buffer, c
                                      rows, error);
 }
 
+// diagnostics.csv is the table as shown (RefreshAllPages computed it from every row just
+// before); autocorrelation.csv one row per lag: lag, then parameter_chain columns.
+bool ExportDiagnostics(const ResultsView& results, const QStringList& names, const QDir& dir,
+                       QString* error) {
+  const QString table_path = dir.filePath(QStringLiteral("diagnostics.csv"));
+  QFile table(table_path);
+  if (!table.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      table.write(results.diagnostics_table()->ToCsv().toUtf8()) < 0) {
+    *error = QObject::tr("cannot write %1").arg(table_path);
+    return false;
+  }
+  const RunDiagnostics& diagnostics = results.diagnostics();
+  QStringList header{QStringLiteral("lag")};
+  std::vector<const std::vector<double>*> columns;
+  std::size_t lags = 0;
+  for (std::size_t k = 0; k < diagnostics.autocorrelation.size(); ++k) {
+    for (std::size_t c = 0; c < diagnostics.autocorrelation[k].size(); ++c) {
+      const QString name = static_cast<qsizetype>(k) < names.size()
+                               ? names[static_cast<qsizetype>(k)]
+                               : QStringLiteral("theta_%1").arg(k);
+      header << QStringLiteral("%1_chain%2").arg(name).arg(c + 1);
+      columns.push_back(&diagnostics.autocorrelation[k][c]);
+      lags = std::max(lags, diagnostics.autocorrelation[k][c].size());
+    }
+  }
+  std::vector<QStringList> rows;
+  for (std::size_t lag = 0; lag < lags; ++lag) {
+    QStringList row{QString::number(lag)};
+    for (const std::vector<double>* column : columns) {
+      row << (lag < column->size() ? bps::widgets::CsvNumber((*column)[lag]) : QString());
+    }
+    rows.push_back(std::move(row));
+  }
+  return bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("autocorrelation.csv")), header,
+                                     rows, error);
+}
+
 }  // namespace
 
 bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
@@ -97,6 +140,7 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
           {{QString::fromStdString(info.objective_name), rows.objective, first}}, error)) {
     return false;
   }
+  if (!ExportDiagnostics(results, ToQStringList(info.parameter_names), dir, error)) return false;
   if (!ExportTestRun(experiment, buffer, dir, error)) return false;
   return SaveExperiment(experiment, dir.filePath(QStringLiteral("experiment.json")), error);
 }

@@ -3,7 +3,10 @@
 /// (<stem>.png, ...), the samples (samples.csv), the learning curve (return_curve.csv), the latest
 /// test run's time response (time_response.csv; for the pantograph also path.csv with the
 /// end-effector and reference positions), a frame of the plant animation (animation.png) and the
-/// experiment itself (experiment.json) into one folder. CSV files are RFC 4180 with a header row
+/// experiment itself (experiment.json) into one folder. Issue 12: the convergence diagnostics
+/// as shown (diagnostics.csv: one row per parameter) and the chains' autocorrelations
+/// (autocorrelation.csv: one row per lag), their pages among the plots ("diagnostics",
+/// "autocorrelation"); the caller refreshes the view first (ResultsView::RefreshAllPages). CSV files are RFC 4180 with a header row
 /// and units in the column names.
 
 #include <QString>

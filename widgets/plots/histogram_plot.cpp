@@ -15,6 +15,7 @@
 #include <QSpinBox>
 #include <QValueAxis>
 
+#include "plots/chain_colors.h"
 #include "plots/series_decimation.h"
 
 namespace bps::widgets {
@@ -55,7 +56,51 @@ void HistogramPlot::SetParameter(const QString& name, const QString& unit) {
   SetAxisTitles(unit.isEmpty() ? name : tr("%1 [%2]").arg(name, unit), tr("count"));
 }
 
+void HistogramPlot::SetChains(const std::vector<std::vector<double>>& chains,
+                              const std::vector<int>& first_iterations) {
+  values_.clear();
+  iterations_.clear();
+  chain_of_.clear();
+  chains_ = std::max(static_cast<int>(chains.size()), 1);
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    const int first = c < first_iterations.size() ? first_iterations[c] : 0;
+    for (std::size_t i = 0; i < chains[c].size(); ++i) {
+      if (!std::isfinite(chains[c][i])) continue;
+      values_.push_back(chains[c][i]);
+      iterations_.push_back(first + static_cast<int>(i));
+      chain_of_.push_back(static_cast<int>(c));
+    }
+  }
+  Rebuild();
+}
+
+void HistogramPlot::SetPerChain(bool per_chain) {
+  if (per_chain == per_chain_) return;
+  per_chain_ = per_chain;
+  Rebuild();
+}
+
+QLineSeries* HistogramPlot::chain_series(int chain) const {
+  if (chain < 0 || chain >= static_cast<int>(chain_lines_.size())) return nullptr;
+  return chain_lines_[static_cast<std::size_t>(chain)];
+}
+
+std::vector<double> HistogramPlot::chain_bin_counts(int chain) const {
+  if (chain < 0 || chain >= chains_ || edges_.size() < 2) return {};
+  std::vector<double> counts(static_cast<std::size_t>(bins_), 0.0);
+  const double low = edges_.front();
+  const double width = (edges_.back() - low) / bins_;
+  for (std::size_t i = 0; i < kept_.size(); ++i) {
+    if (kept_chain_[i] != chain) continue;
+    const int b = std::clamp(static_cast<int>(std::floor((kept_[i] - low) / width)), 0, bins_ - 1);
+    counts[static_cast<std::size_t>(b)] += 1.0;
+  }
+  return counts;
+}
+
 void HistogramPlot::SetData(const double* values, int count, int first_iteration) {
+  chain_of_.clear();
+  chains_ = 1;
   values_.clear();
   iterations_.clear();
   values_.reserve(static_cast<std::size_t>(std::max(count, 0)));
@@ -83,8 +128,11 @@ void HistogramPlot::SetBinCount(int bins) {
 
 void HistogramPlot::Rebuild() {
   kept_.clear();
+  kept_chain_.clear();
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    if (iterations_[i] >= burn_in_) kept_.push_back(values_[i]);
+    if (iterations_[i] < burn_in_) continue;
+    kept_.push_back(values_[i]);
+    kept_chain_.push_back(i < chain_of_.size() ? chain_of_[i] : 0);
   }
   counts_.assign(static_cast<std::size_t>(bins_), 0.0);
   edges_.assign(static_cast<std::size_t>(bins_) + 1, 0.0);
@@ -132,6 +180,43 @@ void HistogramPlot::Rebuild() {
     mean_line_->replace(QList<QPointF>{{mean_, 0.0}, {mean_, max_count}});
   } else {
     mean_line_->clear();
+  }
+  // Per chain: a step line per chain over the same bins instead of the pooled area.
+  const bool several = per_chain_ && chains_ > 1;
+  area_->setVisible(!several);
+  while (static_cast<int>(chain_lines_.size()) < (several ? chains_ : 0)) {
+    auto* line = new QLineSeries(this);
+    const int c = static_cast<int>(chain_lines_.size());
+    QPen pen(ChainColor(c));
+    pen.setWidthF(1.5);
+    line->setPen(pen);
+    line->setName(ChainName(c));
+    AddSeries(line);
+    chain_lines_.push_back(line);
+  }
+  while (static_cast<int>(chain_lines_.size()) > (several ? chains_ : 0)) {
+    chart()->removeSeries(chain_lines_.back());
+    delete chain_lines_.back();
+    chain_lines_.pop_back();
+  }
+  if (several) {
+    max_count = 0.0;
+    for (int c = 0; c < chains_; ++c) {
+      const std::vector<double> counts = chain_bin_counts(c);
+      QList<QPointF> steps;
+      steps.reserve(2 * bins_ + 2);
+      steps.append(QPointF(edges_.front(), 0.0));
+      for (int b = 0; b < bins_; ++b) {
+        steps.append(QPointF(edges_[b], counts[b]));
+        steps.append(QPointF(edges_[b + 1], counts[b]));
+        max_count = std::max(max_count, counts[b]);
+      }
+      steps.append(QPointF(edges_.back(), 0.0));
+      chain_lines_[static_cast<std::size_t>(c)]->replace(steps);
+    }
+    if (std::isfinite(mean_)) {
+      mean_line_->replace(QList<QPointF>{{mean_, 0.0}, {mean_, max_count}});
+    }
   }
   SetNiceRange(x_axis(), edges_.front(), edges_.back());
   SetNiceRange(y_axis(), 0.0, max_count > 0.0 ? 1.05 * max_count : 1.0);

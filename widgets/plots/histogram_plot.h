@@ -25,6 +25,20 @@ class HistogramPlot : public ChartPlot {
   /// values[i] is the sample of iteration first_iteration + i. Only iterations >= burn_in and
   /// finite values are counted; they are copied, so the bins can change later.
   void SetData(const double* values, int count, int first_iteration);
+  /// Several chains (issue 12): chains[c][i] is chain c's sample of iteration
+  /// first_iterations[c] + i (a missing entry: 0). The burn-in cuts each chain by its own
+  /// iterations; the bins are over the pooled samples.
+  void SetChains(const std::vector<std::vector<double>>& chains,
+                 const std::vector<int>& first_iterations);
+  /// false (the default): one histogram of the pooled samples. true, with more than one chain:
+  /// each chain's counts over the same bins as a step line in ChainColor(c), no pooled area.
+  void SetPerChain(bool per_chain);
+  bool per_chain() const { return per_chain_; }
+  int chain_count() const { return chains_; }
+  /// Chain c's samples per bin (bin_count() entries), after burn-in; empty for no such chain.
+  std::vector<double> chain_bin_counts(int chain) const;
+  /// Chain c's step line (drawn when per_chain() and chain_count() > 1); nullptr if none.
+  QLineSeries* chain_series(int chain) const;
   void SetBurnIn(int burn_in_iterations);
   /// Equal-width bins over [min, max] of the counted samples; clamped to [1, kMaxBins].
   void SetBinCount(int bins);
@@ -56,6 +70,11 @@ class HistogramPlot : public ChartPlot {
   QSpinBox* bin_spin_ = nullptr;
   std::vector<double> values_;  // all finite samples given, with their iterations
   std::vector<int> iterations_;
+  std::vector<int> chain_of_;  // the chain of each entry of values_
+  std::vector<int> kept_chain_;
+  std::vector<QLineSeries*> chain_lines_;
+  int chains_ = 1;
+  bool per_chain_ = false;
   std::vector<double> kept_;  // those after burn-in
   std::vector<double> counts_;
   std::vector<double> edges_;

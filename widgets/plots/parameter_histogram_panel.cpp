@@ -16,6 +16,7 @@ void ParameterHistogramPanel::SetParameters(const QStringList& names, const QStr
     histogram->SetParameter(names[i], i < units.size() ? units[i] : QString());
     histogram->SetBurnIn(burn_in_);
     if (bins_ > 0) histogram->SetBinCount(bins_);
+    histogram->SetPerChain(per_chain_);
     plots.push_back(histogram);
   }
   SetPlots(std::move(plots));
@@ -32,6 +33,20 @@ void ParameterHistogramPanel::SetParameterColumns(const std::vector<std::vector<
     if (!plot_shown(k)) continue;  // a hidden plot is drawn when it is shown again
     plot(k)->SetData(columns[k].data(), static_cast<int>(columns[k].size()), first_iteration);
   }
+}
+
+void ParameterHistogramPanel::SetChainColumns(
+    const std::vector<std::vector<std::vector<double>>>& theta,
+    const std::vector<int>& first_iterations) {
+  const int plots = std::min(static_cast<int>(theta.size()), plot_count());
+  for (int k = 0; k < plots; ++k) {
+    if (plot_shown(k)) plot(k)->SetChains(theta[k], first_iterations);
+  }
+}
+
+void ParameterHistogramPanel::SetPerChain(bool per_chain) {
+  per_chain_ = per_chain;
+  for (int k = 0; k < plot_count(); ++k) plot(k)->SetPerChain(per_chain);
 }
 
 void ParameterHistogramPanel::SetBurnIn(int burn_in_iterations) {

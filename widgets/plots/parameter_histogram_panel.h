@@ -28,6 +28,14 @@ class ParameterHistogramPanel : public PlotGrid {
   /// showing them.
   void SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration);
 
+  /// Several chains: theta[k][c][i] is parameter k of chain c at iteration
+  /// first_iterations[c] + i (HistogramPlot::SetChains).
+  void SetChainColumns(const std::vector<std::vector<std::vector<double>>>& theta,
+                       const std::vector<int>& first_iterations);
+  /// Pooled (false, the default) or per chain, for every plot (HistogramPlot::SetPerChain).
+  void SetPerChain(bool per_chain);
+  bool per_chain() const { return per_chain_; }
+
   void SetBurnIn(int burn_in_iterations);
   /// The same bin count for every plot (each plot's spin box still changes its own).
   void SetBinCount(int bins);
@@ -36,6 +44,7 @@ class ParameterHistogramPanel : public PlotGrid {
  private:
   int burn_in_ = 0;
   int bins_ = 0;  // 0: each plot's default
+  bool per_chain_ = false;
 };
 
 }  // namespace bps::widgets

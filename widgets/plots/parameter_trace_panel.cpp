@@ -33,6 +33,14 @@ void ParameterTracePanel::SetParameterColumns(const std::vector<std::vector<doub
   }
 }
 
+void ParameterTracePanel::SetChainColumns(
+    const std::vector<std::vector<std::vector<double>>>& theta, int first_iteration) {
+  const int plots = std::min(static_cast<int>(theta.size()), plot_count());
+  for (int k = 0; k < plots; ++k) {
+    if (plot_shown(k)) plot(k)->SetChains(theta[k], first_iteration);
+  }
+}
+
 void ParameterTracePanel::SetBurnIn(int burn_in_iterations) {
   burn_in_ = burn_in_iterations;
   for (int k = 0; k < plot_count(); ++k) plot(k)->SetBurnIn(burn_in_iterations);

@@ -29,6 +29,11 @@ class ParameterTracePanel : public PlotGrid {
   /// showing them.
   void SetParameterColumns(const std::vector<std::vector<double>>& columns, int first_iteration);
 
+  /// Several chains: theta[k][c][i] is parameter k of chain c at iteration first_iteration + i
+  /// (TracePlot::SetChains). Hidden plots are skipped as above.
+  void SetChainColumns(const std::vector<std::vector<std::vector<double>>>& theta,
+                       int first_iteration);
+
   void SetBurnIn(int burn_in_iterations);
   TracePlot* plot(int index) const;
 

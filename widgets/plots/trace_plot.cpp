@@ -6,10 +6,13 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
 #include <QValueAxis>
 
+#include "plots/chain_colors.h"
 #include "plots/series_decimation.h"
 
 namespace bps::widgets {
@@ -40,6 +43,7 @@ TracePlot::TracePlot(QWidget* parent)
   trace_pen.setWidthF(1.0);
   trace_pen.setCosmetic(true);
   trace_->setPen(trace_pen);
+  single_colour_ = trace_pen.color();  // the theme's: one chain looks as before chains existed
   SetAxisTitles(tr("iteration"), tr("value"));
 }
 
@@ -48,7 +52,83 @@ void TracePlot::SetParameter(const QString& name, const QString& unit) {
   SetAxisTitles(tr("iteration"), unit.isEmpty() ? name : tr("%1 [%2]").arg(name, unit));
 }
 
+QLineSeries* TracePlot::chain_series(int chain) const {
+  if (chain == 0) return trace_;
+  if (chain < 0 || chain >= chain_count_) return nullptr;
+  return extra_chains_[static_cast<std::size_t>(chain - 1)];
+}
+
+void TracePlot::SetChainCount(int chains) {
+  chains = std::max(chains, 1);
+  if (chains == chain_count_) return;
+  chain_count_ = chains;
+  while (static_cast<int>(extra_chains_.size()) < chains - 1) {
+    auto* series = new QLineSeries(this);
+    AddSeries(series);
+    extra_chains_.push_back(series);
+  }
+  while (static_cast<int>(extra_chains_.size()) > chains - 1) {
+    chart()->removeSeries(extra_chains_.back());
+    delete extra_chains_.back();
+    extra_chains_.pop_back();
+  }
+  const bool several = chains > 1;
+  trace_->setName(several ? ChainName(0) : tr("samples"));
+  running_mean_->setVisible(!several);
+  for (QLegendMarker* marker : chart()->legend()->markers(running_mean_)) {
+    marker->setVisible(!several);
+  }
+  for (int c = 0; c < chains; ++c) {
+    QLineSeries* series = chain_series(c);
+    QPen pen = series->pen();
+    pen.setWidthF(1.0);
+    pen.setCosmetic(true);
+    if (several) pen.setColor(ChainColor(c));
+    series->setPen(pen);
+    if (c > 0) series->setName(ChainName(c));
+  }
+  if (!several) {
+    QPen pen = trace_->pen();
+    pen.setColor(single_colour_);
+    trace_->setPen(pen);
+  }
+}
+
+void TracePlot::SetChains(const std::vector<std::vector<double>>& chains, int first_iteration) {
+  if (chains.size() <= 1) {
+    SetData(chains.empty() ? nullptr : chains[0].data(),
+            chains.empty() ? 0 : static_cast<int>(chains[0].size()), first_iteration);
+    return;
+  }
+  SetChainCount(static_cast<int>(chains.size()));
+  first_iteration_ = first_iteration;
+  const int columns = DecimationColumns();
+  int longest = 0;
+  double low = 0.0;
+  double high = 1.0;
+  bool any = false;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    const int count = static_cast<int>(chains[c].size());
+    longest = std::max(longest, count);
+    chain_series(static_cast<int>(c))
+        ->replace(ToPointList(DecimateMinMax(chains[c].data(), count, first_iteration, columns)));
+    double chain_low = 0.0;
+    double chain_high = 0.0;
+    if (FiniteMinMax(chains[c].data(), count, &chain_low, &chain_high)) {
+      low = any ? std::min(low, chain_low) : chain_low;
+      high = any ? std::max(high, chain_high) : chain_high;
+      any = true;
+    }
+  }
+  count_ = longest;
+  running_mean_->clear();
+  SetPaddedRange(y_axis(), low, high);
+  SetNiceRange(x_axis(), first_iteration, first_iteration + std::max(longest - 1, 1));
+  UpdateBurnInShading();
+}
+
 void TracePlot::SetData(const double* values, int count, int first_iteration) {
+  SetChainCount(1);
   count = std::max(count, 0);
   first_iteration_ = first_iteration;
   count_ = count;

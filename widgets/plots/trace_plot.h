@@ -3,6 +3,10 @@
 /// their running mean, and the burn-in region shaded. Live data is decimated to two points per
 /// pixel column and each series is replaced once per SetData (STYLE.md, "Live data").
 
+#include <vector>
+
+#include <QColor>
+
 #include "plots/chart_plot.h"
 
 class QAreaSeries;
@@ -24,6 +28,16 @@ class TracePlot : public ChartPlot {
   /// read during the call only. Non-finite samples are not drawn and not averaged.
   void SetData(const double* values, int count, int first_iteration);
 
+  /// Several chains (issue 12): chains[c][i] is chain c's sample of iteration first_iteration
+  /// + i; one series per chain in ChainColor(c), named "chain 1".."chain K" in the legend. With
+  /// K > 1 the running mean is hidden (K means over K traces would hide the traces); with one
+  /// chain this is SetData.
+  void SetChains(const std::vector<std::vector<double>>& chains, int first_iteration);
+  /// Chains drawn by the last SetData/SetChains (1 for SetData).
+  int chain_count() const { return chain_count_; }
+  /// Chain c's series; chain 0's is trace_series().
+  QLineSeries* chain_series(int chain) const;
+
   /// Iterations [0, burn_in) are burn-in and shaded (the part of it inside the data's range).
   void SetBurnIn(int burn_in_iterations);
   int burn_in() const { return burn_in_; }
@@ -36,9 +50,13 @@ class TracePlot : public ChartPlot {
 
  private:
   void UpdateBurnInShading();
+  void SetChainCount(int chains);
 
   QLineSeries* trace_ = nullptr;
   QLineSeries* running_mean_ = nullptr;
+  std::vector<QLineSeries*> extra_chains_;  // chains 1..K-1
+  int chain_count_ = 1;
+  QColor single_colour_;
   QLineSeries* burn_in_upper_ = nullptr;
   QLineSeries* burn_in_lower_ = nullptr;
   QAreaSeries* burn_in_area_ = nullptr;

@@ -1,0 +1,15 @@
+#pragma once
+/// The colour of chain c in every per-chain plot (traces, histograms, autocorrelation), so that
+/// a chain is the same colour on every page: Okabe and Ito's palette for colour-blind readers
+/// (2008), repeating after eight chains.
+
+#include <QColor>
+#include <QString>
+
+namespace bps::widgets {
+
+QColor ChainColor(int chain);
+/// The legend's name of chain c, counted from 1 as a user counts ("chain 1").
+QString ChainName(int chain);
+
+}  // namespace bps::widgets
