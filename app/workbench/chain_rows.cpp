@@ -53,6 +53,13 @@ int BurnInIteration(const ChainColumns& chains, int burn_in_percent) {
   return first + chains.longest() * std::clamp(burn_in_percent, 0, 100) / 100;
 }
 
+int BurnInIteration(const RunRows& rows, int burn_in_percent) {
+  RunRows index;  // the rows without their columns: SplitChains then only counts
+  index.iteration = rows.iteration;
+  index.chain = rows.chain;
+  return BurnInIteration(SplitChains(index), burn_in_percent);
+}
+
 std::vector<std::vector<double>> PostBurnInDraws(const ChainColumns& chains, int parameter,
                                                  int burn_in) {
   std::vector<std::vector<double>> draws;

@@ -29,6 +29,10 @@ int ChainCount(const RunRows& rows);
 /// first iteration (the traces' shading and the histograms' cut, per chain, not of all rows).
 int BurnInIteration(const ChainColumns& chains, int burn_in_percent);
 
+/// The same from the rows themselves (without splitting the columns): the chains' row counts
+/// and first iterations read off RunRows::chain and iteration.
+int BurnInIteration(const RunRows& rows, int burn_in_percent);
+
 /// Chain c's draws of parameter k from iteration `burn_in` on, all chains cut to the shortest
 /// such tail (DiagnoseParameter wants equal lengths). Chains with no draw left are dropped.
 std::vector<std::vector<double>> PostBurnInDraws(const ChainColumns& chains, int parameter,

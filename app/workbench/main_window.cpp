@@ -414,6 +414,7 @@ bool MainWindow::ExportAll(const QString& directory, QString* error) {
   RefreshPlots();
   results_->RefreshAllPages();
   OnTestRun();
+  results_->RefreshBandNow();  // the band of the rows and test run just shown
   return ExportRun(*results_, run_experiment_, controller_.buffer(), directory, error);
 }
 

@@ -16,6 +16,7 @@
 #include "adaptation_settings.h"
 #include "chain_rows.h"
 #include "diagnostics_refresh.h"
+#include "posterior_band_refresh.h"
 #include "animation/animation_view.h"
 #include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
@@ -93,6 +94,16 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   diagnostics_refresh_ = new DiagnosticsRefresh(this);
   connect(diagnostics_refresh_, &DiagnosticsRefresh::Ready, this,
           [this](const RunDiagnostics& diagnostics) { ShowDiagnostics(diagnostics); });
+  band_refresh_ = new PosteriorBandRefresh(this);
+  connect(band_refresh_, &PosteriorBandRefresh::Ready, this, [this](const TrajectoryBand& band) {
+    band_ = band;
+    time_response_->SetBand(band.steps, band.signal_count, band.dt, band.median, band.low, band.high,
+                            band.draws);
+  });
+  // A band asked for when the box is ticked; unticked, none is computed.
+  connect(time_response_, &bps::widgets::TimeResponsePlot::BandToggled, this, [this](bool on) {
+    if (on && !time_response_->has_band()) RequestBand();
+  });
   per_chain_ = new QCheckBox(tr("Histograms per chain"), this);
   per_chain_->setToolTip(tr("One histogram line per chain instead of the pooled samples"));
   per_chain_->hide();  // until a run has more than one chain
@@ -156,6 +167,8 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   diagnostics_result_ = RunDiagnostics{};
   diagnostics_behind_ = false;
   diagnostics_->Clear(names);
+  band_refresh_->Cancel();
+  band_ = TrajectoryBand{};
   autocorrelation_->SetParameters(names);
   traces_->SetParameters(names);
   histograms_->SetParameters(names);
@@ -355,6 +368,18 @@ void ResultsView::RefreshDiagnosticsNow() {
   ShowDiagnostics(ComputeRunDiagnostics(chains, BurnInIteration(chains, burn_in_->value())));
 }
 
+void ResultsView::RequestBand() {
+  if (!time_response_->band_shown() || source_ == nullptr || source_->size() == 0) return;
+  std::vector<Eigen::VectorXd> thetas = PosteriorDraws(*source_, burn_in_->value(), kBandDraws);
+  if (thetas.empty()) return;
+  band_refresh_->Request(experiment_, std::move(thetas));
+}
+
+void ResultsView::RefreshBandNow() {
+  RequestBand();
+  band_refresh_->WaitForIdle();
+}
+
 void ResultsView::ShowTestRun(const TestRun& test_run) {
   const bps::Trajectory& trajectory = test_run.trajectory;
   try {
@@ -379,6 +404,7 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
   time_response_->SetSource(test_run.iteration,
                             std::vector<double>(test_run.theta.data(),
                                                 test_run.theta.data() + test_run.theta.size()));
+  RequestBand();
   animation_->SetTrajectory(trajectory);
   // The first test run of a run starts the animation: a teacher should not have to find Play.
   if (autoplay_) {

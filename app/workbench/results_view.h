@@ -15,6 +15,7 @@
 
 #include "experiment/experiment.h"
 #include "run_buffer.h"
+#include "posterior_band.h"
 #include "run_diagnostics.h"
 
 class QCheckBox;
@@ -39,6 +40,7 @@ class TimeResponsePlot;
 namespace bps::workbench {
 
 class DiagnosticsRefresh;
+class PosteriorBandRefresh;
 
 /// A plot and the file stem it is exported under ("traces", "return_curve", ...).
 struct NamedPlot {
@@ -59,7 +61,14 @@ class ResultsView : public QWidget {
   void RefreshRows(const RunRows& rows);
   /// Redraws every stale page (before an export).
   void RefreshAllPages();
+  /// Shows the point estimate's test run, and (the "posterior band" box ticked) asks for the
+  /// band of kBandDraws posterior draws' test runs from the rows given last, on a thread.
   void ShowTestRun(const TestRun& test_run);
+  /// Computes the band now from the rows given last and waits for it (before an export).
+  void RefreshBandNow();
+  /// The band last shown (steps 0 before the first).
+  const TrajectoryBand& band() const { return band_; }
+  PosteriorBandRefresh* band_refresh() const { return band_refresh_; }
   /// While a run is live the charts are drawn without antialiasing (measured: a third less of
   /// a redraw's hold on the GUI thread, adaptive_refresh.h) and the traces page redraws one
   /// parameter's plot per refresh, in turn: each hold is then a quarter of the page's for the
@@ -159,6 +168,9 @@ class ResultsView : public QWidget {
   bps::widgets::AutocorrelationPanel* autocorrelation_ = nullptr;
   QWidget* autocorrelation_page_ = nullptr;
   DiagnosticsRefresh* diagnostics_refresh_ = nullptr;
+  PosteriorBandRefresh* band_refresh_ = nullptr;
+  TrajectoryBand band_;
+  void RequestBand();
   QCheckBox* per_chain_ = nullptr;
   QStringList parameter_names_;
   RunDiagnostics diagnostics_result_;

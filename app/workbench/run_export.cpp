@@ -14,6 +14,7 @@
 #include "pantograph_path.h"
 #include "qt_strings.h"
 #include "plots/diagnostics_table.h"
+#include "plots/time_response_plot.h"
 #include "results_view.h"
 #include "run_diagnostics.h"
 
@@ -105,6 +106,31 @@ bool ExportDiagnostics(const ResultsView& results, const QStringList& names, con
                                      rows, error);
 }
 
+// time_response_band.csv: t_s, then per signal its median and 5% and 95% quantiles.
+bool ExportBand(const ResultsView& results, const QDir& dir, QString* error) {
+  const TrajectoryBand& band = results.band();
+  const QStringList names = results.time_response()->signal_names();
+  if (band.steps == 0 || band.signal_count != names.size()) return true;  // no band shown
+  QStringList header{QStringLiteral("t_s")};
+  for (const QString& name : names) {
+    header << name + QStringLiteral("_median") << name + QStringLiteral("_q05")
+           << name + QStringLiteral("_q95");
+  }
+  std::vector<QStringList> rows;
+  rows.reserve(static_cast<std::size_t>(band.steps));
+  for (int i = 0; i < band.steps; ++i) {
+    QStringList row{bps::widgets::CsvNumber(i * band.dt)};
+    for (int s = 0; s < band.signal_count; ++s) {
+      const auto at = static_cast<std::size_t>(i) * band.signal_count + s;
+      row << bps::widgets::CsvNumber(band.median[at]) << bps::widgets::CsvNumber(band.low[at])
+          << bps::widgets::CsvNumber(band.high[at]);
+    }
+    rows.push_back(std::move(row));
+  }
+  return bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("time_response_band.csv")),
+                                     header, rows, error);
+}
+
 }  // namespace
 
 bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
@@ -142,6 +168,7 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
   }
   if (!ExportDiagnostics(results, ToQStringList(info.parameter_names), dir, error)) return false;
   if (!ExportTestRun(experiment, buffer, dir, error)) return false;
+  if (!ExportBand(results, dir, error)) return false;
   return SaveExperiment(experiment, dir.filePath(QStringLiteral("experiment.json")), error);
 }
 

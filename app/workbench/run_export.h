@@ -6,7 +6,8 @@
 /// experiment itself (experiment.json) into one folder. Issue 12: the convergence diagnostics
 /// as shown (diagnostics.csv: one row per parameter) and the chains' autocorrelations
 /// (autocorrelation.csv: one row per lag), their pages among the plots ("diagnostics",
-/// "autocorrelation"); the caller refreshes the view first (ResultsView::RefreshAllPages). CSV files are RFC 4180 with a header row
+/// "autocorrelation"), and the posterior band of the time response when one is shown
+/// (time_response_band.csv: t_s, then <signal>_median, _q05, _q95); the caller refreshes the view first (ResultsView::RefreshAllPages). CSV files are RFC 4180 with a header row
 /// and units in the column names.
 
 #include <QString>

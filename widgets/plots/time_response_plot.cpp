@@ -4,8 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include <QAreaSeries>
 #include <QBoxLayout>
 #include <QChart>
+#include <QCheckBox>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QChartView>
 #include <QLineSeries>
 #include <QListWidget>
@@ -50,8 +54,22 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent)
   outer->removeWidget(chart_view());
   auto* row = new QHBoxLayout();
   row->addWidget(chart_view(), 1);
-  row->addWidget(list_, 0);
+  auto* side = new QVBoxLayout();
+  side->addWidget(list_, 1);
+  band_box_ = new QCheckBox(tr("posterior band"), this);
+  band_box_->setToolTip(
+      tr("Noise-free test runs of posterior draws after burn-in: their median (dotted) and "
+         "90% band (shaded) beside the point estimate's run"));
+  band_box_->setChecked(true);
+  band_box_->setEnabled(false);  // until a band arrives
+  side->addWidget(band_box_, 0);
+  row->addLayout(side, 0);
   outer->addLayout(row);
+  connect(band_box_, &QCheckBox::toggled, this, [this](bool on) {
+    UpdateBandVisibility();
+    FitVisible();
+    emit BandToggled(on);
+  });
   list_->setToolTip(tr("Tick the signals to show"));
   list_->setMaximumWidth(180);
   connect(list_, &QListWidget::itemChanged, this, &TimeResponsePlot::OnItemChanged);
@@ -75,6 +93,7 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
   names.append(QStringLiteral("reward"));
 
   if (names != names_) {
+    ClearBand();  // of the old signals
     // New signals: rebuild the series and the list.
     for (QLineSeries* series : series_) {
       chart()->removeSeries(series);
@@ -147,6 +166,129 @@ void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
   FitVisible();
 }
 
+void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
+                               const std::vector<double>& median, const std::vector<double>& low,
+                               const std::vector<double>& high, int draws) {
+  for (QAreaSeries* area : band_areas_) {
+    chart()->removeSeries(area);
+    delete area;  // its upper and lower lines are its children
+  }
+  for (QLineSeries* line : band_medians_) {
+    chart()->removeSeries(line);
+    delete line;
+  }
+  band_areas_.clear();
+  band_medians_.clear();
+  band_low_.clear();
+  band_high_.clear();
+  const auto size = static_cast<std::size_t>(std::max(steps, 0)) * std::max(band_signals, 0);
+  if (steps <= 0 || band_signals != signal_count() || median.size() != size || low.size() != size ||
+      high.size() != size) {
+    band_steps_ = 0;
+    band_box_->setEnabled(false);
+    band_box_->setText(tr("posterior band"));
+    FitVisible();
+    return;
+  }
+  band_steps_ = steps;
+  band_box_->setEnabled(true);
+  band_box_->setText(tr("posterior band (%1 draws)").arg(draws));
+  const int columns = DecimationColumns();
+  std::vector<double> time(static_cast<std::size_t>(steps));
+  for (int i = 0; i < steps; ++i) time[i] = i * dt;
+  std::vector<double> m(time.size()), lo(time.size()), hi(time.size());
+  band_low_.assign(static_cast<std::size_t>(band_signals), std::nan(""));
+  band_high_ = band_low_;
+  for (int s = 0; s < band_signals; ++s) {
+    for (int i = 0; i < steps; ++i) {
+      const auto at = static_cast<std::size_t>(i) * band_signals + s;
+      m[i] = median[at];
+      lo[i] = low[at];
+      hi[i] = high[at];
+    }
+    const bool is_action = s >= state_dim_ && s < state_dim_ + action_dim_;
+    QValueAxis* axis = is_action ? action_axis_ : y_axis();
+    const QColor colour = SignalPen(s, state_dim_, action_dim_).color();
+    // The band's outline is every step (a band is smooth; decimating its two edges apart would
+    // pair points of different times).
+    auto* upper = new QLineSeries();
+    auto* lower = new QLineSeries();
+    QList<QPointF> up, down;
+    up.reserve(steps);
+    down.reserve(steps);
+    for (int i = 0; i < steps; ++i) {
+      if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) continue;
+      up.append(QPointF(time[i], hi[i]));
+      down.append(QPointF(time[i], lo[i]));
+    }
+    upper->replace(up);
+    lower->replace(down);
+    auto* area = new QAreaSeries(upper, lower);
+    upper->setParent(area);
+    lower->setParent(area);
+    QColor fill = colour;
+    fill.setAlpha(45);
+    area->setColor(fill);
+    area->setBorderColor(Qt::transparent);
+    area->setName(tr("%1: 90% band").arg(series_[s]->name()));
+    chart()->addSeries(area);
+    area->attachAxis(x_axis());
+    area->attachAxis(axis);
+    auto* line = new QLineSeries(this);
+    QPen pen(colour, 1.5, Qt::DotLine);
+    line->setPen(pen);
+    line->setName(tr("%1: median").arg(series_[s]->name()));
+    line->replace(ToPointList(DecimateMinMax(time.data(), m.data(), steps, columns)));
+    chart()->addSeries(line);
+    line->attachAxis(x_axis());
+    line->attachAxis(axis);
+    band_areas_.push_back(area);
+    band_medians_.push_back(line);
+    FiniteMinMax(lo.data(), steps, &band_low_[s], &band_high_[s]);
+    double hl = 0.0, hh = 0.0;
+    if (FiniteMinMax(hi.data(), steps, &hl, &hh)) {
+      band_low_[s] = std::isfinite(band_low_[s]) ? std::min(band_low_[s], hl) : hl;
+      band_high_[s] = std::isfinite(band_high_[s]) ? std::max(band_high_[s], hh) : hh;
+    }
+    // One legend entry per signal is the point estimate's; the box names the band.
+    for (QLegendMarker* marker : chart()->legend()->markers(area)) marker->setVisible(false);
+    for (QLegendMarker* marker : chart()->legend()->markers(line)) marker->setVisible(false);
+  }
+  // The point estimate's lines stay on top of the band.
+  for (QLineSeries* series : series_) {
+    const bool visible = series->isVisible();
+    QAbstractAxis* axis = series->attachedAxes().size() > 1 ? series->attachedAxes().at(1) : y_axis();
+    chart()->removeSeries(series);
+    chart()->addSeries(series);
+    series->attachAxis(x_axis());
+    series->attachAxis(axis);
+    series->setVisible(visible);
+  }
+  UpdateBandVisibility();
+  FitVisible();
+}
+
+void TimeResponsePlot::SetBandShown(bool shown) { band_box_->setChecked(shown); }
+bool TimeResponsePlot::band_shown() const { return band_box_->isChecked(); }
+
+QAreaSeries* TimeResponsePlot::band_area(int signal) const {
+  if (signal < 0 || signal >= static_cast<int>(band_areas_.size())) return nullptr;
+  return band_areas_[static_cast<std::size_t>(signal)];
+}
+
+QLineSeries* TimeResponsePlot::band_median(int signal) const {
+  if (signal < 0 || signal >= static_cast<int>(band_medians_.size())) return nullptr;
+  return band_medians_[static_cast<std::size_t>(signal)];
+}
+
+void TimeResponsePlot::UpdateBandVisibility() {
+  for (std::size_t s = 0; s < band_areas_.size(); ++s) {
+    const bool shown = band_box_->isChecked() && s < series_.size() && series_[s]->isVisible();
+    band_areas_[s]->setVisible(shown);
+    band_medians_[s]->setVisible(shown);
+  }
+}
+
 void TimeResponsePlot::SetDefaultSignals(const QStringList& names) { default_signals_ = names; }
 
 void TimeResponsePlot::SetSource(int iteration, const std::vector<double>& theta) {
@@ -175,6 +317,7 @@ void TimeResponsePlot::OnItemChanged(QListWidgetItem* item) {
   const int index = list_->row(item);
   if (index < 0 || index >= signal_count()) return;
   series_[index]->setVisible(item->checkState() == Qt::Checked);
+  UpdateBandVisibility();
   FitVisible();
 }
 
@@ -192,6 +335,12 @@ void TimeResponsePlot::FitVisible() {
     if (!(low_[s] <= high_[s])) continue;  // skips NaN ranges
     (is_action ? action_low : low) = std::min(is_action ? action_low : low, low_[s]);
     (is_action ? action_high : high) = std::max(is_action ? action_high : high, high_[s]);
+    // The band shown widens the range it needs.
+    const auto b = static_cast<std::size_t>(s);
+    if (band_box_->isChecked() && b < band_low_.size() && band_low_[b] <= band_high_[b]) {
+      (is_action ? action_low : low) = std::min(is_action ? action_low : low, band_low_[b]);
+      (is_action ? action_high : high) = std::max(is_action ? action_high : high, band_high_[b]);
+    }
   }
   action_axis_->setVisible(any_action);
   if (low <= high && action_low <= action_high) {

@@ -16,6 +16,8 @@
 #include "plots/chart_plot.h"
 #include "rollout/episode.h"
 
+class QAreaSeries;
+class QCheckBox;
 class QLineSeries;
 class QListWidget;
 class QListWidgetItem;
@@ -47,6 +49,24 @@ class TimeResponsePlot : public ChartPlot {
   /// than six values shows its first four and the count.
   void SetSource(int iteration, const std::vector<double>& theta);
 
+  /// The posterior-predictive band (issue 12): per step i < steps (t = i * dt) and signal s (the
+  /// order of SetTrajectory's: states, actions, reward), median[i * band_signals + s] and the band
+  /// [low, high] of `draws` test runs of posterior draws, drawn in the signal's colour (the
+  /// median dotted, the band shaded) under the point estimate's run, for the signals shown,
+  /// while the "posterior band" box is ticked. Another signal count than the plot's (another
+  /// plant) or steps == 0 removes the band.
+  void SetBand(int steps, int band_signals, double dt, const std::vector<double>& median,
+               const std::vector<double>& low, const std::vector<double>& high, int draws);
+  void ClearBand() { SetBand(0, 0, 0.0, {}, {}, {}, 0); }
+  /// The "posterior band" box: shows or hides the band; toggled emits BandToggled.
+  void SetBandShown(bool shown);
+  bool band_shown() const;
+  bool has_band() const { return band_steps_ > 0; }
+  QCheckBox* band_box() const { return band_box_; }
+  /// Signal s's band area and median line (nullptr without a band).
+  QAreaSeries* band_area(int signal) const;
+  QLineSeries* band_median(int signal) const;
+
   int signal_count() const { return static_cast<int>(series_.size()); }
   QStringList signal_names() const { return names_; }
   QLineSeries* signal_series(int index) const {
@@ -56,12 +76,17 @@ class TimeResponsePlot : public ChartPlot {
   void SetSignalVisible(int index, bool visible);
   bool signal_visible(int index) const;
   QListWidget* signal_list() const { return list_; }
+ signals:
+  void BandToggled(bool shown);
+
+ public:
   /// The right axis of the actions; hidden while no action is shown.
   QValueAxis* action_axis() const { return action_axis_; }
 
  private:
   void OnItemChanged(QListWidgetItem* item);
   void FitVisible();
+  void UpdateBandVisibility();
 
   QListWidget* list_ = nullptr;
   QValueAxis* action_axis_ = nullptr;
@@ -73,6 +98,12 @@ class TimeResponsePlot : public ChartPlot {
   std::vector<double> low_;  // finite range of each signal
   std::vector<double> high_;
   double duration_ = 0.0;
+  QCheckBox* band_box_ = nullptr;
+  std::vector<QAreaSeries*> band_areas_;  // per signal, with the band
+  std::vector<QLineSeries*> band_medians_;
+  std::vector<double> band_low_;  // finite range of each signal's band
+  std::vector<double> band_high_;
+  int band_steps_ = 0;
 };
 
 }  // namespace bps::widgets
