@@ -353,7 +353,7 @@ void ResultsView::ShowDiagnostics(const RunDiagnostics& diagnostics) {
   diagnostics_result_ = diagnostics;
   diagnostics_->SetDiagnostics(
       parameter_names_, diagnostics.parameters, diagnostics.chains, diagnostics.draws_per_chain,
-      tr("of %1 rows, burn-in to iteration %2, computed in %3 ms")
+      tr("%1 rows in all, burn-in up to iteration %2; computed in %3 ms")
           .arg(diagnostics.rows)
           .arg(diagnostics.burn_in)
           .arg(diagnostics.seconds * 1e3, 0, 'f', 0));

@@ -169,7 +169,8 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
   }
   options.view = parser.value(view);
   static const QStringList kViews = {"traces", "histograms", "return", "acceptance",
-                                     "adaptation", "time", "path", "animation"};
+                                     "adaptation", "time", "path", "animation",
+                                     "diagnostics", "autocorrelation"};
   if (!options.view.isEmpty() && !kViews.contains(options.view)) {
     return fail(QCoreApplication::translate("WorkbenchOptions", "--view: expected one of %1, got '%2'")
                     .arg(kViews.join(QStringLiteral(", ")), options.view));

@@ -5,7 +5,8 @@
 /// runs the preset in the live window, writes every plot (PNG, SVG, PDF) and CSV to DIR and exits
 /// 0 (1 if the run or the export failed). `--benchmark` measures the GUI while a run goes at full
 /// speed and prints the figures (workbench_benchmark.h). `--view NAME` opens a results tab
-/// (traces, histograms, return, acceptance, adaptation, time, path, animation); `--compare GROUP [--runs K]`
+/// (traces, histograms, diagnostics, autocorrelation, return, acceptance, adaptation, time, path,
+/// animation); `--compare GROUP [--runs K]`
 /// opens the Compare window on a preset group and starts it (with --iterations if given).
 /// `--link LINK` connects the Hardware dock at start (udp://HOST:PORT, serial:PATH?baud=B);
 /// `--estop-benchmark [--trials N] [--emulator PATH] [--keep-open]` measures the e-stop from

@@ -67,6 +67,12 @@ void AutocorrelationPlot::SetData(const std::vector<std::vector<double>>& rho) {
   chart()->legend()->setVisible(rho.size() > 1);
   SetNiceRange(x_axis(), 0.0, lags);
   SetNiceRange(y_axis(), low, 1.0);
+  // Ticks anchored at 0 every 0.2: the fixed ticks of SetNiceRange put one at -0.2 + 0.2,
+  // which prints as "-0.0". The range stays within [-1, 1], so at most 11 ticks.
+  y_axis()->setTickType(QValueAxis::TicksDynamic);
+  y_axis()->setTickAnchor(0.0);
+  y_axis()->setTickInterval(0.2);
+  y_axis()->setLabelFormat(QStringLiteral("%.1f"));
 }
 
 AutocorrelationPanel::AutocorrelationPanel(QWidget* parent) : PlotGrid(parent) {}

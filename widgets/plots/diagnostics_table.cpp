@@ -24,11 +24,16 @@ QString CsvNumber(double value) {
 }  // namespace
 
 DiagnosticsTable::DiagnosticsTable(QWidget* parent)
-    : QWidget(parent), summary_(new QLabel(this)), table_(new QTableWidget(this)) {
+    : QWidget(parent),
+      summary_(new QLabel(this)),
+      status_(new QLabel(this)),
+      table_(new QTableWidget(this)) {
   summary_->setWordWrap(true);
+  status_->setWordWrap(true);
+  status_->setStyleSheet(QStringLiteral("color: #555555"));
   table_->setColumnCount(kColumns);
   table_->setHorizontalHeaderLabels({tr("R-hat"), tr("bulk ESS"), tr("tail ESS"),
-                                     tr("MCSE (mean)"), tr("mean"), tr("sd")});
+                                     tr("MCSE"), tr("mean"), tr("sd")});
   table_->horizontalHeaderItem(kRhat)->setToolTip(
       tr("Rank-normalised split R-hat (Vehtari et al. 2021); above %1 the chains have not "
          "mixed").arg(rhat_threshold_));
@@ -43,6 +48,7 @@ DiagnosticsTable::DiagnosticsTable(QWidget* parent)
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(summary_);
+  layout->addWidget(status_);
   layout->addWidget(table_, 1);
   Clear({});
 }
@@ -55,6 +61,7 @@ void DiagnosticsTable::SetThresholds(double rhat, double ess_per_chain) {
 void DiagnosticsTable::Clear(const QStringList& names) {
   SetDiagnostics(names, {}, 0, 0);
   summary_->setText(tr("No draws after burn-in yet."));
+  status_->clear();
 }
 
 void DiagnosticsTable::SetDiagnostics(const QStringList& names,
@@ -106,7 +113,8 @@ void DiagnosticsTable::SetDiagnostics(const QStringList& names,
     }
   }
   QStringList parts;
-  parts << (chains == 1 ? tr("1 chain of %1 draws after burn-in").arg(draws_per_chain)
+  QStringList about;
+  about << (chains == 1 ? tr("1 chain of %1 draws after burn-in").arg(draws_per_chain)
                          : tr("%1 chains of %2 draws after burn-in each")
                                .arg(chains)
                                .arg(draws_per_chain));
@@ -125,8 +133,9 @@ void DiagnosticsTable::SetDiagnostics(const QStringList& names,
   if (rhat_warnings_ == 0 && ess_warnings_ == 0 && !parameters.empty()) {
     parts << tr("no warnings");
   }
-  if (!status.isEmpty()) parts << status;
+  if (!status.isEmpty()) about << status;
   summary_->setText(parts.join(QStringLiteral("; ")));
+  status_->setText(about.join(QStringLiteral("; ")));
   const bool warn = rhat_warnings_ > 0 || ess_warnings_ > 0;
   summary_->setStyleSheet(warn ? QStringLiteral("color: #b00000; font-weight: bold")
                                : QString());

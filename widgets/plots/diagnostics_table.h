@@ -39,7 +39,10 @@ class DiagnosticsTable : public QWidget {
   int rhat_warnings() const { return rhat_warnings_; }
   int ess_warnings() const { return ess_warnings_; }
   QTableWidget* table() const { return table_; }
+  /// The warnings line (red while there are any).
   QLabel* summary() const { return summary_; }
+  /// The line under it: chains, draws and the caller's status.
+  QLabel* status() const { return status_; }
   /// The table as CSV: a header "parameter,rhat,ess_bulk,ess_tail,mcse_mean,mean,sd,
   /// rhat_warning,ess_warning", one line per parameter, numbers with 17 significant digits
   /// (NaN as "nan"), warnings 0 or 1.
@@ -50,6 +53,7 @@ class DiagnosticsTable : public QWidget {
 
  private:
   QLabel* summary_ = nullptr;
+  QLabel* status_ = nullptr;
   QTableWidget* table_ = nullptr;
   QStringList names_;
   std::vector<bps::ParameterDiagnostics> parameters_;
