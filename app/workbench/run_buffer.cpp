@@ -60,7 +60,7 @@ void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjectiv
   rows_.accepted.reserve(reserve);
   rows_.running_acceptance.reserve(reserve);
   if (info_.has_scale) rows_.scale.reserve(reserve);
-  accepted_count_ = 0;
+  accepted_by_chain_.clear();
   test_run_.reset();
 }
 
@@ -82,11 +82,15 @@ void RunBuffer::Append(const IterationRecord& record) {
   }
   rows_.objective.push_back(record.objective);
   rows_.accepted.push_back(record.accepted ? 1 : 0);
-  if (record.accepted) ++accepted_count_;
+  // Per chain: chain c's accepted proposals over its own iterations.
+  const auto chain = static_cast<std::size_t>(record.chain);
+  if (accepted_by_chain_.size() <= chain) accepted_by_chain_.resize(chain + 1, 0);
+  if (record.accepted) ++accepted_by_chain_[chain];
   double acceptance = std::numeric_limits<double>::quiet_NaN();
   if (info_.has_acceptance) {
-    acceptance = record.iteration > 0 ? static_cast<double>(accepted_count_) / record.iteration
-                                      : 0.0;
+    acceptance = record.iteration > 0
+                     ? static_cast<double>(accepted_by_chain_[chain]) / record.iteration
+                     : 0.0;
   }
   rows_.running_acceptance.push_back(acceptance);
   if (scale_column_ >= 0) {

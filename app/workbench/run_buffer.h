@@ -29,8 +29,8 @@ struct RunRows {
   std::vector<std::vector<double>> theta; ///< theta[k][i]: parameter k of row i
   std::vector<double> objective;          ///< log J_hat (PMMH) or average return (gradient)
   std::vector<std::uint8_t> accepted;     ///< 1 when the row's proposal was accepted
-  /// Accepted proposals / iterations up to and including the row (0 at PMMH's iteration 0);
-  /// NaN throughout for an algorithm without acceptance (a gradient method).
+  /// Accepted proposals / iterations of the row's chain up to and including the row (0 at
+  /// PMMH's iteration 0); NaN throughout for an algorithm without acceptance (a gradient method).
   std::vector<double> running_acceptance;
   /// The adaptive proposal's global scale the row's iteration used (the runner's "scale" value
   /// column; NaN where a record lacks it); empty for a run without one (RunInfo::has_scale).
@@ -99,7 +99,7 @@ class RunBuffer {
   mutable std::mutex mutex_;
   RunInfo info_;
   RunRows rows_;
-  int accepted_count_ = 0;
+  std::vector<int> accepted_by_chain_;  // accepted proposals so far, per chain
   int scale_column_ = -1;
   std::optional<TestRun> test_run_;
   std::uint64_t test_run_serial_ = 0;

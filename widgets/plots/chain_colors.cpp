@@ -15,7 +15,8 @@ QColor ChainColor(int chain) {
 }
 
 QString ChainName(int chain) {
-  return QCoreApplication::translate("ChainColors", "chain %1").arg(chain + 1);
+  if (chain == 0) return QCoreApplication::translate("ChainColors", "chain 1");
+  return QString::number(chain + 1);
 }
 
 }  // namespace bps::widgets

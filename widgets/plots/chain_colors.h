@@ -9,7 +9,9 @@
 namespace bps::widgets {
 
 QColor ChainColor(int chain);
-/// The legend's name of chain c, counted from 1 as a user counts ("chain 1").
+/// The legend's name of chain c, counted from 1 as a user counts: "chain 1" for the first,
+/// then only the number ("2", "3", ...), so that a legend of four chains fits a plot of a
+/// quarter of the window ("chain 1", "chain 2", ... were cut to "ch...").
 QString ChainName(int chain);
 
 }  // namespace bps::widgets

@@ -75,8 +75,10 @@ void TracePlot::SetChainCount(int chains) {
   const bool several = chains > 1;
   trace_->setName(several ? ChainName(0) : tr("samples"));
   running_mean_->setVisible(!several);
-  for (QLegendMarker* marker : chart()->legend()->markers(running_mean_)) {
-    marker->setVisible(!several);
+  // Several chains: their names fill a narrow plot's legend; the grey shading needs none.
+  for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(running_mean_),
+                                  static_cast<QAbstractSeries*>(burn_in_area_)}) {
+    for (QLegendMarker* marker : chart()->legend()->markers(series)) marker->setVisible(!several);
   }
   for (int c = 0; c < chains; ++c) {
     QLineSeries* series = chain_series(c);
