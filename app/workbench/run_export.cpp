@@ -37,6 +37,10 @@ bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path
   table.objective = rows.objective;
   if (info.has_acceptance) table.accepted.assign(rows.accepted.begin(), rows.accepted.end());
   if (info.has_scale) table.scale = rows.scale;
+  // Several chains: which row is whose (rows interleave iteration then chain).
+  if (ChainCount(rows) > 1 && static_cast<int>(rows.chain.size()) == rows.size()) {
+    table.chains = rows.chain;
+  }
   if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
   return true;
 }

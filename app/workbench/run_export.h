@@ -8,7 +8,7 @@
 /// (autocorrelation.csv: one row per lag), their pages among the plots ("diagnostics",
 /// "autocorrelation"), and the posterior band of the time response when one is shown
 /// (time_response_band.csv: t_s, then <signal>_median, _q05, _q95); the caller refreshes the view first (ResultsView::RefreshAllPages). CSV files are RFC 4180 with a header row
-/// and units in the column names.
+/// and units in the column names. samples.csv of several chains ends with a "chain" column.
 
 #include <QString>
 

@@ -132,7 +132,8 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
   const std::size_t dimension = static_cast<std::size_t>(table.parameter_names.size());
   if (table.theta.size() != rows * dimension || table.objective.size() != rows ||
       (!table.accepted.empty() && table.accepted.size() != rows) ||
-      (!table.scale.empty() && table.scale.size() != rows)) {
+      (!table.scale.empty() && table.scale.size() != rows) ||
+      (!table.chains.empty() && table.chains.size() != rows)) {
     SetError(error, CsvTable::tr("The sample table's columns have different lengths."));
     return false;
   }
@@ -143,6 +144,7 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
   header.append(table.objective_name);
   if (!table.accepted.empty()) header.append(QStringLiteral("accepted"));
   if (!table.scale.empty()) header.append(QStringLiteral("scale"));
+  if (!table.chains.empty()) header.append(QStringLiteral("chain"));
   writer.WriteRow(header);
   QStringList fields;
   for (std::size_t i = 0; i < rows; ++i) {
@@ -154,6 +156,7 @@ bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* err
     if (!table.accepted.empty())
       fields.append(table.accepted[i] ? QStringLiteral("1") : QStringLiteral("0"));
     if (!table.scale.empty()) fields.append(CsvNumber(table.scale[i]));
+    if (!table.chains.empty()) fields.append(QString::number(table.chains[i]));
     writer.WriteRow(fields);
   }
   return writer.Commit(error);

@@ -62,6 +62,9 @@ struct SampleTable {
   std::vector<double> objective;
   std::vector<bool> accepted;  ///< empty: no "accepted" column
   std::vector<double> scale;   ///< empty: no "scale" column
+  /// Each row's chain (from 0), the last column "chain" as `bps run` writes it; empty: none
+  /// (a one-chain run's file keeps its layout).
+  std::vector<int> chains;
 };
 bool WriteSamplesCsv(const QString& path, const SampleTable& table, QString* error);
 /// The same for a Metropolis-Hastings / PMMH chain (objective log_J_hat, with "accepted").

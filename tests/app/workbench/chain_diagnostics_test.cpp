@@ -363,6 +363,12 @@ class ChainDiagnosticsTest : public QObject {
     QCOMPARE(band[0].size(), 1 + 3 * view.band().signal_count);
     QVERIFY(band[0][1].endsWith(QStringLiteral("_median")));
     QCOMPARE(band[1][1].toDouble(), view.band().median[0]);
+    // samples.csv: a chain column last, as bps run writes it.
+    const std::vector<QStringList> samples = read(QStringLiteral("samples.csv"));
+    QCOMPARE(samples.size(), std::size_t{1 + 800});
+    QCOMPARE(samples[0].back(), QStringLiteral("chain"));
+    QCOMPARE(samples[2].back(), QStringLiteral("1"));  // iteration 0 of chain 2
+    QCOMPARE(samples[2][0], QStringLiteral("0"));
     for (const char* name : {"diagnostics.png", "diagnostics.svg", "diagnostics.pdf",
                              "autocorrelation.png", "time_response.png"}) {
       QVERIFY2(QFile::exists(QDir(dir.path()).filePath(QString::fromLatin1(name))), name);
