@@ -185,12 +185,14 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
   if (steps <= 0 || band_signals != signal_count() || median.size() != size || low.size() != size ||
       high.size() != size) {
     band_steps_ = 0;
+    band_duration_ = 0.0;
     band_box_->setEnabled(false);
     band_box_->setText(tr("posterior band"));
     FitVisible();
     return;
   }
   band_steps_ = steps;
+  band_duration_ = (steps - 1) * dt;
   band_box_->setEnabled(true);
   band_box_->setText(tr("posterior band (%1 draws)").arg(draws));
   const int columns = DecimationColumns();
@@ -354,7 +356,9 @@ void TimeResponsePlot::FitVisible() {
     SetPaddedRange(y_axis(), low, high);
     SetPaddedRange(action_axis_, action_low, action_high);
   }
-  SetNiceRange(x_axis(), 0.0, duration_ > 0.0 ? duration_ : 1.0);
+  // The band shown may run longer than the point estimate's run (which failed early).
+  const double end = band_box_->isChecked() ? std::max(duration_, band_duration_) : duration_;
+  SetNiceRange(x_axis(), 0.0, end > 0.0 ? end : 1.0);
 }
 
 }  // namespace bps::widgets

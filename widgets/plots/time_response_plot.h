@@ -104,6 +104,7 @@ class TimeResponsePlot : public ChartPlot {
   std::vector<double> band_low_;  // finite range of each signal's band
   std::vector<double> band_high_;
   int band_steps_ = 0;
+  double band_duration_ = 0.0;  // the band's last time (s): longer when the point run failed
 };
 
 }  // namespace bps::widgets

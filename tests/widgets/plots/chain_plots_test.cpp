@@ -203,6 +203,11 @@ class ChainPlotsTest : public QObject {
     QVERIFY(!plot.band_area(2)->isVisible());  // the reward is hidden, and its band with it
     QVERIFY(plot.y_axis()->max() >= 7.0);      // the band fits in the axis
     QVERIFY(!LegendShows(plot.chart(), plot.band_area(0)));
+    // A band longer than the point estimate's run (which failed at step 3) widens the time axis.
+    std::vector<double> long_median(5 * 3, 0.0);
+    plot.SetBand(5, 3, 0.1, long_median, long_median, long_median, 50);
+    QVERIFY(plot.x_axis()->max() >= 0.4);
+    plot.SetBand(3, 3, 0.1, median, low, high, 50);
     plot.SetBandShown(false);
     QVERIFY(!plot.band_area(0)->isVisible());
     QVERIFY(!plot.band_median(0)->isVisible());
