@@ -324,16 +324,33 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
   } else if (page == kAcceptancePage || page == kAdaptationPage) {
     QWidget* tab = page == kAcceptancePage ? acceptance_page_ : adaptation_page_;
     if (!tabs_->isTabVisible(tabs_->indexOf(tab))) return;
+    // Several chains interleave their rows: these pages show chain 1's own (their axis is
+    // the iteration; each chain's acceptance is the diagnostics' business).
+    const bool several = chains_ > 1 && static_cast<int>(rows.chain.size()) == rows_;
+    std::vector<int> picked;
+    for (int r = 0; r < rows_; ++r) {
+      if (!several || rows.chain[r] == 0) picked.push_back(r);
+    }
+    const int chain_rows = static_cast<int>(picked.size());
     // Proposals only: PMMH's row 0 is the initial state.
-    const int skip = std::min(first_iteration_ == 0 ? 1 : 0, rows_);
-    const int count = rows_ - skip;
+    const int skip = std::min(first_iteration_ == 0 ? 1 : 0, chain_rows);
+    const int count = chain_rows - skip;
     std::unique_ptr<bool[]> flags(new bool[count + 1]);
-    for (int i = 0; i < count; ++i) flags[i] = rows.accepted[skip + i] != 0;
+    std::vector<double> scale;
+    const bool scaled = has_scale_ && static_cast<int>(rows.scale.size()) == rows_;
+    for (int i = 0; i < count; ++i) {
+      const int r = picked[static_cast<std::size_t>(skip + i)];
+      flags[i] = rows.accepted[r] != 0;
+      if (scaled) scale.push_back(rows.scale[r]);
+    }
     if (page == kAcceptancePage) {
       acceptance_->SetData(flags.get(), count, first_iteration_ + skip);
+      // The plot's own title for one chain (in its translation context).
+      acceptance_->SetTitle(
+          several ? tr("Acceptance rate of chain 1 (of %1)").arg(chains_)
+                  : QCoreApplication::translate("bps::widgets::AcceptancePlot", "Acceptance rate"));
     } else {
-      const bool scaled = has_scale_ && static_cast<int>(rows.scale.size()) == rows_;
-      adaptation_->SetData(flags.get(), scaled ? rows.scale.data() + skip : nullptr, count,
+      adaptation_->SetData(flags.get(), scaled ? scale.data() : nullptr, count,
                            first_iteration_ + skip);
     }
   }

@@ -27,6 +27,7 @@
 #include "experiment/experiment.h"
 #include "experiment/presets/presets.h"
 #include "export/csv_table.h"
+#include "plots/acceptance_plot.h"
 #include "plots/diagnostics_table.h"
 #include "plots/parameter_trace_panel.h"
 #include "plots/time_response_plot.h"
@@ -181,6 +182,12 @@ class ChainDiagnosticsTest : public QObject {
     QCOMPARE(plot->chain_series(0)->points()[99], QPointF(99.0, draws[2][0][99]));
     // The burn-in: 75 % of each chain's 100 iterations.
     QCOMPARE(plot->burn_in(), 75);
+    // The acceptance page: chain 1's proposals 1..99 on the iteration axis, not 199 rows.
+    QVERIFY(view.ShowPage(QStringLiteral("acceptance")));
+    const QList<QPointF> rate = view.acceptance()->cumulative_series()->points();
+    QVERIFY(!rate.isEmpty());
+    QCOMPARE(rate.back().x(), 99.0);
+    QCOMPARE(rate.back().y(), 50.0 / 99.0);  // odd iterations accepted: 50 of 99
   }
 
   void DiagnosticsAreDiagnoseParametersOfThePostBurnInDraws() {
