@@ -29,6 +29,7 @@ void RunRows::Append(const RunRows& more) {
     throw std::invalid_argument("RunRows::Append: a different number of parameters");
   }
   AppendColumn(iteration, more.iteration);
+  AppendColumn(chain, more.chain);
   for (std::size_t k = 0; k < theta.size(); ++k) AppendColumn(theta[k], more.theta[k]);
   AppendColumn(objective, more.objective);
   AppendColumn(accepted, more.accepted);
@@ -53,12 +54,13 @@ void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjectiv
   info_.parameter_names = std::move(parameter_names);
   const auto reserve = static_cast<std::size_t>(expected_rows > 0 ? expected_rows : 0);
   rows_.iteration.reserve(reserve);
+  rows_.chain.reserve(reserve);
   for (std::vector<double>& column : rows_.theta) column.reserve(reserve);
   rows_.objective.reserve(reserve);
   rows_.accepted.reserve(reserve);
   rows_.running_acceptance.reserve(reserve);
   if (info_.has_scale) rows_.scale.reserve(reserve);
-  accepted_count_ = 0;
+  accepted_by_chain_.clear();
   test_run_.reset();
 }
 
@@ -69,17 +71,26 @@ void RunBuffer::Append(const IterationRecord& record) {
                                 std::to_string(record.theta.size()) + " entries, expected " +
                                 std::to_string(rows_.theta.size()));
   }
+  if (record.chain < 0) {
+    throw std::invalid_argument("RunBuffer::Append: chain " + std::to_string(record.chain) +
+                                " is negative");
+  }
   rows_.iteration.push_back(record.iteration);
+  rows_.chain.push_back(record.chain);
   for (std::size_t k = 0; k < rows_.theta.size(); ++k) {
     rows_.theta[k].push_back(record.theta[static_cast<Eigen::Index>(k)]);
   }
   rows_.objective.push_back(record.objective);
   rows_.accepted.push_back(record.accepted ? 1 : 0);
-  if (record.accepted) ++accepted_count_;
+  // Per chain: chain c's accepted proposals over its own iterations.
+  const auto chain = static_cast<std::size_t>(record.chain);
+  if (accepted_by_chain_.size() <= chain) accepted_by_chain_.resize(chain + 1, 0);
+  if (record.accepted) ++accepted_by_chain_[chain];
   double acceptance = std::numeric_limits<double>::quiet_NaN();
   if (info_.has_acceptance) {
-    acceptance = record.iteration > 0 ? static_cast<double>(accepted_count_) / record.iteration
-                                      : 0.0;
+    acceptance = record.iteration > 0
+                     ? static_cast<double>(accepted_by_chain_[chain]) / record.iteration
+                     : 0.0;
   }
   rows_.running_acceptance.push_back(acceptance);
   if (scale_column_ >= 0) {
@@ -100,6 +111,7 @@ RunRows RunBuffer::CopyRows(int first) const {
   RunRows copy;
   copy.first_row = first;
   copy.iteration = Tail(rows_.iteration, first);
+  copy.chain = Tail(rows_.chain, first);
   copy.theta.reserve(rows_.theta.size());
   for (const std::vector<double>& column : rows_.theta) copy.theta.push_back(Tail(column, first));
   copy.objective = Tail(rows_.objective, first);

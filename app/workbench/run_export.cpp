@@ -1,5 +1,6 @@
 #include "run_export.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <QDir>
@@ -7,6 +8,7 @@
 #include <QImage>
 
 #include "animation/animation_view.h"
+#include "chain_rows.h"
 #include "experiment/run/cmdstan_output.h"
 #include "experiment/types/algorithms/pmmh_type.h"
 #include "experiment_file.h"
@@ -14,7 +16,10 @@
 #include "export/plot_export.h"
 #include "pantograph_path.h"
 #include "qt_strings.h"
+#include "plots/diagnostics_table.h"
+#include "plots/time_response_plot.h"
 #include "results_view.h"
+#include "run_diagnostics.h"
 
 namespace bps::workbench {
 namespace {
@@ -35,36 +40,50 @@ bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path
   table.objective = rows.objective;
   if (info.has_acceptance) table.accepted.assign(rows.accepted.begin(), rows.accepted.end());
   if (info.has_scale) table.scale = rows.scale;
+  // Several chains: which row is whose (rows interleave iteration then chain).
+  if (ChainCount(rows) > 1 && static_cast<int>(rows.chain.size()) == rows.size()) {
+    table.chains = rows.chain;
+  }
   if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
   return true;
 }
 
-// output_1.csv, the CmdStan file of an MCMC run (experiment/run/cmdstan_output.h), from the
-// rows the buffer has: they carry no chain index (one chain, id 1), no log prior (recomputed
-// from the experiment's prior, as the sampler computes it) and no run time (the timing block
-// says 0 s). Nothing to write for other algorithms or before the first draw.
+// output_K.csv, the CmdStan files of an MCMC run (experiment/run/cmdstan_output.h), one per
+// chain (the buffer's chain index; chain c is id c + 1), from the rows the buffer has: they
+// carry no log prior (recomputed from the experiment's prior, as the sampler computes it) and
+// no run time (the timing block says 0 s). Nothing to write for other algorithms or before the
+// first draw.
 bool ExportCmdStan(const bps::Experiment& experiment, const RunRows& rows, const RunInfo& info,
                    const QDir& dir, QString* error) {
   if (!info.has_acceptance || !experiment.algorithm.Holds<bps::PmmhSpec>()) return true;
-  bps::CmdStanChain chain = bps::PmmhCmdStanChain(1, info.parameter_names, info.has_scale);
+  const bool has_chains = static_cast<int>(rows.chain.size()) == rows.size();
+  std::vector<bps::CmdStanChain> chains;
   Eigen::VectorXd theta(static_cast<Eigen::Index>(rows.theta.size()));
   for (int i = 0; i < rows.size(); ++i) {
     if (rows.iteration[i] == 0) continue;  // the initial state, not a draw
+    const int chain = has_chains ? std::max(rows.chain[i], 0) : 0;
+    while (static_cast<int>(chains.size()) <= chain) {
+      chains.push_back(bps::PmmhCmdStanChain(static_cast<int>(chains.size()) + 1,
+                                             info.parameter_names, info.has_scale));
+    }
     for (Eigen::Index k = 0; k < theta.size(); ++k) theta[k] = rows.theta[k][i];
-    bps::AppendPmmhDraw(chain, theta, rows.objective[i], bps::PmmhLogPrior(experiment, theta),
-                        rows.accepted[i] != 0, info.has_scale ? rows.scale[i] : 0.0);
+    bps::AppendPmmhDraw(chains[chain], theta, rows.objective[i],
+                        bps::PmmhLogPrior(experiment, theta), rows.accepted[i] != 0,
+                        info.has_scale ? rows.scale[i] : 0.0);
   }
-  if (chain.draws() == 0) return true;
-  const QString path = dir.filePath(QString::fromStdString(bps::CmdStanFileName(chain.id)));
-  std::FILE* file = std::fopen(QFile::encodeName(path).constData(), "w");
-  if (file == nullptr) {
-    *error = QObject::tr("cannot write %1").arg(path);
-    return false;
-  }
-  bps::WriteCmdStanCsv(file, bps::PmmhCmdStanConfig(experiment, 0.0), chain);
-  if (std::fclose(file) != 0) {
-    *error = QObject::tr("cannot write %1").arg(path);
-    return false;
+  for (const bps::CmdStanChain& chain : chains) {
+    if (chain.draws() == 0) continue;
+    const QString path = dir.filePath(QString::fromStdString(bps::CmdStanFileName(chain.id)));
+    std::FILE* file = std::fopen(QFile::encodeName(path).constData(), "w");
+    if (file == nullptr) {
+      *error = QObject::tr("cannot write %1").arg(path);
+      return false;
+    }
+    bps::WriteCmdStanCsv(file, bps::PmmhCmdStanConfig(experiment, 0.0), chain);
+    if (std::fclose(file) != 0) {
+      *error = QObject::tr("cannot write %1").arg(path);
+      return false;
+    }
   }
   return true;
 }
@@ -95,6 +114,68 @@ bool ExportTestRun(const bps::Experiment& experiment, const RunBuffer& buffer, c
                                       QStringLiteral("y_m"), QStringLiteral("x_ref_m"),
                                       QStringLiteral("y_ref_m")},
                                      rows, error);
+}
+
+// diagnostics.csv is the table as shown (RefreshAllPages computed it from every row just
+// before); autocorrelation.csv one row per lag: lag, then parameter_chain columns.
+bool ExportDiagnostics(const ResultsView& results, const QStringList& names, const QDir& dir,
+                       QString* error) {
+  const QString table_path = dir.filePath(QStringLiteral("diagnostics.csv"));
+  QFile table(table_path);
+  if (!table.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      table.write(results.diagnostics_table()->ToCsv().toUtf8()) < 0) {
+    *error = QObject::tr("cannot write %1").arg(table_path);
+    return false;
+  }
+  const RunDiagnostics& diagnostics = results.diagnostics();
+  QStringList header{QStringLiteral("lag")};
+  std::vector<const std::vector<double>*> columns;
+  std::size_t lags = 0;
+  for (std::size_t k = 0; k < diagnostics.autocorrelation.size(); ++k) {
+    for (std::size_t c = 0; c < diagnostics.autocorrelation[k].size(); ++c) {
+      const QString name = static_cast<qsizetype>(k) < names.size()
+                               ? names[static_cast<qsizetype>(k)]
+                               : QStringLiteral("theta_%1").arg(k);
+      header << QStringLiteral("%1_chain%2").arg(name).arg(c + 1);
+      columns.push_back(&diagnostics.autocorrelation[k][c]);
+      lags = std::max(lags, diagnostics.autocorrelation[k][c].size());
+    }
+  }
+  std::vector<QStringList> rows;
+  for (std::size_t lag = 0; lag < lags; ++lag) {
+    QStringList row{QString::number(lag)};
+    for (const std::vector<double>* column : columns) {
+      row << (lag < column->size() ? bps::widgets::CsvNumber((*column)[lag]) : QString());
+    }
+    rows.push_back(std::move(row));
+  }
+  return bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("autocorrelation.csv")), header,
+                                     rows, error);
+}
+
+// time_response_band.csv: t_s, then per signal its median and 5% and 95% quantiles.
+bool ExportBand(const ResultsView& results, const QDir& dir, QString* error) {
+  const TrajectoryBand& band = results.band();
+  const QStringList names = results.time_response()->signal_names();
+  if (band.steps == 0 || band.signal_count != names.size()) return true;  // no band shown
+  QStringList header{QStringLiteral("t_s")};
+  for (const QString& name : names) {
+    header << name + QStringLiteral("_median") << name + QStringLiteral("_q05")
+           << name + QStringLiteral("_q95");
+  }
+  std::vector<QStringList> rows;
+  rows.reserve(static_cast<std::size_t>(band.steps));
+  for (int i = 0; i < band.steps; ++i) {
+    QStringList row{bps::widgets::CsvNumber(i * band.dt)};
+    for (int s = 0; s < band.signal_count; ++s) {
+      const auto at = static_cast<std::size_t>(i) * band.signal_count + s;
+      row << bps::widgets::CsvNumber(band.median[at]) << bps::widgets::CsvNumber(band.low[at])
+          << bps::widgets::CsvNumber(band.high[at]);
+    }
+    rows.push_back(std::move(row));
+  }
+  return bps::widgets::WriteCsvTable(dir.filePath(QStringLiteral("time_response_band.csv")),
+                                     header, rows, error);
 }
 
 }  // namespace
@@ -133,7 +214,9 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
           {{QString::fromStdString(info.objective_name), rows.objective, first}}, error)) {
     return false;
   }
+  if (!ExportDiagnostics(results, ToQStringList(info.parameter_names), dir, error)) return false;
   if (!ExportTestRun(experiment, buffer, dir, error)) return false;
+  if (!ExportBand(results, dir, error)) return false;
   return SaveExperiment(experiment, dir.filePath(QStringLiteral("experiment.json")), error);
 }
 
