@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_GB">
 <context>
+    <name>ChainColors</name>
+    <message>
+        <source>chain 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>CsvTable</name>
     <message>
         <source>Cannot write &quot;%1&quot;: %2</source>
@@ -994,6 +1001,14 @@
         <source>A body balancing on a ball driven by three omniwheels, 3D, thesis 5.4 (ETH Rezero parameters, SPEC.md 3.3).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Chains</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Independent chains run in parallel, each with its own random numbers; chains after the first start at a draw from the prior (the thesis: 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -1319,6 +1334,17 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::AutocorrelationPlot</name>
+    <message>
+        <source>lag [iterations]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>autocorrelation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::BallbotDrawing</name>
     <message>
         <source>The run diverged here: the state is not finite.</source>
@@ -1401,6 +1427,89 @@
     </message>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::DiagnosticsTable</name>
+    <message>
+        <source>R-hat</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bulk ESS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tail ESS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCSE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rank-normalised split R-hat (Vehtari et al. 2021); above %1 the chains have not mixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effective sample size of the rank-normalised draws; below 100 per chain R-hat and the MCSE are not to be trusted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effective sample size of the 5% and 95% quantiles (the smaller)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo standard error of the posterior mean: sd / sqrt(ESS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No draws after burn-in yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R-hat above %1: the chains disagree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fewer than %1 effective draws (%2 per chain)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 chain of %1 draws after burn-in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 chains of %2 draws after burn-in each</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 parameter with R-hat &gt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 parameters with R-hat &gt; %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 parameter with bulk ESS &lt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 parameters with bulk ESS &lt; %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no warnings</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1720,6 +1829,26 @@ torques zero · Clear fault, then Enable</source>
             <numerusform></numerusform>
             <numerusform></numerusform>
         </translation>
+    </message>
+    <message>
+        <source>posterior band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise-free test runs of posterior draws after burn-in: their median (dotted) and 90% band (shaded) beside the point estimate&apos;s run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>posterior band (%1 draws)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: 90% band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: median</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2605,6 +2734,30 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     </message>
     <message>
         <source>Adaptation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms per chain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One histogram line per chain instead of the pooled samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Diagnostics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Autocorrelation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Acceptance rate of chain 1 (of %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 rows in all, burn-in up to iteration %2; computed in %3 ms</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

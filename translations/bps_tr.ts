@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="tr_TR">
 <context>
+    <name>ChainColors</name>
+    <message>
+        <source>chain 1</source>
+        <translation>zincir 1</translation>
+    </message>
+</context>
+<context>
     <name>CsvTable</name>
     <message>
         <source>Cannot write &quot;%1&quot;: %2</source>
@@ -994,6 +1001,14 @@
         <source>A body balancing on a ball driven by three omniwheels, 3D, thesis 5.4 (ETH Rezero parameters, SPEC.md 3.3).</source>
         <translation>Üç çok yönlü tekerlekle sürülen bir topun üzerinde dengede duran gövde, 3B, tez 5.4 (ETH Rezero parametreleri, SPEC.md 3.3).</translation>
     </message>
+    <message>
+        <source>Chains</source>
+        <translation>Zincirler</translation>
+    </message>
+    <message>
+        <source>Independent chains run in parallel, each with its own random numbers; chains after the first start at a draw from the prior (the thesis: 1).</source>
+        <translation>Paralel koşan bağımsız zincirler, her biri kendi rastgele sayılarıyla; ilkinden sonraki zincirler önsel dağılımdan bir çekilişle başlar (tez: 1).</translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -1317,6 +1332,17 @@
     </message>
 </context>
 <context>
+    <name>bps::widgets::AutocorrelationPlot</name>
+    <message>
+        <source>lag [iterations]</source>
+        <translation>gecikme [iterasyon]</translation>
+    </message>
+    <message>
+        <source>autocorrelation</source>
+        <translation>otokorelasyon</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::BallbotDrawing</name>
     <message>
         <source>The run diverged here: the state is not finite.</source>
@@ -1402,6 +1428,89 @@
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>PNG görüntüsü (*.png);;SVG çizimi (*.svg);;PDF belgesi (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::DiagnosticsTable</name>
+    <message>
+        <source>R-hat</source>
+        <translation>R-hat</translation>
+    </message>
+    <message>
+        <source>bulk ESS</source>
+        <translation>gövde ESS</translation>
+    </message>
+    <message>
+        <source>tail ESS</source>
+        <translation>kuyruk ESS</translation>
+    </message>
+    <message>
+        <source>MCSE</source>
+        <translation>MCSE</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>ortalama</translation>
+    </message>
+    <message>
+        <source>sd</source>
+        <translation>std. sapma</translation>
+    </message>
+    <message>
+        <source>Rank-normalised split R-hat (Vehtari et al. 2021); above %1 the chains have not mixed</source>
+        <translation>Sıra-normalleştirilmiş bölünmüş R-hat (Vehtari vd. 2021); %1 üzerinde zincirler karışmamıştır</translation>
+    </message>
+    <message>
+        <source>Effective sample size of the rank-normalised draws; below 100 per chain R-hat and the MCSE are not to be trusted</source>
+        <translation>Sıra-normalleştirilmiş çekilişlerin etkin örneklem büyüklüğü; zincir başına 100 altında R-hat ve MCSE güvenilmez</translation>
+    </message>
+    <message>
+        <source>Effective sample size of the 5% and 95% quantiles (the smaller)</source>
+        <translation>yüzde 5 ve yüzde 95 yüzdeliklerinin etkin örneklem büyüklüğü (küçük olanı)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo standard error of the posterior mean: sd / sqrt(ESS)</source>
+        <translation>Sonsal ortalamanın Monte Carlo standart hatası: sd / sqrt(ESS)</translation>
+    </message>
+    <message>
+        <source>No draws after burn-in yet.</source>
+        <translation>Isınma sonrasında henüz çekiliş yok.</translation>
+    </message>
+    <message>
+        <source>R-hat above %1: the chains disagree</source>
+        <translation>R-hat %1 üzerinde: zincirler uyuşmuyor</translation>
+    </message>
+    <message>
+        <source>fewer than %1 effective draws (%2 per chain)</source>
+        <translation>%1 etkin çekilişten az (zincir başına %2)</translation>
+    </message>
+    <message>
+        <source>1 chain of %1 draws after burn-in</source>
+        <translation>ısınma sonrasında %1 çekilişlik 1 zincir</translation>
+    </message>
+    <message>
+        <source>%1 chains of %2 draws after burn-in each</source>
+        <translation>ısınma sonrasında her biri %2 çekilişlik %1 zincir</translation>
+    </message>
+    <message>
+        <source>1 parameter with R-hat &gt; %1</source>
+        <translation>R-hat &gt; %1 olan 1 parametre</translation>
+    </message>
+    <message>
+        <source>%1 parameters with R-hat &gt; %2</source>
+        <translation>R-hat &gt; %2 olan %1 parametre</translation>
+    </message>
+    <message>
+        <source>1 parameter with bulk ESS &lt; %1</source>
+        <translation>gövde ESS &lt; %1 olan 1 parametre</translation>
+    </message>
+    <message>
+        <source>%1 parameters with bulk ESS &lt; %2</source>
+        <translation>gövde ESS &lt; %2 olan %1 parametre</translation>
+    </message>
+    <message>
+        <source>no warnings</source>
+        <translation>uyarı yok</translation>
     </message>
 </context>
 <context>
@@ -1722,6 +1831,26 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
         <translation>
             <numerusform>… toplam %n değer</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>posterior band</source>
+        <translation>sonsal bant</translation>
+    </message>
+    <message>
+        <source>Noise-free test runs of posterior draws after burn-in: their median (dotted) and 90% band (shaded) beside the point estimate&apos;s run</source>
+        <translation>Isınma sonrası sonsal çekilişlerin gürültüsüz test koşuları: nokta tahmininin koşusunun yanında medyanları (noktalı) ve yüzde 90 bandı (gölgeli)</translation>
+    </message>
+    <message>
+        <source>posterior band (%1 draws)</source>
+        <translation>sonsal bant (%1 çekiliş)</translation>
+    </message>
+    <message>
+        <source>%1: 90% band</source>
+        <translation>%1: yüzde 90 bandı</translation>
+    </message>
+    <message>
+        <source>%1: median</source>
+        <translation>%1: medyan</translation>
     </message>
 </context>
 <context>
@@ -2613,6 +2742,30 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>Adaptation</source>
         <translation>Uyarlama</translation>
+    </message>
+    <message>
+        <source>Histograms per chain</source>
+        <translation>Zincir başına histogramlar</translation>
+    </message>
+    <message>
+        <source>One histogram line per chain instead of the pooled samples</source>
+        <translation>Birleştirilmiş örnekler yerine zincir başına bir histogram çizgisi</translation>
+    </message>
+    <message>
+        <source>Diagnostics</source>
+        <translation>Tanılar</translation>
+    </message>
+    <message>
+        <source>Autocorrelation</source>
+        <translation>Otokorelasyon</translation>
+    </message>
+    <message>
+        <source>Acceptance rate of chain 1 (of %1)</source>
+        <translation>1. zincirin kabul oranı (%1 zincirden)</translation>
+    </message>
+    <message>
+        <source>%1 rows in all, burn-in up to iteration %2; computed in %3 ms</source>
+        <translation>toplam %1 satır, ısınma %2. iterasyona kadar; %3 ms içinde hesaplandı</translation>
     </message>
 </context>
 <context>

@@ -14,7 +14,9 @@
 //     episode, and of the thesis' 5.4 preset extrapolated from 2,000 iterations (target < 2
 //     minutes), bench_ballbot.cpp;
 // (g) issue 12: the chain summary's ESS of 4 x 50,000 samples by direct sums (before) and by
-//     FFT (now), and the multi-chain diagnostics of the same draws, bench_diagnostics.cpp.
+//     FFT (now), and the multi-chain diagnostics of the same draws, bench_diagnostics.cpp;
+// (h) issue 12: 4 chains of the default preset on 2 threads against 1 (target >= 1.8x),
+//     bench_chains.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -29,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_ballbot.h"
+#include "bench_chains.h"
 #include "bench_diagnostics.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
@@ -72,6 +75,8 @@ const char kBenchUsage[] =
     "  (g) the chain summary: the ESS of 4 parameters x 50,000 samples by the direct sums it\n"
     "      used before and by FFT (now), on AR(1) draws and on a stuck PMMH-like chain, and the\n"
     "      rank-normalised R-hat, bulk and tail ESS and MCSE of the same draws as 4 chains\n"
+    "  (h) 4 chains x 2,000 iterations of cartpole-quadratic-default on 2 threads against\n"
+    "      1 thread (best of 3, alternating; target >= 1.8x on an otherwise idle 2-core machine)\n"
     "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about a minute.\n"
     "\n"
     "Options:\n"
@@ -333,6 +338,13 @@ int BenchCommand(const Arguments& arguments) {
 
   // (g) the chain summary's diagnostics.
   PrintDiagnosticsBench(BenchDiagnostics(args.Has("--quick") ? 1 : 3, settings.seconds), "(g)");
+  std::fflush(stdout);
+
+  // (h) several chains in parallel.
+  const ChainsBenchFigures chains =
+      BenchChains(4, args.Has("--quick") ? 200 : 2000, args.Has("--quick") ? 1 : 3);
+  std::printf("(h) %s    target >= 1.8x  %s\n", chains.Line().c_str(),
+              Verdict(chains.Speedup() >= 1.8));
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

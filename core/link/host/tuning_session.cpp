@@ -1,5 +1,7 @@
 #include "link/host/tuning_session.h"
 
+#include <string>
+
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -44,6 +46,11 @@ TuningSession::TuningSession(const ExperimentModel& model, std::string directory
       directory_(std::move(directory)),
       log_(log),
       runner_(ExperimentRunner::Make(model)) {
+  if (runner_->chains() > 1) {
+    throw ExperimentError("algorithm.chains", "a tuning session runs one chain on the device, "
+                                              "not " + std::to_string(runner_->chains()) +
+                                                  ": set \"chains\": 1");
+  }
   if (!runner_->can_checkpoint()) {
     throw ExperimentError("algorithm.type", "a tuning session needs an algorithm that can be "
                                             "checkpointed (pmmh), not '" +
