@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/run/pmmh_diagnostics.h"
 #include "experiment/run/pmmh_run.h"
 #include "experiment/run/report_text.h"
 #include "experiment/types/algorithms/pmmh_type.h"
@@ -174,6 +175,8 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
       {"ess", internal::ToStdVector(summary.ess)},
       {"brief_report", summary.BriefReport()},
   };
+  json["diagnostics"] = DiagnosticsJson(DiagnoseRun(samplers_, summary.burn_in, parameter_names_),
+                                        parameter_names_);
   // Other burn-in choices (SPEC.md 6): no burn-in and the last half, besides the thesis' last
   // quarter above. Rows include iteration 0; K > 1 pools the chains' windows.
   const int rows = static_cast<int>(samplers_[0]->samples().size());
@@ -252,6 +255,8 @@ std::string PmmhRunner::Report(double seconds) const {
     report += Format("  %-14s %14.6g %14.6g %10.1f\n", parameter_names_[k].c_str(),
                      summary.posterior_mean[k], summary.posterior_sd[k], summary.ess[k]);
   }
+  report += DiagnosticsReport(DiagnoseRun(samplers_, summary.burn_in, parameter_names_),
+                              parameter_names_);
   if (const std::optional<AdaptationSnapshot> adaptation = this->adaptation()) {
     report += AdaptationReportLine(*adaptation);
   }
