@@ -58,6 +58,82 @@ const char* AbortReasonText(AbortReason reason) {
   return "unknown reason";
 }
 
+// Ordinary PMMH: every random number from the chain's generator, in the order the filter has
+// always drawn them (the pinned outputs and every seed's chain depend on that order).
+class DrawnNoise {
+ public:
+  explicit DrawnNoise(Rng& rng) : rng_(rng) {}
+  void InitialState(const Plant& plant, int, double* s) { plant.SampleInitialState(s, rng_); }
+  void BeginStep(int) {}
+  double Action(int, int) { return StandardNormal(rng_); }
+  void Resample(Resampling scheme, const std::vector<double>& weights, const std::vector<double>&,
+                int, std::vector<int>& ancestors) {
+    bps::Resample(scheme, weights, rng_, ancestors);
+  }
+  void Step(const Plant& plant, const double* s, const double* a, int count, double* s_next) {
+    plant.StepBatch(s, a, count, s_next, rng_);
+  }
+
+ private:
+  Rng& rng_;
+};
+
+// Correlated PMMH: every random number read from the given normals u, in the layout that
+// ParticleFilter::EstimateLogJ(theta, normals) documents, so the estimate is a function of u.
+class GivenNoise {
+ public:
+  GivenNoise(const double* normals, int particles, int initial, int actions, int process)
+      : normals_(normals), particles_(particles), initial_(initial), actions_(actions),
+        process_(process) {}
+
+  static int Dimension(int particles, int initial, int actions, int process, int horizon) {
+    return particles * initial + horizon * StepBlock(particles, actions, process);
+  }
+
+  void InitialState(const Plant& plant, int i, double* s) {
+    plant.InitialStateFromNormals(normals_ + static_cast<std::ptrdiff_t>(i) * initial_, s);
+  }
+  void BeginStep(int t) {
+    step_ = normals_ + static_cast<std::ptrdiff_t>(particles_) * initial_ +
+            static_cast<std::ptrdiff_t>(t - 1) * StepBlock(particles_, actions_, process_);
+  }
+  double Action(int j, int i) const { return step_[j * particles_ + i]; }
+  // Sorted systematic resampling on the standardised state sum: each component centred and
+  // scaled by its spread over the particles, so no unit dominates the order.
+  void Resample(Resampling, const std::vector<double>& weights, const std::vector<double>& states,
+                int state_dim, std::vector<int>& ancestors) {
+    keys_.assign(particles_, 0.0);
+    for (int k = 0; k < state_dim; ++k) {
+      const double* row = states.data() + k * particles_;
+      double mean = 0.0;
+      for (int i = 0; i < particles_; ++i) mean += row[i];
+      mean /= particles_;
+      double square_sum = 0.0;
+      for (int i = 0; i < particles_; ++i) square_sum += (row[i] - mean) * (row[i] - mean);
+      if (!(square_sum > 0.0) || !std::isfinite(square_sum)) continue;  // constant or diverged
+      const double inverse_sd = 1.0 / std::sqrt(square_sum / particles_);
+      for (int i = 0; i < particles_; ++i) keys_[i] += (row[i] - mean) * inverse_sd;
+    }
+    const double uniform = StandardNormalCdf(step_[particles_ * (actions_ + process_)]);
+    // Phi(z) is 1 in double precision for z > 8.3; systematic resampling wants [0, 1).
+    ResampleSortedSystematic(weights, keys_, std::min(uniform, 0x1.fffffffffffffp-1), ancestors);
+  }
+  void Step(const Plant& plant, const double* s, const double* a, int count, double* s_next) {
+    plant.StepBatchWithNoise(s, a, count, step_ + particles_ * actions_, s_next);
+  }
+
+ private:
+  // One step's normals: exploration, process noise and, with N > 1, the resampling uniform's.
+  static int StepBlock(int particles, int actions, int process) {
+    return particles * (actions + process) + (particles > 1 ? 1 : 0);
+  }
+
+  const double* normals_;
+  const double* step_ = nullptr;
+  int particles_, initial_, actions_, process_;
+  std::vector<double> keys_;
+};
+
 }  // namespace
 
 EpisodeAbortedError::EpisodeAbortedError(AbortReason reason)
@@ -98,7 +174,32 @@ double ParticleFilter::EstimateLogJ(const double* theta, Rng& rng) {
   if (options_.particles == 1) {
     return model_.kappa * RunEpisode(model_, theta, rng).discounted_return;
   }
-  return EstimateWithParticles(theta, rng);
+  DrawnNoise noise(rng);
+  return EstimateWithParticles(theta, noise);
+}
+
+int ParticleFilter::noise_dimension() const {
+  if (device_ != nullptr || model_.plant == nullptr) return -1;
+  const Plant& plant = *model_.plant;
+  const int initial = plant.initial_state_normals();
+  if (initial < 0) return -1;
+  return GivenNoise::Dimension(options_.particles, initial, plant.action_dim(),
+                               plant.process_noise_normals(), model_.horizon);
+}
+
+double ParticleFilter::EstimateLogJ(const double* theta, const double* normals) {
+  if (noise_dimension() < 0) {
+    throw std::logic_error(
+        "the correlated estimate needs a simulated plant that takes given normals");
+  }
+  last_resample_count_ = 0;
+  if (options_.particles == 1) {
+    return model_.kappa * RunEpisode(model_, theta, normals).discounted_return;
+  }
+  const Plant& plant = *model_.plant;
+  GivenNoise noise(normals, options_.particles, plant.initial_state_normals(), plant.action_dim(),
+                   plant.process_noise_normals());
+  return EstimateWithParticles(theta, noise);
 }
 
 LogTargetResult ParticleFilter::Estimate(const double* theta, Rng& rng) {
@@ -130,7 +231,8 @@ void ParticleFilter::GatherByAncestors(std::vector<double>& values, int componen
   values.swap(scratch_);
 }
 
-double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
+template <class Noise>
+double ParticleFilter::EstimateWithParticles(const double* theta, Noise& noise) {
   const Plant& plant = *model_.plant;
   const Policy& policy = *model_.policy;
   const Reward& reward = *model_.reward;
@@ -155,7 +257,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
   rewards_.resize(n_particles);
 
   for (int i = 0; i < n_particles; ++i) {
-    plant.SampleInitialState(one_state_.data(), rng);
+    noise.InitialState(plant, i, one_state_.data());
     for (int k = 0; k < ds; ++k) states_[k * n_particles + i] = one_state_[k];
   }
 
@@ -168,6 +270,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
   int frozen_count = 0;
 
   for (int t = 1; t <= model_.horizon; ++t) {
+    noise.BeginStep(t);
     policy.MeanBatch(theta, states_.data(), n_particles, actions_.data());
     plant.IsFailureBatch(states_.data(), n_particles, failed_.data());
     if (check_region) {
@@ -180,7 +283,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
     // Exploration noise for the particles that act this step, in particle order.
     for (int i = 0; i < n_particles; ++i) {
       if (frozen_[i] || failed_[i]) continue;
-      for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * StandardNormal(rng);
+      for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * noise.Action(j, i);
     }
     // Rewards of all particles at once; those of frozen or failed ones are ignored below.
     reward.EvaluateBatch(states_.data(), ds, actions_.data(), da, n_particles, rewards_.data());
@@ -238,7 +341,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
       ++last_resample_count_;
       // Resample x_t = (s_t, a_t) as a whole: copies of one ancestor share its action and then
       // draw their own process noise in the step below.
-      Resample(options_.resampling, normalised_weights_, rng, ancestors_);
+      noise.Resample(options_.resampling, normalised_weights_, states_, ds, ancestors_);
       GatherByAncestors(states_, ds);
       GatherByAncestors(actions_, da);
       frozen_count = 0;
@@ -254,7 +357,7 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
     }
 
     // Propagate every particle, then put the frozen ones back (their state stays put).
-    plant.StepBatch(states_.data(), actions_.data(), n_particles, next_states_.data(), rng);
+    noise.Step(plant, states_.data(), actions_.data(), n_particles, next_states_.data());
     if (frozen_count > 0) {
       for (int i = 0; i < n_particles; ++i) {
         if (!frozen_[i]) continue;
@@ -266,6 +369,26 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Rng& rng) {
     states_.swap(next_states_);
   }
   return log_estimate;
+}
+
+AbortableLogTarget MakeCorrelatedPmmhLogTarget(std::shared_ptr<ParticleFilter> filter,
+                                               std::shared_ptr<AuxiliaryNoise> noise) {
+  if (!filter || !noise) throw std::invalid_argument("MakeCorrelatedPmmhLogTarget: no filter");
+  const int dimension = filter->noise_dimension();
+  if (dimension < 0) {
+    throw std::invalid_argument(
+        "rho: the correlated sampler needs a simulated plant that takes given normals");
+  }
+  return [filter = std::move(filter), noise = std::move(noise), dimension](
+             const Eigen::VectorXd& theta, Rng& rng) {
+    if (noise->current.empty()) {
+      // The chain's initial state: u ~ N(0, I) from the chain's generator.
+      noise->current.resize(dimension);
+      for (double& value : noise->current) value = StandardNormal(rng);
+      return LogTargetResult{filter->EstimateLogJ(theta.data(), noise->current.data()), false};
+    }
+    return LogTargetResult{filter->EstimateLogJ(theta.data(), noise->proposed.data()), false};
+  };
 }
 
 }  // namespace bps

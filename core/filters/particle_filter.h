@@ -21,6 +21,7 @@
 #include "filters/resampling.h"
 #include "rollout/episode.h"
 #include "rollout/episode_source.h"
+#include "samplers/auxiliary_noise.h"
 #include "samplers/log_target.h"
 
 namespace bps {
@@ -65,13 +66,31 @@ class ParticleFilter {
   /// sampler's input; see MakePmmhLogTarget).
   LogTargetResult Estimate(const double* theta, Rng& rng);
 
+  /// The correlated pseudo-marginal estimate (issue 12): log J_hat(theta, u), every random
+  /// number taken from the noise_dimension() standard normals `normals` = u instead of a
+  /// generator, so that the estimate is a fixed function of u, continuous almost everywhere.
+  /// Layout of u: N blocks of initial_state_normals() (particle i's s_1), then per step t =
+  /// 1..n a block of N * da exploration normals (component j of particle i at j * N + i),
+  /// N * process_noise_normals() process normals (same layout) and, for N > 1, one normal
+  /// whose CDF is the resampling uniform. With N > 1 it resamples by ResampleSortedSystematic
+  /// on the particles' standardised state sum (the options' scheme is not used). N = 1 is
+  /// the rollout RunEpisode(model, theta, normals), whose layout is this one's for N = 1.
+  /// Throws std::logic_error when noise_dimension() < 0.
+  double EstimateLogJ(const double* theta, const double* normals);
+  /// How many normals EstimateLogJ(theta, normals) takes; -1 when the model cannot take given
+  /// normals (a device source, or a plant whose initial_state_normals() is -1).
+  int noise_dimension() const;
+
   /// How many resampling steps the last estimate used (for tests and diagnostics).
   int last_resample_count() const { return last_resample_count_; }
 
   const ParticleFilterOptions& options() const { return options_; }
 
  private:
-  double EstimateWithParticles(const double* theta, Rng& rng);
+  // The particle loop, drawing its random numbers from `noise` (a generator or given normals;
+  // particle_filter.cpp defines both).
+  template <class Noise>
+  double EstimateWithParticles(const double* theta, Noise& noise);
   // values[k * N + m] = values[k * N + ancestors_[m]] for each of `components` rows.
   void GatherByAncestors(std::vector<double>& values, int components);
 
@@ -91,6 +110,12 @@ class ParticleFilter {
 /// The PMMH log-target over `filter` (shared: the callback owns it, so the sampler is
 /// self-contained); aborted device episodes reach the sampler as aborted estimates.
 AbortableLogTarget MakePmmhLogTarget(std::shared_ptr<ParticleFilter> filter);
+
+/// The correlated PMMH log-target: EstimateLogJ(theta, u') with u' = noise->proposed; on the
+/// first call (the chain's initial state, nothing proposed yet) it draws u from `rng` into
+/// noise->current and estimates with that. Needs filter->noise_dimension() >= 0.
+AbortableLogTarget MakeCorrelatedPmmhLogTarget(std::shared_ptr<ParticleFilter> filter,
+                                               std::shared_ptr<AuxiliaryNoise> noise);
 
 /// log(mean(exp(values))) without overflow; -inf if every value is -inf.
 double LogMeanExp(const std::vector<double>& values);

@@ -1,5 +1,6 @@
 #include "filters/resampling.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <boost/random/exponential_distribution.hpp>
@@ -123,6 +124,22 @@ void Resample(Resampling scheme, const std::vector<double>& weights, Rng& rng,
     }
   }
   InvertSortedUniforms(weights, u, ancestors);
+}
+
+void ResampleSortedSystematic(const std::vector<double>& weights, const std::vector<double>& keys,
+                              double uniform, std::vector<int>& ancestors) {
+  const int n = static_cast<int>(weights.size());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&keys](int a, int b) {
+    return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
+  });
+  std::vector<double> sorted_weights(n);
+  for (int i = 0; i < n; ++i) sorted_weights[i] = weights[order[i]];
+  std::vector<double> u(n);
+  for (int m = 0; m < n; ++m) u[m] = (m + uniform) / n;
+  InvertSortedUniforms(sorted_weights, u, ancestors);
+  for (int& ancestor : ancestors) ancestor = order[ancestor];
 }
 
 }  // namespace bps

@@ -22,4 +22,14 @@ std::optional<Resampling> ParseResampling(const std::string& name);
 void Resample(Resampling scheme, const std::vector<double>& weights, Rng& rng,
               std::vector<int>& ancestors);
 
+/// The correlated pseudo-marginal sampler's resampling (issue 12), continuous in its random
+/// input: particles ordered by a scalar key (a one-dimensional projection of their states,
+/// ties by index), then systematic resampling from the single `uniform` in [0, 1) over the
+/// weights in that order. A small change of `uniform` or of the particles moves few ancestors,
+/// where resampling in index order would reshuffle them (Deligiannidis, Doucet and Pitt 2018
+/// sort along a Hilbert curve; a projection is the same for a one-dimensional state and a
+/// cheaper stand-in otherwise). `ancestors` comes out in key order, not ascending.
+void ResampleSortedSystematic(const std::vector<double>& weights, const std::vector<double>& keys,
+                              double uniform, std::vector<int>& ancestors);
+
 }  // namespace bps

@@ -238,6 +238,16 @@ void CartPole::SampleInitialState(double* s, Rng& rng) const {
   s[kPDot] = uniform(parameters_.initial_p_dot_half_width);
 }
 
+void CartPole::InitialStateFromNormals(const double* z, double* s) const {
+  auto uniform = [](double half_width, double normal) {
+    return half_width * (2.0 * StandardNormalCdf(normal) - 1.0);
+  };
+  s[kPhi] = uniform(parameters_.initial_phi_half_width, z[kPhi]);
+  s[kPhiDot] = uniform(parameters_.initial_phi_dot_half_width, z[kPhiDot]);
+  s[kP] = uniform(parameters_.initial_p_half_width, z[kP]);
+  s[kPDot] = uniform(parameters_.initial_p_dot_half_width, z[kPDot]);
+}
+
 double CartPole::Energy(const State& s) const {
   const double m = parameters_.pole_mass;
   const double total_mass = parameters_.cart_mass + m;

@@ -73,6 +73,9 @@ class CartPole final : public Plant {
   void StepBatch(const double* s, const double* a, int count, double* s_next,
                  Rng& rng) const override;
   void SampleInitialState(double* s, Rng& rng) const override;
+  /// One normal per state component, each mapped to its uniform half-width by the normal CDF.
+  int initial_state_normals() const override { return kStateDim; }
+  void InitialStateFromNormals(const double* z, double* s) const override;
   bool IsFailure(const double* s) const override;
   void IsFailureBatch(const double* s, int count, char* failed) const override;
 

@@ -59,4 +59,24 @@ void LinearGaussianPlant::SampleInitialState(double* s, Rng& rng) const {
   Eigen::Map<Eigen::VectorXd>(s, ds) = parameters_.m0 + initial_factor_ * noise;
 }
 
+void LinearGaussianPlant::InitialStateFromNormals(const double* z, double* s) const {
+  const int ds = state_dim();
+  Eigen::Map<Eigen::VectorXd>(s, ds) =
+      parameters_.m0 + initial_factor_ * Eigen::Map<const Eigen::VectorXd>(z, ds);
+}
+
+void LinearGaussianPlant::StepBatchWithNoise(const double* s, const double* a, int count,
+                                             const double* z, double* s_next) const {
+  // Structure-of-arrays rows are the columns of a ds x count matrix's transpose: component k
+  // of all particles is one contiguous row of `count` values.
+  const int ds = state_dim();
+  const int da = action_dim();
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<const RowMajor> states(s, ds, count);
+  Eigen::Map<const RowMajor> actions(a, da, count);
+  Eigen::Map<const RowMajor> noise(z, ds, count);
+  Eigen::Map<RowMajor>(s_next, ds, count) =
+      parameters_.A * states + parameters_.B * actions + noise_factor_ * noise;
+}
+
 }  // namespace bps

@@ -35,6 +35,13 @@ class LinearGaussianPlant final : public Plant {
 
   bool Step(const double* s, const double* a, double* s_next, Rng& rng) const override;
   void SampleInitialState(double* s, Rng& rng) const override;
+  /// s_1 = m0 + L0 z and s_next = A s + B a + L_W z with the Cholesky factors of S0 and W:
+  /// one normal per state component for each.
+  int initial_state_normals() const override { return state_dim(); }
+  void InitialStateFromNormals(const double* z, double* s) const override;
+  int process_noise_normals() const override { return state_dim(); }
+  void StepBatchWithNoise(const double* s, const double* a, int count, const double* z,
+                          double* s_next) const override;
 
   const LinearGaussianParameters& parameters() const { return parameters_; }
 

@@ -1,6 +1,8 @@
 #include "rollout/episode.h"
 
 #include <cmath>
+#include <cstddef>
+#include <stdexcept>
 #include <utility>
 
 namespace bps {
@@ -28,11 +30,58 @@ double FailureReturn(const EpisodeModel& model, int t, double discount) {
   return r_fail * DiscountSum(model.gamma, t, model.horizon);
 }
 
-}  // namespace
+// The episode's random numbers drawn from a generator, as every ordinary estimate does.
+class DrawnEpisodeNoise {
+ public:
+  explicit DrawnEpisodeNoise(Rng& rng) : rng_(rng) {}
+  void InitialState(const Plant& plant, double* s) { plant.SampleInitialState(s, rng_); }
+  void Act(const Policy& policy, const double* theta, const double* s, int, double* a) {
+    policy.SampleAction(theta, s, a, rng_);
+  }
+  bool Step(const Plant& plant, const double* s, const double* a, int, double* s_next) {
+    return plant.Step(s, a, s_next, rng_);
+  }
 
-EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rng) {
-  // The hot loop of every N = 1 estimate: the models and buffers are held in locals so that
-  // nothing is reloaded through `model` after each virtual call.
+ private:
+  Rng& rng_;
+};
+
+// The episode's random numbers read from given normals (RunEpisode's layout in episode.h).
+class GivenEpisodeNoise {
+ public:
+  GivenEpisodeNoise(const Plant& plant, double sigma, const double* normals)
+      : normals_(normals), sigma_(sigma), initial_(plant.initial_state_normals()),
+        actions_(plant.action_dim()), process_(plant.process_noise_normals()) {}
+  void InitialState(const Plant& plant, double* s) { plant.InitialStateFromNormals(normals_, s); }
+  void Act(const Policy& policy, const double* theta, const double* s, int t, double* a) {
+    policy.Mean(theta, s, a);
+    const double* z = StepNormals(t);
+    for (int j = 0; j < actions_; ++j) a[j] += sigma_ * z[j];
+  }
+  bool Step(const Plant& plant, const double* s, const double* a, int t, double* s_next) {
+    if (process_ == 0) return plant.Step(s, a, s_next, never_read_);
+    plant.StepBatchWithNoise(s, a, 1, StepNormals(t) + actions_, s_next);
+    return !plant.IsFailure(s_next);
+  }
+
+ private:
+  const double* StepNormals(int t) const {
+    return normals_ + initial_ + static_cast<std::ptrdiff_t>(t - 1) * (actions_ + process_);
+  }
+
+  const double* normals_;
+  double sigma_;
+  int initial_, actions_, process_;
+  // A deterministic plant's Step takes a generator it never reads.
+  static thread_local Rng never_read_;
+};
+
+thread_local Rng GivenEpisodeNoise::never_read_;
+
+// The hot loop of every N = 1 estimate: the models and buffers are held in locals so that
+// nothing is reloaded through `model` after each virtual call.
+template <class Noise>
+EpisodeReturn RunEpisodeWith(const EpisodeModel& model, const double* theta, Noise& noise) {
   const Plant& plant = *model.plant;
   const Policy& policy = *model.policy;
   const Reward& reward = *model.reward;
@@ -41,7 +90,7 @@ EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rn
   double* s = buffer.data();
   double* s_next = s + ds;
   double* a = s_next + ds;
-  plant.SampleInitialState(s, rng);
+  noise.InitialState(plant, s);
   const bool check_region = reward.has_region();
   const double failure_reward = reward.failure_reward();
   const int horizon = model.horizon;
@@ -53,7 +102,7 @@ EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rn
     bool failed = !in_domain || (check_region && reward.IsOutsideRegion(s));
     double r = failure_reward;
     if (!failed) {
-      policy.SampleAction(theta, s, a, rng);
+      noise.Act(policy, theta, s, t, a);
       r = reward.Evaluate(s, a);
       // Worse than failing (or NaN) is failing: the failure reward bounds every step's reward.
       failed = !(r >= failure_reward);
@@ -66,11 +115,33 @@ EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rn
     result.discounted_return += discount * r;
     discount *= gamma;
     if (t < horizon) {
-      in_domain = plant.Step(s, a, s_next, rng);
+      in_domain = noise.Step(plant, s, a, t, s_next);
       std::swap(s, s_next);
     }
   }
   return result;
+}
+
+}  // namespace
+
+EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rng) {
+  DrawnEpisodeNoise noise(rng);
+  return RunEpisodeWith(model, theta, noise);
+}
+
+int EpisodeNoiseDimension(const EpisodeModel& model) {
+  const Plant& plant = *model.plant;
+  const int initial = plant.initial_state_normals();
+  if (initial < 0) return -1;
+  return initial + model.horizon * (plant.action_dim() + plant.process_noise_normals());
+}
+
+EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, const double* normals) {
+  if (EpisodeNoiseDimension(model) < 0) {
+    throw std::logic_error("RunEpisode: this plant cannot take given normals");
+  }
+  GivenEpisodeNoise noise(*model.plant, model.policy->noise_sd(), normals);
+  return RunEpisodeWith(model, theta, noise);
 }
 
 Trajectory SimulateEpisode(const EpisodeModel& model, const double* theta, Rng& rng,

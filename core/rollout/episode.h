@@ -38,6 +38,16 @@ struct EpisodeReturn {
 /// the thesis is exp(kappa R), so log J_hat = kappa * discounted_return.
 EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, Rng& rng);
 
+/// The same episode with its random numbers given as standard normals (the correlated
+/// pseudo-marginal sampler's u, issue 12): initial_state_normals() for s_1, then for each
+/// step t = 1..n the action_dim() exploration normals (a = Mean + sigma z) and the
+/// process_noise_normals() of the step after it, EpisodeNoiseDimension(model) in all. The same
+/// distribution as RunEpisode's for z ~ N(0, I). Throws std::logic_error when the plant cannot
+/// take given normals.
+EpisodeReturn RunEpisode(const EpisodeModel& model, const double* theta, const double* normals);
+/// How many normals that takes; -1 when the plant cannot take them.
+int EpisodeNoiseDimension(const EpisodeModel& model);
+
 /// A whole episode's time series, for `bps simulate`, plots and policy gradients.
 struct Trajectory {
   int state_dim = 0;

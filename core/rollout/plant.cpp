@@ -1,6 +1,7 @@
 #include "rollout/plant.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace bps {
 
@@ -73,6 +74,25 @@ void Plant::StepBatch(const double* s, const double* a, int count, double* s_nex
     Step(one_s.data(), one_a.data(), one_next.data(), rng);
     for (int k = 0; k < ds; ++k) s_next[k * count + i] = one_next[k];
   }
+}
+
+int Plant::initial_state_normals() const { return -1; }
+
+void Plant::InitialStateFromNormals(const double*, double*) const {
+  throw std::logic_error("this plant cannot draw its initial state from given normals");
+}
+
+int Plant::process_noise_normals() const { return 0; }
+
+void Plant::StepBatchWithNoise(const double* s, const double* a, int count, const double*,
+                               double* s_next) const {
+  if (process_noise_normals() > 0) {
+    throw std::logic_error("a stochastic plant must override StepBatchWithNoise");
+  }
+  // A deterministic plant never draws from its generator; one per thread, built once, saves
+  // seeding a Mersenne Twister (2.5 kB of state) on every step.
+  static thread_local Rng never_read;
+  StepBatch(s, a, count, s_next, never_read);
 }
 
 void Plant::IsFailureBatch(const double* s, int count, char* failed) const {

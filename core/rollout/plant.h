@@ -116,6 +116,25 @@ class Plant {
   /// Draws s_1 from the initial-state distribution eta.
   virtual void SampleInitialState(double* s, Rng& rng) const = 0;
 
+  /// The plant's randomness as given standard normals, for the correlated pseudo-marginal
+  /// sampler (issue 12), which moves the estimator's random numbers u by small steps and needs
+  /// every random quantity to be a fixed, continuous function of u. How many normals an initial
+  /// state takes; -1 (the default) when the plant cannot take them (the sampler then refuses).
+  virtual int initial_state_normals() const;
+  /// s_1 as a function of initial_state_normals() standard normals z: distributed as eta when
+  /// z ~ N(0, I), continuous in z (a uniform box maps z through the normal CDF). The default
+  /// throws std::logic_error.
+  virtual void InitialStateFromNormals(const double* z, double* s) const;
+  /// How many standard normals one step's process noise takes per particle; 0 (the default)
+  /// for a deterministic plant.
+  virtual int process_noise_normals() const;
+  /// StepBatch with the process noise given: normal k of particle i at z[k * count + i],
+  /// k < process_noise_normals(). The default serves deterministic plants (it calls StepBatch
+  /// with a generator they never read) and throws std::logic_error for a stochastic plant
+  /// that did not override it.
+  virtual void StepBatchWithNoise(const double* s, const double* a, int count, const double* z,
+                                  double* s_next) const;
+
   /// True when `s` is outside the plant's domain: a non-finite component (the default) or a
   /// plant-specific limit. A failure ends the episode with the reward's failure reward.
   virtual bool IsFailure(const double* s) const;

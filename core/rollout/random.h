@@ -16,6 +16,10 @@ using Rng = std::mt19937_64;
 /// widely included headers.
 double StandardNormal(Rng& rng);
 
+/// Phi(z), the standard normal CDF: maps a standard normal to a uniform in (0, 1), so plants
+/// with uniform randomness can take given normals (Plant::InitialStateFromNormals).
+double StandardNormalCdf(double z);
+
 /// A uniform draw in [0, 1).
 inline double Uniform01(Rng& rng) {
   // 53 random bits scaled to [0, 1): exact and cheaper than std::generate_canonical.

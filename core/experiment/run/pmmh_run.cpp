@@ -8,6 +8,7 @@
 #include "filters/particle_filter.h"
 #include "rollout/random.h"
 #include "samplers/adaptive_metropolis.h"
+#include "samplers/correlated_noise_proposal.h"
 #include "samplers/gaussian_random_walk.h"
 
 namespace bps {
@@ -67,8 +68,23 @@ std::unique_ptr<MetropolisHastings> MakePmmhChain(const ExperimentModel& model, 
   MetropolisHastingsOptions options = spec.mh;
   options.chain = chain;
   options.initial_theta = PmmhChainStart(model, seed, chain);
-  return std::make_unique<MetropolisHastings>(options, MakePmmhLogTarget(std::move(filter)),
-                                              std::move(proposal), PmmhChainSeed(seed, chain));
+  AbortableLogTarget log_target;
+  if (spec.rho > 0.0) {
+    // Correlated PMMH: the same proposal of theta, wrapped to move the estimator's normals u
+    // with it; the target estimates at the proposed u.
+    if (filter->noise_dimension() < 0) {
+      throw ExperimentError("algorithm.rho",
+                            "the correlated sampler (rho > 0) needs a simulated plant; this run's "
+                            "estimates come from a device, whose random numbers cannot be given");
+    }
+    auto noise = std::make_shared<AuxiliaryNoise>();
+    proposal = std::make_unique<CorrelatedNoiseProposal>(std::move(proposal), noise, spec.rho);
+    log_target = MakeCorrelatedPmmhLogTarget(std::move(filter), std::move(noise));
+  } else {
+    log_target = MakePmmhLogTarget(std::move(filter));
+  }
+  return std::make_unique<MetropolisHastings>(options, std::move(log_target), std::move(proposal),
+                                              PmmhChainSeed(seed, chain));
 }
 
 std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model,

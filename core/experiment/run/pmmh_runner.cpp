@@ -15,6 +15,7 @@
 #include "experiment/run/pmmh_run.h"
 #include "experiment/run/report_text.h"
 #include "experiment/types/algorithms/pmmh_type.h"
+#include "samplers/correlated_noise_proposal.h"
 
 // lupdate extracts QT_TRANSLATE_NOOP(context, text) by name; the core has no Qt, so here the
 // macro is the identity.
@@ -126,7 +127,12 @@ void PmmhRunner::ForEachChain(const std::function<void(int)>& task) {
 }
 
 const AdaptiveMetropolis* PmmhRunner::adaptive_proposal(int chain) const {
-  return dynamic_cast<const AdaptiveMetropolis*>(&samplers_[chain]->proposal());
+  const Proposal* proposal = &samplers_[chain]->proposal();
+  // A correlated chain wraps its theta proposal, which may be the adaptive one.
+  if (const auto* correlated = dynamic_cast<const CorrelatedNoiseProposal*>(proposal)) {
+    proposal = &correlated->theta_proposal();
+  }
+  return dynamic_cast<const AdaptiveMetropolis*>(proposal);
 }
 
 IterationRecord PmmhRunner::ToRecord(const ChainSample& sample, double scale) const {

@@ -270,6 +270,16 @@ void Ballbot::SampleInitialState(double* s, Rng& rng) const {
   s[kPhiZ] = uniform(parameters_.initial_yaw_half_width);
 }
 
+void Ballbot::InitialStateFromNormals(const double* z, double* s) const {
+  auto uniform = [](double half_width, double normal) {
+    return half_width * (2.0 * StandardNormalCdf(normal) - 1.0);
+  };
+  std::fill(s, s + kStateDim, 0.0);
+  s[kPhiX] = parameters_.initial_phi_x + uniform(parameters_.initial_tilt_half_width, z[0]);
+  s[kPhiY] = parameters_.initial_phi_y + uniform(parameters_.initial_tilt_half_width, z[1]);
+  s[kPhiZ] = uniform(parameters_.initial_yaw_half_width, z[2]);
+}
+
 bool Ballbot::IsFailure(const double* s) const {
   bool finite = true;
   for (int c = 0; c < kStateDim; ++c) finite &= std::isfinite(s[c]);

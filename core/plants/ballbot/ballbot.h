@@ -98,6 +98,10 @@ class Ballbot final : public Plant {
   void StepBatch(const double* s, const double* a, int count, double* s_next,
                  Rng& rng) const override;
   void SampleInitialState(double* s, Rng& rng) const override;
+  /// Three normals (the two tilts and the yaw), mapped to their uniform half-widths by the
+  /// normal CDF.
+  int initial_state_normals() const override { return 3; }
+  void InitialStateFromNormals(const double* z, double* s) const override;
   bool IsFailure(const double* s) const override;
   void IsFailureBatch(const double* s, int count, char* failed) const override;
 

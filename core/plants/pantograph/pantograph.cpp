@@ -253,6 +253,10 @@ void PantographPlant::SampleInitialState(double* s, Rng&) const {
   MakeState(home_.x(), home_.y(), 0.0, 0.0, 0.0, s);
 }
 
+void PantographPlant::InitialStateFromNormals(const double*, double* s) const {
+  MakeState(home_.x(), home_.y(), 0.0, 0.0, 0.0, s);
+}
+
 bool PantographPlant::FailsAt(const double* s, const Pose& pose) const {
   const PantographParameters& p = parameters_;
   // Combined without short-circuit branches; NaN fails every comparison, so a NaN anywhere

@@ -140,6 +140,9 @@ class PantographPlant final : public Plant {
   /// The home state, deterministic (the thesis homes before every iteration): at rest at the IK
   /// of Reference(0).position, t = 0, so the error is zero.
   void SampleInitialState(double* s, Rng& rng) const override;
+  /// The start is home, deterministic: no normals.
+  int initial_state_normals() const override { return 0; }
+  void InitialStateFromNormals(const double* z, double* s) const override;
   bool IsFailure(const double* s) const override;
   void IsFailureBatch(const double* s, int count, char* failed) const override;
 

@@ -24,6 +24,10 @@ namespace {
 using internal::Json;
 using Kind = OptionEditorKind;
 
+// rho = 1 would freeze u for ever (the chain would not target the posterior); 1 - 1e-5 keeps
+// u moving with a correlation beyond any useful setting.
+constexpr double kMaximumRho = 0.99999;
+
 // Prior N(0, 1000 I) of thesis 5.2, used for every plant and policy: weakly informative for
 // gains of order 10-100 (and for the fuzzy controller's k_e, k_d of order 1-10).
 constexpr double kDefaultPriorVariance = 1000.0;
@@ -39,6 +43,7 @@ enum Row {
   kParticles,
   kResampling,
   kEssThreshold,
+  kRho,
   kProposalCov,
   kPriorMean,
   kPriorCov,
@@ -66,6 +71,13 @@ const std::vector<OptionEntry>& Rows() {
                          "Resample when the effective sample size falls below this fraction of "
                          "N; 1 resamples at every step as Algorithm 7 does."),
        Kind::kNumber, 0, 1, false, true},
+      {"algorithm.rho", QT_TRANSLATE_NOOP("OptionSchema", "Noise correlation (rho)"), "",
+       QT_TRANSLATE_NOOP("OptionSchema",
+                         "Correlated pseudo-marginal MH: the estimator's random numbers move with "
+                         "theta, u' = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains "
+                         "agree and far more proposals are accepted (try 0.99). 0 is ordinary "
+                         "PMMH."),
+       Kind::kNumber, 0, kMaximumRho},
       {"algorithm.proposal_cov", QT_TRANSLATE_NOOP("OptionSchema", "Proposal covariance"), "",
        QT_TRANSLATE_NOOP("OptionSchema",
                          "Sigma_q, random-walk proposal covariance: theta' ~ N(theta, Sigma_q) "
@@ -112,7 +124,7 @@ class PmmhType final : public AlgorithmType {
   AlgorithmSpec Read(const internal::ObjectFields& fields,
                      const AlgorithmContext& context) const override {
     std::vector<std::string> keys = {"type",         "iterations", "particles", "resampling",
-                                     "ess_threshold", "proposal_cov"};
+                                     "ess_threshold", "rho", "proposal_cov"};
     const std::vector<std::string>& adaptive_keys = internal::AdaptiveKeys();
     keys.insert(keys.end(), adaptive_keys.begin(), adaptive_keys.end());
     keys.insert(keys.end(), {"prior_mean", "prior_cov", "initial_theta", "chains",
@@ -135,6 +147,7 @@ class PmmhType final : public AlgorithmType {
                              fields.PathOf("resampling"));
     filter.resampling = *ParseResampling(resampling);
     read("ess_threshold", filter.ess_threshold, internal::ReadNumber);
+    read("rho", spec.rho, internal::ReadNumber);
 
     const int d = context.parameter_dim;
     const std::optional<Eigen::MatrixXd> proposal =
@@ -168,6 +181,7 @@ class PmmhType final : public AlgorithmType {
     json["particles"] = spec.filter.particles;
     json["resampling"] = ResamplingName(spec.filter.resampling);
     json["ess_threshold"] = spec.filter.ess_threshold;
+    json["rho"] = spec.rho;
     json["proposal_cov"] = internal::MatrixToJson(spec.mh.proposal_cov);
     internal::WriteAdaptive(spec.adaptive, json);
     json["prior_mean"] = internal::VectorToJson(spec.mh.prior_mean);
@@ -185,6 +199,7 @@ class PmmhType final : public AlgorithmType {
     internal::CheckInRange(spec.filter.particles, Rows()[kParticles], "algorithm.particles");
     internal::CheckInRange(spec.filter.ess_threshold, Rows()[kEssThreshold],
                            "algorithm.ess_threshold");
+    internal::CheckInRange(spec.rho, Rows()[kRho], "algorithm.rho");
     internal::CheckSize(mh.proposal_cov, d, d, "algorithm.proposal_cov");
     internal::CheckSymmetricPd(mh.proposal_cov, "algorithm.proposal_cov");
     internal::CheckSize(mh.prior_mean, d, "algorithm.prior_mean");

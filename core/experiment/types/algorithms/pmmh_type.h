@@ -17,6 +17,12 @@
 /// "jitter", "freeze_after" are allowed (pmmh_adaptive_fields.h gives their defaults and
 /// ranges); "proposal_cov" is then the pre-run's Sigma_q. Everything else, the estimator of
 /// log J included, is the same sampler.
+///
+/// "rho" in [0, 1) (default 0): with rho > 0 the chain is correlated pseudo-marginal MH
+/// (samplers/correlated_noise_proposal.h): the estimator's random numbers become a vector u of
+/// standard normals that moves with theta by u' = rho u + sqrt(1 - rho^2) eps. 0 is ordinary
+/// PMMH, number for number. It combines with "adaptive" and with several chains; it needs a
+/// simulated plant (not a device).
 
 #include <optional>
 
@@ -34,6 +40,8 @@ struct PmmhSpec {
   ParticleFilterOptions filter;
   /// Set: adaptive MCMC with these options ("adaptive": true); nullopt: plain PMMH.
   std::optional<AdaptiveMetropolisOptions> adaptive;
+  /// Correlation of the auxiliary normals between proposals; 0: ordinary PMMH.
+  double rho = 0.0;
   /// Independent chains, >= 1. 1 here (code that builds a spec keeps the single chain); a file
   /// without "chains" reads as kDefaultChains.
   int chains = 1;
