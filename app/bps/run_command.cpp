@@ -9,7 +9,9 @@
 // "complete": false because a samples.csv on its own cannot say that it is partial; rerun with
 // fewer --iterations instead.
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -27,8 +29,8 @@ namespace bps::cli {
 
 const char kRunUsage[] =
     "Usage: bps run EXPERIMENT.json|--preset NAME [--iterations K] [--seed S] [--particles N]\n"
-    "               [--chains K] [--kappa KAPPA] [--episodes M] [--format csv|cmdstan] [--quiet]\n"
-    "               --out DIR\n"
+    "               [--chains K] [--rho RHO] [--kappa KAPPA] [--episodes M]\n"
+    "               [--format csv|cmdstan] [--quiet] --out DIR\n"
     "\n"
     "Runs the learning algorithm of the experiment (algorithm.type) and writes, into DIR\n"
     "(created if missing), for \"pmmh\" (pseudo-marginal Metropolis-Hastings, thesis Alg. 6: a\n"
@@ -74,12 +76,16 @@ const char kRunUsage[] =
     "                    iteration)\n"
     "  --chains K        pmmh: override algorithm.chains (K >= 1 independent chains, run in\n"
     "                    parallel; chains after the first start at a draw from the prior)\n"
+    "  --rho RHO         pmmh: override algorithm.rho in [0, 1): with RHO > 0 the chain is\n"
+    "                    correlated pseudo-marginal MH (the estimator's random numbers u move\n"
+    "                    with theta, u' = RHO u + sqrt(1 - RHO^2) eps, so far more proposals are\n"
+    "                    accepted; try 0.99, or 0.999 at kappa = 1); 0 is ordinary PMMH\n"
     "  --kappa KAPPA     pmmh: override kappa > 0, the posterior's inverse temperature: the\n"
     "                    target is prior(theta) * E[exp(kappa R)], so a large kappa sharpens the\n"
     "                    posterior around high returns and lowers the acceptance rate; with\n"
     "                    cart-pole returns of order -100, kappa = 1 (the thesis) accepts few\n"
     "                    proposals (about 3% for cartpole-quadratic-n1); the default preset\n"
-    "                    uses 0.01\n"
+    "                    uses 0.05\n"
     "  --episodes M      policy gradients: override algorithm.episodes, the batch size (M >= 1)\n"
 "  --format F        pmmh: csv (the default: samples.csv) or cmdstan (samples.csv and the\n"
 "                    CmdStan files output_1.csv, ..., beside it)\n"
@@ -114,6 +120,19 @@ RunFormat ParseFormat(const CommandLineArgs& args) {
   throw UsageError("--format", "expected csv or cmdstan, got '" + *value + "'");
 }
 
+// --rho: a finite number; the range is the experiment's own check (algorithm.rho).
+double ParseRho(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    throw UsageError("--rho", "expected a number in [0, 1), got '" + text + "'");
+  }
+  if (value < 0.0 || value >= 1.0) {
+    throw UsageError("--rho", "must be in [0, 1), got '" + text + "'");
+  }
+  return value;
+}
+
 }  // namespace
 
 int RunCommand(const Arguments& arguments) {
@@ -123,6 +142,7 @@ int RunCommand(const Arguments& arguments) {
                               {"--seed", true},
                               {"--particles", true},
                               {"--chains", true},
+                              {"--rho", true},
                               {"--kappa", true},
                               {"--episodes", true},
                               {"--format", true},
@@ -138,6 +158,7 @@ int RunCommand(const Arguments& arguments) {
   Experiment experiment = LoadExperimentSource(args);
   RejectUnless(args, "--particles", experiment, AlgorithmTypesWithCount("particles"));
   RejectUnless(args, "--chains", experiment, AlgorithmTypesWithCount("chains"));
+  RejectUnless(args, "--rho", experiment, AlgorithmTypesWithOption("rho"));
   RejectUnless(args, "--kappa", experiment, AlgorithmTypesUsingKappa());
   RejectUnless(args, "--episodes", experiment, AlgorithmTypesWithCount("episodes"));
   const RunFormat format = ParseFormat(args);
@@ -154,6 +175,9 @@ int RunCommand(const Arguments& arguments) {
   }
   if (const auto chains = args.PositiveInt("--chains")) {
     SetAlgorithmCount(experiment, "chains", *chains);
+  }
+  if (const std::optional<std::string> rho = args.Value("--rho")) {
+    SetAlgorithmNumber(experiment, "rho", ParseRho(*rho));
   }
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
   if (const auto episodes = args.PositiveInt("--episodes")) {

@@ -172,6 +172,13 @@ bool SetAlgorithmCount(Experiment& experiment, const std::string& key, int value
 /// the registry's order: what a refused command-line option names.
 std::vector<std::string> AlgorithmTypesWithCount(const std::string& key);
 std::vector<std::string> AlgorithmTypesUsingKappa();
+/// Sets a number of the algorithm section by its key ("rho") as a file would say it: the
+/// experiment is written, the key set and the file read back, so every check of the type applies
+/// (ExperimentError naming "algorithm.rho" when out of range). False, changing nothing, when
+/// the algorithm has no such option.
+bool SetAlgorithmNumber(Experiment& experiment, const std::string& key, double value);
+/// The algorithm types with the option `key` in their section, in the registry's order.
+std::vector<std::string> AlgorithmTypesWithOption(const std::string& key);
 /// The position of an algorithm type in the registry, the order of the thesis' tables (pmmh,
 /// enac, gpomdp, reinforce, adaptive_pd); the number of types for an unknown one.
 int AlgorithmOrder(const std::string& type);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "experiment/types/registry.h"
 #include "rollout/plant.h"
 #include "rollout/policy.h"
@@ -72,6 +74,34 @@ std::vector<std::string> AlgorithmTypesUsingKappa() {
   std::vector<std::string> names;
   for (const AlgorithmType* type : internal::AlgorithmTypes()) {
     if (type->uses_kappa()) names.push_back(type->name());
+  }
+  return names;
+}
+
+namespace {
+
+bool HasOption(const AlgorithmType& type, const std::string& key) {
+  const std::string path = "algorithm." + key;
+  for (const OptionEntry& entry : type.options()) {
+    if (entry.path == path) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool SetAlgorithmNumber(Experiment& experiment, const std::string& key, double value) {
+  if (!HasOption(internal::FindAlgorithmType(experiment.algorithm.type()), key)) return false;
+  nlohmann::json json = nlohmann::json::parse(ExperimentToJson(experiment));
+  json["algorithm"][key] = value;
+  experiment = ParseExperiment(json.dump());
+  return true;
+}
+
+std::vector<std::string> AlgorithmTypesWithOption(const std::string& key) {
+  std::vector<std::string> names;
+  for (const AlgorithmType* type : internal::AlgorithmTypes()) {
+    if (HasOption(*type, key)) names.push_back(type->name());
   }
   return names;
 }
