@@ -140,6 +140,7 @@ void PmmhRunner::RestoreCheckpoint(const std::string& checkpoint) {
                                 "plain PMMH");
   }
   samplers_[0]->Restore(state);
+  diagnostics_.reset();  // they were of the chain before the restore
   records_.clear();
   records_.reserve(static_cast<std::size_t>(iterations_total()) + 1);
   const std::vector<ChainSample>& restored = samplers_[0]->samples();

@@ -98,4 +98,39 @@ std::string DiagnosticsReport(const RunDiagnostics& diagnostics,
   return report;
 }
 
+std::vector<std::string> PmmhDiagnostics::AllWarnings() const {
+  std::vector<std::string> warnings = convergence.warnings;
+  for (const AcceptanceHistory& history : acceptance) {
+    const std::string warning = StuckChainWarning(history);
+    if (!warning.empty()) warnings.push_back(warning);
+  }
+  return warnings;
+}
+
+PmmhDiagnostics DiagnosePmmhRun(const ExperimentModel& model,
+                                const std::vector<std::unique_ptr<MetropolisHastings>>& samplers,
+                                int burn_in, const std::vector<std::string>& names,
+                                const Eigen::VectorXd& point_estimate, std::uint64_t seed) {
+  PmmhDiagnostics diagnostics;
+  diagnostics.convergence = DiagnoseRun(samplers, burn_in, names);
+  for (const std::unique_ptr<MetropolisHastings>& sampler : samplers) {
+    diagnostics.acceptance.push_back(AcceptanceOverTime(sampler->samples(), sampler->chain()));
+  }
+  diagnostics.estimator_noise = EstimatorNoiseOfRun(model, point_estimate, seed);
+  return diagnostics;
+}
+
+std::string PmmhDiagnosticsReport(const PmmhDiagnostics& diagnostics,
+                                  const std::vector<std::string>& names) {
+  std::string report = DiagnosticsReport(diagnostics.convergence, names);
+  for (const AcceptanceHistory& history : diagnostics.acceptance) {
+    report += AcceptanceHistoryLine(history);
+  }
+  for (const AcceptanceHistory& history : diagnostics.acceptance) {
+    const std::string warning = StuckChainWarning(history);
+    if (!warning.empty()) report += "warning: " + warning + "\n";
+  }
+  return report + EstimatorNoiseReportLine(diagnostics.estimator_noise);
+}
+
 }  // namespace bps

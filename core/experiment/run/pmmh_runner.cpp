@@ -175,8 +175,10 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
       {"ess", internal::ToStdVector(summary.ess)},
       {"brief_report", summary.BriefReport()},
   };
-  json["diagnostics"] = DiagnosticsJson(DiagnoseRun(samplers_, summary.burn_in, parameter_names_),
-                                        parameter_names_);
+  const PmmhDiagnostics& diagnostics = Diagnostics(summary.burn_in);
+  json["diagnostics"] = DiagnosticsJson(diagnostics.convergence, parameter_names_);
+  json["diagnostics"]["warnings"] = diagnostics.AllWarnings();
+  json["estimator_noise"] = EstimatorNoiseJson(diagnostics.estimator_noise);
   // Other burn-in choices (SPEC.md 6): no burn-in and the last half, besides the thesis' last
   // quarter above. Rows include iteration 0; K > 1 pools the chains' windows.
   const int rows = static_cast<int>(samplers_[0]->samples().size());
@@ -213,7 +215,8 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
   json["chains"] = chains();
   json["pooled_point_estimate"] = internal::ToStdVector(PointEstimate());
   json["per_chain"] = nlohmann::json::array();
-  for (const std::unique_ptr<MetropolisHastings>& sampler : samplers_) {
+  for (std::size_t k = 0; k < samplers_.size(); ++k) {
+    const MetropolisHastings* sampler = samplers_[k].get();
     const ChainSummary chain = sampler->Summarize(seconds);
     json["per_chain"].push_back(
         {{"chain", chain.chain},
@@ -224,7 +227,8 @@ std::string PmmhRunner::SummaryFields(double seconds) const {
          {"aborted", sampler->aborted_count()},
          {"posterior_mean", internal::ToStdVector(chain.posterior_mean)},
          {"posterior_sd", internal::ToStdVector(chain.posterior_sd)},
-         {"ess", internal::ToStdVector(chain.ess)}});
+         {"ess", internal::ToStdVector(chain.ess)},
+         {"acceptance_over_time", AcceptanceHistoryJson(diagnostics.acceptance[k])}});
   }
   return json.dump();
 }
@@ -255,16 +259,25 @@ std::string PmmhRunner::Report(double seconds) const {
     report += Format("  %-14s %14.6g %14.6g %10.1f\n", parameter_names_[k].c_str(),
                      summary.posterior_mean[k], summary.posterior_sd[k], summary.ess[k]);
   }
-  report += DiagnosticsReport(DiagnoseRun(samplers_, summary.burn_in, parameter_names_),
-                              parameter_names_);
+  report += PmmhDiagnosticsReport(Diagnostics(summary.burn_in), parameter_names_);
   if (const std::optional<AdaptationSnapshot> adaptation = this->adaptation()) {
     report += AdaptationReportLine(*adaptation);
   }
   return report;
 }
 
+const PmmhDiagnostics& PmmhRunner::Diagnostics(int burn_in) const {
+  if (diagnostics_ == nullptr) {
+    const std::uint64_t seed = seed_override_.value_or(model_.experiment().seed);
+    diagnostics_ = std::make_shared<const PmmhDiagnostics>(DiagnosePmmhRun(
+        model_, samplers_, burn_in, parameter_names_, PointEstimate(), seed));
+  }
+  return *diagnostics_;
+}
+
 void PmmhRunner::Initialize() {
   Rebuild();
+  diagnostics_.reset();
   const int k_chains = chains();
   pool_.reset();
   if (threads() > 1) pool_ = std::make_unique<ChainPool>(threads());
@@ -300,6 +313,7 @@ void PmmhRunner::ComputeBlock(int iterations) {
 
 const IterationRecord& PmmhRunner::Step() {
   if (!initialized_) throw std::logic_error("PmmhRunner::Step before Initialize");
+  diagnostics_.reset();
   if (queue_next_ == queue_size_) {
     // Every chain has done the same number of iterations; a block never runs past the end.
     const int left = iterations_total() - samplers_[0]->iterations_done();

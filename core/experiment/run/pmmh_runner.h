@@ -30,6 +30,8 @@
 
 namespace bps {
 
+struct PmmhDiagnostics;
+
 class PmmhRunner final : public ExperimentRunner {
  public:
   /// Iterations of every chain computed per block when K > 1 (see the file comment).
@@ -99,14 +101,21 @@ class PmmhRunner final : public ExperimentRunner {
   /// acceptance_after_pre_run (null for a phase without iterations)}.
   /// Always "chains": K, "pooled_point_estimate" (PointEstimate()) and "per_chain": [{chain,
   /// initial_theta, acceptance_rate, accepted, nan_count, aborted, posterior_mean,
-  /// posterior_sd, ess}] (each chain's last quarter). For K = 1 the other keys are the
+  /// posterior_sd, ess, acceptance_over_time}] (each chain's last quarter; acceptance_over_time
+  /// the whole chain's, acceptance_history.h), "diagnostics" (pmmh_diagnostics.h; its
+  /// "warnings" include a stuck chain's) and "estimator_noise" (estimator_noise.h: the
+  /// variance of log J_hat at PointEstimate(), "not measured" on a device). The diagnostics
+  /// and the noise are computed once per finished run, by whichever of SummaryFields() and
+  /// Report() comes first. For K = 1 the other keys are the
   /// chain's, as before; for K > 1 they pool the chains: iterations and burn_in per chain,
   /// acceptance_rate all accepted / all decided, accepted, nan_count, aborted summed,
   /// posterior_mean and posterior_sd over all chains' windows together, ess the sum of the
   /// chains' ESS (other_windows likewise), "adaptation" chain 0's.
   std::string SummaryFields(double seconds) const override;
   /// The brief report and the posterior table; an adaptive run adds one adaptation line; K > 1
-  /// says K chains, gives each chain's acceptance, and pools the table as SummaryFields.
+  /// says K chains, gives each chain's acceptance, and pools the table as SummaryFields. Then
+  /// the diagnostics (PmmhDiagnosticsReport): convergence, acceptance over time per chain,
+  /// stuck-chain warnings, the estimator's noise.
   std::string Report(double seconds) const override;
 
   /// The adaptation so far for an adaptive run (the scale and the covariance the next proposal
@@ -121,6 +130,9 @@ class PmmhRunner final : public ExperimentRunner {
   const MetropolisHastings& sampler(int chain = 0) const { return *samplers_.at(chain); }
 
  private:
+  // DiagnosePmmhRun of the chains as they are, computed at the first call and kept until they
+  // change (Initialize, Step, RestoreCheckpoint reset it). Not thread-safe, like the rest.
+  const PmmhDiagnostics& Diagnostics(int burn_in) const;
   IterationRecord ToRecord(const ChainSample& sample, double scale) const;
   // The adaptive proposal inside chain `chain`'s sampler, or null for plain PMMH.
   const AdaptiveMetropolis* adaptive_proposal(int chain = 0) const;
@@ -144,6 +156,7 @@ class PmmhRunner final : public ExperimentRunner {
   std::vector<std::vector<IterationRecord>> queued_;
   std::size_t queue_next_ = 0;
   std::size_t queue_size_ = 0;
+  mutable std::shared_ptr<const PmmhDiagnostics> diagnostics_;  // Diagnostics()' cache
 };
 
 }  // namespace bps
