@@ -30,7 +30,7 @@ std::string Advice(const EstimatorNoise& noise) {
     return Format("%d of %d estimates were not finite (a policy that fails every particle "
                   "gives log J_hat = -inf), so the variance is infinite and no number of "
                   "particles mends it: improve the start (initial_theta) or lower kappa",
-                  noise.finite, noise.repeats);
+                  noise.repeats - noise.finite, noise.repeats);
   }
   const int suggested = *noise.suggested_particles;
   if (noise.log_j_hat_variance < kEfficientLogJVariance) {
@@ -76,6 +76,41 @@ int SuggestedParticles(int particles, double variance) {
   return suggested >= most ? std::numeric_limits<int>::max() : static_cast<int>(suggested);
 }
 
+EstimatorNoise SummarizeEstimates(const std::vector<double>& estimates, int particles,
+                                  double kappa, const Eigen::VectorXd& theta) {
+  const int repeats = static_cast<int>(estimates.size());
+  if (repeats < 2) {
+    throw std::invalid_argument("estimator noise: at least 2 estimates are needed, got " +
+                                std::to_string(repeats));
+  }
+  EstimatorNoise noise;
+  noise.measured = true;
+  noise.at = theta;
+  noise.repeats = repeats;
+  noise.particles = particles;
+  noise.kappa = kappa;
+  double sum = 0.0;
+  for (const double estimate : estimates) {
+    if (!std::isfinite(estimate)) continue;
+    ++noise.finite;
+    sum += estimate;
+  }
+  noise.log_j_hat_mean = noise.finite > 0 ? sum / noise.finite : kNaN;
+  if (noise.finite < repeats) {
+    noise.log_j_hat_variance = kInfinity;
+  } else {
+    // Two passes (mean, then squared deviations): no cancellation for estimates near -1e8.
+    double squares = 0.0;
+    for (const double estimate : estimates) {
+      squares += (estimate - noise.log_j_hat_mean) * (estimate - noise.log_j_hat_mean);
+    }
+    noise.log_j_hat_variance = squares / (repeats - 1);
+    noise.suggested_particles = SuggestedParticles(particles, noise.log_j_hat_variance);
+  }
+  noise.advice = Advice(noise);
+  return noise;
+}
+
 EstimatorNoise MeasureEstimatorNoise(ParticleFilter& filter, double kappa,
                                      const Eigen::VectorXd& theta, int repeats,
                                      std::uint64_t seed) {
@@ -83,36 +118,10 @@ EstimatorNoise MeasureEstimatorNoise(ParticleFilter& filter, double kappa,
     throw std::invalid_argument("MeasureEstimatorNoise: repeats must be >= 2, got " +
                                 std::to_string(repeats));
   }
-  EstimatorNoise noise;
-  noise.measured = true;
-  noise.at = theta;
-  noise.repeats = repeats;
-  noise.particles = filter.options().particles;
-  noise.kappa = kappa;
   Rng rng(seed);
-  std::vector<double> finite;
-  finite.reserve(static_cast<std::size_t>(repeats));
-  for (int r = 0; r < repeats; ++r) {
-    const double estimate = filter.EstimateLogJ(theta.data(), rng);
-    if (std::isfinite(estimate)) finite.push_back(estimate);
-  }
-  noise.finite = static_cast<int>(finite.size());
-  double mean = 0.0;
-  for (const double estimate : finite) mean += estimate;
-  noise.log_j_hat_mean = finite.empty() ? kNaN : mean / static_cast<double>(finite.size());
-  if (noise.finite < repeats) {
-    noise.log_j_hat_variance = kInfinity;
-  } else {
-    // Two passes (mean, then squared deviations): no cancellation for estimates near -1e8.
-    double squares = 0.0;
-    for (const double estimate : finite) {
-      squares += (estimate - noise.log_j_hat_mean) * (estimate - noise.log_j_hat_mean);
-    }
-    noise.log_j_hat_variance = squares / (repeats - 1);
-    noise.suggested_particles = SuggestedParticles(noise.particles, noise.log_j_hat_variance);
-  }
-  noise.advice = Advice(noise);
-  return noise;
+  std::vector<double> estimates(static_cast<std::size_t>(repeats));
+  for (double& estimate : estimates) estimate = filter.EstimateLogJ(theta.data(), rng);
+  return SummarizeEstimates(estimates, filter.options().particles, kappa, theta);
 }
 
 EstimatorNoise EstimatorNoiseNotMeasured(int particles, double kappa,

@@ -9,7 +9,8 @@
 /// bring it to ~1.5.
 ///
 /// R = 64 (kEstimatorNoiseRepeats): the sample variance's Monte Carlo sd is about
-/// var sqrt(2 / (R - 1)) = 0.18 var for Gaussian log J_hat (more for heavier tails), enough to
+/// var sqrt(2 / (R - 1)) = 0.18 var for Gaussian log J_hat (more for heavier tails: 1.2-1.6
+/// times that for the quadratic forms of the linear-Gaussian plant at N = 1), enough to
 /// tell 0.5 from 1.5 from 5, and R estimates cost R / iterations of the run: 64 rollouts beside
 /// the 5,001 of the default preset (1.3%). The estimates draw from a generator of their own,
 /// seeded EstimatorNoiseSeed(seed), so they never reuse a chain's numbers and leave every
@@ -25,6 +26,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -70,9 +72,16 @@ std::uint64_t EstimatorNoiseSeed(std::uint64_t seed);
 /// N' = ceil(N var / 1.5), at least 1 and at most INT_MAX; `variance` finite and >= 0.
 int SuggestedParticles(int particles, double variance);
 
+/// The figures of R = estimates.size() (>= 2, else std::invalid_argument) estimates of
+/// log J_hat at `theta` by a filter of `particles` at inverse temperature `kappa`: their
+/// count of finite ones, mean, sample variance (+inf if any is not finite), the suggestion
+/// and the advice.
+EstimatorNoise SummarizeEstimates(const std::vector<double>& estimates, int particles,
+                                  double kappa, const Eigen::VectorXd& theta);
+
 /// R = `repeats` (>= 2) estimates of log J_hat at `theta` from `filter` (whose inverse
-/// temperature is `kappa`, for the advice), with a generator seeded `seed`; the variance, the
-/// suggestion and the advice. A device filter's aborted
+/// temperature is `kappa`, for the advice), with a generator seeded `seed`, then
+/// SummarizeEstimates. A device filter's aborted
 /// episode is not expected here (call it on simulated filters only): it propagates as
 /// EpisodeAbortedError. `theta` must have the policy's size (EstimatorNoiseOfRun checks it).
 /// Throws std::invalid_argument for repeats < 2.
