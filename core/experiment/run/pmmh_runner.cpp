@@ -1,6 +1,7 @@
 #include "experiment/run/pmmh_runner.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <thread>

@@ -106,8 +106,8 @@ class PmmhRunner final : public ExperimentRunner {
   /// "warnings" include a stuck chain's) and "estimator_noise" (estimator_noise.h: the
   /// variance of log J_hat at PointEstimate(), "not measured" on a device). The diagnostics
   /// and the noise are computed once per finished run, by whichever of SummaryFields() and
-  /// Report() comes first. For K = 1 the other keys are the
-  /// chain's, as before; for K > 1 they pool the chains: iterations and burn_in per chain,
+  /// Report() comes first. For K = 1 the other keys are the chain's, as before; for K > 1
+  /// they pool the chains: iterations and burn_in per chain,
   /// acceptance_rate all accepted / all decided, accepted, nan_count, aborted summed,
   /// posterior_mean and posterior_sd over all chains' windows together, ess the sum of the
   /// chains' ESS (other_windows likewise), "adaptation" chain 0's.
@@ -131,7 +131,8 @@ class PmmhRunner final : public ExperimentRunner {
 
  private:
   // DiagnosePmmhRun of the chains as they are, computed at the first call and kept until they
-  // change (Initialize, Step, RestoreCheckpoint reset it). Not thread-safe, like the rest.
+  // change (Initialize, Step, RestoreCheckpoint reset it); `burn_in` is the summary's, the
+  // same for both callers. Not thread-safe, like the rest.
   const PmmhDiagnostics& Diagnostics(int burn_in) const;
   IterationRecord ToRecord(const ChainSample& sample, double scale) const;
   // The adaptive proposal inside chain `chain`'s sampler, or null for plain PMMH.
