@@ -1,6 +1,8 @@
 #include "experiment/run/estimator_noise.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -57,7 +59,71 @@ std::string Advice(const EstimatorNoise& noise) {
                 suggested, kTargetLogJVariance, kEfficientLogJVariance);
 }
 
+// The rhos the correlated figure tries besides the run's own.
+const double kCandidateRhos[] = {0.9, 0.99, 0.999};
+
+std::string CorrelatedAdvice(const EstimatorNoise& noise) {
+  using internal::Format;
+  if (noise.correlated.empty()) return "";
+  if (!noise.suggested_rho) {
+    return Format("; no rho up to %g brings the log-ratio's variance to %.0f",
+                  noise.correlated.back().rho, kTargetLogRatioVariance);
+  }
+  if (noise.run_rho > 0.0 && *noise.suggested_rho <= noise.run_rho) {
+    return Format("; rho = %g is enough for the correlated sampler (log-ratio variance <= %.0f)",
+                  noise.run_rho, kTargetLogRatioVariance);
+  }
+  return Format("; rho = %g would bring the log-ratio's variance to <= %.0f (correlated "
+                "pseudo-marginal MH, \"rho\")",
+                *noise.suggested_rho, kTargetLogRatioVariance);
+}
+
+double SampleVariance(const std::vector<double>& values) {
+  double mean = 0.0;
+  for (const double value : values) {
+    if (!std::isfinite(value)) return kInfinity;
+    mean += value;
+  }
+  mean /= static_cast<double>(values.size());
+  double squares = 0.0;
+  for (const double value : values) squares += (value - mean) * (value - mean);
+  return squares / static_cast<double>(values.size() - 1);
+}
+
 }  // namespace
+
+void MeasureCorrelatedNoise(ParticleFilter& filter, const Eigen::VectorXd& theta,
+                            const std::vector<double>& rhos, int repeats, std::uint64_t seed,
+                            EstimatorNoise* noise) {
+  const int dimension = filter.noise_dimension();
+  if (dimension < 0 || repeats < 2) {
+    throw std::invalid_argument("MeasureCorrelatedNoise: a filter taking given normals and "
+                                "repeats >= 2 are needed");
+  }
+  Rng rng(seed);
+  std::vector<double> u(dimension), moved(dimension);
+  std::vector<std::vector<double>> ratios(rhos.size(), std::vector<double>(repeats));
+  for (int r = 0; r < repeats; ++r) {
+    for (double& value : u) value = StandardNormal(rng);
+    const double at_u = filter.EstimateLogJ(theta.data(), u.data());
+    for (std::size_t k = 0; k < rhos.size(); ++k) {
+      const double innovation = std::sqrt(1.0 - rhos[k] * rhos[k]);
+      for (int i = 0; i < dimension; ++i) moved[i] = rhos[k] * u[i] + innovation * StandardNormal(rng);
+      // -inf - -inf is NaN: both failing is no information, and counts as not finite.
+      ratios[k][r] = filter.EstimateLogJ(theta.data(), moved.data()) - at_u;
+    }
+  }
+  noise->correlated.clear();
+  noise->suggested_rho.reset();
+  for (std::size_t k = 0; k < rhos.size(); ++k) {
+    const double variance = SampleVariance(ratios[k]);
+    noise->correlated.push_back({rhos[k], variance});
+    if (!noise->suggested_rho && variance <= kTargetLogRatioVariance) {
+      noise->suggested_rho = rhos[k];
+    }
+  }
+  noise->advice += CorrelatedAdvice(*noise);
+}
 
 double EstimatorNoise::MonteCarloSd() const {
   if (!std::isfinite(log_j_hat_variance) || repeats < 2) return kNaN;
@@ -155,9 +221,38 @@ EstimatorNoise EstimatorNoiseOfRun(const ExperimentModel& model, const Eigen::Ve
   }
   // The run's estimator exactly as pmmh_run.cpp builds it for a chain, with its own workspace.
   ParticleFilter filter(source, experiment.kappa, spec.filter);
-  return MeasureEstimatorNoise(filter, experiment.kappa, theta, repeats,
-                               EstimatorNoiseSeed(seed));
+  EstimatorNoise noise =
+      MeasureEstimatorNoise(filter, experiment.kappa, theta, repeats, EstimatorNoiseSeed(seed));
+  noise.run_rho = spec.rho;
+  // The correlated figure where it matters: a correlated run, or noise a correlated chain
+  // would tame; the draws continue from a stream of their own (seed + 1 of the noise stream).
+  const bool noisy = !(noise.log_j_hat_variance < kEfficientLogJVariance);
+  if (filter.noise_dimension() >= 0 && (spec.rho > 0.0 || noisy)) {
+    std::vector<double> rhos(std::begin(kCandidateRhos), std::end(kCandidateRhos));
+    if (spec.rho > 0.0) rhos.push_back(spec.rho);
+    std::sort(rhos.begin(), rhos.end());
+    rhos.erase(std::unique(rhos.begin(), rhos.end()), rhos.end());
+    MeasureCorrelatedNoise(filter, theta, rhos, repeats, SplitMix64(EstimatorNoiseSeed(seed)),
+                           &noise);
+  }
+  return noise;
 }
+
+namespace {
+
+nlohmann::json CorrelatedJson(const EstimatorNoise& noise) {
+  if (noise.correlated.empty()) return nullptr;
+  nlohmann::json variances = nlohmann::json::array();
+  for (const CorrelatedNoise& entry : noise.correlated) {
+    variances.push_back({{"rho", entry.rho}, {"variance", NumberOrNull(entry.log_ratio_variance)}});
+  }
+  return {{"run_rho", noise.run_rho},
+          {"log_ratio_variance", variances},
+          {"suggested_rho",
+           noise.suggested_rho ? nlohmann::json(*noise.suggested_rho) : nlohmann::json(nullptr)}};
+}
+
+}  // namespace
 
 nlohmann::json EstimatorNoiseJson(const EstimatorNoise& noise) {
   const std::vector<double> at = internal::ToStdVector(noise.at);
@@ -180,7 +275,8 @@ nlohmann::json EstimatorNoiseJson(const EstimatorNoise& noise) {
           {"suggested_particles", noise.suggested_particles
                                       ? nlohmann::json(*noise.suggested_particles)
                                       : nlohmann::json(nullptr)},
-          {"advice", noise.advice}};
+          {"advice", noise.advice},
+          {"correlated", CorrelatedJson(noise)}};
 }
 
 std::string EstimatorNoiseReportLine(const EstimatorNoise& noise) {
@@ -194,9 +290,15 @@ std::string EstimatorNoiseReportLine(const EstimatorNoise& noise) {
   } else {
     figure = "Var(log J_hat) infinite";
   }
+  std::string correlated;
+  for (const CorrelatedNoise& entry : noise.correlated) {
+    correlated += Format("%s rho %g: %.3g", correlated.empty() ? "" : ",", entry.rho,
+                         entry.log_ratio_variance);
+  }
+  if (!correlated.empty()) correlated = "; Var(log-ratio) of a correlated move at" + correlated;
   return prefix + figure +
-         Format(" over %d estimates with N = %d: ", noise.repeats, noise.particles) +
-         noise.advice + "\n";
+         Format(" over %d estimates with N = %d", noise.repeats, noise.particles) + correlated +
+         ": " + noise.advice + "\n";
 }
 
 }  // namespace bps

@@ -19,9 +19,16 @@
 /// Not on a device (a source whose simulated_model() is null): the estimates would drive the
 /// robot; the result then says "not measured on hardware".
 ///
-/// Kept as one struct with its JSON and report line so a further figure (the correlated
-/// sampler's rho advice: the variance of log J_hat(theta, u') - log J_hat(theta, u) for a
-/// Crank-Nicolson move u') fits as one more field beside these.
+/// The correlated sampler's figure (rho > 0, or a variance of log J_hat above 2, where it would
+/// help): for the same R draws of u, the variance of the log-ratio log J_hat(theta, u') - log
+/// J_hat(theta, u) for a Crank-Nicolson move u' = rho u + sqrt(1 - rho^2) eps at each of the
+/// candidates 0.9, 0.99, 0.999 and the run's rho. That variance is what the acceptance of a
+/// correlated chain pays for its noise (ordinary PMMH: 2 Var(log J_hat)); about 1 costs little
+/// (a log-ratio ~ N(-1/2, 1) still accepts 2 Phi(-1/2) = 62% of the moves an exact ratio
+/// would), so the advice names the smallest candidate whose variance is at most
+/// kTargetLogRatioVariance (Deligiannidis, Doucet and Pitt 2018 and Tran et al. 2016 tune rho
+/// to a log-ratio variance near 1 as well). Plants that cannot take given normals and device
+/// runs have no such figure.
 
 #include <cstdint>
 #include <optional>
@@ -44,6 +51,14 @@ inline constexpr double kEfficientLogJVariance = 2.0;    ///< below this N is fi
 /// N = 1, Var(log J_hat) = kappa^2 Var(R)); the advice then says to improve the start or
 /// lower kappa, with the kappa that would give ~1.5.
 inline constexpr double kOutlierLogJVariance = 1000.0;
+/// The correlated sampler's target for Var(log J_hat(theta, u') - log J_hat(theta, u)).
+inline constexpr double kTargetLogRatioVariance = 1.0;
+
+/// The log-ratio's variance at one rho.
+struct CorrelatedNoise {
+  double rho = 0.0;
+  double log_ratio_variance = 0.0;  ///< sample variance over the R pairs; +inf if one is not finite
+};
 
 struct EstimatorNoise {
   bool measured = false;  ///< false on hardware
@@ -59,6 +74,12 @@ struct EstimatorNoise {
   /// ceil(N var / 1.5), >= 1; none when the variance is not finite or not measured.
   std::optional<int> suggested_particles;
   std::string advice;  ///< one sentence: N is fine, use N', or what to do instead
+  /// The correlated sampler's figures by increasing rho; empty when not measured (see above).
+  std::vector<CorrelatedNoise> correlated;
+  double run_rho = 0.0;  ///< the run's rho (0: ordinary PMMH)
+  /// The smallest measured rho whose log-ratio variance is at most kTargetLogRatioVariance;
+  /// none when none is (or nothing was measured).
+  std::optional<double> suggested_rho;
 
   /// var sqrt(2 / (R - 1)), the Monte Carlo sd of the variance for Gaussian log J_hat; NaN
   /// when the variance is not finite.
@@ -89,6 +110,13 @@ EstimatorNoise MeasureEstimatorNoise(ParticleFilter& filter, double kappa,
                                      const Eigen::VectorXd& theta, int repeats,
                                      std::uint64_t seed);
 
+/// Fills noise->correlated, suggested_rho and the advice's rho sentence: `repeats` draws of u
+/// from a generator seeded `seed`, each estimated at u and at a move u' for each rho in `rhos`
+/// (sorted, in (0, 1)). `filter` must take given normals (noise_dimension() >= 0).
+void MeasureCorrelatedNoise(ParticleFilter& filter, const Eigen::VectorXd& theta,
+                            const std::vector<double>& rhos, int repeats, std::uint64_t seed,
+                            EstimatorNoise* noise);
+
 /// The result that says "not measured on hardware", for a filter of `particles`.
 EstimatorNoise EstimatorNoiseNotMeasured(int particles, double kappa,
                                          const Eigen::VectorXd& theta);
@@ -102,7 +130,9 @@ EstimatorNoise EstimatorNoiseOfRun(const ExperimentModel& model, const Eigen::Ve
                                    std::uint64_t seed, int repeats = kEstimatorNoiseRepeats);
 
 /// {"measured", "at", "repeats", "finite", "particles", "kappa", "log_j_hat_mean",
-/// "log_j_hat_variance", "monte_carlo_sd", "suggested_particles", "advice"} with a non-finite
+/// "log_j_hat_variance", "monte_carlo_sd", "suggested_particles", "advice", and when measured
+/// "correlated": {"run_rho", "log_ratio_variance": [{"rho", "variance"}...],
+/// "suggested_rho"}} with a non-finite
 /// number (an infinite variance, an absent suggestion) as null; not measured: {"measured":
 /// false, "at", "particles", "kappa", "advice"}.
 nlohmann::json EstimatorNoiseJson(const EstimatorNoise& noise);
