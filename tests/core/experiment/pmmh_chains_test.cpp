@@ -6,13 +6,11 @@
 #include <QTest>
 
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include "experiment/experiment.h"
@@ -20,13 +18,13 @@
 #include "experiment/run/pmmh_run.h"
 #include "experiment/run/pmmh_runner.h"
 #include "support/experiment_access.h"
-#include "support/linear_gaussian_exact.h"
+#include "support/grid_posterior.h"
+#include "support/linear_gaussian_experiment.h"
+#include "support/moment_check.h"
 #include "support/statistics.h"
 
 namespace bps {
 namespace {
-
-using testing::LinearGaussianProblem;
 
 Experiment Preset(const char* name) { return ParseExperiment(*PresetJson(name)); }
 
@@ -63,59 +61,6 @@ QString RecordDifference(const std::vector<IterationRecord>& a,
     if (!same) return QString::asprintf("record %zu differs", i);
   }
   return QString();
-}
-
-// The posterior's mean by the trapezoid rule on [-bound, bound]^2 with step h (as in
-// pmmh_adaptive_posterior_test.cpp, whose comment gives the reasons); throws if the box is too
-// narrow for the density.
-Eigen::Vector2d GridMean(const LinearGaussianProblem& problem, const Eigen::MatrixXd& prior_cov,
-                         double bound, double h) {
-  const int n = static_cast<int>(std::lround(2.0 * bound / h));
-  const Eigen::Matrix2d precision = prior_cov.inverse();
-  std::vector<double> log_density((n + 1) * (n + 1));
-  double largest = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) {
-      const Eigen::Vector2d k(-bound + i * h, -bound + j * h);
-      const double value = -0.5 * k.dot(precision * k) + testing::ExactLogJ(problem.WithTheta(k));
-      log_density[i * (n + 1) + j] = value;
-      largest = std::max(largest, value);
-    }
-  }
-  double edge = -std::numeric_limits<double>::infinity();
-  double mass = 0.0;
-  Eigen::Vector2d first = Eigen::Vector2d::Zero();
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) {
-      const bool on_i_edge = i == 0 || i == n, on_j_edge = j == 0 || j == n;
-      const double value = log_density[i * (n + 1) + j];
-      if (on_i_edge || on_j_edge) edge = std::max(edge, value);
-      const double weight = (on_i_edge ? 0.5 : 1.0) * (on_j_edge ? 0.5 : 1.0) *
-                            std::exp(value - largest);
-      mass += weight;
-      first += weight * Eigen::Vector2d(-bound + i * h, -bound + j * h);
-    }
-  }
-  if (edge - largest > -30.0) throw std::runtime_error("grid too narrow for the posterior");
-  return first / mass;
-}
-
-LinearGaussianProblem ProblemOf(const Experiment& experiment) {
-  const LinearGaussianParameters& plant = testing::LinearGaussianOf(experiment);
-  LinearGaussianProblem problem;
-  problem.A = plant.A;
-  problem.B = plant.B;
-  problem.W = plant.W;
-  problem.m0 = plant.m0;
-  problem.S0 = plant.S0;
-  problem.K = Eigen::MatrixXd::Zero(plant.B.cols(), plant.A.rows());
-  problem.sigma = testing::SigmaOf(experiment);
-  problem.Q = testing::RewardQ(experiment);
-  problem.C = testing::RewardC(experiment);
-  problem.horizon = experiment.horizon;
-  problem.gamma = experiment.gamma;
-  problem.kappa = experiment.kappa;
-  return problem;
 }
 
 }  // namespace
@@ -363,7 +308,11 @@ class PmmhChainsTest : public QObject {
                     "initial_theta": [0.0, 0.0]}
     })");
     const Eigen::Vector2d exact =
-        GridMean(ProblemOf(experiment), testing::PmmhOf(experiment).mh.prior_cov, 8.0, 0.05);
+        testing::ExactGridPosterior(testing::ProblemOf(experiment),
+                                    testing::PmmhOf(experiment).mh.prior_mean,
+                                    testing::PmmhOf(experiment).mh.prior_cov,
+                                    {Eigen::Vector2d(-8.0, -8.0), Eigen::Vector2d(8.0, 8.0)}, 0.05)
+            .mean;
     qInfo("exact posterior mean (%.4f, %.4f)", exact[0], exact[1]);
     const ExperimentModel model(experiment);
     PmmhRunner runner(model, std::nullopt);
@@ -382,14 +331,11 @@ class PmmhChainsTest : public QObject {
         for (std::size_t i = kBurnIn; i < samples.size(); ++i) {
           values.push_back(samples[i].theta[j]);
         }
-        const double mean = testing::Moments(values).mean;
-        const double se = testing::BatchMeansStandardError(values);
-        qInfo("chain %d, k_%d: mean %.4f, exact %.4f, SE %.4f", k, j + 1, mean, exact[j], se);
         // Each chain on its own: within 4 of its batch-means standard errors (the draws are
-        // correlated; 4 SE leaves a 6e-5 chance per check of a false alarm).
-        QVERIFY2(std::abs(mean - exact[j]) < 4.0 * se,
-                 qPrintable(QString::asprintf("chain %d, k_%d: %.4f vs %.4f, 4 SE %.4f", k, j + 1,
-                                              mean, exact[j], 4.0 * se)));
+        // correlated; moment_check.h).
+        const QString problem = testing::MomentProblem(
+            values, exact[j], QString::asprintf("chain %d, k_%d", k, j + 1));
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
         pooled[j].insert(pooled[j].end(), values.begin(), values.end());
       }
     }
@@ -403,11 +349,9 @@ class PmmhChainsTest : public QObject {
         variance += std::pow(testing::BatchMeansStandardError(chain), 2);
       }
       const double se = std::sqrt(variance) / 4.0;
-      const double mean = testing::Moments(pooled[j]).mean;
-      qInfo("pooled k_%d: mean %.4f, exact %.4f, SE %.4f", j + 1, mean, exact[j], se);
-      QVERIFY2(std::abs(mean - exact[j]) < 4.0 * se,
-               qPrintable(QString::asprintf("pooled k_%d: %.4f vs %.4f, 4 SE %.4f", j + 1, mean,
-                                            exact[j], 4.0 * se)));
+      const QString problem = testing::WithinStandardErrors(
+          testing::Moments(pooled[j]).mean, exact[j], se, QString::asprintf("pooled k_%d", j + 1));
+      QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
   }
 };
