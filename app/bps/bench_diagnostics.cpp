@@ -9,6 +9,7 @@
 
 #include "rollout/random.h"
 #include "samplers/chain_summary.h"
+#include "samplers/diagnostics/ar1_chain.h"
 #include "samplers/diagnostics/convergence.h"
 
 namespace bps::cli {
@@ -46,17 +47,6 @@ double DirectEffectiveSampleSize(const std::vector<double>& chain) {
     previous_pair = pair;
   }
   return n / std::max(tau, 1.0 / n);
-}
-
-std::vector<double> Ar1Chain(double rho, int n, Rng& rng) {
-  std::vector<double> chain(n);
-  double x = StandardNormal(rng);
-  const double innovation = std::sqrt(1.0 - rho * rho);
-  for (double& value : chain) {
-    value = x;
-    x = rho * x + innovation * StandardNormal(rng);
-  }
-  return chain;
 }
 
 }  // namespace

@@ -11,25 +11,10 @@
 
 #include "rollout/random.h"
 #include "samplers/chain_summary.h"
+#include "samplers/diagnostics/ar1_chain.h"
 #include "support/statistics.h"
 
 namespace bps {
-namespace {
-
-std::vector<double> Ar1Chain(double rho, int n, std::uint64_t seed) {
-  Rng rng(seed);
-  std::vector<double> chain(n);
-  double x = StandardNormal(rng);  // a draw from the stationary N(0, 1): no burn-in needed
-  const double innovation = std::sqrt(1.0 - rho * rho);
-  for (int t = 0; t < n; ++t) {
-    chain[t] = x;
-    x = rho * x + innovation * StandardNormal(rng);
-  }
-  return chain;
-}
-
-}  // namespace
-
 class ChainSummaryTest : public QObject {
   Q_OBJECT
 
