@@ -94,7 +94,7 @@ bool SetAlgorithmNumber(Experiment& experiment, const std::string& key, double v
   if (!HasOption(internal::FindAlgorithmType(experiment.algorithm.type()), key)) return false;
   nlohmann::json json = nlohmann::json::parse(ExperimentToJson(experiment));
   json["algorithm"][key] = value;
-  experiment = ParseExperiment(json.dump());
+  experiment = ParseExperiment(json.dump());  // validates: a refused value changes nothing
   return true;
 }
 

@@ -21,7 +21,7 @@
 #include "support/experiment_access.h"
 #include "support/grid_posterior.h"
 #include "support/linear_gaussian_experiment.h"
-#include "support/moment_check.h"
+#include "support/posterior_check.h"
 #include "support/statistics.h"
 
 namespace bps {
@@ -51,50 +51,6 @@ constexpr char kExperiment[] = R"({
                 "adaptive": true, "pre_run": 1000}
 })";
 
-// Chain draws [burn_in, end) of coordinate k.
-std::vector<double> Coordinate(const std::vector<IterationRecord>& records, int k, int burn_in) {
-  std::vector<double> values;
-  for (std::size_t i = burn_in; i < records.size(); ++i) values.push_back(records[i].theta[k]);
-  return values;
-}
-
-// Means, variances and the covariance of the draws after the burn-in, each within 4 batch-means
-// SE of the grid's (moment_check.h): the problems, none when all hold. Centred at the exact
-// mean, the variance and covariance are plain means of (x - m)^2 and (x1 - m1)(x2 - m2), so
-// their Monte Carlo error is the batch-means SE of those series.
-QStringList ProblemsAgainstGrid(const PmmhRunner& runner, const testing::GridPosterior& exact,
-                                int burn_in, const QString& label) {
-  const std::vector<IterationRecord>& records = runner.records();
-  const std::vector<double> x1 = Coordinate(records, 0, burn_in);
-  const std::vector<double> x2 = Coordinate(records, 1, burn_in);
-  std::vector<double> v1(x1.size()), v2(x1.size()), c12(x1.size());
-  for (std::size_t i = 0; i < x1.size(); ++i) {
-    const double d1 = x1[i] - exact.mean[0], d2 = x2[i] - exact.mean[1];
-    v1[i] = d1 * d1;
-    v2[i] = d2 * d2;
-    c12[i] = d1 * d2;
-  }
-  QStringList problems = {
-      testing::MomentProblem(x1, exact.mean[0], label + ", mean k_1"),
-      testing::MomentProblem(x2, exact.mean[1], label + ", mean k_2"),
-      testing::MomentProblem(v1, exact.cov(0, 0), label + ", var k_1"),
-      testing::MomentProblem(v2, exact.cov(1, 1), label + ", var k_2"),
-      testing::MomentProblem(c12, exact.cov(0, 1), label + ", cov k_1 k_2")};
-  problems.removeAll(QString());
-  return problems;
-}
-
-std::unique_ptr<PmmhRunner> RunToEnd(const ExperimentModel& model) {
-  std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
-  auto* pmmh = dynamic_cast<PmmhRunner*>(runner.get());
-  if (pmmh == nullptr) throw std::logic_error("not a PMMH runner");
-  runner.release();
-  std::unique_ptr<PmmhRunner> owned(pmmh);
-  owned->Initialize();
-  while (!owned->done()) owned->Step();
-  return owned;
-}
-
 }  // namespace
 
 class PmmhAdaptivePosteriorTest : public QObject {
@@ -122,12 +78,13 @@ class PmmhAdaptivePosteriorTest : public QObject {
   void ExactLogJChainMatchesThePosterior() {
     const Experiment experiment = ParseExperiment(kExperiment);
     const ExperimentModel model(experiment, testing::MakeExactLogJSource);
-    const std::unique_ptr<PmmhRunner> runner = RunToEnd(model);
+    const std::unique_ptr<PmmhRunner> runner = testing::RunPmmhToEnd(model);
     const AdaptationSnapshot adaptation = *runner->adaptation();
     qInfo("exact: acceptance after the pre-run %.3f, scale %.3f",
           adaptation.acceptance_after_pre_run, adaptation.scale);
     // The pre-run's 1000 and as many again for the adaptation to settle are dropped.
-    const QStringList problems = ProblemsAgainstGrid(*runner, grid_, 2000, "exact log J");
+    const QStringList problems =
+        testing::ProblemsAgainstGrid(runner->records(), grid_, 2000, "exact log J");
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join("; ")));
     // The adaptation did something: from Sigma_q = 0.01 I to the posterior's scale.
     QVERIFY(adaptation.proposal_covariance(0, 0) > 10.0 * 0.01);
@@ -139,11 +96,12 @@ class PmmhAdaptivePosteriorTest : public QObject {
     testing::PmmhOf(experiment).mh.iterations = 60000;
     ValidateExperiment(experiment);
     const ExperimentModel model(experiment);
-    const std::unique_ptr<PmmhRunner> runner = RunToEnd(model);
+    const std::unique_ptr<PmmhRunner> runner = testing::RunPmmhToEnd(model);
     const AdaptationSnapshot adaptation = *runner->adaptation();
     qInfo("N = 20: acceptance after the pre-run %.3f, scale %.3f",
           adaptation.acceptance_after_pre_run, adaptation.scale);
-    const QStringList problems = ProblemsAgainstGrid(*runner, grid_, 2000, "N = 20 particles");
+    const QStringList problems =
+        testing::ProblemsAgainstGrid(runner->records(), grid_, 2000, "N = 20 particles");
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join("; ")));
   }
 

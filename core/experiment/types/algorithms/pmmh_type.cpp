@@ -200,6 +200,11 @@ class PmmhType final : public AlgorithmType {
     internal::CheckInRange(spec.filter.ess_threshold, Rows()[kEssThreshold],
                            "algorithm.ess_threshold");
     internal::CheckInRange(spec.rho, Rows()[kRho], "algorithm.rho");
+    if (!(spec.rho <= kMaximumRho)) {
+      throw ExperimentError("algorithm.rho",
+                            "must be in [0, 1), at most 0.99999 (rho = 1 would never move the "
+                            "estimator's random numbers), got " + internal::FormatNumber(spec.rho));
+    }
     internal::CheckSize(mh.proposal_cov, d, d, "algorithm.proposal_cov");
     internal::CheckSymmetricPd(mh.proposal_cov, "algorithm.proposal_cov");
     internal::CheckSize(mh.prior_mean, d, "algorithm.prior_mean");
