@@ -76,6 +76,8 @@ class EstimatorNoiseTest : public QObject {
   void TheRunsEstimatorIsTheExperimentsFilter();
   void OnADeviceNoEpisodeRuns();
   void TheSeedIsNoChainsSeed();
+  void TheCorrelatedLogRatioVarianceIsTheExactOne();
+  void TheCorrelatedFigureAppearsWhereItMatters();
 };
 
 void EstimatorNoiseTest::TheExactCumulantsMatchADirectSimulation() {
@@ -278,6 +280,74 @@ void EstimatorNoiseTest::TheSeedIsNoChainsSeed() {
       QVERIFY(noise != SplitMix64(PmmhChainSeed(seed, chain)));
     }
   }
+}
+
+void EstimatorNoiseTest::TheCorrelatedLogRatioVarianceIsTheExactOne() {
+  // At N = 1 on the linear-Gaussian plant, kappa R = c + b'u + u'Au is a quadratic form of the
+  // estimator's normals u (any linear map of u with the trajectory's covariance S gives the same
+  // |b|^2 = 4 m'MSMm and tr(A^2) = tr((SM)^2)). For a Crank-Nicolson move u' (Cov(u, u') =
+  // rho I): Var(f(u') - f(u)) = 2 (1 - rho) 4 m'MSMm + 2 (1 - rho^2) 2 tr((SM)^2). The
+  // measured figure over R = 4096 pairs within 4 x twice the Gaussian rule's sd (sqrt(2 / R)
+  // relative; the quadratic form's heavier tail makes the true sd 1.2-1.6 times that, see
+  // TheVarianceAtOneParticleIsTheExactOne), at rho 0.5, 0.9, 0.99, whose exact values differ
+  // by factors of 5 to 10.
+  const testing::LinearGaussianProblem problem = testing::DampedDoubleIntegrator(50, 1.0);
+  const testing::LinearGaussianRollout rollout(problem);
+  ParticleFilterOptions options;
+  options.particles = 1;
+  ParticleFilter filter(rollout.model(), options);
+  const testing::GaussianFactor z = testing::TrajectoryDistribution(problem);
+  const Eigen::MatrixXd M = testing::RewardWeight(problem);
+  const Eigen::MatrixXd SM = z.Covariance() * M;
+  const double linear = 4.0 * (M * z.mean).dot(SM * z.mean);
+  const double quadratic = 2.0 * (SM * SM).trace();
+  const std::vector<double> rhos = {0.5, 0.9, 0.99};
+  const int repeats = 4096;
+  EstimatorNoise noise;
+  MeasureCorrelatedNoise(filter, problem.theta(), rhos, repeats, 21, &noise);
+  QCOMPARE(static_cast<int>(noise.correlated.size()), 3);
+  for (std::size_t k = 0; k < rhos.size(); ++k) {
+    const double rho = rhos[k];
+    const double exact = 2.0 * (1.0 - rho) * linear + 2.0 * (1.0 - rho * rho) * quadratic;
+    const double measured = noise.correlated[k].log_ratio_variance;
+    const double tolerance = 4.0 * 2.0 * exact * std::sqrt(2.0 / (repeats - 1));
+    qInfo("rho %.2f: Var(log-ratio) %.4f, exact %.4f, tolerance %.4f", rho, measured, exact,
+          tolerance);
+    QCOMPARE(noise.correlated[k].rho, rho);
+    QVERIFY(std::abs(measured - exact) < tolerance);
+  }
+  // The suggestion is the smallest rho whose variance is at most 1 (Var(log J_hat) is about
+  // 23 here, so rho 0.5 and 0.9 are above and 0.99 below).
+  QVERIFY(noise.suggested_rho.has_value());
+  QCOMPARE(*noise.suggested_rho, 0.99);
+  QVERIFY(QString::fromStdString(noise.advice).contains("rho = 0.99 would bring"));
+}
+
+void EstimatorNoiseTest::TheCorrelatedFigureAppearsWhereItMatters() {
+  // An ordinary run with Var(log J_hat) < 2 has no correlated figure; a correlated run has it,
+  // its rho among the candidates, in the JSON and the report line.
+  Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
+  const Eigen::VectorXd theta = Eigen::Vector2d(-1.0, -1.0);
+  {
+    const ExperimentModel model(experiment);
+    const EstimatorNoise noise = EstimatorNoiseOfRun(model, theta, 3);
+    QVERIFY(noise.log_j_hat_variance < kEfficientLogJVariance);
+    QVERIFY(noise.correlated.empty());
+    QVERIFY(EstimatorNoiseJson(noise)["correlated"].is_null());
+  }
+  testing::PmmhOf(experiment).rho = 0.95;
+  ValidateExperiment(experiment);
+  const ExperimentModel model(experiment);
+  const EstimatorNoise noise = EstimatorNoiseOfRun(model, theta, 3);
+  QCOMPARE(noise.run_rho, 0.95);
+  std::vector<double> rhos;
+  for (const CorrelatedNoise& entry : noise.correlated) rhos.push_back(entry.rho);
+  QCOMPARE(rhos, (std::vector<double>{0.9, 0.95, 0.99, 0.999}));
+  const nlohmann::json json = EstimatorNoiseJson(noise)["correlated"];
+  QCOMPARE(json["run_rho"].get<double>(), 0.95);
+  QCOMPARE(json["log_ratio_variance"].size(), std::size_t{4});
+  QVERIFY(QString::fromStdString(EstimatorNoiseReportLine(noise))
+              .contains("Var(log-ratio) of a correlated move at rho 0.9:"));
 }
 
 }  // namespace bps
