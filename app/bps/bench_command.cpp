@@ -32,6 +32,7 @@
 
 #include "bench_ballbot.h"
 #include "bench_chains.h"
+#include "bench_correlated.h"
 #include "bench_diagnostics.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
@@ -345,6 +346,27 @@ int BenchCommand(const Arguments& arguments) {
       BenchChains(4, args.Has("--quick") ? 200 : 2000, args.Has("--quick") ? 1 : 3);
   std::printf("(h) %s    target >= 1.8x  %s\n", chains.Line().c_str(),
               Verdict(chains.Speedup() >= 1.8));
+  std::fflush(stdout);
+
+  // (i) correlated pseudo-marginal MH against ordinary PMMH on the same budget.
+  const bool quick = args.Has("--quick");
+  const CorrelatedBenchFigures correlated =
+      BenchCorrelated("cartpole-quadratic-default", quick ? 15000 : 50000, quick ? 1 : 2, true, 0.99);
+  std::printf("(i) ESS/s, %s, N = 1, one chain, adaptive proposal (Alg. 8 from the preset's "
+              "Sigma_q), %d iterations x %d seeds each:\n%s",
+              correlated.preset.c_str(), correlated.iterations, correlated.seeds,
+              correlated.Lines().c_str());
+  std::printf("    ratio CPM/ordinary:            %8.2fx    target >= 3x    %s\n",
+              correlated.Ratio(), Verdict(correlated.Ratio() >= 3.0));
+  // Where the estimator's noise dominates: the thesis' kappa = 1 (cartpole-quadratic-n1), from
+  // the balancing gain the other figures use, with the preset's fixed proposal.
+  const CorrelatedBenchFigures thesis =
+      BenchCorrelated("cartpole-quadratic-n1", quick ? 2000 : 20000, 1, false, 0.999, 0.0,
+                      {73.8, 15.8, 10.9, 12.7});
+  std::printf("    thesis kappa = 1 (cartpole-quadratic-n1 from theta = (73.8, 15.8, 10.9, 12.7), "
+              "fixed proposal), %d iterations:\n%s    ratio CPM/ordinary:            %8.2fx    "
+              "(info)\n",
+              thesis.iterations, thesis.Lines().c_str(), thesis.Ratio());
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

@@ -377,6 +377,23 @@ class ExperimentFormTest : public QObject {
     QCOMPARE(ExperimentToJson(form.experiment()), ExperimentToJson(Preset("ballbot-5p4-pmmh")));
   }
 
+  void RhoIsANumberTheFormChecks() {
+    // The correlated sampler's rho: a number editor in the PMMH section; 0.99 reaches the
+    // experiment, 1 is marked with the file's message and leaves the form invalid.
+    ExperimentForm form;
+    form.SetExperiment(Preset(DefaultPresetName()));
+    auto* rho = EditorAs<NumberEditor>(form, "algorithm.rho");
+    QVERIFY(rho != nullptr);
+    QCOMPARE(rho->line_edit()->text(), QString("0"));
+    Type(rho->line_edit(), "0.99");
+    QVERIFY2(form.is_valid(), qPrintable(form.problem()));
+    QCOMPARE(PmmhOf(form.experiment()).rho, 0.99);
+    Type(rho->line_edit(), "1");
+    QVERIFY(!form.is_valid());
+    QVERIFY2(form.problem().startsWith("algorithm.rho: "), qPrintable(form.problem()));
+    QCOMPARE(Marked(form, {"algorithm.rho"}), QStringList{"algorithm.rho"});
+  }
+
   void AdaptivePresetRoundTripsThroughTheForm() {
     // The flag stays a JSON bool through the editors (a text editor would turn it into "").
     ExperimentForm form;
