@@ -358,15 +358,14 @@ int BenchCommand(const Arguments& arguments) {
               correlated.Lines().c_str());
   std::printf("    ratio CPM/ordinary:            %8.2fx    target >= 3x    %s\n",
               correlated.Ratio(), Verdict(correlated.Ratio() >= 3.0));
-  // Where the estimator's noise dominates: the thesis' kappa = 1 (cartpole-quadratic-n1), from
-  // the balancing gain the other figures use, with the preset's fixed proposal.
-  const CorrelatedBenchFigures thesis =
-      BenchCorrelated("cartpole-quadratic-n1", quick ? 2000 : 20000, 1, false, 0.999, 0.0,
+  // Where the estimator's noise dominates: kappa = 0.2, four times the default's (Var(log
+  // J_hat) grows as kappa^2), from the balancing gain the other figures use.
+  const CorrelatedBenchFigures sharper =
+      BenchCorrelated("cartpole-quadratic-default", quick ? 10000 : 30000, 1, true, 0.99, 0.2,
                       {73.8, 15.8, 10.9, 12.7});
-  std::printf("    thesis kappa = 1 (cartpole-quadratic-n1 from theta = (73.8, 15.8, 10.9, 12.7), "
-              "fixed proposal), %d iterations:\n%s    ratio CPM/ordinary:            %8.2fx    "
-              "(info)\n",
-              thesis.iterations, thesis.Lines().c_str(), thesis.Ratio());
+  std::printf("    at kappa = 0.2 from theta = (73.8, 15.8, 10.9, 12.7), %d iterations, one seed:\n"
+              "%s    ratio CPM/ordinary:            %8.2fx    (info)\n",
+              sharper.iterations, sharper.Lines().c_str(), sharper.Ratio());
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;
