@@ -1009,6 +1009,14 @@
         <source>Independent chains run in parallel, each with its own random numbers; chains after the first start at a draw from the prior (the thesis: 1).</source>
         <translation>Paralel koşan bağımsız zincirler, her biri kendi rastgele sayılarıyla; ilkinden sonraki zincirler önsel dağılımdan bir çekilişle başlar (tez: 1).</translation>
     </message>
+    <message>
+        <source>Noise correlation (rho)</source>
+        <translation>Gürültü korelasyonu (rho)</translation>
+    </message>
+    <message>
+        <source>Correlated pseudo-marginal MH: the estimator&apos;s random numbers move with theta, u&apos; = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains agree and far more proposals are accepted (try 0.99). 0 is ordinary PMMH.</source>
+        <translation>Korelasyonlu sözde-marjinal MH: kestiricinin rastgele sayıları theta ile birlikte hareket eder, u&apos; = rho u + sqrt(1 - rho^2) eps; böylece yakın kazançlardaki kestirimler birbirine uyar ve çok daha fazla öneri kabul edilir (0.99 deneyin). 0 sıradan PMMH&apos;dir.</translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
