@@ -27,8 +27,22 @@
 #include "experiment/run/pmmh_runner.h"
 #include "samplers/metropolis_hastings.h"
 #include "support/experiment_access.h"
+#include "support/posterior_check.h"
 
 namespace bps {
+
+namespace {
+
+// The summary tests' run: the linear-Gaussian preset (N = 100), 2 chains of 400 iterations.
+Experiment TwoChainExperiment() {
+  Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
+  testing::PmmhOf(experiment).chains = 2;
+  testing::PmmhOf(experiment).mh.iterations = 400;
+  ValidateExperiment(experiment);
+  return experiment;
+}
+
+}  // namespace
 
 class PmmhDiagnosticsTest : public QObject {
   Q_OBJECT
@@ -41,13 +55,9 @@ class PmmhDiagnosticsTest : public QObject {
 };
 
 void PmmhDiagnosticsTest::SummaryHoldsTheDiagnosticsOfTheReportedWindow() {
-  Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
-  testing::PmmhOf(experiment).chains = 2;
-  testing::PmmhOf(experiment).mh.iterations = 400;
-  const ExperimentModel model(experiment);
-  PmmhRunner runner(model, std::nullopt);
-  runner.Initialize();
-  while (!runner.done()) runner.Step();
+  const ExperimentModel model(TwoChainExperiment());
+  const std::unique_ptr<PmmhRunner> owned = testing::RunPmmhToEnd(model);
+  const PmmhRunner& runner = *owned;
   const nlohmann::json summary = nlohmann::json::parse(runner.SummaryFields(1.0));
   const nlohmann::json& diagnostics = summary.at("diagnostics");
   QCOMPARE(diagnostics.at("chains").get<int>(), 2);
@@ -130,13 +140,9 @@ void PmmhDiagnosticsTest::WarningsFollowTheThresholds() {
 }
 
 void PmmhDiagnosticsTest::SummaryHoldsAcceptanceOverTimeAndTheEstimatorNoise() {
-  Experiment experiment = ParseExperiment(*PresetJson("linear-gaussian-example"));
-  testing::PmmhOf(experiment).chains = 2;
-  testing::PmmhOf(experiment).mh.iterations = 400;
-  const ExperimentModel model(experiment);
-  PmmhRunner runner(model, std::nullopt);
-  runner.Initialize();
-  while (!runner.done()) runner.Step();
+  const ExperimentModel model(TwoChainExperiment());
+  const std::unique_ptr<PmmhRunner> owned = testing::RunPmmhToEnd(model);
+  const PmmhRunner& runner = *owned;
   const std::string fields = runner.SummaryFields(1.0);
   const nlohmann::json summary = nlohmann::json::parse(fields);
   // Acceptance over time: 400 iterations, windows of 50; the counts from the records.
