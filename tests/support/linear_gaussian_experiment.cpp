@@ -26,9 +26,11 @@ LinearGaussianProblem ProblemOf(const Experiment& experiment) {
 
 EpisodeOutcome ExactLogJSource::DoRun(const double* theta, const EpisodeRequest&, Rng&,
                                       Trajectory*) {
-  const Eigen::Index d = problem_.K.size();
-  const Eigen::VectorXd k = Eigen::Map<const Eigen::VectorXd>(theta, d);
-  return EpisodeOutcome::FromReturn(ExactLogJ(problem_.WithTheta(k)) / problem_.kappa, 0);
+  // theta is K row-major (LinearGaussianProblem::theta).
+  const Eigen::MatrixXd K = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                                          Eigen::RowMajor>>(
+      theta, problem_.action_dim(), problem_.state_dim());
+  return EpisodeOutcome::FromReturn(log_j_.LogJ(K) / problem_.kappa, 0);
 }
 
 std::unique_ptr<EpisodeSource> MakeExactLogJSource(const ExperimentModel& model) {

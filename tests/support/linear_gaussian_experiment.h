@@ -8,6 +8,7 @@
 #include "experiment/experiment.h"
 #include "rollout/episode_source.h"
 #include "support/linear_gaussian_exact.h"
+#include "support/linear_gaussian_recursion.h"
 
 namespace bps::testing {
 
@@ -16,15 +17,16 @@ namespace bps::testing {
 /// linear_gaussian plant, a linear Gaussian policy and a quadratic reward.
 LinearGaussianProblem ProblemOf(const Experiment& experiment);
 
-/// An episode source whose "return" is log J(theta) / kappa exactly (closed form, nothing
-/// simulated), so that the one-particle estimate kappa R of the experiment's filter is the exact
+/// An episode source whose "return" is log J(theta) / kappa exactly (the closed form by the
+/// backward recursion of linear_gaussian_recursion.h, nothing simulated; -infinity where J
+/// underflows), so that the one-particle estimate kappa R of the experiment's filter is the exact
 /// log J: the runner's code path unchanged, only the estimate exact (SPEC.md 6.4, MH with an
 /// exact log-target, through the PMMH runner). `problem` gives the numbers (its kappa must be
 /// the experiment's); `policy` is the experiment model's.
 class ExactLogJSource final : public EpisodeSource {
  public:
   ExactLogJSource(LinearGaussianProblem problem, const Policy& policy)
-      : problem_(std::move(problem)), policy_(policy) {}
+      : problem_(std::move(problem)), log_j_(problem_), policy_(policy) {}
   double gamma() const override { return problem_.gamma; }
   int horizon() const override { return problem_.horizon; }
   const Policy& policy() const override { return policy_; }
@@ -33,6 +35,7 @@ class ExactLogJSource final : public EpisodeSource {
   EpisodeOutcome DoRun(const double* theta, const EpisodeRequest&, Rng&, Trajectory*) override;
 
   LinearGaussianProblem problem_;
+  LogJRecursion log_j_;
   const Policy& policy_;
 };
 
