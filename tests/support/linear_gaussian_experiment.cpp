@@ -2,9 +2,31 @@
 
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "support/experiment_access.h"
 
 namespace bps::testing {
+
+Experiment TwoGainExperiment(const std::string& name, std::uint64_t seed,
+                             const std::string& algorithm) {
+  nlohmann::json document = nlohmann::json::parse(R"({
+    "plant": {"type": "linear_gaussian",
+              "A": [[1.0, 0.2], [0.0, 0.9]], "B": [[0.25], [0.5]],
+              "W": [[0.01, 0.0], [0.0, 0.01]], "m0": [1.0, 1.0],
+              "S0": [[0.25, 0.0], [0.0, 0.25]], "dt": 1.0},
+    "policy": {"type": "linear_gaussian", "sigma": 0.3},
+    "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
+    "horizon": 10, "gamma": 1.0, "kappa": 0.5,
+    "algorithm": {"type": "pmmh",
+                  "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
+                  "initial_theta": [0.0, 0.0]}
+  })");
+  document["name"] = name;
+  document["seed"] = seed;
+  document["algorithm"].merge_patch(nlohmann::json::parse(algorithm));
+  return ParseExperiment(document.dump());
+}
 
 LinearGaussianProblem ProblemOf(const Experiment& experiment) {
   const LinearGaussianParameters& plant = LinearGaussianOf(experiment);

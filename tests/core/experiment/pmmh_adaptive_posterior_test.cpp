@@ -29,27 +29,15 @@ namespace {
 
 using testing::LinearGaussianProblem;
 
-// Two states, one action, theta = K = (k_1, k_2): s_{t+1} = [[1, 0.2], [0, 0.9]] s_t +
-// (0.25, 0.5) a_t + w_t, W = 0.01 I, s_1 ~ N((1, 1), 0.25 I), a_t = K s_t + 0.3 e_t, r =
-// -(s' diag(1, 0.5) s + 0.1 a^2), n = 10, gamma = 1, kappa = 0.5; prior N(0, I). The exact
-// posterior (printed by initTestCase): mean (-0.717, -0.763), sd (0.772, 0.680), correlation
-// -0.256. The chain starts from Sigma_q = 0.01 I, 8 times too small in sd, so the pre-run
+// The samplers' two-gain problem (support/linear_gaussian_experiment.h; prior N(0, I), exact
+// posterior mean (-0.717, -0.763), sd (0.772, 0.680), correlation -0.256, printed by
+// initTestCase). The chain starts from Sigma_q = 0.01 I, 8 times too small in sd, so the pre-run
 // alone would mix badly; 1000 pre-run iterations, then the default adaptation.
-constexpr char kExperiment[] = R"({
-  "name": "adaptive-posterior-check",
-  "plant": {"type": "linear_gaussian",
-            "A": [[1.0, 0.2], [0.0, 0.9]], "B": [[0.25], [0.5]],
-            "W": [[0.01, 0.0], [0.0, 0.01]], "m0": [1.0, 1.0],
-            "S0": [[0.25, 0.0], [0.0, 0.25]], "dt": 1.0},
-  "policy": {"type": "linear_gaussian", "sigma": 0.3},
-  "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
-  "horizon": 10, "gamma": 1.0, "kappa": 0.5, "seed": 7,
-  "algorithm": {"type": "pmmh", "chains": 1, "iterations": 40000, "particles": 1,
-                "proposal_cov": [[0.01, 0.0], [0.0, 0.01]],
-                "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
-                "initial_theta": [0.0, 0.0],
-                "adaptive": true, "pre_run": 1000}
-})";
+Experiment AdaptiveExperiment() {
+  return testing::TwoGainExperiment("adaptive-posterior-check", 7, R"({
+      "chains": 1, "iterations": 40000, "particles": 1,
+      "proposal_cov": [[0.01, 0.0], [0.0, 0.01]], "adaptive": true, "pre_run": 1000})");
+}
 
 // Chain draws [burn_in, end) of coordinate k.
 std::vector<double> Coordinate(const std::vector<IterationRecord>& records, int k, int burn_in) {
@@ -102,7 +90,7 @@ class PmmhAdaptivePosteriorTest : public QObject {
 
  private slots:
   void initTestCase() {
-    const Experiment experiment = ParseExperiment(kExperiment);
+    const Experiment experiment = AdaptiveExperiment();
     problem_ = testing::ProblemOf(experiment);
     // The prior N(0, I) +- 8 sds: the box the grid's edge check accepts.
     const testing::GridBox box = testing::PriorBox(Eigen::Vector2d::Zero(),
@@ -120,7 +108,7 @@ class PmmhAdaptivePosteriorTest : public QObject {
   }
 
   void ExactLogJChainMatchesThePosterior() {
-    const Experiment experiment = ParseExperiment(kExperiment);
+    const Experiment experiment = AdaptiveExperiment();
     const ExperimentModel model(experiment, testing::MakeExactLogJSource);
     const std::unique_ptr<PmmhRunner> runner = RunToEnd(model);
     const AdaptationSnapshot adaptation = *runner->adaptation();
@@ -134,7 +122,7 @@ class PmmhAdaptivePosteriorTest : public QObject {
   }
 
   void ParticleFilterChainMatchesThePosterior() {
-    Experiment experiment = ParseExperiment(kExperiment);
+    Experiment experiment = AdaptiveExperiment();
     testing::PmmhOf(experiment).filter.particles = 20;
     testing::PmmhOf(experiment).mh.iterations = 60000;
     ValidateExperiment(experiment);

@@ -289,24 +289,13 @@ class PmmhChainsTest : public QObject {
   void FourChainsFromDifferentStartsTargetThePosterior() {
     // Not the linear-Gaussian preset: its posterior (prior N(0, 100 I), a weak likelihood) is
     // wider than its random walk crosses in thousands of iterations, so no chain of a test's
-    // length has mixed. The plant of pmmh_adaptive_posterior_test.cpp instead (prior N(0, I),
+    // length has mixed. The samplers' two-gain problem instead (prior N(0, I),
     // exact posterior mean (-0.717, -0.763), sd (0.772, 0.680)), plain PMMH with N = 20
     // particles and Sigma_q = 0.5 I, four chains: chain 0 from (0, 0), the others from prior
     // draws (overdispersed: the prior's sd is about 1.4 times the posterior's).
-    const Experiment experiment = ParseExperiment(R"({
-      "name": "chains-posterior-check",
-      "plant": {"type": "linear_gaussian",
-                "A": [[1.0, 0.2], [0.0, 0.9]], "B": [[0.25], [0.5]],
-                "W": [[0.01, 0.0], [0.0, 0.01]], "m0": [1.0, 1.0],
-                "S0": [[0.25, 0.0], [0.0, 0.25]], "dt": 1.0},
-      "policy": {"type": "linear_gaussian", "sigma": 0.3},
-      "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
-      "horizon": 10, "gamma": 1.0, "kappa": 0.5, "seed": 11,
-      "algorithm": {"type": "pmmh", "chains": 4, "iterations": 12000, "particles": 20,
-                    "proposal_cov": [[0.5, 0.0], [0.0, 0.5]],
-                    "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
-                    "initial_theta": [0.0, 0.0]}
-    })");
+    const Experiment experiment = testing::TwoGainExperiment("chains-posterior-check", 11, R"({
+        "chains": 4, "iterations": 12000, "particles": 20,
+        "proposal_cov": [[0.5, 0.0], [0.0, 0.5]]})");
     const Eigen::Vector2d exact =
         testing::ExactGridPosterior(testing::ProblemOf(experiment),
                                     testing::PmmhOf(experiment).mh.prior_mean,

@@ -62,24 +62,13 @@
 namespace bps {
 namespace {
 
-// The problem of pmmh_adaptive_posterior_test.cpp: two states, one action, theta = K = (k_1,
-// k_2); prior N(0, I); kappa 0.5. Exact posterior mean (-0.717, -0.763), sd (0.772, 0.680):
-// shifted by about 0.75 prior sds and narrower, so ranks of a wrong sampler are far from
-// uniform. "iterations" is set per case from the pilot.
-constexpr char kBase[] = R"({
-  "name": "sbc",
-  "plant": {"type": "linear_gaussian",
-            "A": [[1.0, 0.2], [0.0, 0.9]], "B": [[0.25], [0.5]],
-            "W": [[0.01, 0.0], [0.0, 0.01]], "m0": [1.0, 1.0],
-            "S0": [[0.25, 0.0], [0.0, 0.25]], "dt": 1.0},
-  "policy": {"type": "linear_gaussian", "sigma": 0.3},
-  "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
-  "horizon": 10, "gamma": 1.0, "kappa": 0.5, "seed": 1,
-  "algorithm": {"type": "pmmh", "chains": 1, "iterations": 1, "particles": 1,
-                "proposal_cov": [[1.0, 0.0], [0.0, 1.0]],
-                "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
-                "initial_theta": [0.0, 0.0]}
-})";
+// The samplers' two-gain problem (support/linear_gaussian_experiment.h): prior N(0, I), kappa
+// 0.5; exact posterior mean (-0.717, -0.763), sd (0.772, 0.680): shifted by about 0.75 prior sds
+// and narrower, so a sampler of the prior alone would fail. Each case merges its algorithm
+// fragment into this section (Sigma_q here only for initTestCase's generator, which needs none);
+// "iterations" is set per case from the pilot.
+constexpr char kAlgorithm[] =
+    R"({"chains": 1, "iterations": 1, "particles": 1, "proposal_cov": [[1, 0], [0, 1]]})";
 
 constexpr int kDraws = 99;        // L: ranks 0..99
 constexpr int kBins = 10;         // B: 10 ranks a bin
@@ -92,9 +81,9 @@ constexpr std::uint64_t kPilotSeed = 99;
 constexpr std::uint64_t kFirstReplicateSeed = 1000;
 
 Experiment WithAlgorithm(const std::string& fragment) {
-  nlohmann::json document = nlohmann::json::parse(kBase);
-  document["algorithm"].merge_patch(nlohmann::json::parse(fragment));
-  return ParseExperiment(document.dump());
+  nlohmann::json algorithm = nlohmann::json::parse(kAlgorithm);
+  algorithm.merge_patch(nlohmann::json::parse(fragment));
+  return testing::TwoGainExperiment("sbc", 1, algorithm.dump());
 }
 
 std::unique_ptr<ExperimentModel> ModelOf(const Experiment& experiment, bool exact) {
@@ -161,7 +150,7 @@ class PmmhSbcTest : public QObject {
 };
 
 void PmmhSbcTest::initTestCase() {
-  const Experiment experiment = ParseExperiment(kBase);
+  const Experiment experiment = WithAlgorithm("{}");
   const PmmhSpec& spec = testing::PmmhOf(experiment);
   exact_ = testing::ExactGridPosterior(
       testing::ProblemOf(experiment), spec.mh.prior_mean, spec.mh.prior_cov,
@@ -239,7 +228,7 @@ void PmmhSbcTest::ChiSquareOfKnownCounts() {
 }
 
 void PmmhSbcTest::RanksAreUniform_data() {
-  QTest::addColumn<QString>("algorithm");  // merged into kBase's algorithm section
+  QTest::addColumn<QString>("algorithm");  // merged into kAlgorithm
   QTest::addColumn<bool>("exact");         // the exact log J (else the particle filter)
   QTest::addColumn<bool>("uniform");       // the ranks must be uniform (else: must be rejected)
   // One case a line. The plain chains' Sigma_q: 1.5 I with the exact log J (about 2.38^2 / 2
