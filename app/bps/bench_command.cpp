@@ -351,7 +351,8 @@ int BenchCommand(const Arguments& arguments) {
   // (i) correlated pseudo-marginal MH against ordinary PMMH on the same budget.
   const bool quick = args.Has("--quick");
   const CorrelatedBenchFigures correlated =
-      BenchCorrelated("cartpole-quadratic-default", quick ? 15000 : 50000, quick ? 1 : 2, true, 0.99);
+      BenchCorrelated("cartpole-quadratic-default", quick ? 15000 : 50000, quick ? 1 : 2, true,
+                      0.99);
   std::printf("(i) ESS/s, %s, N = 1, one chain, adaptive proposal (Alg. 8 from the preset's "
               "Sigma_q), %d iterations x %d seeds each:\n%s",
               correlated.preset.c_str(), correlated.iterations, correlated.seeds,

@@ -56,7 +56,8 @@ SamplerFigures RunSeeds(Experiment experiment, double rho, int seeds) {
 }
 
 std::string Line(const char* label, const SamplerFigures& figures) {
-  return internal::Format("    %-18s acceptance %5.1f%%, min bulk ESS %7.1f, %6.2f s, %8.2f ESS/s\n",
+  return internal::Format(
+      "    %-18s acceptance %5.1f%%, min bulk ESS %7.1f, %6.2f s, %8.2f ESS/s\n",
                           label, 100.0 * figures.acceptance, figures.min_bulk_ess, figures.seconds,
                           figures.EssPerSecond());
 }

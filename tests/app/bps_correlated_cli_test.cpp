@@ -44,7 +44,8 @@ class BpsCorrelatedCliTest : public QObject {
             .toDouble();
     // Measured 0.63 against 0.45: shared noise rejects fewer proposals (each rate's SE is about
     // 0.02 over 2000 autocorrelated iterations).
-    QVERIFY2(rate > ordinary_rate + 0.1, qPrintable(QString("%1 vs %2").arg(rate).arg(ordinary_rate)));
+    QVERIFY2(rate > ordinary_rate + 0.1,
+             qPrintable(QString("%1 vs %2").arg(rate).arg(ordinary_rate)));
     const QJsonObject noise = summary.value("estimator_noise").toObject();
     const QJsonObject figures = noise.value("correlated").toObject();
     QCOMPARE(figures.value("run_rho").toDouble(), 0.99);

@@ -108,7 +108,9 @@ void MeasureCorrelatedNoise(ParticleFilter& filter, const Eigen::VectorXd& theta
     const double at_u = filter.EstimateLogJ(theta.data(), u.data());
     for (std::size_t k = 0; k < rhos.size(); ++k) {
       const double innovation = std::sqrt(1.0 - rhos[k] * rhos[k]);
-      for (int i = 0; i < dimension; ++i) moved[i] = rhos[k] * u[i] + innovation * StandardNormal(rng);
+      for (int i = 0; i < dimension; ++i) {
+        moved[i] = rhos[k] * u[i] + innovation * StandardNormal(rng);
+      }
       // -inf - -inf is NaN: both failing is no information, and counts as not finite.
       ratios[k][r] = filter.EstimateLogJ(theta.data(), moved.data()) - at_u;
     }

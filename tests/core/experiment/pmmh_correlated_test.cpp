@@ -23,26 +23,18 @@
 namespace bps {
 namespace {
 
-// The adaptive posterior test's problem (pmmh_adaptive_posterior_test.cpp): two gains, n = 10,
-// kappa = 0.5, prior N(0, I); exact posterior sd about 0.7, so Sigma_q = 0.5 I is a sensible
-// random-walk step. Var(log J_hat) near 0.8 for N = 1 at the posterior mean.
-constexpr char kExperiment[] = R"({
-  "name": "correlated-posterior-check",
-  "plant": {"type": "linear_gaussian",
-            "A": [[1.0, 0.2], [0.0, 0.9]], "B": [[0.25], [0.5]],
-            "W": [[0.01, 0.0], [0.0, 0.01]], "m0": [1.0, 1.0],
-            "S0": [[0.25, 0.0], [0.0, 0.25]], "dt": 1.0},
-  "policy": {"type": "linear_gaussian", "sigma": 0.3},
-  "reward": {"type": "quadratic", "Q": [[1.0, 0.0], [0.0, 0.5]], "C": [[0.1]]},
-  "horizon": 10, "gamma": 1.0, "kappa": 0.5, "seed": 11,
-  "algorithm": {"type": "pmmh", "chains": 1, "iterations": 40000, "particles": 1,
-                "proposal_cov": [[0.5, 0.0], [0.0, 0.5]],
-                "prior_mean": [0.0, 0.0], "prior_cov": [[1.0, 0.0], [0.0, 1.0]],
-                "initial_theta": [0.0, 0.0]}
-})";
+// The samplers' two-gain problem (TwoGainExperiment: exact posterior sd about 0.7, so Sigma_q
+// = 0.5 I is a sensible random-walk step; Var(log J_hat) near 0.8 for N = 1 at the posterior
+// mean) with one chain.
+constexpr char kAlgorithm[] = R"({"chains": 1, "iterations": 40000, "particles": 1,
+                                  "proposal_cov": [[0.5, 0.0], [0.0, 0.5]]})";
+
+Experiment Base() {
+  return testing::TwoGainExperiment("correlated-posterior-check", 11, kAlgorithm);
+}
 
 Experiment WithAlgorithm(double rho, int particles, int iterations, bool adaptive = false) {
-  Experiment experiment = ParseExperiment(kExperiment);
+  Experiment experiment = Base();
   testing::PmmhOf(experiment).rho = rho;
   testing::PmmhOf(experiment).filter.particles = particles;
   testing::PmmhOf(experiment).mh.iterations = iterations;
@@ -77,7 +69,7 @@ class PmmhCorrelatedTest : public QObject {
 
  private slots:
   void initTestCase() {
-    const Experiment experiment = ParseExperiment(kExperiment);
+    const Experiment experiment = Base();
     const testing::LinearGaussianProblem problem = testing::ProblemOf(experiment);
     const testing::GridBox box =
         testing::PriorBox(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(), 8.0);
@@ -124,7 +116,7 @@ class PmmhCorrelatedTest : public QObject {
 
   void rhoZeroIsOrdinaryPmmh() {
     // The file without "rho" and with "rho": 0 give the same chain, number for number.
-    const Experiment without = ParseExperiment(kExperiment);
+    const Experiment without = Base();
     const Experiment with_zero = WithAlgorithm(0.0, 1, 40000);
     const ExperimentModel model_a(without), model_b(with_zero);
     const std::unique_ptr<PmmhRunner> a = testing::RunPmmhToEnd(model_a);
@@ -161,12 +153,11 @@ class PmmhCorrelatedTest : public QObject {
   }
 
   void rhoIsCheckedWrittenAndRead() {
-    const char* bad[] = {"1.0", "-0.1", "\"high\"", "null"};
+    // (null is no test here: in a merge patch it removes the key.)
+    const char* bad[] = {"1.0", "-0.1", "\"high\"", "[0.5]"};
     for (const char* value : bad) {
-      std::string text = kExperiment;
-      text.replace(text.find("\"chains\": 1"), 11, std::string("\"chains\": 1, \"rho\": ") + value);
       try {
-        ParseExperiment(text);
+        testing::TwoGainExperiment("bad-rho", 1, std::string(R"({"proposal_cov": [[0.5, 0.0], [0.0, 0.5]], "rho": )") + value + "}");
         QFAIL(qPrintable(QString("rho = %1 was accepted").arg(value)));
       } catch (const ExperimentError& error) {
         QCOMPARE(QString::fromStdString(error.field()), QString("algorithm.rho"));
@@ -175,7 +166,7 @@ class PmmhCorrelatedTest : public QObject {
     const Experiment experiment = WithAlgorithm(0.95, 1, 100);
     const Experiment again = ParseExperiment(ExperimentToJson(experiment));
     QCOMPARE(testing::PmmhOf(again).rho, 0.95);
-    Experiment set = ParseExperiment(kExperiment);
+    Experiment set = Base();
     QVERIFY(SetAlgorithmNumber(set, "rho", 0.9));
     QCOMPARE(testing::PmmhOf(set).rho, 0.9);
     QVERIFY_THROWS_EXCEPTION(ExperimentError, SetAlgorithmNumber(set, "rho", 2.0));

@@ -40,7 +40,9 @@ std::vector<double> Normals(int count, Rng& rng) {
 std::vector<double> CrankNicolson(const std::vector<double>& u, double rho, Rng& rng) {
   std::vector<double> moved(u.size());
   const double innovation = std::sqrt(1.0 - rho * rho);
-  for (std::size_t i = 0; i < u.size(); ++i) moved[i] = rho * u[i] + innovation * StandardNormal(rng);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    moved[i] = rho * u[i] + innovation * StandardNormal(rng);
+  }
   return moved;
 }
 

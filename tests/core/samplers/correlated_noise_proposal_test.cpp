@@ -150,10 +150,12 @@ class CorrelatedNoiseProposalTest : public QObject {
 
   void badInputIsRefused() {
     auto noise = std::make_shared<AuxiliaryNoise>();
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, CorrelatedNoiseProposal(Walk(1.0), noise, 1.0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             CorrelatedNoiseProposal(Walk(1.0), noise, 1.0));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              CorrelatedNoiseProposal(Walk(1.0), noise, -0.1));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, CorrelatedNoiseProposal(Walk(1.0), nullptr, 0.5));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             CorrelatedNoiseProposal(Walk(1.0), nullptr, 0.5));
     CorrelatedNoiseProposal proposal(Walk(1.0), noise, 0.5);
     Rng rng(1);
     Eigen::VectorXd theta = Eigen::VectorXd::Zero(1), proposed;
