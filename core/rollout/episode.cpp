@@ -72,11 +72,12 @@ class GivenEpisodeNoise {
   const double* normals_;
   double sigma_;
   int initial_, actions_, process_;
-  // A deterministic plant's Step takes a generator it never reads.
-  static thread_local Rng never_read_;
+  // A deterministic plant's Step takes a generator it never reads: one shared, never-written
+  // object serves every thread.
+  static Rng never_read_;
 };
 
-thread_local Rng GivenEpisodeNoise::never_read_;
+Rng GivenEpisodeNoise::never_read_;
 
 // The hot loop of every N = 1 estimate: the models and buffers are held in locals so that
 // nothing is reloaded through `model` after each virtual call.

@@ -1,7 +1,7 @@
 #include "rollout/plant.h"
 
 #include <cmath>
-#include <stdexcept>
+#include <limits>
 
 namespace bps {
 
@@ -78,8 +78,11 @@ void Plant::StepBatch(const double* s, const double* a, int count, double* s_nex
 
 int Plant::initial_state_normals() const { return -1; }
 
-void Plant::InitialStateFromNormals(const double*, double*) const {
-  throw std::logic_error("this plant cannot draw its initial state from given normals");
+void Plant::InitialStateFromNormals(const double*, double* s) const {
+  // Not for a plant whose initial_state_normals() is -1 (callers check it); NaN makes any
+  // estimate from it a failure rather than a silent number. No exception: this file is also
+  // built for the device (-fno-exceptions).
+  for (int k = 0; k < state_dim(); ++k) s[k] = std::numeric_limits<double>::quiet_NaN();
 }
 
 int Plant::process_noise_normals() const { return 0; }
@@ -87,11 +90,15 @@ int Plant::process_noise_normals() const { return 0; }
 void Plant::StepBatchWithNoise(const double* s, const double* a, int count, const double*,
                                double* s_next) const {
   if (process_noise_normals() > 0) {
-    throw std::logic_error("a stochastic plant must override StepBatchWithNoise");
+    // A stochastic plant that did not override this: NaN (a failure), as above.
+    for (int k = 0; k < state_dim() * count; ++k) {
+      s_next[k] = std::numeric_limits<double>::quiet_NaN();
+    }
+    return;
   }
-  // A deterministic plant never draws from its generator; one per thread, built once, saves
-  // seeding a Mersenne Twister (2.5 kB of state) on every step.
-  static thread_local Rng never_read;
+  // A deterministic plant never draws from its generator, so one shared, never-written object
+  // serves every thread and saves seeding a Mersenne Twister (2.5 kB of state) on every step.
+  static Rng never_read;
   StepBatch(s, a, count, s_next, never_read);
 }
 

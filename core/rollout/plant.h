@@ -123,15 +123,15 @@ class Plant {
   virtual int initial_state_normals() const;
   /// s_1 as a function of initial_state_normals() standard normals z: distributed as eta when
   /// z ~ N(0, I), continuous in z (a uniform box maps z through the normal CDF). The default
-  /// throws std::logic_error.
+  /// fills s with NaN (callers check initial_state_normals() first).
   virtual void InitialStateFromNormals(const double* z, double* s) const;
   /// How many standard normals one step's process noise takes per particle; 0 (the default)
   /// for a deterministic plant.
   virtual int process_noise_normals() const;
   /// StepBatch with the process noise given: normal k of particle i at z[k * count + i],
   /// k < process_noise_normals(). The default serves deterministic plants (it calls StepBatch
-  /// with a generator they never read) and throws std::logic_error for a stochastic plant
-  /// that did not override it.
+  /// with a generator they never read) and fills s_next with NaN for a stochastic plant that
+  /// did not override it.
   virtual void StepBatchWithNoise(const double* s, const double* a, int count, const double* z,
                                   double* s_next) const;
 
