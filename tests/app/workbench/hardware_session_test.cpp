@@ -99,15 +99,19 @@ class HardwareSessionTest : public QObject {
       // A clear sent while the link re-handshakes (the host descheduled past the device's
       // watchdog on a loaded machine: seen once in a full parallel test run) is lost like a
       // click during a reconnect; the operator clicks again, so the test does, at most 3 times.
-      bool idle = false;
-      for (int attempt = 0; attempt < 3 && !idle; ++attempt) {
+      // The latch is released when the device reports idle, or ready when the host's link
+      // re-enabled it after such a re-handshake (seen under load): both are cleared states.
+      bool cleared = false;
+      for (int attempt = 0; attempt < 3 && !cleared; ++attempt) {
         QVERIFY(dock->ClearFaultConfirmed());
-        for (int waited = 0; waited < 10000 && !idle; waited += 50) {
+        for (int waited = 0; waited < 10000 && !cleared; waited += 50) {
           QTest::qWait(50);
-          idle = dock->health_text(QStringLiteral("device")).contains(QStringLiteral("idle"));
+          const QString device = dock->health_text(QStringLiteral("device"));
+          cleared = device.contains(QStringLiteral("idle")) ||
+                    device.contains(QStringLiteral("ready"));
         }
       }
-      QVERIFY2(idle, qPrintable(dock->health_text(QStringLiteral("device"))));
+      QVERIFY2(cleared, qPrintable(dock->health_text(QStringLiteral("device"))));
       QVERIFY2(window.StartHardwareSession(directory.path(), true, &error), qPrintable(error));
       QTRY_VERIFY_WITH_TIMEOUT(window.controller().buffer().size() > rows, kTimeoutMs);
       window.controller().Stop();

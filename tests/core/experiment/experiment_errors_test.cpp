@@ -435,7 +435,7 @@ class ExperimentErrorsTest : public QObject {
         "unknown key 'resampling' for type 'reinforce'");
     row("episodes on pmmh", cart, R"("particles": 1)", R"("particles": 1, "episodes": 100)",
         "algorithm", "unknown key 'episodes' for type 'pmmh' (allowed: type, iterations, "
-        "particles, resampling, ess_threshold, proposal_cov, adaptive, pre_run, "
+        "particles, resampling, ess_threshold, rho, proposal_cov, adaptive, pre_run, "
         "target_acceptance, step_exponent, initial_scale, jitter, freeze_after, prior_mean, "
         "prior_cov, initial_theta, chains, initial_thetas)");
     row("eps on pmmh", cart, R"("particles": 1)", R"("particles": 1, "eps": 0.1)", "algorithm",
