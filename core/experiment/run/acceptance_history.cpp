@@ -86,7 +86,8 @@ std::string StuckChainWarning(const AcceptanceHistory& history) {
   if (more > 0) text += internal::Format(" and in %d more window%s", more, more == 1 ? "" : "s");
   return text +
          " after the first quarter: a stuck chain (typically one overestimated log J_hat "
-         "holding it; more particles, see the estimator noise, or a smaller proposal help)";
+         "holding it; correlated noise (\"rho\") or more particles, see the estimator noise, "
+         "or a smaller proposal help)";
 }
 
 }  // namespace bps
