@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include <boost/random/normal_distribution.hpp>
+
 namespace bps {
 
 namespace {
@@ -59,13 +61,14 @@ const char* AbortReasonText(AbortReason reason) {
 }
 
 // Ordinary PMMH: every random number from the chain's generator, in the order the filter has
-// always drawn them (the pinned outputs and every seed's chain depend on that order).
+// always drawn them (the pinned outputs and every seed's chain depend on that order). The
+// normals are StandardNormal's (Boost's ziggurat, stateless between calls), drawn inline.
 class DrawnNoise {
  public:
   explicit DrawnNoise(Rng& rng) : rng_(rng) {}
   void InitialState(const Plant& plant, int, double* s) { plant.SampleInitialState(s, rng_); }
   void BeginStep(int) {}
-  double Action(int, int) { return StandardNormal(rng_); }
+  double Action(int, int) { return normal_(rng_); }
   void Resample(Resampling scheme, const std::vector<double>& weights, const std::vector<double>&,
                 int, std::vector<int>& ancestors) {
     bps::Resample(scheme, weights, rng_, ancestors);
@@ -76,6 +79,7 @@ class DrawnNoise {
 
  private:
   Rng& rng_;
+  boost::random::normal_distribution<double> normal_;
 };
 
 // Correlated PMMH: every random number read from the given normals u, in the layout that
@@ -280,33 +284,63 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Noise& noise) 
         failed_[i] = reward.IsOutsideRegion(one_state_.data()) ? 1 : 0;
       }
     }
+    // Whether every particle acts this step (the common case, taken without per-particle
+    // tests below).
+    bool all_act = frozen_count == 0;
+    if (all_act) {
+      char any_failed = 0;
+      for (int i = 0; i < n_particles; ++i) any_failed |= failed_[i];
+      all_act = any_failed == 0;
+    }
     // Exploration noise for the particles that act this step, in particle order.
-    for (int i = 0; i < n_particles; ++i) {
-      if (frozen_[i] || failed_[i]) continue;
-      for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * noise.Action(j, i);
+    if (all_act) {
+      for (int i = 0; i < n_particles; ++i) {
+        for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * noise.Action(j, i);
+      }
+    } else {
+      for (int i = 0; i < n_particles; ++i) {
+        if (frozen_[i] || failed_[i]) continue;
+        for (int j = 0; j < da; ++j) actions_[j * n_particles + i] += sigma * noise.Action(j, i);
+      }
     }
     // Rewards of all particles at once; those of frozen or failed ones are ignored below.
     reward.EvaluateBatch(states_.data(), ds, actions_.data(), da, n_particles, rewards_.data());
-    const double failure_increment = ends_on_failure ? 0.0 : kappa * discount * failure_reward;
-    for (int i = 0; i < n_particles; ++i) {
-      if (frozen_[i]) {
-        log_weights_[i] += failure_increment;
-        continue;
+    // kappa gamma^(t-1), the potential's exponent per unit reward (the product is formed
+    // first, as it always was, so the weights keep their bits).
+    const double scale = kappa * discount;
+    const double failure_increment = ends_on_failure ? 0.0 : scale * failure_reward;
+    double largest = kMinusInfinity;
+    if (all_act) {
+      for (int i = 0; i < n_particles; ++i) {
+        double r = rewards_[i];
+        // A reward below the failure reward, or NaN (inf - inf from a diverging state), is a
+        // failure, never a weight (Reward's contract, as in RunEpisode).
+        if (!(r >= failure_reward)) [[unlikely]] {
+          r = failure_reward;
+          frozen_[i] = 1;
+          ++frozen_count;
+        }
+        log_weights_[i] += scale * r;
+        largest = std::max(largest, log_weights_[i]);
       }
-      double r = failed_[i] ? failure_reward : rewards_[i];
-      // A reward below the failure reward, or NaN (inf - inf from a diverging state), is a
-      // failure, never a weight (Reward's contract, as in RunEpisode).
-      if (failed_[i] || !(r >= failure_reward)) {
-        r = failure_reward;
-        frozen_[i] = 1;
-        ++frozen_count;
+    } else {
+      for (int i = 0; i < n_particles; ++i) {
+        if (frozen_[i]) {
+          log_weights_[i] += failure_increment;
+        } else {
+          double r = failed_[i] ? failure_reward : rewards_[i];
+          if (failed_[i] || !(r >= failure_reward)) {
+            r = failure_reward;
+            frozen_[i] = 1;
+            ++frozen_count;
+          }
+          log_weights_[i] += scale * r;
+        }
+        largest = std::max(largest, log_weights_[i]);
       }
-      log_weights_[i] += kappa * discount * r;
     }
 
     // log of the weight sum and the normalised weights, with one exp per particle.
-    double largest = kMinusInfinity;
-    for (int i = 0; i < n_particles; ++i) largest = std::max(largest, log_weights_[i]);
     if (largest == kMinusInfinity) return kMinusInfinity;
     double sum = 0.0;
     for (int i = 0; i < n_particles; ++i) {
@@ -344,11 +378,13 @@ double ParticleFilter::EstimateWithParticles(const double* theta, Noise& noise) 
       noise.Resample(options_.resampling, normalised_weights_, states_, ds, ancestors_);
       GatherByAncestors(states_, ds);
       GatherByAncestors(actions_, da);
-      frozen_count = 0;
-      frozen_scratch_ = frozen_;
-      for (int m = 0; m < n_particles; ++m) {
-        frozen_[m] = frozen_scratch_[ancestors_[m]];
-        frozen_count += frozen_[m];
+      if (frozen_count > 0) {  // none frozen: none can be after
+        frozen_count = 0;
+        frozen_scratch_ = frozen_;
+        for (int m = 0; m < n_particles; ++m) {
+          frozen_[m] = frozen_scratch_[ancestors_[m]];
+          frozen_count += frozen_[m];
+        }
       }
       std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
       log_previous_sum = log_n;

@@ -1,7 +1,10 @@
 #include "filters/resampling.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <boost/random/exponential_distribution.hpp>
 
@@ -9,35 +12,48 @@ namespace bps {
 
 namespace {
 
-// Inverts the weights' cumulative sum at the sorted points u[0] <= u[1] <= ... in [0, 1): a
-// merge of the two sorted sequences, written without data-dependent branches (the particle
-// filter resamples at every step, and a branchy merge mispredicts about half its tests).
-void InvertSortedUniforms(const std::vector<double>& weights, const std::vector<double>& u,
+// Inverts the weights' cumulative sum at the sorted points u[0] <= u[1] <= ... in [0, 1):
+// ancestor m is the first particle i (from the previous point's) with u[m] < W_0 + ... + W_i,
+// the last particle taking every remaining point (which absorbs the rounding when the weights
+// sum to 1 - eps). The cumulative sums are formed first, in index order as before (the same
+// doubles), as 64-bit patterns: for non-negative doubles the integer order is the numeric
+// order, and an integer load and compare have a shorter latency than a floating-point one.
+// Each point then counts how many of the next four sums it passes, without branches, and
+// moves on unless all four were passed (about 2% of points when each particle takes about one):
+// the loop's critical path is one load and a few integer operations per point, where a
+// branchless merge pays that per point and per particle, and a branchy one mispredicts about
+// half its tests.
+void InvertSortedUniforms(const std::vector<double>& weights, const double* u, int count,
                           std::vector<int>& ancestors) {
+  constexpr int kWindow = 4;
   const int n = static_cast<int>(weights.size());
-  const int count = static_cast<int>(u.size());
-  ancestors.resize(count + 1);  // one spare slot: the loop writes before it knows it is done
-  double cumulative = weights[0];
-  int i = 0;
-  int m = 0;
-  while (m < count) {
-    // Take particle i for point m if u[m] lies below its cumulative weight; the last particle
-    // takes every remaining point, which absorbs the rounding when the weights sum to 1 - eps.
-    const bool take = (u[m] < cumulative) | (i == n - 1);
-    ancestors[m] = i;
-    m += take;
-    const int advance = !take;
-    i += advance;
-    cumulative += advance ? weights[i] : 0.0;
+  thread_local std::vector<std::int64_t> cumulative;
+  // Sentinels past the last particle: larger than any point, so no point passes particle n - 1.
+  cumulative.assign(n + kWindow, std::numeric_limits<std::int64_t>::max());
+  double sum = 0.0;
+  for (int i = 0; i + 1 < n; ++i) {
+    sum += weights[i];
+    cumulative[i] = std::bit_cast<std::int64_t>(sum);
   }
   ancestors.resize(count);
+  const std::int64_t* c = cumulative.data();
+  int i = 0;
+  for (int m = 0; m < count; ++m) {
+    const std::int64_t point = std::bit_cast<std::int64_t>(u[m]);
+    int passed;
+    do {
+      // The sums are non-decreasing, so the passed ones come first in the window.
+      passed = (c[i] <= point) + (c[i + 1] <= point) + (c[i + 2] <= point) + (c[i + 3] <= point);
+      i += passed;
+    } while (passed == kWindow);
+    ancestors[m] = i;
+  }
 }
 
-// N sorted uniforms in O(N): the normalised partial sums of N + 1 standard exponentials
-// (Boost's ziggurat sampler, several times cheaper than -log(U)).
-std::vector<double> SortedUniforms(int n, Rng& rng) {
+// N sorted uniforms in O(N) into u[0 .. n): the normalised partial sums of N + 1 standard
+// exponentials (Boost's ziggurat sampler, several times cheaper than -log(U)).
+void SortedUniforms(int n, Rng& rng, double* u) {
   boost::random::exponential_distribution<double> exponential;
-  std::vector<double> u(n);
   double total = 0.0;
   for (int m = 0; m < n; ++m) {
     total += exponential(rng);
@@ -45,8 +61,15 @@ std::vector<double> SortedUniforms(int n, Rng& rng) {
   }
   total += exponential(rng);
   const double inverse_total = 1.0 / total;
-  for (double& value : u) value *= inverse_total;
-  return u;
+  for (int m = 0; m < n; ++m) u[m] *= inverse_total;
+}
+
+// The points of one resampling, reused from call to call (one per thread: the filter
+// resamples at every step, and an allocation per step showed in the profile).
+std::vector<double>& PointScratch(int n) {
+  thread_local std::vector<double> points;
+  points.resize(n);
+  return points;
 }
 
 }  // namespace
@@ -72,58 +95,60 @@ std::optional<Resampling> ParseResampling(const std::string& name) {
 void Resample(Resampling scheme, const std::vector<double>& weights, Rng& rng,
               std::vector<int>& ancestors) {
   const int n = static_cast<int>(weights.size());
-  std::vector<double> u;
+  if (scheme == Resampling::kResidual) {
+    // floor(N W_i) copies deterministically, the remaining R draws multinomially from the
+    // residual weights N W_i - floor(N W_i), normalised.
+    ancestors.clear();
+    std::vector<double> residual(n);
+    double residual_total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double expected = n * weights[i];
+      const int copies = static_cast<int>(std::floor(expected));
+      for (int c = 0; c < copies; ++c) ancestors.push_back(i);
+      residual[i] = expected - copies;
+      residual_total += residual[i];
+    }
+    const int remaining = n - static_cast<int>(ancestors.size());
+    if (remaining <= 0) {
+      ancestors.resize(n);
+      return;
+    }
+    for (double& value : residual) value /= residual_total;
+    std::vector<double>& u = PointScratch(remaining);
+    SortedUniforms(remaining, rng, u.data());
+    std::vector<int> extra;
+    InvertSortedUniforms(residual, u.data(), remaining, extra);
+    // Merge the two sorted lists so the result is sorted like the other schemes'.
+    std::vector<int> merged;
+    merged.reserve(n);
+    std::size_t a = 0, b = 0;
+    while (a < ancestors.size() || b < extra.size()) {
+      if (b == extra.size() || (a < ancestors.size() && ancestors[a] <= extra[b])) {
+        merged.push_back(ancestors[a++]);
+      } else {
+        merged.push_back(extra[b++]);
+      }
+    }
+    ancestors = std::move(merged);
+    return;
+  }
+  std::vector<double>& u = PointScratch(n);
   switch (scheme) {
     case Resampling::kMultinomial:
-      u = SortedUniforms(n, rng);
+      SortedUniforms(n, rng, u.data());
       break;
     case Resampling::kStratified:
-      u.resize(n);
       for (int m = 0; m < n; ++m) u[m] = (m + Uniform01(rng)) / n;
       break;
     case Resampling::kSystematic: {
-      u.resize(n);
       const double offset = Uniform01(rng);
       for (int m = 0; m < n; ++m) u[m] = (m + offset) / n;
       break;
     }
-    case Resampling::kResidual: {
-      // floor(N W_i) copies deterministically, the remaining R draws multinomially from the
-      // residual weights N W_i - floor(N W_i), normalised.
-      ancestors.clear();
-      std::vector<double> residual(n);
-      double residual_total = 0.0;
-      for (int i = 0; i < n; ++i) {
-        const double expected = n * weights[i];
-        const int copies = static_cast<int>(std::floor(expected));
-        for (int c = 0; c < copies; ++c) ancestors.push_back(i);
-        residual[i] = expected - copies;
-        residual_total += residual[i];
-      }
-      const int remaining = n - static_cast<int>(ancestors.size());
-      if (remaining <= 0) {
-        ancestors.resize(n);
-        return;
-      }
-      for (double& value : residual) value /= residual_total;
-      std::vector<int> extra;
-      InvertSortedUniforms(residual, SortedUniforms(remaining, rng), extra);
-      // Merge the two sorted lists so the result is sorted like the other schemes'.
-      std::vector<int> merged;
-      merged.reserve(n);
-      std::size_t a = 0, b = 0;
-      while (a < ancestors.size() || b < extra.size()) {
-        if (b == extra.size() || (a < ancestors.size() && ancestors[a] <= extra[b])) {
-          merged.push_back(ancestors[a++]);
-        } else {
-          merged.push_back(extra[b++]);
-        }
-      }
-      ancestors = std::move(merged);
-      return;
-    }
+    case Resampling::kResidual:
+      break;  // above
   }
-  InvertSortedUniforms(weights, u, ancestors);
+  InvertSortedUniforms(weights, u.data(), n, ancestors);
 }
 
 void ResampleSortedSystematic(const std::vector<double>& weights, const std::vector<double>& keys,
@@ -136,9 +161,9 @@ void ResampleSortedSystematic(const std::vector<double>& weights, const std::vec
   });
   std::vector<double> sorted_weights(n);
   for (int i = 0; i < n; ++i) sorted_weights[i] = weights[order[i]];
-  std::vector<double> u(n);
+  std::vector<double>& u = PointScratch(n);
   for (int m = 0; m < n; ++m) u[m] = (m + uniform) / n;
-  InvertSortedUniforms(sorted_weights, u, ancestors);
+  InvertSortedUniforms(sorted_weights, u.data(), n, ancestors);
   for (int& ancestor : ancestors) ancestor = order[ancestor];
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "math/lane_sincos.h"
 #include "math/vector_sincos.h"
 
 namespace bps {
@@ -32,58 +33,78 @@ inline CartPole::State CartPoleDerivative(const CartPoleCoefficients& c,
 // lanes vectorises (8 = two AVX2 registers of doubles).
 constexpr int kLanes = 8;
 
-struct LaneState {
-  double phi[kLanes], phi_dot[kLanes], p[kLanes], p_dot[kLanes];
-};
+// The lanes' state, component by component: [kPhi][lane] and so on.
+using Lanes = double[CartPole::kStateDim][kLanes];
 
-// The derivative of every lane: the equations of CartPoleDerivative, with VectorSinCos.
-inline void DerivativeLanes(const CartPoleCoefficients& c, const double* force,
-                            const LaneState& y, LaneState& dy) {
+// The derivative of every lane: the equations of CartPoleDerivative, with VectorSinCos, in the
+// same operation order (StepBatch must stay bitwise what it was: the pinned outputs of the
+// N > 1 presets depend on its last bits). dy[kPhi] = y[kPhiDot] and dy[kP] = y[kPDot] are not
+// stored: the caller reads the rates directly.
+inline __attribute__((always_inline)) void AccelerationLanes(const CartPoleCoefficients& c,
+                                                             const double* force,
+                                                             const double* phi,
+                                                             const double* phi_dot,
+                                                             const double* p_dot,
+                                                             double* phi_dd, double* p_dd) {
   for (int i = 0; i < kLanes; ++i) {
     double sin_phi, cos_phi;
-    VectorSinCos(y.phi[i], sin_phi, cos_phi);
-    const double phi_dot_sq = y.phi_dot[i] * y.phi_dot[i];
-    const double f = force[i] - c.b * y.p_dot[i];
+    LaneSinCos(phi[i], sin_phi, cos_phi);
+    const double phi_dot_sq = phi_dot[i] * phi_dot[i];
+    const double f = force[i] - c.b * p_dot[i];
     const double inverse_d = 1.0 / (c.four_total_mass - c.three_m * cos_phi * cos_phi);
-    dy.phi[i] = y.phi_dot[i];
-    dy.phi_dot[i] = (-c.three_m_l * phi_dot_sq * sin_phi * cos_phi +
-                     c.six_total_mass_g * sin_phi - 6.0 * f * cos_phi) *
-                    inverse_d * c.inverse_l;
-    dy.p[i] = y.p_dot[i];
-    dy.p_dot[i] = (c.two_m_l * phi_dot_sq * sin_phi - c.three_m_g * sin_phi * cos_phi +
-                   4.0 * f) *
-                  inverse_d;
+    phi_dd[i] = (-c.three_m_l * phi_dot_sq * sin_phi * cos_phi + c.six_total_mass_g * sin_phi -
+                 6.0 * f * cos_phi) *
+                inverse_d * c.inverse_l;
+    p_dd[i] = (c.two_m_l * phi_dot_sq * sin_phi - c.three_m_g * sin_phi * cos_phi + 4.0 * f) *
+              inverse_d;
   }
 }
 
-// y = x + scale * k, lane by lane and component by component.
-inline void AddScaled(const LaneState& x, double scale, const LaneState& k, LaneState& y) {
-  for (int i = 0; i < kLanes; ++i) {
-    y.phi[i] = x.phi[i] + scale * k.phi[i];
-    y.phi_dot[i] = x.phi_dot[i] + scale * k.phi_dot[i];
-    y.p[i] = x.p[i] + scale * k.p[i];
-    y.p_dot[i] = x.p_dot[i] + scale * k.p_dot[i];
-  }
-}
-
-// One RK4 step of every lane, in place. Compiled twice, for AVX2 and for the baseline, and
-// chosen at load time by the CPU (GCC's target_clones), so the binary runs everywhere.
+// One RK4 step of 8 lanes from `x` into `out`, as CartPole::Step computes it (the stage rates
+// phi_dot_k, p_dot_k and accelerations; the cart position never enters a derivative). Compiled
+// twice, for AVX2 and for the baseline, and chosen at load time by the CPU (GCC's
+// target_clones), so the binary runs everywhere; not "arch=x86-64-v3", whose FMA contraction
+// would change the last bits.
 __attribute__((target_clones("avx2", "default")))
-void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, LaneState& x) {
-  LaneState k1, k2, k3, k4, y;
-  DerivativeLanes(c, force, x, k1);
-  AddScaled(x, 0.5 * h, k1, y);
-  DerivativeLanes(c, force, y, k2);
-  AddScaled(x, 0.5 * h, k2, y);
-  DerivativeLanes(c, force, y, k3);
-  AddScaled(x, h, k3, y);
-  DerivativeLanes(c, force, y, k4);
+void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, const Lanes& x,
+              Lanes& out) {
+  const double* phi = x[CartPole::kPhi];
+  const double* phi_dot = x[CartPole::kPhiDot];
+  const double* p = x[CartPole::kP];
+  const double* p_dot = x[CartPole::kPDot];
+  double phi_dd1[kLanes], p_dd1[kLanes], phi_dd2[kLanes], p_dd2[kLanes];
+  double phi_dd3[kLanes], p_dd3[kLanes], phi_dd4[kLanes], p_dd4[kLanes];
+  double angle[kLanes], rate2[kLanes], velocity2[kLanes], rate3[kLanes], velocity3[kLanes];
+  double rate4[kLanes], velocity4[kLanes];
+  const double half_h = 0.5 * h;
+  AccelerationLanes(c, force, phi, phi_dot, p_dot, phi_dd1, p_dd1);
+  for (int i = 0; i < kLanes; ++i) {
+    rate2[i] = phi_dot[i] + half_h * phi_dd1[i];
+    velocity2[i] = p_dot[i] + half_h * p_dd1[i];
+    angle[i] = phi[i] + half_h * phi_dot[i];
+  }
+  AccelerationLanes(c, force, angle, rate2, velocity2, phi_dd2, p_dd2);
+  for (int i = 0; i < kLanes; ++i) {
+    rate3[i] = phi_dot[i] + half_h * phi_dd2[i];
+    velocity3[i] = p_dot[i] + half_h * p_dd2[i];
+    angle[i] = phi[i] + half_h * rate2[i];
+  }
+  AccelerationLanes(c, force, angle, rate3, velocity3, phi_dd3, p_dd3);
+  for (int i = 0; i < kLanes; ++i) {
+    rate4[i] = phi_dot[i] + h * phi_dd3[i];
+    velocity4[i] = p_dot[i] + h * p_dd3[i];
+    angle[i] = phi[i] + h * rate3[i];
+  }
+  AccelerationLanes(c, force, angle, rate4, velocity4, phi_dd4, p_dd4);
   const double sixth = h / 6.0;
   for (int i = 0; i < kLanes; ++i) {
-    x.phi[i] += sixth * (k1.phi[i] + 2.0 * (k2.phi[i] + k3.phi[i]) + k4.phi[i]);
-    x.phi_dot[i] += sixth * (k1.phi_dot[i] + 2.0 * (k2.phi_dot[i] + k3.phi_dot[i]) + k4.phi_dot[i]);
-    x.p[i] += sixth * (k1.p[i] + 2.0 * (k2.p[i] + k3.p[i]) + k4.p[i]);
-    x.p_dot[i] += sixth * (k1.p_dot[i] + 2.0 * (k2.p_dot[i] + k3.p_dot[i]) + k4.p_dot[i]);
+    out[CartPole::kPhi][i] = phi[i] + sixth * (phi_dot[i] + 2.0 * (rate2[i] + rate3[i]) + rate4[i]);
+    out[CartPole::kPhiDot][i] =
+        phi_dot[i] + sixth * (phi_dd1[i] + 2.0 * (phi_dd2[i] + phi_dd3[i]) + phi_dd4[i]);
+    out[CartPole::kP][i] = p[i] + sixth * (p_dot[i] + 2.0 * (velocity2[i] + velocity3[i]) +
+                                           velocity4[i]);
+    out[CartPole::kPDot][i] =
+        p_dot[i] + sixth * (p_dd1[i] + 2.0 * (p_dd2[i] + p_dd3[i]) + p_dd4[i]);
   }
 }
 
@@ -185,39 +206,37 @@ void CartPole::StepBatch(const double* s, const double* a, int count, double* s_
                          Rng& rng) const {
   for (int start = 0; start < count; start += kLanes) {
     const int lanes = std::min(kLanes, count - start);
-    LaneState x;
+    Lanes x, next;
     double force[kLanes];
     double largest_angle = 0.0;
-    // Short chunks are padded with copies of their last particle; the padding is not written.
-    for (int i = 0; i < kLanes; ++i) {
-      const int particle = start + std::min(i, lanes - 1);
-      x.phi[i] = s[kPhi * count + particle];
-      x.phi_dot[i] = s[kPhiDot * count + particle];
-      x.p[i] = s[kP * count + particle];
-      x.p_dot[i] = s[kPDot * count + particle];
-      force[i] = a[particle];
-      largest_angle = std::max(largest_angle, std::abs(x.phi[i]));
-    }
-    if (largest_angle <= kVectorSinCosMaxArgument) {
-      Rk4Lanes(coefficients_, parameters_.dt, force, x);
+    if (lanes == kLanes) {
+      for (int k = 0; k < kStateDim; ++k) {
+        for (int i = 0; i < kLanes; ++i) x[k][i] = s[k * count + start + i];
+      }
+      for (int i = 0; i < kLanes; ++i) force[i] = a[start + i];
     } else {
-      // A pole spun round more than ~16,000 times: the vector sine would lose accuracy, so
-      // take the library's (this only happens on the way to a divergence).
-      for (int i = 0; i < lanes; ++i) {
-        const double one_s[kStateDim] = {x.phi[i], x.phi_dot[i], x.p[i], x.p_dot[i]};
-        double one_next[kStateDim];
-        Step(one_s, force + i, one_next, rng);
-        x.phi[i] = one_next[kPhi];
-        x.phi_dot[i] = one_next[kPhiDot];
-        x.p[i] = one_next[kP];
-        x.p_dot[i] = one_next[kPDot];
+      // A short chunk is padded with copies of its last particle; the padding is not written.
+      for (int i = 0; i < kLanes; ++i) {
+        const int particle = start + std::min(i, lanes - 1);
+        for (int k = 0; k < kStateDim; ++k) x[k][i] = s[k * count + particle];
+        force[i] = a[particle];
       }
     }
-    for (int i = 0; i < lanes; ++i) {
-      s_next[kPhi * count + start + i] = x.phi[i];
-      s_next[kPhiDot * count + start + i] = x.phi_dot[i];
-      s_next[kP * count + start + i] = x.p[i];
-      s_next[kPDot * count + start + i] = x.p_dot[i];
+    for (int i = 0; i < kLanes; ++i) largest_angle = std::max(largest_angle, std::abs(x[kPhi][i]));
+    if (largest_angle <= kVectorSinCosMaxArgument) {
+      Rk4Lanes(coefficients_, parameters_.dt, force, x, next);
+    } else {
+      // A pole spun round more than ~16,000 times: the vector sine would lose accuracy, so
+      // take the library's for the whole chunk (this only happens on the way to a divergence).
+      for (int i = 0; i < lanes; ++i) {
+        const double one_s[kStateDim] = {x[kPhi][i], x[kPhiDot][i], x[kP][i], x[kPDot][i]};
+        double one_next[kStateDim];
+        Step(one_s, force + i, one_next, rng);
+        for (int k = 0; k < kStateDim; ++k) next[k][i] = one_next[k];
+      }
+    }
+    for (int k = 0; k < kStateDim; ++k) {
+      for (int i = 0; i < lanes; ++i) s_next[k * count + start + i] = next[k][i];
     }
   }
 }
