@@ -18,6 +18,7 @@ add_custom_command(
 # Hot loops over particles and lanes: -O3 vectorises them (measured with `bps bench`).
 set_source_files_properties(
   plants/cart_pole.cpp filters/particle_filter.cpp filters/resampling.cpp
+  rewards/quadratic_reward.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
 # The ballbot's Cholesky solve takes square roots of positive pivots: without errno, sqrt is one
 # instruction that vectorises across particles (nothing reads errno).

@@ -10,6 +10,8 @@
 
 #include <boost/random/normal_distribution.hpp>
 
+#include "filters/mersenne_draws.h"
+
 namespace bps {
 
 namespace {
@@ -62,13 +64,14 @@ const char* AbortReasonText(AbortReason reason) {
 
 // Ordinary PMMH: every random number from the chain's generator, in the order the filter has
 // always drawn them (the pinned outputs and every seed's chain depend on that order). The
-// normals are StandardNormal's (Boost's ziggurat, stateless between calls), drawn inline.
+// normals are StandardNormal's (Boost's ziggurat, stateless between calls), drawn inline
+// through MersenneDraws (the same numbers, cheaper).
 class DrawnNoise {
  public:
-  explicit DrawnNoise(Rng& rng) : rng_(rng) {}
+  explicit DrawnNoise(Rng& rng) : rng_(rng), draws_(rng) {}
   void InitialState(const Plant& plant, int, double* s) { plant.SampleInitialState(s, rng_); }
   void BeginStep(int) {}
-  double Action(int, int) { return normal_(rng_); }
+  double Action(int, int) { return normal_(draws_); }
   void Resample(Resampling scheme, const std::vector<double>& weights, const std::vector<double>&,
                 int, std::vector<int>& ancestors) {
     bps::Resample(scheme, weights, rng_, ancestors);
@@ -79,6 +82,7 @@ class DrawnNoise {
 
  private:
   Rng& rng_;
+  MersenneDraws draws_;
   boost::random::normal_distribution<double> normal_;
 };
 

@@ -8,6 +8,8 @@
 
 #include <boost/random/exponential_distribution.hpp>
 
+#include "filters/mersenne_draws.h"
+
 namespace bps {
 
 namespace {
@@ -51,15 +53,17 @@ void InvertSortedUniforms(const std::vector<double>& weights, const double* u, i
 }
 
 // N sorted uniforms in O(N) into u[0 .. n): the normalised partial sums of N + 1 standard
-// exponentials (Boost's ziggurat sampler, several times cheaper than -log(U)).
+// exponentials (Boost's ziggurat sampler, several times cheaper than -log(U)), drawn through
+// MersenneDraws (the same numbers as from rng, cheaper).
 void SortedUniforms(int n, Rng& rng, double* u) {
   boost::random::exponential_distribution<double> exponential;
+  MersenneDraws draws(rng);
   double total = 0.0;
   for (int m = 0; m < n; ++m) {
-    total += exponential(rng);
+    total += exponential(draws);
     u[m] = total;
   }
-  total += exponential(rng);
+  total += exponential(draws);
   const double inverse_total = 1.0 / total;
   for (int m = 0; m < n; ++m) u[m] *= inverse_total;
 }

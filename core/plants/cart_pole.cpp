@@ -60,18 +60,22 @@ inline __attribute__((always_inline)) void AccelerationLanes(const CartPoleCoeff
   }
 }
 
-// One RK4 step of 8 lanes from `x` into `out`, as CartPole::Step computes it (the stage rates
+// One RK4 step of 8 lanes from in[k * in_stride + lane] into out[k * out_stride + lane] (rows
+// of the particles' arrays, or of a padded copy), as CartPole::Step computes it (the stage rates
 // phi_dot_k, p_dot_k and accelerations; the cart position never enters a derivative). Compiled
 // twice, for AVX2 and for the baseline, and chosen at load time by the CPU (GCC's
 // target_clones), so the binary runs everywhere; not "arch=x86-64-v3", whose FMA contraction
 // would change the last bits.
 __attribute__((target_clones("avx2", "default")))
-void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, const Lanes& x,
-              Lanes& out) {
-  const double* phi = x[CartPole::kPhi];
-  const double* phi_dot = x[CartPole::kPhiDot];
-  const double* p = x[CartPole::kP];
-  const double* p_dot = x[CartPole::kPDot];
+void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, const double* in,
+              int in_stride, double* out, int out_stride) {
+  double phi[kLanes], phi_dot[kLanes], p[kLanes], p_dot[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    phi[i] = in[CartPole::kPhi * in_stride + i];
+    phi_dot[i] = in[CartPole::kPhiDot * in_stride + i];
+    p[i] = in[CartPole::kP * in_stride + i];
+    p_dot[i] = in[CartPole::kPDot * in_stride + i];
+  }
   double phi_dd1[kLanes], p_dd1[kLanes], phi_dd2[kLanes], p_dd2[kLanes];
   double phi_dd3[kLanes], p_dd3[kLanes], phi_dd4[kLanes], p_dd4[kLanes];
   double angle[kLanes], rate2[kLanes], velocity2[kLanes], rate3[kLanes], velocity3[kLanes];
@@ -98,12 +102,13 @@ void Rk4Lanes(const CartPoleCoefficients& c, double h, const double* force, cons
   AccelerationLanes(c, force, angle, rate4, velocity4, phi_dd4, p_dd4);
   const double sixth = h / 6.0;
   for (int i = 0; i < kLanes; ++i) {
-    out[CartPole::kPhi][i] = phi[i] + sixth * (phi_dot[i] + 2.0 * (rate2[i] + rate3[i]) + rate4[i]);
-    out[CartPole::kPhiDot][i] =
+    out[CartPole::kPhi * out_stride + i] =
+        phi[i] + sixth * (phi_dot[i] + 2.0 * (rate2[i] + rate3[i]) + rate4[i]);
+    out[CartPole::kPhiDot * out_stride + i] =
         phi_dot[i] + sixth * (phi_dd1[i] + 2.0 * (phi_dd2[i] + phi_dd3[i]) + phi_dd4[i]);
-    out[CartPole::kP][i] = p[i] + sixth * (p_dot[i] + 2.0 * (velocity2[i] + velocity3[i]) +
-                                           velocity4[i]);
-    out[CartPole::kPDot][i] =
+    out[CartPole::kP * out_stride + i] =
+        p[i] + sixth * (p_dot[i] + 2.0 * (velocity2[i] + velocity3[i]) + velocity4[i]);
+    out[CartPole::kPDot * out_stride + i] =
         p_dot[i] + sixth * (p_dd1[i] + 2.0 * (p_dd2[i] + p_dd3[i]) + p_dd4[i]);
   }
 }
@@ -206,25 +211,30 @@ void CartPole::StepBatch(const double* s, const double* a, int count, double* s_
                          Rng& rng) const {
   for (int start = 0; start < count; start += kLanes) {
     const int lanes = std::min(kLanes, count - start);
-    Lanes x, next;
-    double force[kLanes];
     double largest_angle = 0.0;
     if (lanes == kLanes) {
-      for (int k = 0; k < kStateDim; ++k) {
-        for (int i = 0; i < kLanes; ++i) x[k][i] = s[k * count + start + i];
-      }
-      for (int i = 0; i < kLanes; ++i) force[i] = a[start + i];
-    } else {
-      // A short chunk is padded with copies of its last particle; the padding is not written.
+      // A whole chunk: straight from the particles' rows into theirs.
       for (int i = 0; i < kLanes; ++i) {
-        const int particle = start + std::min(i, lanes - 1);
-        for (int k = 0; k < kStateDim; ++k) x[k][i] = s[k * count + particle];
-        force[i] = a[particle];
+        largest_angle = std::max(largest_angle, std::abs(s[kPhi * count + start + i]));
+      }
+      if (largest_angle <= kVectorSinCosMaxArgument) {
+        Rk4Lanes(coefficients_, parameters_.dt, a + start, s + start, count, s_next + start,
+                 count);
+        continue;
       }
     }
-    for (int i = 0; i < kLanes; ++i) largest_angle = std::max(largest_angle, std::abs(x[kPhi][i]));
+    // A short chunk, padded with copies of its last particle (the padding is not written), or
+    // one with a pole spun round too far for the vector sine.
+    Lanes x, next;
+    double force[kLanes];
+    for (int i = 0; i < kLanes; ++i) {
+      const int particle = start + std::min(i, lanes - 1);
+      for (int k = 0; k < kStateDim; ++k) x[k][i] = s[k * count + particle];
+      force[i] = a[particle];
+      largest_angle = std::max(largest_angle, std::abs(x[kPhi][i]));
+    }
     if (largest_angle <= kVectorSinCosMaxArgument) {
-      Rk4Lanes(coefficients_, parameters_.dt, force, x, next);
+      Rk4Lanes(coefficients_, parameters_.dt, force, x[0], kLanes, next[0], kLanes);
     } else {
       // A pole spun round more than ~16,000 times: the vector sine would lose accuracy, so
       // take the library's for the whole chunk (this only happens on the way to a divergence).
@@ -242,10 +252,13 @@ void CartPole::StepBatch(const double* s, const double* a, int count, double* s_
 }
 
 void CartPole::IsFailureBatch(const double* s, int count, char* failed) const {
+  // x - x is exactly 0 for a finite x and NaN otherwise, so the sum is 0 only when all four
+  // components are finite: the same test as IsFailure, without branches, so the loop vectorises.
   for (int i = 0; i < count; ++i) {
-    const bool finite = std::isfinite(s[i]) & std::isfinite(s[count + i]) &
-                        std::isfinite(s[2 * count + i]) & std::isfinite(s[3 * count + i]);
-    failed[i] = finite ? 0 : 1;
+    const double zero_if_finite = (s[i] - s[i]) + (s[count + i] - s[count + i]) +
+                                  (s[2 * count + i] - s[2 * count + i]) +
+                                  (s[3 * count + i] - s[3 * count + i]);
+    failed[i] = zero_if_finite == 0.0 ? 0 : 1;
   }
 }
 

@@ -45,13 +45,31 @@ void LinearGaussianPolicy::SampleAction(const double* theta, const double* s, do
 
 void LinearGaussianPolicy::MeanBatch(const double* theta, const double* s, int count,
                                      double* a_mean) const {
+  // One pass over the particles, the gains in registers: the particle filter calls this every
+  // step. The sums run over k in order from 0.0, as Mean's do, so both give the same bits.
+  if (state_dim_ == 4) {
+    for (int j = 0; j < action_dim_; ++j) {
+      const double* row = theta + j * state_dim_;
+      const double k0 = row[0], k1 = row[1], k2 = row[2], k3 = row[3];
+      double* out = a_mean + j * count;
+      for (int i = 0; i < count; ++i) {
+        double sum = 0.0;
+        sum += k0 * s[i];
+        sum += k1 * s[count + i];
+        sum += k2 * s[2 * count + i];
+        sum += k3 * s[3 * count + i];
+        out[i] = sum;
+      }
+    }
+    return;
+  }
   for (int j = 0; j < action_dim_; ++j) {
+    const double* row = theta + j * state_dim_;
     double* out = a_mean + j * count;
-    for (int i = 0; i < count; ++i) out[i] = 0.0;
-    for (int k = 0; k < state_dim_; ++k) {
-      const double gain = theta[j * state_dim_ + k];
-      const double* component = s + k * count;
-      for (int i = 0; i < count; ++i) out[i] += gain * component[i];
+    for (int i = 0; i < count; ++i) {
+      double sum = 0.0;
+      for (int k = 0; k < state_dim_; ++k) sum += row[k] * s[k * count + i];
+      out[i] = sum;
     }
   }
 }
