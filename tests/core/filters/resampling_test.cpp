@@ -11,6 +11,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,21 @@ std::vector<int> Counts(const std::vector<int>& ancestors, int n) {
 // summation orders, so values within rounding of an integer may land on either side.
 constexpr double kRounding = 1e-9;
 
+// The inversion as a plain merge, the definition the fast one must reproduce exactly: point m
+// goes to the first particle i (from point m - 1's) with u[m] < W_0 + ... + W_i, the sums
+// formed in index order; the last particle takes every remaining point.
+std::vector<int> DirectInversion(const std::vector<double>& weights, const std::vector<double>& u) {
+  const int n = static_cast<int>(weights.size());
+  std::vector<int> ancestors;
+  int i = 0;
+  double cumulative = weights[0];
+  for (double point : u) {
+    while (i < n - 1 && !(point < cumulative)) cumulative += weights[++i];
+    ancestors.push_back(i);
+  }
+  return ancestors;
+}
+
 }  // namespace
 
 class ResamplingTest : public QObject {
@@ -57,6 +73,7 @@ class ResamplingTest : public QObject {
   void multinomialCountVariance();
   void structuralGuarantees();
   void uniformWeightsUnderLowVarianceSchemesKeepEveryParticle();
+  void inversionMatchesTheDirectMerge();
 };
 
 void ResamplingTest::namesRoundTrip() {
@@ -258,6 +275,63 @@ void ResamplingTest::uniformWeightsUnderLowVarianceSchemesKeepEveryParticle() {
       Resample(Resampling::kStratified, weights, rng, ancestors);
       const std::vector<int> counts = Counts(ancestors, n);
       for (int c : counts) QVERIFY(c <= 2);
+    }
+  }
+}
+
+void ResamplingTest::inversionMatchesTheDirectMerge() {
+  // Systematic and stratified points can be recomputed from a copy of the generator, so their
+  // ancestors must equal the direct merge's exactly, on weights with zeros at either end and in
+  // runs, one particle holding everything, sums short of 1 by rounding, and many particles
+  // taking several points each (where the fast inversion moves past whole windows at once).
+  Rng weight_rng(31);
+  std::vector<std::vector<double>> cases = {
+      UnequalWeights(), {1.0}, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, {0.5, 0.0, 0.0, 0.0, 0.0, 0.5},
+      {0.1, 0.2, 0.3, 0.4 - 1e-15}, {0.25, 0.25, 0.25, 0.25}, std::vector<double>(8, 0.125)};
+  for (int n : {3, 13, 100, 1000}) {
+    std::vector<double> w(n);
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      // Every fifth particle weightless, the others spread over two orders of magnitude.
+      w[i] = i % 5 == 0 ? 0.0 : std::exp(4.6 * Uniform01(weight_rng));
+      total += w[i];
+    }
+    for (double& x : w) x /= total;
+    cases.push_back(w);
+  }
+  for (const std::vector<double>& weights : cases) {
+    const int n = static_cast<int>(weights.size());
+    for (Resampling scheme : {Resampling::kSystematic, Resampling::kStratified}) {
+      for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        Rng rng(seed), copy(seed);
+        std::vector<int> ancestors;
+        Resample(scheme, weights, rng, ancestors);
+        std::vector<double> u(n);
+        const double offset = Uniform01(copy);
+        for (int m = 0; m < n; ++m) {
+          u[m] = (m + (scheme == Resampling::kSystematic ? offset
+                                                         : (m == 0 ? offset : Uniform01(copy)))) /
+                 n;
+        }
+        QVERIFY2(ancestors == DirectInversion(weights, u),
+                 qPrintable(QString("%1, n = %2, seed %3")
+                                .arg(QString::fromStdString(ResamplingName(scheme)))
+                                .arg(n)
+                                .arg(seed)));
+      }
+    }
+    // Points exactly on the cumulative sums (uniform 0 with equal weights puts u[m] = m / n on
+    // W_0 + ... + W_(m-1)): a point on a sum belongs to the next particle. Sorted systematic
+    // resampling takes its uniform as given; keys in index order keep the particles' order.
+    std::vector<double> keys(n);
+    for (int i = 0; i < n; ++i) keys[i] = i;
+    for (double uniform : {0.0, 0.5, 0.999}) {
+      std::vector<int> ancestors;
+      ResampleSortedSystematic(weights, keys, uniform, ancestors);
+      std::vector<double> u(n);
+      for (int m = 0; m < n; ++m) u[m] = (m + uniform) / n;
+      QVERIFY2(ancestors == DirectInversion(weights, u),
+               qPrintable(QString("sorted systematic, n = %1, uniform %2").arg(n).arg(uniform)));
     }
   }
 }

@@ -116,6 +116,7 @@ class CartPoleTest : public QObject {
   void eulerLagrangeResidualsVanish();
   void stepBatchEqualsStep();
   void stepBatchSpecialStates();
+  void stepBatchIsIndependentOfPosition();
   void signConvention();
   void initialStateDistribution();
   void failureOnNonFiniteState();
@@ -247,7 +248,7 @@ void CartPoleTest::stepBatchEqualsStep() {
   // its own sin/cos), so agreement is to 1e-12 of each component's size, not bit for bit.
   const CartPole plant;
   Rng rng(44);
-  for (int count : {1, 7, 8, 13, 16, 29}) {
+  for (int count : {1, 3, 7, 8, 13, 16, 29, 100}) {
     std::vector<double> s(4 * count), a(count), batch(4 * count);
     for (int i = 0; i < count; ++i) {
       const State one = RandomState(rng);
@@ -302,6 +303,44 @@ void CartPoleTest::stepBatchSpecialStates() {
       QVERIFY2(std::abs(one_batch[k] - next[k]) <= 1e-12 * std::max(1.0, std::abs(next[k])),
                qPrintable(QString::asprintf("particle %d component %d: %.17g vs %.17g", i, k,
                                             one_batch[k], next[k])));
+    }
+  }
+}
+
+void CartPoleTest::stepBatchIsIndependentOfPosition() {
+  // A particle's next state must not depend on where it sits: in a whole chunk of 8, in a
+  // padded short chunk (counts 1, 3, 13: lanes copied from the last particle), or alone. The
+  // results are compared bit for bit, and nothing past the count may be written.
+  const CartPole plant;
+  Rng rng(45);
+  const State probe = {0.07, -0.4, 0.3, 0.9};
+  const double force = 5.5;
+  double alone[4];
+  {
+    std::vector<double> s(probe.begin(), probe.end()), next(4);
+    plant.StepBatch(s.data(), &force, 1, next.data(), rng);
+    for (int k = 0; k < 4; ++k) alone[k] = next[k];
+  }
+  for (int count : {3, 8, 13, 100}) {
+    for (int position : {0, count / 2, count - 1}) {
+      std::vector<double> s(4 * count), a(count);
+      for (int i = 0; i < count; ++i) {
+        const State one = RandomState(rng);
+        for (int k = 0; k < 4; ++k) s[k * count + i] = one[k];
+        a[i] = -20.0 + 40.0 * Uniform01(rng);
+      }
+      for (int k = 0; k < 4; ++k) s[k * count + position] = probe[k];
+      a[position] = force;
+      constexpr double kGuard = -12345.0;
+      std::vector<double> next(4 * count + 8, kGuard);
+      plant.StepBatch(s.data(), a.data(), count, next.data(), rng);
+      for (int k = 0; k < 4; ++k) {
+        QVERIFY2(next[k * count + position] == alone[k],
+                 qPrintable(QString::asprintf("count %d position %d component %d: %.17g vs %.17g",
+                                              count, position, k, next[k * count + position],
+                                              alone[k])));
+      }
+      for (int i = 4 * count; i < 4 * count + 8; ++i) QCOMPARE(next[i], kGuard);
     }
   }
 }
