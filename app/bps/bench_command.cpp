@@ -1,8 +1,9 @@
 // bps bench: the speed figures of issue 2 (Performance) for the thesis' cart-pole:
 // (a) plant steps per second through the project's rollout (RunEpisode, N = 1) against the
 //     hand-written scalar loop of bench_scalar_cart_pole.cpp, and their ratio (target >= 0.9);
-// (b) particle-steps per second of the particle filter with N = 100 against the scalar loop
-//     (target >= 1.0);
+// (b) issue 12: ns per particle-step of the particle filter with N = 100 and N = 1000, and
+//     their speed against the scalar loop (targets <= 40 ns and >= 2.5x), beside a widely
+//     used Python SMC library's figures on the same model;
 // (c) the wall time of the thesis' 5.2 PMMH run (50,000 iterations, N = 1) extrapolated from
 //     2,000 iterations (target < 10 s);
 // (d) issue 3: rollouts per second of a 100-episode batch with the policy-gradient bookkeeping
@@ -16,7 +17,10 @@
 // (g) issue 12: the chain summary's ESS of 4 x 50,000 samples by direct sums (before) and by
 //     FFT (now), and the multi-chain diagnostics of the same draws, bench_diagnostics.cpp;
 // (h) issue 12: 4 chains of the default preset on 2 threads against 1 (target >= 1.8x),
-//     bench_chains.cpp.
+//     bench_chains.cpp;
+// (i) issue 12: the whole `bps run --preset cartpole-quadratic-n1` in-process against the
+//     scalar loop for the same episodes (target within 1.15x), and the chain summary of
+//     50,000 samples of 4 parameters, bench_whole_run.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
 
@@ -35,6 +39,7 @@
 #include "bench_diagnostics.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
+#include "bench_whole_run.h"
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
@@ -56,8 +61,10 @@ const char kBenchUsage[] =
     "sigma = 2; quadratic reward; theta = the LQR gain 73.8,15.8,10.9,12.7), on one thread:\n"
     "  (a) plant steps/s of the project's rollout with N = 1 and of a hand-written scalar\n"
     "      loop, and their ratio (target >= 0.9)\n"
-    "  (b) particle-steps/s of the particle filter with N = 100, and its ratio to the scalar\n"
-    "      loop (target >= 1.0)\n"
+    "  (b) ns per particle-step of the particle filter (multinomial resampling at every step)\n"
+    "      with N = 100 and N = 1000 (target <= 40 ns), its speed against the scalar loop's\n"
+    "      ns per step (target >= 2.5x), and for reference a widely used Python SMC\n"
+    "      library's figures on the same model (1165 ns at N = 100, 215 ns at N = 1000)\n"
     "  (c) wall time of the thesis' 5.2 PMMH run, 50,000 iterations with N = 1, extrapolated\n"
     "      from 2,000 iterations (target < 10 s)\n"
     "  (d) rollouts/s of a 100-episode batch with policy-gradient bookkeeping (CollectEpisodes:\n"
@@ -77,10 +84,16 @@ const char kBenchUsage[] =
     "      rank-normalised R-hat, bulk and tail ESS and MCSE of the same draws as 4 chains\n"
     "  (h) 4 chains x 2,000 iterations of cartpole-quadratic-default on 2 threads against\n"
     "      1 thread (best of 3, alternating; target >= 1.8x on an otherwise idle 2-core machine)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about a minute.\n"
+    "  (i) the whole bps run --preset cartpole-quadratic-n1 (50,000 iterations, N = 1) in\n"
+    "      process, as bps run does it (outputs to a temporary directory), against the scalar\n"
+    "      loop running as many episodes (best of 2, alternating; target <= 1.15x), and the\n"
+    "      chain summary of 50,000 samples x 4 parameters (ESS, R-hat, bulk/tail ESS, MCSE)\n"
+    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about two\n"
+    "minutes.\n"
     "\n"
     "Options:\n"
-    "  --quick      one short run each (a smoke test; the figures are noisy)\n"
+    "  --quick      one short run each, (i) with 2,000 iterations (a smoke test; the figures\n"
+    "               are noisy)\n"
     "  -h, --help   this text\n";
 
 namespace {
@@ -221,6 +234,11 @@ int BenchCommand(const Arguments& arguments) {
     return_sum += filter.EstimateLogJ(kLqrGain, filter_rng);
     return static_cast<long long>(filter.options().particles) * kScalarHorizon;
   };
+  ParticleFilter large_filter(model, {1000, Resampling::kMultinomial, 1.0});
+  auto large_filter_batch = [&] {
+    return_sum += large_filter.EstimateLogJ(kLqrGain, filter_rng);
+    return static_cast<long long>(large_filter.options().particles) * kScalarHorizon;
+  };
   ParticleFilter single(model, {1, Resampling::kMultinomial, 1.0});
   auto single_batch = [&] {
     long long steps = 0;
@@ -234,16 +252,17 @@ int BenchCommand(const Arguments& arguments) {
   Throughput(rollout_batch, warm_up);
   Throughput(scalar_batch, warm_up);
   Throughput(filter_batch, warm_up);
+  Throughput(large_filter_batch, warm_up);
   Throughput(single_batch, warm_up);
-  double rollout = 0.0, scalar = 0.0, particles = 0.0, single_rate = 0.0;
+  double rollout = 0.0, scalar = 0.0, particles = 0.0, large_particles = 0.0, single_rate = 0.0;
   for (int r = 0; r < settings.repeats; ++r) {
     rollout = std::max(rollout, Throughput(rollout_batch, settings.seconds));
     scalar = std::max(scalar, Throughput(scalar_batch, settings.seconds));
     particles = std::max(particles, Throughput(filter_batch, settings.seconds));
+    large_particles = std::max(large_particles, Throughput(large_filter_batch, settings.seconds));
     single_rate = std::max(single_rate, Throughput(single_batch, settings.seconds));
   }
   const double rollout_ratio = rollout / scalar;
-  const double filter_ratio = particles / scalar;
   std::printf("(a) rollout N = 1 (RunEpisode):        %8.3f M steps/s\n", rollout * 1e-6);
   std::printf("    scalar loop (hand-written):        %8.3f M steps/s\n", scalar * 1e-6);
   std::printf("    ratio rollout/scalar:              %8.3f    target >= 0.9   %s\n",
@@ -252,10 +271,27 @@ int BenchCommand(const Arguments& arguments) {
               single_rate * 1e-6, single_rate / scalar);
   std::printf("    same seeds, |R_rollout - R_scalar| / |R| <= %.3g over 20 episodes\n",
               ReturnDifference(model, 20));
-  std::printf("(b) particle filter N = 100:           %8.3f M particle-steps/s\n",
-              particles * 1e-6);
-  std::printf("    ratio filter/scalar:               %8.3f    target >= 1.0   %s\n",
-              filter_ratio, Verdict(filter_ratio >= 1.0));
+  // Per particle-step against the scalar loop's per step: how many times faster one particle
+  // moves through a step in the filter than the one state of the hand-written rollout.
+  const double filter_ns = 1e9 / particles, large_filter_ns = 1e9 / large_particles;
+  const double scalar_ns = 1e9 / scalar;
+  const double filter_speedup = particles / scalar, large_filter_speedup = large_particles / scalar;
+  constexpr double kPythonSmcNs100 = 1165.0, kPythonSmcNs1000 = 215.0;  // issue 12, measured
+  std::printf("(b) particle filter N = 100:           %8.1f ns/particle-step (%.3f M "
+              "particle-steps/s)  target <= 40 ns  %s\n",
+              filter_ns, particles * 1e-6, Verdict(filter_ns <= 40.0));
+  std::printf("    particle filter N = 1000:          %8.1f ns/particle-step (%.3f M "
+              "particle-steps/s)  target <= 40 ns  %s\n",
+              large_filter_ns, large_particles * 1e-6, Verdict(large_filter_ns <= 40.0));
+  std::printf("    scalar loop:                       %8.1f ns/step\n", scalar_ns);
+  std::printf("    ratio filter/scalar:               %8.2fx (N = 100), %.2fx (N = 1000)    "
+              "target >= 2.5x  %s\n",
+              filter_speedup, large_filter_speedup,
+              Verdict(filter_speedup >= 2.5 && large_filter_speedup >= 2.5));
+  std::printf("    reference, a widely used Python SMC library on this model (issue 12): %.0f ns "
+              "at N = 100, %.0f ns at N = 1000 (%.0fx and %.0fx this filter's time)\n",
+              kPythonSmcNs100, kPythonSmcNs1000, kPythonSmcNs100 / filter_ns,
+              kPythonSmcNs1000 / large_filter_ns);
   std::fflush(stdout);
 
   // (c) the PMMH run through the same path as `bps run`.
@@ -345,6 +381,11 @@ int BenchCommand(const Arguments& arguments) {
       BenchChains(4, args.Has("--quick") ? 200 : 2000, args.Has("--quick") ? 1 : 3);
   std::printf("(h) %s    target >= 1.8x  %s\n", chains.Line().c_str(),
               Verdict(chains.Speedup() >= 1.8));
+  std::fflush(stdout);
+
+  // (i) the whole thesis run against the scalar loop, and the summary on its own.
+  const bool quick = args.Has("--quick");
+  PrintWholeRunBench(BenchWholeRun(quick ? 2000 : 0, quick ? 1 : 2), "(i)", quick);
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

@@ -364,9 +364,22 @@ void BpsCliTest::benchQuickPrintsItsFigures() {
   const Result result = Bps({"bench", "--quick"});
   QVERIFY2(result.exit_code == 0, qPrintable(result.err));
   for (const char* label : {"(a) rollout N = 1", "ratio rollout/scalar",
-                            "(b) particle filter N = 100", "ratio filter/scalar",
-                            "(c) PMMH thesis 5.2", "extrapolated to 50000 iterations"}) {
+                            "(b) particle filter N = 100", "particle filter N = 1000",
+                            "ns/particle-step", "ratio filter/scalar", "target >= 2.5x",
+                            "1165 ns at N = 100, 215 ns at N = 1000",
+                            "(c) PMMH thesis 5.2", "extrapolated to 50000 iterations",
+                            "(i) bps run --preset cartpole-quadratic-n1, 2000 iterations",
+                            "ratio run/scalar", "target <= 1.15",
+                            "summary of 50000 samples x 4 parameters"}) {
     QVERIFY2(result.out.contains(label), label);
+  }
+  // Every target line ends in a verdict, and each figure printed is a number (not nan or inf:
+  // a zero-time division would show as inf).
+  for (const QString& line : result.out.split('\n')) {
+    if (line.contains("target")) {
+      QVERIFY2(line.endsWith("PASS") || line.endsWith("MISS"), qPrintable(line));
+    }
+    QVERIFY2(!line.contains(QRegularExpression("\\b(nan|-?inf)\\b")), qPrintable(line));
   }
 }
 
