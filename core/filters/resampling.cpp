@@ -14,17 +14,34 @@ namespace bps {
 
 namespace {
 
+// How many of the four sums from c[i] the point passes (the sums are non-decreasing, so the
+// passed ones come first), without branches.
+inline int PassedOfFour(const std::int64_t* c, int i, std::int64_t point) {
+  return (c[i] <= point) + (c[i + 1] <= point) + (c[i + 2] <= point) + (c[i + 3] <= point);
+}
+
+// The first particle from `i` whose cumulative sum is above `point`.
+inline int AdvancePast(const std::int64_t* c, int i, std::int64_t point) {
+  int passed;
+  do {
+    passed = PassedOfFour(c, i, point);
+    i += passed;
+  } while (passed == 4);
+  return i;
+}
+
 // Inverts the weights' cumulative sum at the sorted points u[0] <= u[1] <= ... in [0, 1):
-// ancestor m is the first particle i (from the previous point's) with u[m] < W_0 + ... + W_i,
-// the last particle taking every remaining point (which absorbs the rounding when the weights
-// sum to 1 - eps). The cumulative sums are formed first, in index order as before (the same
-// doubles), as 64-bit patterns: for non-negative doubles the integer order is the numeric
-// order, and an integer load and compare have a shorter latency than a floating-point one.
-// Each point then counts how many of the next four sums it passes, without branches, and
-// moves on unless all four were passed (about 2% of points when each particle takes about one):
-// the loop's critical path is one load and a few integer operations per point, where a
-// branchless merge pays that per point and per particle, and a branchy one mispredicts about
-// half its tests.
+// ancestor m is the first particle i with u[m] < W_0 + ... + W_i, the last particle taking
+// every remaining point (which absorbs the rounding when the weights sum to 1 - eps). The
+// cumulative sums are formed first, in index order as before (the same doubles), as 64-bit
+// patterns: for non-negative doubles the integer order is the numeric order, and an integer
+// load and compare have a shorter latency than a floating-point one. Each point then counts
+// how many of the next four sums it passes, and moves on unless it passed all four (about 2%
+// of points when each particle takes about one). The points are merged as two halves at once,
+// the second starting from its first point's particle (a binary search), so that two
+// independent chains of loads and compares overlap: a merge is a chain of dependent steps,
+// and one chain left the processor mostly waiting (a branchy merge mispredicts about half its
+// tests instead).
 void InvertSortedUniforms(const std::vector<double>& weights, const double* u, int count,
                           std::vector<int>& ancestors) {
   constexpr int kWindow = 4;
@@ -38,17 +55,20 @@ void InvertSortedUniforms(const std::vector<double>& weights, const double* u, i
     cumulative[i] = std::bit_cast<std::int64_t>(sum);
   }
   ancestors.resize(count);
+  if (count == 0) return;
   const std::int64_t* c = cumulative.data();
-  int i = 0;
-  for (int m = 0; m < count; ++m) {
-    const std::int64_t point = std::bit_cast<std::int64_t>(u[m]);
-    int passed;
-    do {
-      // The sums are non-decreasing, so the passed ones come first in the window.
-      passed = (c[i] <= point) + (c[i + 1] <= point) + (c[i + 2] <= point) + (c[i + 3] <= point);
-      i += passed;
-    } while (passed == kWindow);
-    ancestors[m] = i;
+  const int half = count / 2;
+  int first = 0;
+  int second = static_cast<int>(
+      std::upper_bound(c, c + std::max(n - 1, 0), std::bit_cast<std::int64_t>(u[half])) - c);
+  for (int m = 0; m < half; ++m) {
+    first = AdvancePast(c, first, std::bit_cast<std::int64_t>(u[m]));
+    second = AdvancePast(c, second, std::bit_cast<std::int64_t>(u[half + m]));
+    ancestors[m] = first;
+    ancestors[half + m] = second;
+  }
+  if (count % 2 == 1) {
+    ancestors[count - 1] = AdvancePast(c, second, std::bit_cast<std::int64_t>(u[count - 1]));
   }
 }
 
