@@ -10,10 +10,10 @@
 /// distribution driven through it see exactly the numbers, and the engine exactly the state,
 /// they would have seen without it (tests/core/filters/mersenne_draws_test.cpp).
 ///
-/// The engine's state is private; it is reached by the explicit-instantiation rule
-/// ([temp.spec] 13.9: access checking does not apply to the names in an explicit
-/// instantiation), with libstdc++'s member names, so this is for libstdc++ only: with any other
-/// library MersenneDraws simply calls rng().
+/// The engine's state is private; mersenne_draws.cpp reaches it once, at start-up, by the
+/// explicit-instantiation rule ([temp.spec]: access checking does not apply to the names in an
+/// explicit instantiation), with libstdc++'s member names, so this is for libstdc++ only: with
+/// any other library MersenneDraws simply calls rng().
 
 #include <cstddef>
 #include <cstdint>
@@ -25,15 +25,11 @@ namespace bps {
 #if defined(__GLIBCXX__)
 namespace mersenne_detail {
 
-// Rng::_M_x (the 312 words) and Rng::_M_p (the next word's index), libstdc++'s names.
-template <auto kWords, auto kIndex>
-struct StateAccess {
-  friend std::uint_fast64_t* Words(Rng& rng) { return rng.*kWords; }
-  friend std::size_t& Index(Rng& rng) { return rng.*kIndex; }
-};
-std::uint_fast64_t* Words(Rng& rng);
-std::size_t& Index(Rng& rng);
-template struct StateAccess<&Rng::_M_x, &Rng::_M_p>;
+inline constexpr std::size_t kWords = 312;  // mt19937_64's n
+/// Rng::_M_x (the 312 words) and Rng::_M_p (the next word's index), set by
+/// mersenne_draws.cpp before main() runs.
+extern std::uint_fast64_t (Rng::*words)[kWords];
+extern std::size_t Rng::*index;
 
 }  // namespace mersenne_detail
 #endif
@@ -43,20 +39,23 @@ template struct StateAccess<&Rng::_M_x, &Rng::_M_p>;
 class MersenneDraws {
  public:
   using result_type = Rng::result_type;
+#if defined(__GLIBCXX__)
+  explicit MersenneDraws(Rng& rng)
+      : rng_(rng), words_(rng.*mersenne_detail::words), index_(rng.*mersenne_detail::index) {}
+#else
   explicit MersenneDraws(Rng& rng) : rng_(rng) {}
+#endif
   static constexpr result_type min() { return Rng::min(); }
   static constexpr result_type max() { return Rng::max(); }
 
   result_type operator()() {
 #if defined(__GLIBCXX__)
-    std::size_t& index = mersenne_detail::Index(rng_);
-    std::uint_fast64_t* words = mersenne_detail::Words(rng_);
-    if (index >= kWords) [[unlikely]] {
-      Refill(words);
-      index = 0;
+    if (index_ >= kWords) [[unlikely]] {
+      Refill(words_);
+      index_ = 0;
     }
     // operator()'s tempering, with mt19937_64's constants.
-    result_type z = words[index++];
+    result_type z = words_[index_++];
     z ^= (z >> 29) & 0x5555555555555555ULL;
     z ^= (z << 17) & 0x71d67fffeda60000ULL;
     z ^= (z << 37) & 0xfff7eee000000000ULL;
@@ -68,7 +67,7 @@ class MersenneDraws {
   }
 
  private:
-  static constexpr std::size_t kWords = 312;  // n
+  static constexpr std::size_t kWords = 312;  // mt19937_64's n
   static constexpr std::size_t kShift = 156;  // m
 
   // _M_gen_rand's recurrence; (y & 1) ? a : 0 as the mask -(y & 1) & a.
@@ -89,6 +88,10 @@ class MersenneDraws {
   }
 
   Rng& rng_;
+#if defined(__GLIBCXX__)
+  std::uint_fast64_t* words_;
+  std::size_t& index_;
+#endif
 };
 
 }  // namespace bps
