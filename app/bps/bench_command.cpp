@@ -18,7 +18,7 @@
 //     FFT (now), and the multi-chain diagnostics of the same draws, bench_diagnostics.cpp;
 // (h) issue 12: 4 chains of the default preset on 2 threads against 1 (target >= 1.8x),
 //     bench_chains.cpp;
-// (i) issue 12: the whole `bps run --preset cartpole-quadratic-n1` in-process against the
+// (j) issue 12: the whole `bps run --preset cartpole-quadratic-n1` in-process against the
 //     scalar loop for the same episodes (target within 1.15x), and the chain summary of
 //     50,000 samples of 4 parameters, bench_whole_run.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
@@ -84,7 +84,7 @@ const char kBenchUsage[] =
     "      rank-normalised R-hat, bulk and tail ESS and MCSE of the same draws as 4 chains\n"
     "  (h) 4 chains x 2,000 iterations of cartpole-quadratic-default on 2 threads against\n"
     "      1 thread (best of 3, alternating; target >= 1.8x on an otherwise idle 2-core machine)\n"
-    "  (i) the whole bps run --preset cartpole-quadratic-n1 (50,000 iterations, N = 1) in\n"
+    "  (j) the whole bps run --preset cartpole-quadratic-n1 (50,000 iterations, N = 1) in\n"
     "      process, as bps run does it (outputs to a temporary directory), against the scalar\n"
     "      loop running as many episodes (best of 2, alternating; target <= 1.15x), and the\n"
     "      chain summary of 50,000 samples x 4 parameters (ESS, R-hat, bulk/tail ESS, MCSE)\n"
@@ -92,7 +92,7 @@ const char kBenchUsage[] =
     "on an idle machine.\n"
     "\n"
     "Options:\n"
-    "  --quick      one short run each, (i) with 2,000 iterations (a smoke test; the figures\n"
+    "  --quick      one short run each, (j) with 2,000 iterations (a smoke test; the figures\n"
     "               are noisy)\n"
     "  -h, --help   this text\n";
 
@@ -383,9 +383,9 @@ int BenchCommand(const Arguments& arguments) {
               Verdict(chains.Speedup() >= 1.8));
   std::fflush(stdout);
 
-  // (i) the whole thesis run against the scalar loop, and the summary on its own.
+  // (j) the whole thesis run against the scalar loop, and the summary on its own.
   const bool quick = args.Has("--quick");
-  PrintWholeRunBench(BenchWholeRun(quick ? 2000 : 0, quick ? 1 : 2), "(i)", quick);
+  PrintWholeRunBench(BenchWholeRun(quick ? 2000 : 0, quick ? 1 : 2), "(j)", quick);
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;

@@ -27,7 +27,7 @@ struct WholeRunBenchFigures {
 /// for the run and for the scalar loop (alternating), and the summary best of `repeats`.
 WholeRunBenchFigures BenchWholeRun(int iterations, int repeats);
 
-/// Prints the figures as `bps bench` lines under `label` (e.g. "(i)").
+/// Prints the figures as `bps bench` lines under `label` (e.g. "(j)").
 void PrintWholeRunBench(const WholeRunBenchFigures& figures, const char* label, bool quick);
 
 }  // namespace bps::cli

@@ -368,7 +368,7 @@ void BpsCliTest::benchQuickPrintsItsFigures() {
                             "ns/particle-step", "ratio filter/scalar", "target >= 2.5x",
                             "1165 ns at N = 100, 215 ns at N = 1000",
                             "(c) PMMH thesis 5.2", "extrapolated to 50000 iterations",
-                            "(i) bps run --preset cartpole-quadratic-n1, 2000 iterations",
+                            "(j) bps run --preset cartpole-quadratic-n1, 2000 iterations",
                             "ratio run/scalar", "target <= 1.15",
                             "summary of 50000 samples x 4 parameters"}) {
     QVERIFY2(result.out.contains(label), label);
