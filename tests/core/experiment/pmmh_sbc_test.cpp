@@ -1,7 +1,7 @@
 // Simulation-based calibration (Talts, Betancourt, Simpson, Vehtari and Gelman 2018, "Validating
 // Bayesian inference algorithms with simulation-based calibration") of the PMMH samplers an
 // experiment file builds (MakePmmhSampler: plain and adaptive, with the exact log J and with the
-// particle filter), on the two-gain linear-Gaussian plant (SPEC.md 3.4), issue 12 point 6.
+// particle filter, and correlated pseudo-marginal with the filter), on the two-gain linear-Gaussian plant (SPEC.md 3.4), issue 12 point 6.
 //
 // The target pi(theta) ~ mu(theta) J(theta), J = E[exp(kappa R)], has no data vector; the
 // control-as-inference construction makes it an exact posterior of a generative model. The
@@ -23,10 +23,9 @@
 // SBC needs, since strongly correlated draws pile ranks up at 0 and L even for an exact sampler.
 // The L + 1 = 100 ranks fall in B = 10 bins of 10; uniformity is a chi-square test with B - 1 = 9
 // degrees of freedom at alpha = 0.001 per parameter and case. With 2 parameters and the cases
-// that must pass (plain and adaptive, exact and filter: 4, and at most 6 with correlated chains),
-// Bonferroni bounds the chance of any false alarm by 12 alpha = 1.2% (the seeds are fixed, so the
-// test is deterministic; alpha says how unlucky a seed would have to be to fail a correct
-// sampler).
+// that must pass (plain and adaptive, exact and filter, and correlated: 5), Bonferroni bounds the
+// chance of any false alarm by 10 alpha = 1% (the seeds are fixed, so the test is deterministic;
+// alpha says how unlucky a seed would have to be to fail a correct sampler).
 //
 // Power: the same sampler targeting a wrong posterior (the prior ignored) must fail the same
 // test (RanksAreUniform_data says why not kappa doubled). Every case prints its chi-square
@@ -241,6 +240,10 @@ void PmmhSbcTest::RanksAreUniform_data() {
   // default target from 0.01 I gave chi-square 95.7 (a chain's draws' sd 0.70 of the
   // posterior's, final scale 0.68), from 0.5 I 36.9 (sd 0.82); target 0.1 from 0.01 I 28.1
   // (sd 0.89), from 0.5 I the case below, which passes (sd 0.98).
+  // The correlated chain ("rho": 0.9, the estimator's normals moved by a Crank-Nicolson step;
+  // needs a simulated plant, so the filter only) with N = 1. With N = 10 it passes too
+  // (chi-square 15.0 and 6.3) but takes 17-21 s, half of the rest of this test, so it is
+  // left to pmmh_correlated_test.cpp's moment checks.
   // The power case: the prior ignored (N(0, 100 I), flat where J lives), so the sampler's
   // posterior is J alone, some 2-3 times wider. (Doubling kappa is no test here: this
   // problem's posterior barely moves with kappa -- mean (-0.68, -0.78), sd (0.79, 0.66) at
@@ -249,6 +252,7 @@ void PmmhSbcTest::RanksAreUniform_data() {
   QTest::newRow("plain, filter N = 1") << R"({"proposal_cov": [[0.5, 0], [0, 0.5]]})" << false << true;
   QTest::newRow("adaptive, exact") << R"({"adaptive": true, "pre_run": 500, "proposal_cov": [[0.01, 0], [0, 0.01]]})" << true << true;
   QTest::newRow("adaptive, filter N = 1") << R"({"adaptive": true, "pre_run": 500, "target_acceptance": 0.1, "proposal_cov": [[0.5, 0], [0, 0.5]]})" << false << true;
+  QTest::newRow("correlated rho 0.9, filter N = 1") << R"({"rho": 0.9, "proposal_cov": [[0.5, 0], [0, 0.5]]})" << false << true;
   QTest::newRow("power: plain, exact, prior ignored") << R"({"prior_cov": [[100, 0], [0, 100]], "proposal_cov": [[6, 0], [0, 6]]})" << true << false;
 }
 
