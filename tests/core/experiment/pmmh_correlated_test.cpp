@@ -24,8 +24,8 @@ namespace bps {
 namespace {
 
 // The samplers' two-gain problem (TwoGainExperiment: exact posterior sd about 0.7, so Sigma_q
-// = 0.5 I is a sensible random-walk step; Var(log J_hat) near 0.8 for N = 1 at the posterior
-// mean) with one chain.
+// = 0.5 I is a sensible random-walk step; Var(log J_hat) about 4 for N = 1 at the posterior
+// mean, closed form 4.05: noisy enough that the correlation shows) with one chain.
 constexpr char kAlgorithm[] = R"({"chains": 1, "iterations": 40000, "particles": 1,
                                   "proposal_cov": [[0.5, 0.0], [0.0, 0.5]]})";
 
