@@ -11,6 +11,7 @@
 #include "samplers/chain_summary.h"
 #include "samplers/diagnostics/ar1_chain.h"
 #include "samplers/diagnostics/convergence.h"
+#include "samplers/diagnostics/direct_ess.h"
 
 namespace bps::cli {
 
@@ -19,35 +20,6 @@ namespace {
 constexpr int kSamples = 50000;
 constexpr double kRhos[] = {0.5, 0.9, 0.99, 0.999};
 constexpr int kChains = 4;
-
-// The single-chain ESS as chain_summary.cpp computed it before issue 12: the same Geyer
-// truncation, the autocovariances summed directly lag by lag until the sequence stops.
-double DirectEffectiveSampleSize(const std::vector<double>& chain) {
-  const int n = static_cast<int>(chain.size());
-  if (n < 4) return n;
-  double mean = 0.0;
-  for (double x : chain) mean += x;
-  mean /= n;
-  std::vector<double> centred(n);
-  for (int i = 0; i < n; ++i) centred[i] = chain[i] - mean;
-  auto autocovariance = [&](int lag) {
-    double sum = 0.0;
-    for (int i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
-    return sum / n;
-  };
-  const double variance = autocovariance(0);
-  if (!(variance > 0.0)) return 1.0;
-  double tau = -1.0;
-  double previous_pair = std::numeric_limits<double>::infinity();
-  for (int m = 0; 2 * m + 1 < n; ++m) {
-    double pair = (autocovariance(2 * m) + autocovariance(2 * m + 1)) / variance;
-    if (pair <= 0.0) break;
-    pair = std::min(pair, previous_pair);
-    tau += 2.0 * pair;
-    previous_pair = pair;
-  }
-  return n / std::max(tau, 1.0 / n);
-}
 
 }  // namespace
 

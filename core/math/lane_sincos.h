@@ -18,18 +18,7 @@
 namespace bps {
 
 inline void LaneSinCos(double x, double& sin_x, double& cos_x) {
-  // The constants of VectorSinCos (fdlibm's).
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to integer
-  constexpr double kPio2First = 1.57079632673412561417e+00;
-  constexpr double kPio2Second = 6.07710050630396597660e-11;
-  constexpr double kPio2Third = 2.02226624879595063154e-21;
-  constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
-                   kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
-                   kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
-  constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
-                   kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
-                   kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
+  using namespace sincos_constants;  // VectorSinCos's
 
   const double shifted = x * kTwoOverPi + kRoundMagic;
   const double q = shifted - kRoundMagic;

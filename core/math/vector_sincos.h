@@ -16,21 +16,28 @@ namespace bps {
 /// fall back to std::sin / std::cos.
 inline constexpr double kVectorSinCosMaxArgument = 1.0e5;
 
-inline void VectorSinCos(double x, double& sin_x, double& cos_x) {
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to integer
-  // pi/2 = kPio2First + kPio2Second + kPio2Third; the first two have 33 significant bits, so
-  // q * them is exact for |q| < 2^20.
-  constexpr double kPio2First = 1.57079632673412561417e+00;
-  constexpr double kPio2Second = 6.07710050630396597660e-11;
-  constexpr double kPio2Third = 2.02226624879595063154e-21;
-  constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
-                   kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
-                   kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
-  constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
-                   kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
-                   kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
+/// The constants of the reduction and the polynomials (fdlibm's), shared with LaneSinCos
+/// (math/lane_sincos.h) so the two stay the same operation for operation.
+namespace sincos_constants {
 
+inline constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+inline constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to integer
+// pi/2 = kPio2First + kPio2Second + kPio2Third; the first two have 33 significant bits, so
+// q * them is exact for |q| < 2^20.
+inline constexpr double kPio2First = 1.57079632673412561417e+00;
+inline constexpr double kPio2Second = 6.07710050630396597660e-11;
+inline constexpr double kPio2Third = 2.02226624879595063154e-21;
+inline constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
+                        kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
+                        kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
+inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
+                        kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
+                        kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
+
+}  // namespace sincos_constants
+
+inline void VectorSinCos(double x, double& sin_x, double& cos_x) {
+  using namespace sincos_constants;
   const double q = (x * kTwoOverPi + kRoundMagic) - kRoundMagic;
   const double r = ((x - q * kPio2First) - q * kPio2Second) - q * kPio2Third;
   const double z = r * r;

@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -40,6 +41,30 @@ Experiment TwoChainExperiment() {
   testing::PmmhOf(experiment).mh.iterations = 400;
   ValidateExperiment(experiment);
   return experiment;
+}
+
+// Two random-walk chains of `iterations` on the exact target N(0, 1) (prior N(0, 1e6)), from
+// -1 and +1, with step variance `step_variance` and seeds seed, seed + 1, run to the end.
+std::vector<std::unique_ptr<MetropolisHastings>> NormalTargetChains(int iterations,
+                                                                    double step_variance,
+                                                                    std::uint64_t seed) {
+  std::vector<std::unique_ptr<MetropolisHastings>> samplers;
+  for (int chain = 0; chain < 2; ++chain) {
+    MetropolisHastingsOptions options;
+    options.iterations = iterations;
+    options.proposal_cov = Eigen::MatrixXd::Constant(1, 1, step_variance);
+    options.prior_mean = Eigen::VectorXd::Zero(1);
+    options.prior_cov = Eigen::MatrixXd::Constant(1, 1, 1e6);
+    options.initial_theta = Eigen::VectorXd::Constant(1, chain == 0 ? -1.0 : 1.0);
+    options.chain = chain;
+    LogTarget target = [](const Eigen::VectorXd& theta, Rng&) {
+      return -0.5 * theta[0] * theta[0];
+    };
+    samplers.push_back(std::make_unique<MetropolisHastings>(options, target, seed + chain));
+    samplers.back()->Initialize();
+    while (!samplers.back()->done()) samplers.back()->Step();
+  }
+  return samplers;
 }
 
 }  // namespace
@@ -91,22 +116,8 @@ void PmmhDiagnosticsTest::WarningsFollowTheThresholds() {
   // iterations: the integrated autocorrelation time is about 3.5, so the two chains' last
   // quarters carry ~2800 effective draws and R-hat is 1 to within ~1/sqrt(ESS) ~ 0.002: no
   // warning (the 1.01 threshold is 5 of those away).
-  std::vector<std::unique_ptr<MetropolisHastings>> samplers;
-  for (int chain = 0; chain < 2; ++chain) {
-    MetropolisHastingsOptions options;
-    options.iterations = 20000;
-    options.proposal_cov = Eigen::MatrixXd::Constant(1, 1, 2.4 * 2.4);
-    options.prior_mean = Eigen::VectorXd::Zero(1);
-    options.prior_cov = Eigen::MatrixXd::Constant(1, 1, 1e6);
-    options.initial_theta = Eigen::VectorXd::Constant(1, chain == 0 ? -1.0 : 1.0);
-    options.chain = chain;
-    LogTarget target = [](const Eigen::VectorXd& theta, Rng&) {
-      return -0.5 * theta[0] * theta[0];
-    };
-    samplers.push_back(std::make_unique<MetropolisHastings>(options, target, 11 + chain));
-    samplers.back()->Initialize();
-    while (!samplers.back()->done()) samplers.back()->Step();
-  }
+  const std::vector<std::unique_ptr<MetropolisHastings>> samplers =
+      NormalTargetChains(20000, 2.4 * 2.4, 11);
   const RunDiagnostics mixed = DiagnoseRun(samplers, 15001, {"x"});
   qInfo("mixed: R-hat %.4f, bulk ESS %.0f", mixed.parameters[0].rhat,
         mixed.parameters[0].ess_bulk);
@@ -115,22 +126,8 @@ void PmmhDiagnosticsTest::WarningsFollowTheThresholds() {
   QVERIFY(mixed.warnings.empty());
   // The first 60 iterations only (after 10), from starts at -1 and +1 with few moves: both
   // warnings, naming the parameter.
-  std::vector<std::unique_ptr<MetropolisHastings>> short_chains;
-  for (int chain = 0; chain < 2; ++chain) {
-    MetropolisHastingsOptions options;
-    options.iterations = 60;
-    options.proposal_cov = Eigen::MatrixXd::Constant(1, 1, 1e-4);  // barely moves
-    options.prior_mean = Eigen::VectorXd::Zero(1);
-    options.prior_cov = Eigen::MatrixXd::Constant(1, 1, 1e6);
-    options.initial_theta = Eigen::VectorXd::Constant(1, chain == 0 ? -1.0 : 1.0);
-    options.chain = chain;
-    LogTarget target = [](const Eigen::VectorXd& theta, Rng&) {
-      return -0.5 * theta[0] * theta[0];
-    };
-    short_chains.push_back(std::make_unique<MetropolisHastings>(options, target, 3 + chain));
-    short_chains.back()->Initialize();
-    while (!short_chains.back()->done()) short_chains.back()->Step();
-  }
+  const std::vector<std::unique_ptr<MetropolisHastings>> short_chains =
+      NormalTargetChains(60, 1e-4, 3);  // a step that barely moves
   const RunDiagnostics stuck = DiagnoseRun(short_chains, 10, {"x"});
   QVERIFY(stuck.parameters[0].rhat > 1.5);
   QCOMPARE(static_cast<int>(stuck.warnings.size()), 2);

@@ -20,6 +20,7 @@
 #include "samplers/chain_summary.h"
 #include "samplers/diagnostics/ar1_chain.h"
 #include "samplers/diagnostics/convergence.h"
+#include "samplers/diagnostics/direct_ess.h"
 
 namespace bps {
 namespace {
@@ -42,34 +43,6 @@ std::vector<double> DirectAutocorrelation(const std::vector<double>& x) {
     for (int i = 0; i + k < n; ++i) gamma[k] += (x[i] - mean) * (x[i + k] - mean);
   for (int k = n - 1; k >= 0; --k) gamma[k] /= gamma[0];
   return gamma;
-}
-
-// The single-chain ESS exactly as chain_summary.cpp computed it before issue 12 (direct sums).
-double OldEffectiveSampleSize(const std::vector<double>& chain) {
-  const int n = static_cast<int>(chain.size());
-  if (n < 4) return n;
-  double mean = 0.0;
-  for (double x : chain) mean += x;
-  mean /= n;
-  std::vector<double> centred(n);
-  for (int i = 0; i < n; ++i) centred[i] = chain[i] - mean;
-  auto autocovariance = [&](int lag) {
-    double sum = 0.0;
-    for (int i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
-    return sum / n;
-  };
-  const double variance = autocovariance(0);
-  if (!(variance > 0.0)) return 1.0;
-  double tau = -1.0;
-  double previous_pair = std::numeric_limits<double>::infinity();
-  for (int m = 0; 2 * m + 1 < n; ++m) {
-    double pair = (autocovariance(2 * m) + autocovariance(2 * m + 1)) / variance;
-    if (pair <= 0.0) break;
-    pair = std::min(pair, previous_pair);
-    tau += 2.0 * pair;
-    previous_pair = pair;
-  }
-  return n / std::max(tau, 1.0 / n);
 }
 
 // Plain split R-hat of BDA3 (Gelman et al. 2013, section 11.4, eqs. 11.2-11.4): each chain
@@ -206,7 +179,7 @@ void ConvergenceTest::singleChainEssUnchangedByFft() {
   for (double rho : {0.0, 0.5, 0.9, 0.99}) {
     for (int n : {4, 5, 101, 5000}) {
       const std::vector<double> chain = Ar1Chain(rho, n, rng);
-      const double old_ess = OldEffectiveSampleSize(chain);
+      const double old_ess = DirectEffectiveSampleSize(chain);
       const double new_ess = EffectiveSampleSize(chain);
       QVERIFY2(std::abs(new_ess / old_ess - 1.0) < 1e-12,
                qPrintable(QString::asprintf("rho %.2f n %d: %.17g vs %.17g", rho, n, new_ess, old_ess)));
@@ -219,7 +192,7 @@ void ConvergenceTest::singleChainEssUnchangedByFft() {
     if (t % 50 == 0) value = StandardNormal(rng);
     sticky[t] = value;
   }
-  QVERIFY(std::abs(EffectiveSampleSize(sticky) / OldEffectiveSampleSize(sticky) - 1.0) < 1e-12);
+  QVERIFY(std::abs(EffectiveSampleSize(sticky) / DirectEffectiveSampleSize(sticky) - 1.0) < 1e-12);
   QCOMPARE(EffectiveSampleSize(std::vector<double>(100, 2.0)), 1.0);
   QCOMPARE(EffectiveSampleSize(std::vector<double>{1.0, 2.0, 3.0}), 3.0);
 }
