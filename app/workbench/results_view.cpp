@@ -20,7 +20,7 @@
 #include "animation/animation_view.h"
 #include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
-#include "pantograph_path.h"
+#include "metrics/planar_path.h"
 #include "plots/acceptance_plot.h"
 #include "plots/adaptation_plot.h"
 #include "plots/autocorrelation_plot.h"
@@ -41,7 +41,7 @@ namespace {
 bool PlantHasPlanarPath(const bps::Experiment& experiment) {
   try {
     const bps::ExperimentModel model(experiment);
-    return HasPlanarPath(model.plant());
+    return bps::HasPlanarPath(model.plant());
   } catch (const bps::ExperimentError&) {
     return false;  // a run starts from a valid experiment; nothing to show otherwise
   }
@@ -410,8 +410,8 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
     }
     time_response_->SetTrajectory(trajectory, ToQStringList(model.plant().state_names()),
                                   ToQStringList(model.plant().action_names()), units);
-    if (HasPlanarPath(model.plant())) {
-      const PantographPath path = ComputePantographPath(model, trajectory);
+    if (bps::HasPlanarPath(model.plant())) {
+      const bps::PlanarPath path = bps::ComputePlanarPath(model, trajectory);
       path_->SetPaths(path.reference_xy.data(), static_cast<int>(path.reference_xy.size() / 2),
                       path.actual_xy.data(), static_cast<int>(path.actual_xy.size() / 2));
     }

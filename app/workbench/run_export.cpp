@@ -14,7 +14,7 @@
 #include "experiment_file.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
-#include "pantograph_path.h"
+#include "metrics/planar_path.h"
 #include "qt_strings.h"
 #include "plots/diagnostics_table.h"
 #include "plots/time_response_plot.h"
@@ -98,7 +98,7 @@ bool ExportTestRun(const bps::Experiment& experiment, const RunBuffer& buffer, c
                                         test_run->trajectory, model.plant(), error)) {
     return false;
   }
-  const PantographPath path = ComputePantographPath(model, test_run->trajectory);
+  const bps::PlanarPath path = bps::ComputePlanarPath(model, test_run->trajectory);
   if (path.actual_xy.empty()) return true;
   std::vector<QStringList> rows;
   const bps::Trajectory& trajectory = test_run->trajectory;

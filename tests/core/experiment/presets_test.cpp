@@ -188,8 +188,17 @@ class PresetsTest : public QObject {
   void GroupsListTheirMembers() {
     QVERIFY(PresetGroups() ==
             std::vector<std::string>({"thesis-5.1-absolute", "thesis-5.1-interval",
-                                      "thesis-5.2-interval", "thesis-5.2-quadratic",
-                                      "thesis-5.3", "thesis-5.4", "thesis-6"}));
+                                      "thesis-5.2-interval", "thesis-5.2-particles",
+                                      "thesis-5.2-quadratic", "thesis-5.2-sigmaq-sigma1p5",
+                                      "thesis-5.2-sigmaq-sigma2p5", "thesis-5.3", "thesis-5.4",
+                                      "thesis-6"}));
+    // The variants of thesis Figs. 5.14-5.18 as their own groups (issue 14).
+    QVERIFY(PresetsInGroup("thesis-5.2-particles") ==
+            std::vector<std::string>({"cartpole-quadratic-n1", "cartpole-quadratic-n10",
+                                      "cartpole-quadratic-n100"}));
+    QVERIFY(PresetsInGroup("thesis-5.2-sigmaq-sigma2p5") ==
+            std::vector<std::string>({"cartpole-quadratic-sigmaq-large-sigma2p5",
+                                      "cartpole-quadratic-sigmaq-small-sigma2p5"}));
     QVERIFY(PresetsInGroup("thesis-5.2-quadratic") ==
             std::vector<std::string>({"cartpole-quadratic-enac", "cartpole-quadratic-gpomdp",
                                       "cartpole-quadratic-n1", "cartpole-quadratic-reinforce"}));

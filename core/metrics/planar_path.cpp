@@ -1,14 +1,14 @@
-#include "pantograph_path.h"
+#include "metrics/planar_path.h"
 
-namespace bps::workbench {
+namespace bps {
 
-bool HasPlanarPath(const bps::Plant& plant) { return plant.task().tracking.has_value(); }
+bool HasPlanarPath(const Plant& plant) { return plant.task().tracking.has_value(); }
 
-PantographPath ComputePantographPath(const bps::ExperimentModel& model,
-                                     const bps::Trajectory& trajectory) {
-  PantographPath path;
-  const bps::Plant& plant = model.plant();
-  const std::optional<bps::PlanarTracking> tracking = plant.task().tracking;
+PlanarPath ComputePlanarPath(const ExperimentModel& model,
+                                     const Trajectory& trajectory) {
+  PlanarPath path;
+  const Plant& plant = model.plant();
+  const std::optional<PlanarTracking> tracking = plant.task().tracking;
   if (!tracking) return path;
   const int steps = trajectory.steps();
   std::vector<double> outputs(plant.OutputSignals().size());
@@ -26,4 +26,4 @@ PantographPath ComputePantographPath(const bps::ExperimentModel& model,
   return path;
 }
 
-}  // namespace bps::workbench
+}  // namespace bps

@@ -9,18 +9,18 @@
 #include "experiment/experiment.h"
 #include "rollout/episode.h"
 
-namespace bps::workbench {
+namespace bps {
 
-struct PantographPath {
+struct PlanarPath {
   std::vector<double> reference_xy;  ///< the reference at each step's time
   std::vector<double> actual_xy;     ///< the end effector at each step (forward kinematics)
 };
 
 /// True when the plant's task tracks a planar path (the Path tab and path.csv are shown).
-bool HasPlanarPath(const bps::Plant& plant);
+bool HasPlanarPath(const Plant& plant);
 
 /// Empty paths unless `model`'s plant has a planar path (HasPlanarPath).
-PantographPath ComputePantographPath(const bps::ExperimentModel& model,
-                                     const bps::Trajectory& trajectory);
+PlanarPath ComputePlanarPath(const ExperimentModel& model,
+                                     const Trajectory& trajectory);
 
-}  // namespace bps::workbench
+}  // namespace bps
