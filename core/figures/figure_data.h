@@ -4,7 +4,7 @@
 /// (widgets/figures/figure_view.h) and write it (PNG, SVG, PDF), and WriteFigureCsv writes the
 /// very numbers drawn, so that the picture and its CSV cannot disagree.
 
-#include <ostream>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -61,10 +61,10 @@ struct FigureData {
 /// The figure's numbers as one CSV table, one row per point, every series of every panel:
 ///   panel,panel_title,series,style,x_quantity,x_unit,x,y_quantity,y_unit,y,low,high
 /// panel is 1-based; x and y in SI (the axis' unit); low and high are empty unless the style
-/// is band; bars give their centre and count. Numbers in shortest round-trip form ("%.17g"
-/// where needed), so that a reader gets the same doubles back. Text fields are quoted when they
-/// hold a comma or a quote.
-void WriteFigureCsv(std::ostream& out, const FigureData& figure);
+/// is band; bars give their centre and count. Numbers as CsvWriter writes them (%.17g), so
+/// that a reader gets the same doubles back; text fields quoted when they hold a comma or a
+/// quote. `file` is the caller's (AtomicOutputFile, or a QSaveFile's handle).
+void WriteFigureCsv(std::FILE* file, const FigureData& figure);
 
 /// The style's CSV name: "line", "band", "dashed", "scatter", "bars".
 const char* SeriesStyleName(SeriesStyle style);

@@ -10,6 +10,11 @@ std::vector<std::string> Policy::parameter_names() const {
   return names;
 }
 
+std::vector<std::string> Policy::parameter_units(const std::vector<std::string>&,
+                                                 const std::vector<std::string>&) const {
+  return std::vector<std::string>(static_cast<std::size_t>(parameter_dim()));
+}
+
 void Policy::MeanBatch(const double* theta, const double* s, int count, double* a_mean) const {
   const int ds = state_dim();
   const int da = action_dim();

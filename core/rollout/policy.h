@@ -21,6 +21,12 @@ class Policy {
   virtual int action_dim() const = 0;
   /// One name per parameter, e.g. "k_phi"; used in CSV headers and plots.
   virtual std::vector<std::string> parameter_names() const;
+  /// One unit per parameter, for the axes of trace plots and histograms (issue 14): a gain
+  /// from a state in `state_units` to an action in `action_units` has the unit action/state,
+  /// "N/rad", "N s/m". The default is "" for each (a number, or a unit the policy cannot say).
+  virtual std::vector<std::string> parameter_units(
+      const std::vector<std::string>& state_units,
+      const std::vector<std::string>& action_units) const;
 
   /// Standard deviation of the exploration noise on every action component (plant units).
   virtual double noise_sd() const = 0;
