@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "math/unit_ratio.h"
+
 namespace bps {
 namespace {
 
@@ -110,6 +112,16 @@ double FuzzyPdPolicy::Output(double k_e, double k_d, double e, double e_dot, dou
     *du_dk_d = -C * (1.0 - n.same * std::abs(n.a)) * Inside(y / D) / D * e_dot;
   }
   return Evaluate(n, C);
+}
+
+std::vector<std::string> FuzzyPdPolicy::parameter_units(
+    const std::vector<std::string>& state_units, const std::vector<std::string>&) const {
+  const auto unit = [&](int index) {
+    return index >= 0 && index < static_cast<int>(state_units.size()) ? state_units[index]
+                                                                       : std::string();
+  };
+  return {UnitRatio("rad", unit(parameters_.error_index)),
+          UnitRatio("rad/s", unit(parameters_.rate_index))};
 }
 
 void FuzzyPdPolicy::Mean(const double* theta, const double* s, double* a_mean) const {

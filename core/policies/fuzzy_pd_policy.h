@@ -69,6 +69,13 @@ class FuzzyPdPolicy final : public Policy {
   int state_dim() const override { return parameters_.state_dim; }
   int action_dim() const override { return 1; }
   std::vector<std::string> parameter_names() const override { return {"k_e", "k_d"}; }
+  /// k_e scales the error into the universe E (rad), k_d the rate into D (rad/s):
+  /// UnitRatio("rad", unit of the error state) and UnitRatio("rad/s", unit of the rate state),
+  /// both "" (pure numbers) for the cart-pole's phi and phi_dot. The output's unit (N) is the
+  /// consequents', not the gains'.
+  std::vector<std::string> parameter_units(
+      const std::vector<std::string>& state_units,
+      const std::vector<std::string>& action_units) const override;
   double noise_sd() const override { return parameters_.sigma; }
 
   void Mean(const double* theta, const double* s, double* a_mean) const override;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "math/unit_ratio.h"
+
 namespace bps {
 
 LinearGaussianPolicy::LinearGaussianPolicy(int state_dim, int action_dim, double sigma,
@@ -22,6 +24,20 @@ std::vector<std::string> LinearGaussianPolicy::parameter_names() const {
     }
   }
   return names;
+}
+
+std::vector<std::string> LinearGaussianPolicy::parameter_units(
+    const std::vector<std::string>& state_units,
+    const std::vector<std::string>& action_units) const {
+  std::vector<std::string> units;
+  for (int j = 0; j < action_dim_; ++j) {
+    const std::string action = j < static_cast<int>(action_units.size()) ? action_units[j] : "";
+    for (int k = 0; k < state_dim_; ++k) {
+      const std::string state = k < static_cast<int>(state_units.size()) ? state_units[k] : "";
+      units.push_back(UnitRatio(action, state));
+    }
+  }
+  return units;
 }
 
 void LinearGaussianPolicy::Mean(const double* theta, const double* s, double* a_mean) const {

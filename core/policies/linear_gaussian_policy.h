@@ -18,6 +18,11 @@ class LinearGaussianPolicy final : public Policy {
   int state_dim() const override { return state_dim_; }
   int action_dim() const override { return action_dim_; }
   std::vector<std::string> parameter_names() const override;
+  /// K_jk maps state k to action j: UnitRatio(action_units[j], state_units[k]), "N/rad" for
+  /// the cart-pole's k_phi, "N s/m" for k_p_dot; "" where a unit is missing on both sides.
+  std::vector<std::string> parameter_units(
+      const std::vector<std::string>& state_units,
+      const std::vector<std::string>& action_units) const override;
   double noise_sd() const override { return sigma_; }
 
   void Mean(const double* theta, const double* s, double* a_mean) const override;

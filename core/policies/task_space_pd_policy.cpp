@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "math/unit_ratio.h"
+
 namespace bps {
 namespace {
 
@@ -45,6 +47,21 @@ TaskSpacePdPolicy::TaskSpacePdPolicy(const TaskSpacePdParameters& parameters)
 
 std::vector<std::string> TaskSpacePdPolicy::parameter_names() const {
   return {"kp_x", "kp_y", "kd_x", "kd_y"};
+}
+
+std::vector<std::string> TaskSpacePdPolicy::parameter_units(
+    const std::vector<std::string>& state_units,
+    const std::vector<std::string>& action_units) const {
+  const auto at = [](const std::vector<std::string>& units, int index) {
+    return index >= 0 && index < static_cast<int>(units.size()) ? units[index] : std::string();
+  };
+  const std::array<int, 4>& i = parameters_.error_indices;
+  std::vector<std::string> units(4);
+  units[kKpX] = UnitRatio(at(action_units, 0), at(state_units, i[0]));
+  units[kKpY] = UnitRatio(at(action_units, 1), at(state_units, i[1]));
+  units[kKdX] = UnitRatio(at(action_units, 0), at(state_units, i[2]));
+  units[kKdY] = UnitRatio(at(action_units, 1), at(state_units, i[3]));
+  return units;
 }
 
 std::array<double, 4> TaskSpacePdPolicy::Error(const double* s) const {

@@ -44,6 +44,12 @@ class TaskSpacePdPolicy final : public Policy {
   int action_dim() const override { return 2; }
   /// "kp_x", "kp_y", "kd_x", "kd_y".
   std::vector<std::string> parameter_names() const override;
+  /// Each gain maps one error to one action: kp_x UnitRatio(a_x, e_x), kd_x UnitRatio(a_x,
+  /// e_x_dot), the same in y. With computed torque (a in m/s^2) "1/s^2" and "1/s", with plain
+  /// PD (a in N) "N/m" and "N s/m".
+  std::vector<std::string> parameter_units(
+      const std::vector<std::string>& state_units,
+      const std::vector<std::string>& action_units) const override;
   double noise_sd() const override { return parameters_.sigma; }
 
   void Mean(const double* theta, const double* s, double* a_mean) const override;
