@@ -143,6 +143,7 @@ PlantTask CartPole::task() const {
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
   PlantTask task;
   task.reported_signals = {"phi", "p", "a"};
+  task.time_response_signals = task.reported_signals;
   task.success_bounds = {{kPhi, 12.0 * kDegree}};
   task.region_bounds = {{kPhi, 12.0 * std::numbers::pi / 180.0}, {kP, 1.5}};
   task.region_text = "|phi| <= 12 deg and |p| <= 1.5 m";

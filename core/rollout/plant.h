@@ -47,6 +47,10 @@ struct PlantTask {
   /// The signals (state or action names) whose IAE a test run reports, their sum last (the
   /// thesis' tables). Empty: every state, then every action.
   std::vector<std::string> reported_signals;
+  /// The signals a time response shows at first (state, action or OutputSignals() names;
+  /// issue 14: what a person looks at, e.g. the pantograph's errors and motor torques of thesis
+  /// Fig. 6.5); empty: reported_signals.
+  std::vector<std::string> time_response_signals;
   /// A test run succeeds ("balanced") when it runs the whole horizon without a failure and
   /// every step's state keeps these bounds (a NaN breaks them).
   std::vector<StateBound> success_bounds;

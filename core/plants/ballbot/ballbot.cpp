@@ -180,6 +180,8 @@ std::vector<std::string> Ballbot::state_units() const {
 PlantTask Ballbot::task() const {
   PlantTask task;
   task.reported_signals = {"phi_x", "phi_y", "tau_1", "tau_2", "tau_3"};
+  // The tilts a balancing run is judged by, and the three wheel torques that hold them.
+  task.time_response_signals = task.reported_signals;
   task.success_bounds = {{kPhiX, parameters_.max_tilt}, {kPhiY, parameters_.max_tilt}};
   task.region_bounds = task.success_bounds;
   task.region_text = "|phi_x| <= 20 deg and |phi_y| <= 20 deg";

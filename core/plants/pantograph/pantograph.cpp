@@ -70,6 +70,8 @@ std::vector<std::string> PantographPlant::action_units() const {
 PlantTask PantographPlant::task() const {
   PlantTask task;
   task.reported_signals = {"e_x", "e_y"};
+  // Thesis Fig. 6.5: the tracking errors and the motor torques that make them.
+  task.time_response_signals = {"e_x", "e_y", "tau1", "tau2"};
   task.tracking = PlanarTracking{kEx, kEy, kX, kY, kXRef, kYRef};
   return task;
 }
