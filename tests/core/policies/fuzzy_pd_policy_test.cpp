@@ -99,6 +99,7 @@ class FuzzyPdPolicyTest : public QObject {
   void constructorRejectsInvalidParameters();
   void closedLoopBalancesCartPole();
   void closedLoopBelowCriticalGainFalls();
+  void parameterUnits();
 };
 
 void FuzzyPdPolicyTest::outputMatchesHandCalculation_data() {
@@ -598,6 +599,23 @@ void FuzzyPdPolicyTest::closedLoopBelowCriticalGainFalls() {
     QVERIFY2(run.largest_phi > Radians(30.0), qPrintable(Report(k_e, k_d, run)));
     QVERIFY2(run.trajectory.discounted_return < 0.0, qPrintable(Report(k_e, k_d, run)));
   }
+}
+
+void FuzzyPdPolicyTest::parameterUnits() {
+  // k_e scales the error into E (rad), k_d the rate into D (rad/s): on the cart-pole's phi and
+  // phi_dot both are pure numbers.
+  const CartPole plant;
+  const FuzzyPdPolicy policy{FuzzyPdParameters{}};
+  QCOMPARE(policy.parameter_units(plant.state_units(), {"N"}),
+           (std::vector<std::string>{"", ""}));
+  // On the cart's position (p, p_dot: indices 2 and 3) they carry rad per metre.
+  FuzzyPdParameters on_position;
+  on_position.error_index = 2;
+  on_position.rate_index = 3;
+  QCOMPARE(FuzzyPdPolicy{on_position}.parameter_units(plant.state_units(), {"N"}),
+           (std::vector<std::string>{"rad/m", "rad/m"}));
+  // No units given: the universes' own (a unitless error scaled into radians).
+  QCOMPARE(policy.parameter_units({}, {}), (std::vector<std::string>{"rad", "rad/s"}));
 }
 
 }  // namespace bps

@@ -42,6 +42,7 @@ class LinearGaussianPolicyTest : public QObject {
   void sampledActionsHaveMeanKsAndSdSigma();
   void gradLogDensityMatchesCentralDifferences();
   void parameterNames();
+  void parameterUnits();
 };
 
 void LinearGaussianPolicyTest::meanIsKTimesStateRowMajor() {
@@ -150,6 +151,22 @@ void LinearGaussianPolicyTest::parameterNames() {
            (std::vector<std::string>{"theta_1", "theta_2"}));
   QCOMPARE(LinearGaussianPolicy(3, 1, 1.0, {"x"}).parameter_names(),
            (std::vector<std::string>{"theta_1", "theta_2", "theta_3"}));
+}
+
+void LinearGaussianPolicyTest::parameterUnits() {
+  // The cart-pole: a force per state, k_phi in N/rad ... k_p_dot in N s/m.
+  const LinearGaussianPolicy cart(4, 1, 1.0, {"phi", "phi_dot", "p", "p_dot"});
+  QCOMPARE(cart.parameter_units({"rad", "rad/s", "m", "m/s"}, {"N"}),
+           (std::vector<std::string>{"N/rad", "N s/rad", "N/m", "N s/m"}));
+  // Two actions: K row-major, row j in action j's unit.
+  const LinearGaussianPolicy two(2, 2, 1.0, {"x", "v"});
+  QCOMPARE(two.parameter_units({"m", "m/s"}, {"N", "N m"}),
+           (std::vector<std::string>{"N/m", "N s/m", "N", "N s"}));  // N m / m = N
+  // The linear-Gaussian plant says no units: pure numbers; missing units count as none.
+  QCOMPARE(LinearGaussianPolicy(2, 1, 1.0).parameter_units({"", ""}, {""}),
+           (std::vector<std::string>{"", ""}));
+  QCOMPARE(LinearGaussianPolicy(2, 1, 1.0).parameter_units({}, {"N"}),
+           (std::vector<std::string>{"N", "N"}));
 }
 
 }  // namespace bps

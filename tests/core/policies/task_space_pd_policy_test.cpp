@@ -11,6 +11,7 @@
 
 #include <QtTest>
 
+#include "plants/pantograph/pantograph.h"
 #include "policies/task_space_pd_policy.h"
 
 namespace bps {
@@ -130,6 +131,29 @@ class TaskSpacePdPolicyTest : public QObject {
     p = {};
     p.error_indices = {0, 1, 1, 3};  // e_y and e_x_dot on one state
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, TaskSpacePdPolicy{p});
+  }
+
+  void ParameterUnitsFollowTheControlLaw() {
+    // theta = (kp_x, kp_y, kd_x, kd_y) against the pantograph's own units: under computed
+    // torque a is an acceleration (1/s^2 per metre of error, 1/s per m/s), under plain PD a
+    // force (N/m, N s/m).
+    const TaskSpacePdPolicy policy{TaskSpacePdParameters{}};
+    const PantographPlant computed_torque;
+    QCOMPARE(policy.parameter_units(computed_torque.state_units(), computed_torque.action_units()),
+             (std::vector<std::string>{"1/s^2", "1/s^2", "1/s", "1/s"}));
+    PantographParameters plain;
+    plain.control_law = PantographControlLaw::kPlainPd;
+    const PantographPlant plain_pd(plain);
+    QCOMPARE(policy.parameter_units(plain_pd.state_units(), plain_pd.action_units()),
+             (std::vector<std::string>{"N/m", "N/m", "N s/m", "N s/m"}));
+    // The errors read from other indices: the units of those states. Too few units: the
+    // missing ones count as pure numbers, never an out-of-range read.
+    TaskSpacePdParameters moved;
+    moved.state_dim = 4;
+    moved.error_indices = {3, 2, 1, 0};
+    QCOMPARE(TaskSpacePdPolicy{moved}.parameter_units({"m/s", "m/s", "m", "m"}, {"N", "N"}),
+             (std::vector<std::string>{"N/m", "N/m", "N s/m", "N s/m"}));
+    QCOMPARE(policy.parameter_units({}, {}), (std::vector<std::string>(4)));
   }
 };
 
