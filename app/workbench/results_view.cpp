@@ -47,15 +47,30 @@ bool PlantHasPlanarPath(const bps::Experiment& experiment) {
   }
 }
 
-// A plant with more states than this shows its task's reported signals first in the time
-// response (the ballbot's tilts and torques, the pantograph's tracking errors), not all of them.
-constexpr int kManyStates = 6;
-
+// The time response starts on what the plant's task names (the pantograph's errors and motor
+// torques, the ballbot's tilts and torques), else its reported signals; none named: every
+// state and action.
 QStringList DefaultTimeSignals(const bps::Experiment& experiment) {
   try {
     const bps::ExperimentModel model(experiment);
-    if (model.plant().state_dim() <= kManyStates) return {};
-    return ToQStringList(model.plant().task().reported_signals);
+    const bps::PlantTask task = model.plant().task();
+    return ToQStringList(task.time_response_signals.empty() ? task.reported_signals
+                                                            : task.time_response_signals);
+  } catch (const bps::ExperimentError&) {
+    return {};
+  }
+}
+
+// The unit of each gain (Policy::parameter_units: "N/rad", "N s/m", "1/s^2"), for the trace
+// and histogram axes; empty when the run's parameters are not the policy's (then no unit is
+// guessed).
+QStringList ParameterUnits(const bps::Experiment& experiment, const QStringList& names) {
+  try {
+    const bps::ExperimentModel model(experiment);
+    const bps::Policy& policy = model.policy();
+    if (ToQStringList(policy.parameter_names()) != names) return {};
+    return ToQStringList(
+        policy.parameter_units(model.plant().state_units(), model.plant().action_units()));
   } catch (const bps::ExperimentError&) {
     return {};
   }
@@ -170,8 +185,9 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   band_refresh_->Cancel();
   band_ = TrajectoryBand{};
   autocorrelation_->SetParameters(names);
-  traces_->SetParameters(names);
-  histograms_->SetParameters(names);
+  const QStringList units = ParameterUnits(experiment, names);
+  traces_->SetParameters(names, units);
+  histograms_->SetParameters(names, units);
   picker_->SetParameters(names);  // -> ApplyParameterSelection
   picker_->setVisible(picker_->needed());
   // Few parameters share the page as before; many keep a readable height and scroll.
@@ -401,15 +417,8 @@ void ResultsView::ShowTestRun(const TestRun& test_run) {
   const bps::Trajectory& trajectory = test_run.trajectory;
   try {
     const bps::ExperimentModel model(experiment_);
-    QStringList units;  // the plant's own, for the legend
-    for (const bps::SignalInfo& signal : model.plant().StateSignals()) {
-      units.append(QString::fromStdString(signal.unit));
-    }
-    for (const bps::SignalInfo& signal : model.plant().ActionSignals()) {
-      units.append(QString::fromStdString(signal.unit));
-    }
-    time_response_->SetTrajectory(trajectory, ToQStringList(model.plant().state_names()),
-                                  ToQStringList(model.plant().action_names()), units);
+    // The plant's own names, units and outputs, drawn in its display units.
+    time_response_->SetTrajectory(trajectory, model.plant(), experiment_.plant.type());
     if (bps::HasPlanarPath(model.plant())) {
       const bps::PlanarPath path = bps::ComputePlanarPath(model, trajectory);
       path_->SetPaths(path.reference_xy.data(), static_cast<int>(path.reference_xy.size() / 2),

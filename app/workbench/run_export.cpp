@@ -156,7 +156,7 @@ bool ExportDiagnostics(const ResultsView& results, const QStringList& names, con
 // time_response_band.csv: t_s, then per signal its median and 5% and 95% quantiles.
 bool ExportBand(const ResultsView& results, const QDir& dir, QString* error) {
   const TrajectoryBand& band = results.band();
-  const QStringList names = results.time_response()->signal_names();
+  const QStringList names = results.time_response()->band_signal_names();
   if (band.steps == 0 || band.signal_count != names.size()) return true;  // no band shown
   QStringList header{QStringLiteral("t_s")};
   for (const QString& name : names) {

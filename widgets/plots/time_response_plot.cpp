@@ -4,56 +4,89 @@
 #include <cmath>
 #include <limits>
 
+#include <QAction>
 #include <QAreaSeries>
 #include <QBoxLayout>
 #include <QChart>
+#include <QChartView>
 #include <QCheckBox>
+#include <QFileDialog>
+#include <QFontMetrics>
+#include <QLabel>
 #include <QLegend>
 #include <QLegendMarker>
-#include <QChartView>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPen>
 #include <QSignalBlocker>
 #include <QValueAxis>
 
+#include "export/plot_export.h"
 #include "export/signal_units.h"
 #include "plots/series_decimation.h"
+#include "plots/time_group_chart.h"
 
 namespace bps::widgets {
 namespace {
 
-// Colours by role: the states in a ten-colour sequence (so that a 10-state plant's tilts
-// phi_x and phi_y differ), the actions dashed in colours of their own, the reward black. The
-// chart theme's five colours would repeat among 14 signals: phi_x and tau_1 alike.
-QPen SignalPen(int signal, int state_dim, int action_dim) {
-  static const QColor kStates[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
-                                   {214, 39, 40},  {148, 103, 189}, {140, 86, 75},
-                                   {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
-                                   {23, 190, 207}};
-  static const QColor kActions[] = {{213, 94, 0}, {204, 121, 167}, {120, 80, 40},
-                                    {0, 158, 115}};
-  if (signal < state_dim) return QPen(kStates[signal % 10], 2.0);
-  if (signal < state_dim + action_dim) {
-    return QPen(kActions[(signal - state_dim) % 4], 2.0, Qt::DashLine);
-  }
-  return QPen(Qt::black, 1.5);
+// Colours by place in the chart (a chart of e_x and e_y, another of tau1 and tau2: x blue, y
+// orange in both), ten apart so that a chart of many signals still tells them apart; the
+// reward black.
+QPen SignalPen(const TimeSignal& signal, int place) {
+  static const QColor kColours[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+                                    {214, 39, 40},  {148, 103, 189}, {140, 86, 75},
+                                    {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
+                                    {23, 190, 207}};
+  if (signal.source == TimeSignal::Source::kReward) return QPen(Qt::black, 1.5);
+  return QPen(kColours[place % 10], 2.0);
 }
 
-// Half the span of a range that holds [low, high] symmetrically about zero.
-double SymmetricHalf(double low, double high) {
-  return std::max(std::abs(low), std::abs(high));
+// What identifies a set of signals: when it stays, the ticks stay.
+QStringList Key(const std::vector<TimeSignal>& list) {
+  QStringList key;
+  for (const TimeSignal& signal : list) {
+    key.append(signal.name + u'|' + signal.si_unit + u'|' + signal.unit + u'|' +
+               QString::number(static_cast<int>(signal.source)));
+  }
+  return key;
+}
+
+// The widest tick label a value axis draws (its labels are printf-formatted from the range).
+int WidestLabel(const QValueAxis* axis) {
+  const QFontMetrics metrics(axis->labelsFont());
+  const int ticks = std::max(axis->tickCount(), 2);
+  const QByteArray format = axis->labelFormat().toLatin1();
+  int widest = 0;
+  for (int k = 0; k < ticks; ++k) {
+    const double value = axis->min() + (axis->max() - axis->min()) * k / (ticks - 1);
+    widest = std::max(widest, metrics.horizontalAdvance(QString::asprintf(format.constData(), value)));
+  }
+  return widest;
 }
 
 }  // namespace
 
-TimeResponsePlot::TimeResponsePlot(QWidget* parent)
-    : ChartPlot(parent), list_(new QListWidget(this)), action_axis_(new QValueAxis(this)) {
-  // The chart on the left, the list of signals on the right.
-  auto* outer = static_cast<QBoxLayout*>(layout());
-  outer->removeWidget(chart_view());
-  auto* row = new QHBoxLayout();
-  row->addWidget(chart_view(), 1);
+TimeResponsePlot::TimeResponsePlot(QWidget* parent) : QWidget(parent), list_(new QListWidget(this)) {
+  // The title over the stack of charts on the left, the list of signals on the right.
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(0, 0, 0, 0);
+  auto* column = new QVBoxLayout();
+  column->setSpacing(2);
+  title_ = new QLabel(tr("Test run"), this);
+  title_->setAlignment(Qt::AlignCenter);
+  title_->setWordWrap(true);
+  QFont bold = title_->font();
+  bold.setBold(true);
+  title_->setFont(bold);
+  column->addWidget(title_, 0);
+  stack_ = new QVBoxLayout();
+  stack_->setSpacing(0);
+  column->addLayout(stack_, 1);
+  empty_ = new QLabel(tr("Tick a signal in the list to show it."), this);
+  empty_->setAlignment(Qt::AlignCenter);
+  column->addWidget(empty_, 1);
+  row->addLayout(column, 1);
   auto* side = new QVBoxLayout();
   side->addWidget(list_, 1);
   band_box_ = new QCheckBox(tr("posterior band"), this);
@@ -64,7 +97,6 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent)
   band_box_->setEnabled(false);  // until a band arrives
   side->addWidget(band_box_, 0);
   row->addLayout(side, 0);
-  outer->addLayout(row);
   connect(band_box_, &QCheckBox::toggled, this, [this](bool on) {
     UpdateBandVisibility();
     FitVisible();
@@ -73,117 +105,194 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent)
   list_->setToolTip(tr("Tick the signals to show"));
   list_->setMaximumWidth(180);
   connect(list_, &QListWidget::itemChanged, this, &TimeResponsePlot::OnItemChanged);
-  chart()->addAxis(action_axis_, Qt::AlignRight);
-  action_axis_->setTitleText(tr("action (SI units)"));
-  action_axis_->setVisible(false);
-  SetTitle(tr("Test run"));
-  SetAxisTitles(tr("time [s]"), tr("value (SI units)"));
+  FitVisible();
+}
+
+void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory, const bps::Plant& plant,
+                                     const std::string& plant_type) {
+  QStringList state_names, state_units, action_names, action_units;
+  for (const bps::SignalInfo& signal : plant.StateSignals()) {
+    state_names.append(QString::fromStdString(signal.name));
+    state_units.append(QString::fromStdString(signal.unit));
+  }
+  for (const bps::SignalInfo& signal : plant.ActionSignals()) {
+    action_names.append(QString::fromStdString(signal.name));
+    action_units.append(QString::fromStdString(signal.unit));
+  }
+  // Outputs only of the plant's own trajectories (another plant's columns mean nothing to it).
+  const bool fits =
+      trajectory.state_dim == plant.state_dim() && trajectory.action_dim == plant.action_dim();
+  const std::vector<bps::SignalInfo> output_info =
+      fits ? plant.OutputSignals() : std::vector<bps::SignalInfo>{};
+  const std::vector<double> outputs = fits ? TrajectoryOutputs(trajectory, plant)
+                                           : std::vector<double>{};
+  QStringList band_names = state_names.mid(0, trajectory.state_dim);
+  for (int k = static_cast<int>(band_names.size()); k < trajectory.state_dim; ++k) {
+    band_names.append(QStringLiteral("s%1").arg(k + 1));
+  }
+  for (int j = 0; j < trajectory.action_dim; ++j) {
+    band_names.append(j < action_names.size() ? action_names[j] : QStringLiteral("a%1").arg(j + 1));
+  }
+  band_names.append(QStringLiteral("reward"));
+  Show(trajectory,
+       MakeTimeSignals(trajectory.state_dim, trajectory.action_dim, state_names, state_units,
+                       action_names, action_units, output_info, plant_type),
+       outputs, static_cast<int>(output_info.size()), band_names);
 }
 
 void TimeResponsePlot::SetTrajectory(const bps::Trajectory& trajectory,
                                      const QStringList& state_names,
-                                     const QStringList& action_names, const QStringList& units) {
-  QStringList names;
+                                     const QStringList& action_names, const QStringList& units,
+                                     const std::string& plant_type) {
+  QStringList names, state_units, action_units;
   for (int k = 0; k < trajectory.state_dim; ++k) {
     names.append(k < state_names.size() ? state_names[k] : QStringLiteral("s%1").arg(k + 1));
+    state_units.append(k < units.size() ? units[k] : SignalUnit(names.back()));
   }
   for (int j = 0; j < trajectory.action_dim; ++j) {
     names.append(j < action_names.size() ? action_names[j] : QStringLiteral("a%1").arg(j + 1));
+    const int u = trajectory.state_dim + j;
+    action_units.append(u < units.size() ? units[u] : SignalUnit(names.back()));
   }
-  names.append(QStringLiteral("reward"));
+  QStringList band_names = names;
+  band_names.append(QStringLiteral("reward"));
+  Show(trajectory,
+       MakeTimeSignals(trajectory.state_dim, trajectory.action_dim, names.mid(0, trajectory.state_dim),
+                       state_units, names.mid(trajectory.state_dim), action_units, {}, plant_type),
+       {}, 0, band_names);
+}
 
-  if (names != names_) {
-    ClearBand();  // of the old signals
-    // New signals: rebuild the series and the list.
-    for (QLineSeries* series : series_) {
-      chart()->removeSeries(series);
-      delete series;
+void TimeResponsePlot::Show(const bps::Trajectory& trajectory, std::vector<TimeSignal> shown,
+                            const std::vector<double>& outputs, int output_dim,
+                            const QStringList& band_names) {
+  if (Key(shown) != Key(signals_) || groups_.empty()) Rebuild(std::move(shown));
+  band_names_ = band_names;
+  // The band's signal b is a state, an action or the reward, in the trajectory's order.
+  band_signal_.assign(static_cast<std::size_t>(band_names_.size()), -1);
+  for (int s = 0; s < signal_count(); ++s) {
+    const TimeSignal& signal = signals_[static_cast<std::size_t>(s)];
+    int b = -1;
+    if (signal.source == TimeSignal::Source::kState) b = signal.index;
+    if (signal.source == TimeSignal::Source::kAction) b = trajectory.state_dim + signal.index;
+    if (signal.source == TimeSignal::Source::kReward) {
+      b = trajectory.state_dim + trajectory.action_dim;
     }
-    series_.clear();
-    const QSignalBlocker blocker(list_);
-    list_->clear();
-    names_ = names;
-    state_dim_ = trajectory.state_dim;
-    action_dim_ = trajectory.action_dim;
-    bool any_default = false;
-    for (const QString& name : default_signals_) any_default = any_default || names_.contains(name);
-    for (int s = 0; s < names_.size(); ++s) {
-      const bool is_reward = s == names_.size() - 1;
-      const bool is_action = s >= state_dim_ && !is_reward;
-      auto* series = new QLineSeries(this);
-      const QString label = s < units.size() ? SignalLabel(names_[s], units[s])
-                                             : SignalLabel(names_[s]);
-      series->setName(is_reward ? tr("reward") : label);
-      series->setPen(SignalPen(s, state_dim_, action_dim_));
-      if (is_action) {
-        chart()->addSeries(series);
-        series->attachAxis(x_axis());
-        series->attachAxis(action_axis_);
-      } else {
-        AddSeries(series);
-      }
-      const bool shown = !is_reward && (!any_default || default_signals_.contains(names_[s]));
-      series->setVisible(shown);
-      series_.push_back(series);
-      auto* item = new QListWidgetItem(series->name(), list_);
-      item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
-      item->setCheckState(shown ? Qt::Checked : Qt::Unchecked);
-    }
-    // The action axis names the actions' unit when they share one.
-    QStringList action_units;
-    for (int j = 0; j < action_dim_; ++j) {
-      const int s = state_dim_ + j;
-      action_units.append(s < units.size() ? units[s] : SignalUnit(names_[s]));
-    }
-    action_units.removeDuplicates();
-    action_axis_->setTitleText(action_units.size() == 1 && !action_units.front().isEmpty()
-                                   ? tr("action [%1]").arg(action_units.front())
-                                   : tr("action (SI units)"));
+    if (b >= 0 && b < static_cast<int>(band_signal_.size())) band_signal_[b] = s;
   }
 
   const int steps = trajectory.steps();
-  const int columns = DecimationColumns();
   std::vector<double> time(static_cast<std::size_t>(steps));
   for (int i = 0; i < steps; ++i) time[i] = i * trajectory.dt;
   duration_ = steps > 1 ? time.back() : 0.0;
-  std::vector<double> values(static_cast<std::size_t>(steps));
   low_.assign(series_.size(), std::numeric_limits<double>::quiet_NaN());
   high_ = low_;
   for (int s = 0; s < signal_count(); ++s) {
-    for (int i = 0; i < steps; ++i) {
-      if (s < trajectory.state_dim) {
-        values[i] = trajectory.states[static_cast<std::size_t>(i) * trajectory.state_dim + s];
-      } else if (s < trajectory.state_dim + trajectory.action_dim) {
-        const int j = s - trajectory.state_dim;
-        values[i] = trajectory.actions[static_cast<std::size_t>(i) * trajectory.action_dim + j];
-      } else {
-        values[i] = trajectory.rewards[static_cast<std::size_t>(i)];
-      }
-    }
+    const std::vector<double> values =
+        DisplayValues(trajectory, signals_[static_cast<std::size_t>(s)], outputs, output_dim);
+    const int columns = groups_[static_cast<std::size_t>(signal_group(s))]->DecimationColumns();
     series_[s]->replace(ToPointList(DecimateMinMax(time.data(), values.data(), steps, columns)));
     FiniteMinMax(values.data(), steps, &low_[s], &high_[s]);
   }
   FitVisible();
 }
 
+void TimeResponsePlot::Rebuild(std::vector<TimeSignal> shown) {
+  RemoveBand();  // of the old signals
+  band_steps_ = 0;
+  band_duration_ = 0.0;
+  band_box_->setEnabled(false);
+  band_box_->setText(tr("posterior band"));
+  for (TimeGroupChart* chart : groups_) delete chart;  // and its series
+  groups_.clear();
+  series_.clear();
+  group_of_.clear();
+  const QSignalBlocker blocker(list_);
+  list_->clear();
+  signals_ = std::move(shown);
+
+  bool any_default = false;
+  for (const TimeSignal& signal : signals_) {
+    any_default = any_default || default_signals_.contains(signal.name);
+  }
+  std::vector<QString> keys;  // of groups_
+  std::vector<int> places;    // signals in each group so far
+  for (const TimeSignal& signal : signals_) {
+    const auto found = std::find(keys.begin(), keys.end(), signal.group());
+    auto group = static_cast<int>(found - keys.begin());
+    if (found == keys.end()) {
+      auto* chart = new TimeGroupChart(this);
+      // Its context menu saves the whole stack, not one chart of it.
+      for (QAction* action : chart->chart_view()->actions()) {
+        chart->chart_view()->removeAction(action);
+      }
+      auto* export_action = new QAction(tr("Export this plot (PNG, SVG, PDF)…"), chart);
+      connect(export_action, &QAction::triggered, this, &TimeResponsePlot::ExportWithDialog);
+      chart->chart_view()->addAction(export_action);
+      stack_->addWidget(chart, 1);
+      groups_.push_back(chart);
+      keys.push_back(signal.group());
+      places.push_back(0);
+    }
+    TimeGroupChart* chart = groups_[static_cast<std::size_t>(group)];
+    auto* series = new QLineSeries(chart);
+    series->setName(signal.source == TimeSignal::Source::kReward ? tr("reward") : signal.label());
+    series->setPen(SignalPen(signal, places[static_cast<std::size_t>(group)]++));
+    chart->AddSeries(series);
+    const bool movable = signal.source == TimeSignal::Source::kState ||
+                         signal.source == TimeSignal::Source::kAction;
+    const bool shown = signal.source != TimeSignal::Source::kReward &&
+                       (any_default ? default_signals_.contains(signal.name) : movable);
+    series->setVisible(shown);
+    series_.push_back(series);
+    group_of_.push_back(group);
+    auto* item = new QListWidgetItem(series->name(), list_);
+    item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+    item->setCheckState(shown ? Qt::Checked : Qt::Unchecked);
+  }
+  band_areas_.assign(series_.size(), nullptr);
+  band_medians_.assign(series_.size(), nullptr);
+  band_low_.assign(series_.size(), std::numeric_limits<double>::quiet_NaN());
+  band_high_ = band_low_;
+}
+
+QStringList TimeResponsePlot::signal_names() const {
+  QStringList names;
+  for (const TimeSignal& signal : signals_) names.append(signal.name);
+  return names;
+}
+
+ChartPlot* TimeResponsePlot::group_chart(int group) const {
+  return groups_.at(static_cast<std::size_t>(group));
+}
+
+bool TimeResponsePlot::group_shown(int group) const {
+  return !groups_.at(static_cast<std::size_t>(group))->isHidden();
+}
+
+void TimeResponsePlot::RemoveBand() {
+  for (std::size_t s = 0; s < band_areas_.size(); ++s) {
+    if (band_areas_[s] != nullptr) {
+      band_areas_[s]->chart()->removeSeries(band_areas_[s]);
+      delete band_areas_[s];  // its upper and lower lines are its children
+    }
+    if (band_medians_[s] != nullptr) {
+      band_medians_[s]->chart()->removeSeries(band_medians_[s]);
+      delete band_medians_[s];
+    }
+  }
+  band_areas_.assign(series_.size(), nullptr);
+  band_medians_.assign(series_.size(), nullptr);
+  band_low_.assign(series_.size(), std::numeric_limits<double>::quiet_NaN());
+  band_high_ = band_low_;
+}
+
 void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
                                const std::vector<double>& median, const std::vector<double>& low,
                                const std::vector<double>& high, int draws) {
-  for (QAreaSeries* area : band_areas_) {
-    chart()->removeSeries(area);
-    delete area;  // its upper and lower lines are its children
-  }
-  for (QLineSeries* line : band_medians_) {
-    chart()->removeSeries(line);
-    delete line;
-  }
-  band_areas_.clear();
-  band_medians_.clear();
-  band_low_.clear();
-  band_high_.clear();
+  RemoveBand();
   const auto size = static_cast<std::size_t>(std::max(steps, 0)) * std::max(band_signals, 0);
-  if (steps <= 0 || band_signals != signal_count() || median.size() != size || low.size() != size ||
-      high.size() != size) {
+  if (steps <= 0 || band_signals != static_cast<int>(band_signal_.size()) ||
+      median.size() != size || low.size() != size || high.size() != size) {
     band_steps_ = 0;
     band_duration_ = 0.0;
     band_box_->setEnabled(false);
@@ -195,22 +304,21 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
   band_duration_ = (steps - 1) * dt;
   band_box_->setEnabled(true);
   band_box_->setText(tr("posterior band (%1 draws)").arg(draws));
-  const int columns = DecimationColumns();
   std::vector<double> time(static_cast<std::size_t>(steps));
   for (int i = 0; i < steps; ++i) time[i] = i * dt;
   std::vector<double> m(time.size()), lo(time.size()), hi(time.size());
-  band_low_.assign(static_cast<std::size_t>(band_signals), std::nan(""));
-  band_high_ = band_low_;
-  for (int s = 0; s < band_signals; ++s) {
+  for (int b = 0; b < band_signals; ++b) {
+    const int s = band_signal_[static_cast<std::size_t>(b)];
+    if (s < 0) continue;  // "t" has no band
+    const double scale = signals_[static_cast<std::size_t>(s)].scale;
     for (int i = 0; i < steps; ++i) {
-      const auto at = static_cast<std::size_t>(i) * band_signals + s;
-      m[i] = median[at];
-      lo[i] = low[at];
-      hi[i] = high[at];
+      const auto at = static_cast<std::size_t>(i) * band_signals + b;
+      m[i] = median[at] * scale;
+      lo[i] = low[at] * scale;
+      hi[i] = high[at] * scale;
     }
-    const bool is_action = s >= state_dim_ && s < state_dim_ + action_dim_;
-    QValueAxis* axis = is_action ? action_axis_ : y_axis();
-    const QColor colour = SignalPen(s, state_dim_, action_dim_).color();
+    TimeGroupChart* chart = groups_[static_cast<std::size_t>(signal_group(s))];
+    const QColor colour = series_[s]->pen().color();
     // The band's outline is every step (a band is smooth; decimating its two edges apart would
     // pair points of different times).
     auto* upper = new QLineSeries();
@@ -233,19 +341,15 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
     area->setColor(fill);
     area->setBorderColor(Qt::transparent);
     area->setName(tr("%1: 90% band").arg(series_[s]->name()));
-    chart()->addSeries(area);
-    area->attachAxis(x_axis());
-    area->attachAxis(axis);
-    auto* line = new QLineSeries(this);
-    QPen pen(colour, 1.5, Qt::DotLine);
-    line->setPen(pen);
+    chart->AddSeries(area);
+    auto* line = new QLineSeries(chart);
+    line->setPen(QPen(colour, 1.5, Qt::DotLine));
     line->setName(tr("%1: median").arg(series_[s]->name()));
-    line->replace(ToPointList(DecimateMinMax(time.data(), m.data(), steps, columns)));
-    chart()->addSeries(line);
-    line->attachAxis(x_axis());
-    line->attachAxis(axis);
-    band_areas_.push_back(area);
-    band_medians_.push_back(line);
+    line->replace(
+        ToPointList(DecimateMinMax(time.data(), m.data(), steps, chart->DecimationColumns())));
+    chart->AddSeries(line);
+    band_areas_[s] = area;
+    band_medians_[s] = line;
     FiniteMinMax(lo.data(), steps, &band_low_[s], &band_high_[s]);
     double hl = 0.0, hh = 0.0;
     if (FiniteMinMax(hi.data(), steps, &hl, &hh)) {
@@ -253,17 +357,16 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
       band_high_[s] = std::isfinite(band_high_[s]) ? std::max(band_high_[s], hh) : hh;
     }
     // One legend entry per signal is the point estimate's; the box names the band.
-    for (QLegendMarker* marker : chart()->legend()->markers(area)) marker->setVisible(false);
-    for (QLegendMarker* marker : chart()->legend()->markers(line)) marker->setVisible(false);
+    for (QLegendMarker* marker : chart->chart()->legend()->markers(area)) marker->setVisible(false);
+    for (QLegendMarker* marker : chart->chart()->legend()->markers(line)) marker->setVisible(false);
   }
   // The point estimate's lines stay on top of the band.
-  for (QLineSeries* series : series_) {
+  for (int s = 0; s < signal_count(); ++s) {
+    QLineSeries* series = series_[s];
+    TimeGroupChart* chart = groups_[static_cast<std::size_t>(signal_group(s))];
     const bool visible = series->isVisible();
-    QAbstractAxis* axis = series->attachedAxes().size() > 1 ? series->attachedAxes().at(1) : y_axis();
-    chart()->removeSeries(series);
-    chart()->addSeries(series);
-    series->attachAxis(x_axis());
-    series->attachAxis(axis);
+    chart->chart()->removeSeries(series);
+    chart->AddSeries(series);
     series->setVisible(visible);
   }
   UpdateBandVisibility();
@@ -285,7 +388,8 @@ QLineSeries* TimeResponsePlot::band_median(int signal) const {
 
 void TimeResponsePlot::UpdateBandVisibility() {
   for (std::size_t s = 0; s < band_areas_.size(); ++s) {
-    const bool shown = band_box_->isChecked() && s < series_.size() && series_[s]->isVisible();
+    if (band_areas_[s] == nullptr) continue;
+    const bool shown = band_box_->isChecked() && series_[s]->isVisible();
     band_areas_[s]->setVisible(shown);
     band_medians_[s]->setVisible(shown);
   }
@@ -304,8 +408,11 @@ void TimeResponsePlot::SetSource(int iteration, const std::vector<double>& theta
     }
     parts.append(QString::number(theta[k], 'g', 4));
   }
-  SetTitle(tr("Test run at iteration %1, \u03b8 = (%2)").arg(iteration).arg(parts.join(u", ")));
+  title_->setText(
+      tr("Test run at iteration %1, \u03b8 = (%2)").arg(iteration).arg(parts.join(u", ")));
 }
+
+QString TimeResponsePlot::title() const { return title_->text(); }
 
 void TimeResponsePlot::SetSignalVisible(int index, bool visible) {
   list_->item(index)->setCheckState(visible ? Qt::Checked : Qt::Unchecked);  // -> OnItemChanged
@@ -324,41 +431,79 @@ void TimeResponsePlot::OnItemChanged(QListWidgetItem* item) {
 }
 
 void TimeResponsePlot::FitVisible() {
-  // Left: the states and the reward; right: the actions.
-  double low = std::numeric_limits<double>::infinity();
-  double high = -low;
-  double action_low = low;
-  double action_high = high;
-  bool any_action = false;
-  for (int s = 0; s < signal_count(); ++s) {
-    if (!series_[s]->isVisible()) continue;
-    const bool is_action = s >= state_dim_ && s < state_dim_ + action_dim_;
-    any_action = any_action || is_action;
-    if (!(low_[s] <= high_[s])) continue;  // skips NaN ranges
-    (is_action ? action_low : low) = std::min(is_action ? action_low : low, low_[s]);
-    (is_action ? action_high : high) = std::max(is_action ? action_high : high, high_[s]);
-    // The band shown widens the range it needs.
-    const auto b = static_cast<std::size_t>(s);
-    if (band_box_->isChecked() && b < band_low_.size() && band_low_[b] <= band_high_[b]) {
-      (is_action ? action_low : low) = std::min(is_action ? action_low : low, band_low_[b]);
-      (is_action ? action_high : high) = std::max(is_action ? action_high : high, band_high_[b]);
-    }
-  }
-  action_axis_->setVisible(any_action);
-  if (low <= high && action_low <= action_high) {
-    // Both axes in use: each symmetric about zero, so that their zeros share one line and a
-    // torque at 0 N m is not read as a tilt of 0.02 rad.
-    const double half = SymmetricHalf(low, high);
-    const double action_half = SymmetricHalf(action_low, action_high);
-    SetPaddedRange(y_axis(), -half, half);
-    SetPaddedRange(action_axis_, -action_half, action_half);
-  } else {
-    SetPaddedRange(y_axis(), low, high);
-    SetPaddedRange(action_axis_, action_low, action_high);
-  }
   // The band shown may run longer than the point estimate's run (which failed early).
   const double end = band_box_->isChecked() ? std::max(duration_, band_duration_) : duration_;
-  SetNiceRange(x_axis(), 0.0, end > 0.0 ? end : 1.0);
+  int bottom = -1;
+  for (int g = 0; g < group_count(); ++g) {
+    TimeGroupChart* chart = groups_[static_cast<std::size_t>(g)];
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    QStringList shown_names;
+    QString unit;
+    for (int s = 0; s < signal_count(); ++s) {
+      if (signal_group(s) != g || !series_[s]->isVisible()) continue;
+      const bool reward = signals_[s].source == TimeSignal::Source::kReward;
+      shown_names.append(reward ? tr("reward") : signals_[s].name);
+      unit = signals_[s].unit;
+      if (low_[s] <= high_[s]) {  // skips NaN ranges
+        low = std::min(low, low_[s]);
+        high = std::max(high, high_[s]);
+      }
+      // The band shown widens the range it needs.
+      const auto b = static_cast<std::size_t>(s);
+      if (band_box_->isChecked() && band_areas_[b] != nullptr && band_low_[b] <= band_high_[b]) {
+        low = std::min(low, band_low_[b]);
+        high = std::max(high, band_high_[b]);
+      }
+    }
+    chart->setVisible(!shown_names.isEmpty());
+    if (shown_names.isEmpty()) continue;
+    bottom = g;
+    // The axis names what it holds while that fits ("e_x, e_y [mm]"), else its unit alone.
+    constexpr int kNamedSignals = 3;
+    const QString what = shown_names.size() <= kNamedSignals ? shown_names.join(u", ")
+                                                             : tr("%n signals", nullptr,
+                                                                  shown_names.size());
+    chart->y_axis()->setTitleText(unit.isEmpty() ? what : tr("%1 [%2]").arg(what, unit));
+    TimeGroupChart::SetPaddedRange(chart->y_axis(), low, high);
+    TimeGroupChart::SetNiceRange(chart->x_axis(), 0.0, end > 0.0 ? end : 1.0);
+  }
+  // One time axis for the stack: its title under the bottom chart only. Every chart keeps its
+  // tick labels: they reserve the same room at the right end in each, so the plot areas end
+  // at the same x (and a chart in the middle of the stack still reads on its own).
+  for (int g = 0; g < group_count(); ++g) {
+    QValueAxis* x = groups_[static_cast<std::size_t>(g)]->x_axis();
+    x->setTitleText(g == bottom ? tr("time [s]") : QString());
+    x->setTitleVisible(g == bottom);
+  }
+  empty_->setVisible(bottom < 0);
+  AlignPlotAreas();
+}
+
+void TimeResponsePlot::AlignPlotAreas() {
+  // Stacked charts share the time axis only if their plot areas start at the same x: pad each
+  // chart's left margin by how much narrower its tick labels are than the widest.
+  int widest = 0;
+  std::vector<int> widths(groups_.size(), 0);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    if (groups_[g]->isHidden()) continue;
+    widths[g] = WidestLabel(groups_[g]->y_axis());
+    widest = std::max(widest, widths[g]);
+  }
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    QMargins margins = groups_[g]->chart()->margins();
+    margins.setLeft(4 + widest - widths[g]);
+    groups_[g]->chart()->setMargins(margins);
+  }
+}
+
+void TimeResponsePlot::ExportWithDialog() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export plot"), QStringLiteral("time_response.png"),
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!ExportChart(this, path, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
 }  // namespace bps::widgets

@@ -10,6 +10,7 @@
 #include <QChart>
 #include <QLineSeries>
 #include <QTabWidget>
+#include <QValueAxis>
 #include <QtTest>
 
 #include "animation/animation_view.h"
@@ -23,6 +24,7 @@
 #include "plots/time_response_plot.h"
 #include "plots/trace_plot.h"
 #include "results_view.h"
+#include "test_run_simulation.h"
 
 using bps::workbench::ResultsView;
 using bps::workbench::RunInfo;
@@ -152,11 +154,67 @@ class ResultsViewTest : public QObject {
     test_run.iteration = 10;
     view.ShowTestRun(test_run);
     const bps::widgets::TimeResponsePlot* plot = view.time_response();
-    QCOMPARE(plot->signal_count(), 14);
+    // 10 states, 3 torques, the plant's 3 outputs (x_ball, y_ball, tilt) and the reward.
+    QCOMPARE(plot->signal_count(), 17);
     const QStringList names = plot->signal_names();
     for (int s = 0; s < plot->signal_count(); ++s) {
       const bool expected = names[s] == "phi_x" || names[s] == "phi_y" || names[s].startsWith("tau_");
       QCOMPARE(plot->signal_visible(s), expected);
+    }
+  }
+
+  void TimeResponseStartsOnThePantographsErrorsAndTorques() {
+    // The task's signals (thesis Fig. 6.5), the errors in millimetres, the torques computed
+    // from the trajectory; t is no signal.
+    ResultsView view;
+    const bps::Experiment experiment = bps::ParseExperiment(*bps::PresetJson("pantograph-5p3-pmmh"));
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    const bps::ExperimentModel model(experiment);
+    TestRun test_run;
+    test_run.theta = Eigen::Vector4d(158.7, 179.7, 54.09, 49.71);
+    test_run.iteration = 300;
+    test_run.trajectory = bps::workbench::SimulateTestRun(model, test_run.theta);
+    view.ShowTestRun(test_run);
+    const bps::widgets::TimeResponsePlot* plot = view.time_response();
+    QStringList shown;
+    for (int s = 0; s < plot->signal_count(); ++s) {
+      if (plot->signal_visible(s)) shown.append(plot->signal_names()[s]);
+    }
+    QCOMPARE(shown, QStringList({"e_x", "e_y", "tau1", "tau2"}));
+    QVERIFY(!plot->signal_names().contains(QStringLiteral("t")));
+    QCOMPARE(plot->signal_series(0)->name(), QStringLiteral("e_x [mm]"));
+    QCOMPARE(plot->signal_series(0)->points().back().y(), 1000.0 * test_run.trajectory.states[
+        static_cast<std::size_t>(test_run.trajectory.steps() - 1) * 9]);
+    // Its gains' units: computed torque commands an acceleration.
+    QCOMPARE(view.traces()->plot(0)->y_axis()->titleText(), QStringLiteral("kp_x [1/s^2]"));
+    QCOMPARE(view.traces()->plot(2)->y_axis()->titleText(), QStringLiteral("kd_x [1/s]"));
+  }
+
+  void TracesAndHistogramsNameTheGainsUnits() {
+    // The cart-pole's linear policy: a force per state.
+    ResultsView view;
+    const bps::Experiment experiment = bps::DefaultExperiment();
+    view.BeginRun(experiment, InfoOf(experiment, false));
+    const QStringList expected = {"k_phi [N/rad]", "k_phi_dot [N s/rad]", "k_p [N/m]",
+                                  "k_p_dot [N s/m]"};
+    QCOMPARE(view.traces()->plot_count(), 4);
+    for (int k = 0; k < 4; ++k) {
+      QCOMPARE(view.traces()->plot(k)->y_axis()->titleText(), expected[k]);
+      QCOMPARE(view.histograms()->plot(k)->x_axis()->titleText(), expected[k]);
+    }
+    // The default signals of the cart-pole: its reported phi, p and a, phi in degrees.
+    TestRun test_run;
+    test_run.theta = Eigen::Vector4d(25.2, 12.94, -3.11, 5.892);
+    test_run.iteration = 300;
+    test_run.trajectory =
+        bps::workbench::SimulateTestRun(bps::ExperimentModel(experiment), test_run.theta);
+    view.ShowTestRun(test_run);
+    const bps::widgets::TimeResponsePlot* plot = view.time_response();
+    QCOMPARE(plot->signal_names().mid(0, 4), QStringList({"phi", "phi_dot", "p", "p_dot"}));
+    QCOMPARE(plot->signal_series(0)->name(), QStringLiteral("phi [deg]"));
+    for (int s = 0; s < plot->signal_count(); ++s) {
+      const QString name = plot->signal_names()[s];
+      QCOMPARE(plot->signal_visible(s), name == "phi" || name == "p" || name == "a");
     }
   }
 

@@ -22,6 +22,7 @@
 
 #include "export/csv_table.h"
 #include "plots/autocorrelation_plot.h"
+#include "plots/chart_plot.h"
 #include "plots/chain_colors.h"
 #include "plots/diagnostics_table.h"
 #include "plots/histogram_plot.h"
@@ -201,12 +202,15 @@ class ChainPlotsTest : public QObject {
     QCOMPARE(plot.band_median(0)->points().back(), QPointF(0.2, 2.0));
     QVERIFY(plot.band_area(0)->isVisible());
     QVERIFY(!plot.band_area(2)->isVisible());  // the reward is hidden, and its band with it
-    QVERIFY(plot.y_axis()->max() >= 7.0);      // the band fits in the axis
-    QVERIFY(!LegendShows(plot.chart(), plot.band_area(0)));
+    // The band is drawn in its signal's chart and fits in its axis.
+    const bps::widgets::ChartPlot* x_chart = plot.group_chart(plot.signal_group(0));
+    QVERIFY(x_chart->chart()->series().contains(plot.band_area(0)));
+    QVERIFY(x_chart->y_axis()->max() >= 7.0);
+    QVERIFY(!LegendShows(x_chart->chart(), plot.band_area(0)));
     // A band longer than the point estimate's run (which failed at step 3) widens the time axis.
     std::vector<double> long_median(5 * 3, 0.0);
     plot.SetBand(5, 3, 0.1, long_median, long_median, long_median, 50);
-    QVERIFY(plot.x_axis()->max() >= 0.4);
+    QVERIFY(x_chart->x_axis()->max() >= 0.4);
     plot.SetBand(3, 3, 0.1, median, low, high, 50);
     plot.SetBandShown(false);
     QVERIFY(!plot.band_area(0)->isVisible());
