@@ -86,6 +86,11 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent) : QWidget(parent), list_(new
   empty_ = new QLabel(tr("Tick a signal in the list to show it."), this);
   empty_->setAlignment(Qt::AlignCenter);
   column->addWidget(empty_, 1);
+  band_note_ = new QLabel(this);
+  band_note_->setAlignment(Qt::AlignCenter);
+  band_note_->setWordWrap(true);
+  band_note_->hide();
+  column->addWidget(band_note_, 0);
   row->addLayout(column, 1);
   auto* side = new QVBoxLayout();
   side->addWidget(list_, 1);
@@ -284,6 +289,7 @@ void TimeResponsePlot::RemoveBand() {
   band_medians_.assign(series_.size(), nullptr);
   band_low_.assign(series_.size(), std::numeric_limits<double>::quiet_NaN());
   band_high_ = band_low_;
+  band_note_->hide();
 }
 
 void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
@@ -304,6 +310,8 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
   band_duration_ = (steps - 1) * dt;
   band_box_->setEnabled(true);
   band_box_->setText(tr("posterior band (%1 draws)").arg(draws));
+  band_note_->setText(
+      tr("shaded: 90% band of %1 posterior draws' test runs; dotted: their median").arg(draws));
   std::vector<double> time(static_cast<std::size_t>(steps));
   for (int i = 0; i < steps; ++i) time[i] = i * dt;
   std::vector<double> m(time.size()), lo(time.size()), hi(time.size());
@@ -387,12 +395,15 @@ QLineSeries* TimeResponsePlot::band_median(int signal) const {
 }
 
 void TimeResponsePlot::UpdateBandVisibility() {
+  bool any = false;
   for (std::size_t s = 0; s < band_areas_.size(); ++s) {
     if (band_areas_[s] == nullptr) continue;
     const bool shown = band_box_->isChecked() && series_[s]->isVisible();
     band_areas_[s]->setVisible(shown);
     band_medians_[s]->setVisible(shown);
+    any = any || shown;
   }
+  band_note_->setVisible(any);
 }
 
 void TimeResponsePlot::SetDefaultSignals(const QStringList& names) { default_signals_ = names; }

@@ -80,6 +80,9 @@ class TimeResponsePlot : public QWidget {
   bool band_shown() const;
   bool has_band() const { return band_steps_ > 0; }
   QCheckBox* band_box() const { return band_box_; }
+  /// The line under the charts that says what the band is while one is drawn (an exported
+  /// figure has no tooltip): "shaded: 90% band of 50 posterior draws' test runs; dotted: their median".
+  QLabel* band_note() const { return band_note_; }
   /// Signal s's band area and median line (nullptr without a band, or for an output).
   QAreaSeries* band_area(int signal) const;
   QLineSeries* band_median(int signal) const;
@@ -130,6 +133,7 @@ class TimeResponsePlot : public QWidget {
   QLabel* title_ = nullptr;
   QVBoxLayout* stack_ = nullptr;
   QLabel* empty_ = nullptr;  // shown while no signal is ticked
+  QLabel* band_note_ = nullptr;  // under the charts while a band is drawn: what it is
   QListWidget* list_ = nullptr;
   QStringList default_signals_;
   std::vector<TimeSignal> signals_;

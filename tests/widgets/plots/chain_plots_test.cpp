@@ -197,6 +197,9 @@ class ChainPlotsTest : public QObject {
     QVERIFY(plot.has_band());
     QVERIFY(plot.band_box()->isEnabled());
     QVERIFY(plot.band_box()->text().contains(QStringLiteral("50")));
+    // An exported figure has no tooltip: a line under the charts says what the band is.
+    QVERIFY(!plot.band_note()->isHidden());
+    QVERIFY(plot.band_note()->text().contains(QStringLiteral("90% band of 50")));
     QCOMPARE(plot.band_area(0)->upperSeries()->points().back(), QPointF(0.2, 7.0));
     QCOMPARE(plot.band_area(0)->lowerSeries()->points().front(), QPointF(0.0, -1.0));
     QCOMPARE(plot.band_median(0)->points().back(), QPointF(0.2, 2.0));
@@ -215,6 +218,7 @@ class ChainPlotsTest : public QObject {
     plot.SetBandShown(false);
     QVERIFY(!plot.band_area(0)->isVisible());
     QVERIFY(!plot.band_median(0)->isVisible());
+    QVERIFY(plot.band_note()->isHidden());
     plot.SetBandShown(true);
     plot.SetSignalVisible(0, false);
     QVERIFY(!plot.band_area(0)->isVisible());
