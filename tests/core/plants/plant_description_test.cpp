@@ -59,6 +59,16 @@ void CheckTaskRefersToThePlant(const Plant& plant) {
       QVERIFY2(std::find(names.begin(), names.end(), name) != names.end(), name.c_str());
     }
   }
+  // What a time response shows at first may also name the plant's outputs (the pantograph's
+  // motor torques), never the time itself.
+  std::vector<std::string> shown_at_first = names;
+  for (const SignalInfo& output : plant.OutputSignals()) shown_at_first.push_back(output.name);
+  for (const std::string& name : task.time_response_signals) {
+    QVERIFY2(std::find(shown_at_first.begin(), shown_at_first.end(), name) !=
+                 shown_at_first.end(),
+             name.c_str());
+    QVERIFY(name != "t");
+  }
   for (const auto* bounds : {&task.success_bounds, &task.region_bounds}) {
     for (const StateBound& bound : *bounds) {
       QVERIFY(bound.state >= 0 && bound.state < plant.state_dim());
@@ -98,6 +108,7 @@ void PlantDescriptionTest::cartPoleTask() {
   // Table 5.3 and the values metrics/test_run.cpp and bps simulate used before the move, bit
   // for bit (the two spellings of 12 deg differ in the last bit).
   QCOMPARE(task.reported_signals, (std::vector<std::string>{"phi", "p", "a"}));
+  QCOMPARE(task.time_response_signals, task.reported_signals);
   QCOMPARE(task.combined_signals, (std::vector<std::string>{"phi", "p", "a"}));
   QCOMPARE(task.success_bounds.size(), std::size_t{1});
   QCOMPARE(task.success_bounds[0].state, static_cast<int>(CartPole::kPhi));
@@ -172,6 +183,8 @@ void PlantDescriptionTest::pantographTask() {
   CheckTaskRefersToThePlant(plant);
   const PlantTask task = plant.task();
   QCOMPARE(task.reported_signals, (std::vector<std::string>{"e_x", "e_y"}));
+  // Thesis Fig. 6.5: the errors and the motor torques (outputs); the IAE stays on the errors.
+  QCOMPARE(task.time_response_signals, (std::vector<std::string>{"e_x", "e_y", "tau1", "tau2"}));
   QVERIFY(task.success_bounds.empty());  // the whole horizon without a failure
   QVERIFY(task.region_bounds.empty());
   QVERIFY(task.combined_signals.empty());
