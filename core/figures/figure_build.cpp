@@ -135,7 +135,9 @@ FigureData BuildFigure(const FigureSpec& spec, const ComparePlan& plan,
   if (options.seed) figure.notes.push_back("first seed " + std::to_string(*options.seed));
 
   // The columns: a trace part's (one per preset) rules, since its panels form a grid; else the
-  // widest part's. The parts' panels follow one another row by row.
+  // widest part's. The parts' panels follow one another row by row. One preset's traces are a
+  // single column, which for the ballbot's 30 gains would be 30 rows of slivers: they flow
+  // row by row like any other panels instead (the order is the same).
   int columns = 0;
   bool traces = false;
   for (FigurePart part : spec.parts) {
@@ -143,7 +145,7 @@ FigureData BuildFigure(const FigureSpec& spec, const ComparePlan& plan,
     AddPart(part, inputs, figure);
     const int added = static_cast<int>(figure.panels.size() - before);
     if (part == FigurePart::kTraces && added > 0) {
-      columns = std::max(1, inputs.entries());
+      columns = inputs.entries() > 1 ? inputs.entries() : ColumnsFor(added);
       traces = true;
     } else if (!traces) {
       columns = std::max(columns, ColumnsFor(added));

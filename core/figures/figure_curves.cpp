@@ -27,11 +27,19 @@ std::vector<CurvePoint> EntryReturnStatistics(const FigureInputs& inputs, int e)
   return CurveStatistics(pointers, first.curve_first_iteration, first.rollouts_per_iteration);
 }
 
-void NoteLeftOut(const std::vector<std::string>& names, const std::string& why,
+// Names the entries without a curve: those that did not run, and those whose objective is
+// not a return (adaptive PD's tracking error).
+void NoteLeftOut(const FigureInputs& inputs, const std::vector<int>& left_out,
                  FigureData& figure) {
-  if (names.empty()) return;
-  figure.notes.push_back(JoinNames(names) + (names.size() == 1 ? " has" : " have") +
-                         " no curve: " + why);
+  std::vector<std::string> not_run, not_return;
+  for (int e : left_out) {
+    (inputs.runs(e).empty() ? not_run : not_return).push_back(inputs.entry(e).name);
+  }
+  if (!not_run.empty()) figure.notes.push_back("no run of " + JoinNames(not_run));
+  if (!not_return.empty()) {
+    figure.notes.push_back(JoinNames(not_return) + (not_return.size() == 1 ? " has" : " have") +
+                           " no return curve (its objective is not a return)");
+  }
 }
 
 }  // namespace
@@ -40,11 +48,12 @@ void AddNormalisedReturn(const FigureInputs& inputs, FigureData& figure) {
   FigurePanel panel;
   panel.x = MakeAxis("iteration", "", "");
   panel.y = MakeAxis("normalised return", "", "");
-  std::vector<std::string> left_out, flat;
+  std::vector<int> left_out;
+  std::vector<std::string> flat;
   for (int e = 0; e < inputs.entries(); ++e) {
     const std::vector<CurvePoint> points = EntryReturnStatistics(inputs, e);
     if (points.empty()) {
-      left_out.push_back(inputs.entry(e).name);
+      left_out.push_back(e);
       continue;
     }
     double low = points.front().mean, high = points.front().mean;
@@ -63,7 +72,7 @@ void AddNormalisedReturn(const FigureInputs& inputs, FigureData& figure) {
     if (!(range > 0.0)) flat.push_back(series.name);
     panel.series.push_back(std::move(series));
   }
-  NoteLeftOut(left_out, "its objective is not a return, or it did not run", figure);
+  NoteLeftOut(inputs, left_out, figure);
   if (!flat.empty()) {
     figure.notes.push_back(JoinNames(flat) + ": the mean return is flat (or not finite), drawn at 0");
   }
@@ -77,11 +86,11 @@ void AddConvergence(const FigureInputs& inputs, FigureData& figure) {
   panel.y = MakeAxis(log_return ? "-R" : "return R", "", "");
   panel.y.log_scale = log_return;
   const double sign = log_return ? -1.0 : 1.0;
-  std::vector<std::string> left_out;
+  std::vector<int> left_out;
   for (int e = 0; e < inputs.entries(); ++e) {
     const std::vector<CurvePoint> points = EntryReturnStatistics(inputs, e);
     if (points.empty()) {
-      left_out.push_back(inputs.entry(e).name);
+      left_out.push_back(e);
       continue;
     }
     FigureSeries series;
@@ -98,7 +107,7 @@ void AddConvergence(const FigureInputs& inputs, FigureData& figure) {
     }
     panel.series.push_back(std::move(series));
   }
-  NoteLeftOut(left_out, "its objective is not a return, or it did not run", figure);
+  NoteLeftOut(inputs, left_out, figure);
   figure.panels.push_back(std::move(panel));
 }
 

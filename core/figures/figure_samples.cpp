@@ -26,23 +26,25 @@ std::vector<double> LastQuarter(const FigureInputs& inputs, int e, int k) {
   return std::vector<double>(values.begin() + LastQuarterBegin(rows), values.begin() + rows);
 }
 
-// The MCMC entries that ran; the others' names go to `skipped`.
-std::vector<int> McmcEntries(const FigureInputs& inputs, std::vector<std::string>& skipped) {
+// The MCMC entries that ran; notes name the others (gradient methods, entries without a run).
+std::vector<int> McmcEntries(const FigureInputs& inputs, FigureData& figure) {
   std::vector<int> entries;
+  std::vector<std::string> not_mcmc, not_run;
   for (int e = 0; e < inputs.entries(); ++e) {
-    if (inputs.is_mcmc(e) && inputs.first_run(e) != nullptr) {
-      entries.push_back(e);
+    if (!inputs.is_mcmc(e)) {
+      not_mcmc.push_back(inputs.entry(e).name);
+    } else if (inputs.first_run(e) == nullptr) {
+      not_run.push_back(inputs.entry(e).name);
     } else {
-      skipped.push_back(inputs.entry(e).name);
+      entries.push_back(e);
     }
   }
+  if (!not_mcmc.empty()) {
+    figure.notes.push_back("MCMC samples only: " + JoinNames(not_mcmc) +
+                           (not_mcmc.size() == 1 ? " is" : " are") + " left out");
+  }
+  if (!not_run.empty()) figure.notes.push_back("no run of " + JoinNames(not_run));
   return entries;
-}
-
-void NoteSkipped(const std::vector<std::string>& skipped, FigureData& figure) {
-  if (skipped.empty()) return;
-  figure.notes.push_back("MCMC samples only: " + JoinNames(skipped) +
-                         (skipped.size() == 1 ? " is" : " are") + " left out");
 }
 
 }  // namespace
@@ -83,9 +85,7 @@ void AddTraces(const FigureInputs& inputs, FigureData& figure) {
 }
 
 void AddHistograms(const FigureInputs& inputs, FigureData& figure) {
-  std::vector<std::string> skipped;
-  const std::vector<int> entries = McmcEntries(inputs, skipped);
-  NoteSkipped(skipped, figure);
+  const std::vector<int> entries = McmcEntries(inputs, figure);
   if (entries.empty()) return;
   int dimension = 0;
   for (int e : entries) dimension = std::max(dimension, inputs.parameter_dim(e));
@@ -137,9 +137,7 @@ void AddHistograms(const FigureInputs& inputs, FigureData& figure) {
 }
 
 void AddScatter(const FigureInputs& inputs, FigureData& figure) {
-  std::vector<std::string> skipped;
-  const std::vector<int> entries = McmcEntries(inputs, skipped);
-  NoteSkipped(skipped, figure);
+  const std::vector<int> entries = McmcEntries(inputs, figure);
   if (entries.empty()) return;
   const int first = inputs.spec().scatter_pair[0];
   const int second = inputs.spec().scatter_pair[1];

@@ -50,8 +50,9 @@ class FigureCatalogSmokeTest : public QObject {
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       total_seconds += seconds;
-      std::printf("  %-14s %3zu panels  %6.2f s\n", spec.id.c_str(), figure.panels.size(),
-                  seconds);
+      std::printf("  %-14s %3zu panels in %d columns  %6.2f s\n", spec.id.c_str(),
+                  figure.panels.size(), figure.columns, seconds);
+      for (const std::string& note : figure.notes) std::printf("      note: %s\n", note.c_str());
       QCOMPARE(figure.id, spec.id);
       QCOMPARE(figure.numbers, spec.numbers);
       QCOMPARE(figure.title, spec.title);

@@ -128,7 +128,7 @@ class FigureCurvesTest : public QObject {
     std::vector<std::string> drawn;
     for (const FigureSeries& series : figure.panels.at(0).series) drawn.push_back(series.name);
     QVERIFY(drawn == std::vector<std::string>({"pantograph-5p3-pmmh", "pantograph-5p3-enac"}));
-    QVERIFY(HasNote(figure, "pantograph-5p3-adaptive-pd has no curve"));
+    QVERIFY(HasNote(figure, "pantograph-5p3-adaptive-pd has no return curve"));
     QVERIFY(HasNote(figure, FindFigure("5.20")->note));
   }
 

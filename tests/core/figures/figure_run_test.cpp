@@ -203,7 +203,7 @@ class FigureRunTest : public QObject {
   }
 
   void BuildRefusesARunOfNoEntry() {
-    const FigureRun planned(*FindFigure("5.7"), FigureOptions{});
+    const FigureRun planned(*FindFigure("5.25"), FigureOptions{});
     FigureRunRecord stray;
     stray.run.entry = 3;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
@@ -211,7 +211,7 @@ class FigureRunTest : public QObject {
     // No runs at all: every part says so instead of drawing.
     const FigureData empty = BuildFigure(planned.spec(), planned.plan(), {}, {});
     QVERIFY(empty.panels.empty());
-    QVERIFY(!empty.notes.empty());
+    QVERIFY(HasNote(empty, "no run of pantograph-5p3-pmmh"));
   }
 };
 

@@ -105,7 +105,7 @@ class FigureSamplesTest : public QObject {
     const FigureData figure =
         BuildFigure(planned.spec(), planned.plan(), {record}, FigureOptions{});
     QCOMPARE(static_cast<int>(figure.panels.size()), dimension);
-    QCOMPARE(figure.columns, 1);
+    QCOMPARE(figure.columns, 3);  // one preset's 30 gains flow in three columns
     for (int k = 0; k < dimension; ++k) {
       const FigureSeries& series = figure.panels[k].series.at(0);
       QCOMPARE(series.x.size(), std::size_t{3334});
