@@ -30,7 +30,7 @@ FigureSpec FromPresets(FigureSpec spec, std::vector<std::string> presets, int ru
 }
 
 FigureSpec WithSignals(FigureSpec spec, std::vector<std::string> signals) {
-  spec.signals = std::move(signals);
+  spec.signal_names = std::move(signals);
   return spec;
 }
 

@@ -26,7 +26,7 @@ enum class FigurePart {
   /// point estimate's samples), one panel per parameter, presets overlaid; MCMC presets only.
   kHistograms,
   /// Run 1's noise-free test run of each preset's point estimate (metrics/test_run.h), one
-  /// panel per signal in `signals` (the plant's reported signals when empty), presets
+  /// panel per signal in `signal_names` (the plant's reported signals when empty), presets
   /// overlaid (thesis Fig. 5.9; 5.26-5.27 the tracking errors; 6.5 the motor torques).
   kTestRuns,
   /// Run 1's test-run end-effector path of each preset against the reference (Fig. 5.28).
@@ -48,7 +48,7 @@ struct FigureSpec {
   int runs = 1;
   /// kTestRuns: signal names (states, actions or the plant's output signals), empty for the
   /// plant's reported signals.
-  std::vector<std::string> signals;
+  std::vector<std::string> signal_names;
   /// kScatter: the 0-based parameter indices plotted on x and y.
   int scatter_pair[2] = {0, 1};
   /// kConvergence: -R on a log axis instead of R (Fig. 5.34).

@@ -1,6 +1,6 @@
 #pragma once
 /// A thesis figure as data (issue 14): panels of series, each axis named with its unit, values
-/// in SI. Qt-free: the core builds it from runs (figure_build.h), the widgets draw it
+/// in SI. Qt-free: the core builds it from runs (figure_run.h), the widgets draw it
 /// (widgets/figures/figure_view.h) and write it (PNG, SVG, PDF), and WriteFigureCsv writes the
 /// very numbers drawn, so that the picture and its CSV cannot disagree.
 

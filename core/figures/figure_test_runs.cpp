@@ -90,8 +90,8 @@ void AddTestRuns(const FigureInputs& inputs, FigureData& figure) {
   const std::vector<int> entries = EntriesWithTestRuns(inputs, figure);
   if (entries.empty()) return;
   const std::vector<std::string> signals =
-      inputs.spec().signals.empty() ? ReportedSignals(inputs.model(entries.front()))
-                                    : inputs.spec().signals;
+      inputs.spec().signal_names.empty() ? ReportedSignals(inputs.model(entries.front()))
+                                    : inputs.spec().signal_names;
   std::vector<std::string> unknown;
   for (const std::string& signal : signals) {
     FigurePanel panel;

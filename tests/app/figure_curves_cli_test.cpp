@@ -9,9 +9,6 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "core/figures/figure_test_support.h"
 

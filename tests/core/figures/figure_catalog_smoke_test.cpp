@@ -7,9 +7,6 @@
 #include <string>
 
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "figures/figure_catalog.h"
 #include "figures/figure_data.h"

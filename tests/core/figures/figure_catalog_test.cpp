@@ -7,9 +7,6 @@
 #include <string>
 
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "experiment/presets/presets.h"
 #include "figures/figure_catalog.h"

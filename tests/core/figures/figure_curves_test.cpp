@@ -8,9 +8,6 @@
 #include <vector>
 
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "compare/compare_statistics.h"
 #include "compare/comparison.h"

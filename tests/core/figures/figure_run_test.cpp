@@ -10,9 +10,6 @@
 #include <vector>
 
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "core/figures/figure_test_support.h"
 #include "experiment/presets/presets.h"

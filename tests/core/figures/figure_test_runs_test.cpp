@@ -10,9 +10,6 @@
 #include <vector>
 
 #include <QtTest>
-// Qt's `signals` keyword macro would turn FigureSpec::signals into `public`; this test
-// declares no signals.
-#undef signals
 
 #include "core/figures/figure_test_support.h"
 #include "metrics/planar_path.h"
@@ -197,7 +194,7 @@ class FigureTestRunsTest : public QObject {
 
   void UnknownSignalIsANote() {
     FigureSpec spec = *FindFigure("5.9");
-    spec.signals = {"phi", "no_such_signal"};
+    spec.signal_names = {"phi", "no_such_signal"};
     FigureOptions options;
     options.iteration_fraction = 0.002;
     FigureRun run(spec, options);
