@@ -37,11 +37,12 @@ QSize PrepareSize(QWidget* widget) {
   return widget->size();
 }
 
-bool WritePng(QWidget* widget, QSize size, QIODevice* device) {
-  QImage image(QSize(static_cast<int>(std::lround(size.width() * kPngScale)),
-                     static_cast<int>(std::lround(size.height() * kPngScale))),
+bool WritePng(QWidget* widget, QSize size, QIODevice* device, double scale) {
+  QImage image(QSize(static_cast<int>(std::lround(size.width() * scale)),
+                     static_cast<int>(std::lround(size.height() * scale))),
                QImage::Format_ARGB32_Premultiplied);
-  image.setDevicePixelRatio(kPngScale);
+  if (image.isNull()) return false;  // too large to allocate
+  image.setDevicePixelRatio(scale);
   image.fill(Qt::white);
   {
     QPainter painter(&image);
@@ -85,6 +86,19 @@ QStringList ExportFormats() {
 }
 
 bool ExportChart(QWidget* widget, const QString& path, QString* error) {
+  return ExportChart(widget, path, error, kPngScale);
+}
+
+bool ExportChart(QWidget* widget, const QString& path, QString* error, double png_scale) {
+  // Up to 64 times: beyond that a plot's image is gigapixels, surely a mistake.
+  constexpr double kMaxPngScale = 64.0;
+  if (!(png_scale > 0.0) || !(png_scale <= kMaxPngScale)) {
+    SetError(error, PlotExport::tr("Cannot export to \"%1\": the PNG scale %2 is not in (0, %3].")
+                        .arg(path)
+                        .arg(png_scale)
+                        .arg(kMaxPngScale));
+    return false;
+  }
   if (!widget) {
     SetError(error, PlotExport::tr("There is no plot to export."));
     return false;
@@ -106,7 +120,7 @@ bool ExportChart(QWidget* widget, const QString& path, QString* error) {
       widget->windowTitle().isEmpty() ? QFileInfo(path).baseName() : widget->windowTitle();
   bool written = false;
   if (format == u"png") {
-    written = WritePng(widget, size, &file);
+    written = WritePng(widget, size, &file, png_scale);
   } else if (format == u"svg") {
     written = WriteSvg(widget, size, &file, title);
   } else {

@@ -25,6 +25,10 @@ inline constexpr int kDefaultExportHeight = 500;
 /// message when the extension is not png/svg/pdf (any case), the widget is null, or the file
 /// cannot be written (e.g. the directory does not exist or is not writable).
 bool ExportChart(QWidget* widget, const QString& path, QString* error = nullptr);
+/// The same with the PNG rendered at `png_scale` times the widget's size instead of
+/// kPngScale (the README's gallery uses 1); SVG and PDF ignore it. A scale that is not a
+/// positive finite number, or an image too large to allocate, is reported as an error.
+bool ExportChart(QWidget* widget, const QString& path, QString* error, double png_scale);
 
 /// The extensions ExportChart understands, lower case without the dot: "png", "svg", "pdf".
 QStringList ExportFormats();
