@@ -7,6 +7,7 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
+#include <QFont>
 #include <QFrame>
 #include <QLegend>
 #include <QLegendMarker>
@@ -34,6 +35,24 @@ double NiceStep(double span) {
   const double normalised = raw / magnitude;
   return (normalised < 1.5 ? 1.0 : normalised < 3.0 ? 2.0 : normalised < 7.0 ? 5.0 : 10.0) *
          magnitude;
+}
+
+QFont Scaled(QFont font, double factor) {
+  font.setPointSizeF(font.pointSizeF() * factor);
+  return font;
+}
+
+// Qt Charts' default fonts suit a window; a figure is read shrunk into a column of a page.
+void EnlargeFonts(QChart* chart) {
+  constexpr double kFactor = 1.2;
+  for (QAbstractAxis* axis : chart->axes()) {
+    axis->setLabelsFont(Scaled(axis->labelsFont(), kFactor));
+    axis->setTitleFont(Scaled(axis->titleFont(), kFactor));
+  }
+  QFont title = Scaled(chart->titleFont(), kFactor);
+  title.setBold(true);
+  chart->setTitleFont(title);
+  chart->legend()->setFont(Scaled(chart->legend()->font(), kFactor));
 }
 
 QString DecimalsFormat(double step) {
@@ -97,6 +116,7 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
     }
   }
   SetRanges();
+  EnlargeFonts(chart());
 
   chart()->legend()->setVisible(show_legend);
   chart()->legend()->setAlignment(Qt::AlignTop);
@@ -113,7 +133,7 @@ void FigurePanelPlot::ReplaceLogAxes(const bps::FigurePanel& panel) {
     log_axis->setLabelFormat(QStringLiteral("%g"));
     log_axis->setTitleText(linear->titleText());
     log_axis->setMinorGridLineVisible(true);
-    log_axis->setMinorGridLineColor(QColor(235, 235, 235));
+    log_axis->setMinorGridLineColor(QColor(242, 242, 242));
     chart()->removeAxis(linear);
     linear->setParent(this);  // ChartPlot's x_axis()/y_axis() stay valid, just not drawn
     chart()->addAxis(log_axis, alignment);
@@ -221,6 +241,8 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
       for (std::size_t i = 0; i < x.size(); ++i) points.append(QPointF(x[i], y[i]));
       scatter->replace(points);
       Attach(scatter);
+      // The legend shows the colour, not the light fill.
+      for (QLegendMarker* marker : chart()->legend()->markers(scatter)) marker->setBrush(color);
       drawn.main = scatter;
       break;
     }
@@ -283,7 +305,10 @@ void FigurePanelPlot::SetRanges() {
     const double decades = std::log10(hi / lo);
     // The minor ticks (2, 3, ... 9 in each decade) only where they are not a solid grey.
     log_axis->setMinorTickCount(decades <= 4.0 ? -1 : 0);
-    log_axis->setRange(lo, hi);
+    // A hair beyond the decades: Qt 6.4 leaves out the label of a decade exactly at the
+    // axis' end (seen: no "0.1" at the foot of [0.1, 1000]).
+    constexpr double kEdge = 1e-6;
+    log_axis->setRange(lo * (1.0 - kEdge), hi * (1.0 + kEdge));
   };
   const bool empty_x = !(extent_.x_low <= extent_.x_high);
   const bool empty_y = !(extent_.y_low <= extent_.y_high);
@@ -359,7 +384,8 @@ void FigurePanelPlot::ApplyEqualAspect() {
   // One round step on both axes (the same unit): ticks at its multiples, however the ranges
   // were widened. The ticks are fixed while the range changes and dynamic only once both are
   // set (Qt 6.4 would otherwise lay out the old interval over the new range first).
-  const double step = NiceStep(std::max(x_high - x_low, y_high - y_low));
+  // The step suits the shorter side, which would otherwise get only two labels.
+  const double step = NiceStep(std::min(x_high - x_low, y_high - y_low));
   constexpr double kRelativeTolerance = 1e-9;  // only a real change is applied (see above)
   const auto apply = [step](QValueAxis* axis, double low, double high) {
     const double scale = std::max(std::abs(high - low), 1e-300);

@@ -300,9 +300,9 @@ class FigureViewTest : public QObject {
     for (const QPointF& p : line->points()) QVERIFY(p.y() > 0.0);
     QCOMPARE(line->attachedAxes().size(), 2);
     QVERIFY(line->attachedAxes().contains(log_axis));
-    // Whole decades around [0.8, 500].
-    QCOMPARE(log_axis->min(), 0.1);
-    QCOMPARE(log_axis->max(), 1000.0);
+    // Whole decades around [0.8, 500] (and a millionth more, so the end labels show).
+    QVERIFY(std::abs(log_axis->min() / 0.1 - 1.0) < 1e-5);
+    QVERIFY(std::abs(log_axis->max() / 1000.0 - 1.0) < 1e-5);
   }
 
   void BandsScatterAndBarsAreDrawn() {
