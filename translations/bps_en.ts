@@ -28,6 +28,29 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <source>Cannot write &quot;%1&quot;: no temporary file for the table.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: the temporary table failed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export the figure &quot;%1&quot;: its id must be a file name without a directory (&quot;fig-5.8&quot;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export the figure: the directory &quot;%1&quot; cannot be created.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>OptionSchema</name>
     <message>
         <source>Left proximal link</source>
@@ -1040,6 +1063,10 @@
         <source>Rendering the plot to &quot;%1&quot; failed.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cannot export to &quot;%1&quot;: the PNG scale %2 is not in (0, %3].</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1555,6 +1582,17 @@ torques zero · Clear fault, then Enable</source>
     <name>bps::widgets::ExperimentForm</name>
     <message>
         <source>Experiment</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::FigureView</name>
+    <message>
+        <source>Figs. %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -28,6 +28,29 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <source>Cannot write &quot;%1&quot;: no temporary file for the table.</source>
+        <translation>&quot;%1&quot; yazılamıyor: tablo için geçici dosya açılamadı.</translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: the temporary table failed.</source>
+        <translation>&quot;%1&quot; yazılamıyor: geçici tablo yazılamadı.</translation>
+    </message>
+    <message>
+        <source>Cannot write &quot;%1&quot;: %2</source>
+        <translation>&quot;%1&quot; yazılamıyor: %2</translation>
+    </message>
+    <message>
+        <source>Cannot export the figure &quot;%1&quot;: its id must be a file name without a directory (&quot;fig-5.8&quot;).</source>
+        <translation>&quot;%1&quot; şekli dışa aktarılamıyor: kimliği dizin içermeyen bir dosya adı olmalıdır (&quot;fig-5.8&quot;).</translation>
+    </message>
+    <message>
+        <source>Cannot export the figure: the directory &quot;%1&quot; cannot be created.</source>
+        <translation>Şekil dışa aktarılamıyor: &quot;%1&quot; dizini oluşturulamıyor.</translation>
+    </message>
+</context>
+<context>
     <name>OptionSchema</name>
     <message>
         <source>Left proximal link</source>
@@ -1040,6 +1063,10 @@
         <source>Rendering the plot to &quot;%1&quot; failed.</source>
         <translation>Grafiğin &quot;%1&quot; dosyasına çizilmesi başarısız oldu.</translation>
     </message>
+    <message>
+        <source>Cannot export to &quot;%1&quot;: the PNG scale %2 is not in (0, %3].</source>
+        <translation>&quot;%1&quot; dosyasına dışa aktarılamıyor: PNG ölçeği %2, (0, %3] aralığında değil.</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1559,6 +1586,17 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     <message>
         <source>Experiment</source>
         <translation>Deney</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::FigureView</name>
+    <message>
+        <source>Figs. %1: %2</source>
+        <translation>Şekiller %1: %2</translation>
+    </message>
+    <message>
+        <source>Fig. %1: %2</source>
+        <translation>Şekil %1: %2</translation>
     </message>
 </context>
 <context>
