@@ -84,8 +84,9 @@ QList<QPointF> ScreenPoints(const std::vector<double>& x, const std::vector<doub
 
 FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
                                  const std::function<QColor(const std::string&)>& color_of,
-                                 bool show_legend, QWidget* parent)
+                                 PanelLegend legend, QWidget* parent)
     : ChartPlot(parent),
+      legend_(legend),
       x_scale_(panel.x.display_scale),
       y_scale_(panel.y.display_scale),
       x_log_(panel.x.log_scale),
@@ -118,8 +119,7 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   SetRanges();
   EnlargeFonts(chart());
 
-  chart()->legend()->setVisible(show_legend);
-  chart()->legend()->setAlignment(Qt::AlignTop);
+  SetUpLegend();
   if (equal_aspect_) {
     connect(chart(), &QChart::plotAreaChanged, this, [this] { ApplyEqualAspect(); });
     ApplyEqualAspect();
@@ -182,7 +182,7 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
     extent_.y_high = std::max(extent_.y_high, y[i]);
   }
   const int columns = std::max(DecimationColumns(), kMinimumFigureColumns);
-  Drawn drawn{name, nullptr, nullptr};
+  Drawn drawn{name, nullptr, nullptr, nullptr};
 
   switch (series.style) {
     case SeriesStyle::kLine:
@@ -285,9 +285,11 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
       Attach(area);
       drawn.main = outline;
       drawn.area = area;
+      drawn.legend_entry = area;
       break;
     }
   }
+  if (!drawn.legend_entry) drawn.legend_entry = drawn.main;
   drawn_.push_back(drawn);
 }
 
@@ -305,6 +307,9 @@ void FigurePanelPlot::SetRanges() {
     const double decades = std::log10(hi / lo);
     // The minor ticks (2, 3, ... 9 in each decade) only where they are not a solid grey.
     log_axis->setMinorTickCount(decades <= 4.0 ? -1 : 0);
+    // "%g" would mix "100000" and "1e+06" on one axis: exponents for all beyond 1e-3..1e4.
+    log_axis->setLabelFormat(lo >= 1e-3 && hi <= 1e4 ? QStringLiteral("%g")
+                                                      : QStringLiteral("%.0e"));
     // A hair beyond the decades: Qt 6.4 leaves out the label of a decade exactly at the
     // axis' end (seen: no "0.1" at the foot of [0.1, 1000]).
     constexpr double kEdge = 1e-6;
@@ -333,6 +338,24 @@ void FigurePanelPlot::SetRanges() {
     SetNiceRange(y_axis(), 0.0, extent_.y_high > 0.0 ? 1.05 * extent_.y_high : 1.0);
   } else {
     SetPaddedRange(y_axis(), extent_.y_low, extent_.y_high);
+  }
+}
+
+void FigurePanelPlot::SetUpLegend() {
+  QLegend* legend = chart()->legend();
+  legend->setAlignment(Qt::AlignTop);
+  legend->setVisible(legend_ != PanelLegend::kNone);
+  QStringList seen;
+  for (const Drawn& drawn : drawn_) {
+    for (QLegendMarker* marker : legend->markers(drawn.legend_entry)) {
+      if (drawn.name.isEmpty() || seen.contains(drawn.name)) marker->setVisible(false);
+      if (legend_ == PanelLegend::kSpaceOnly) {
+        marker->setLabelBrush(Qt::transparent);
+        marker->setBrush(Qt::transparent);
+        marker->setPen(QPen(Qt::transparent));
+      }
+    }
+    seen.append(drawn.name);
   }
 }
 

@@ -96,8 +96,9 @@ void FigureView::SetFigure(const bps::FigureData& figure) {
     return ChainColor(found == colour_index.end() ? 0 : found->second);
   };
 
-  // One legend on the first panel when every panel repeats the same names; else each its own
-  // (a panel's only series named as its title needs none).
+  // One legend on the first panel when every panel repeats the same names (the rest of the
+  // first row keeps its space, for plot areas in line); else each its own (a panel whose
+  // only series is named as its title needs none).
   bool shared_legend = figure.panels.size() > 1;
   for (const bps::FigurePanel& panel : figure.panels) {
     shared_legend = shared_legend && LegendNames(panel) == LegendNames(figure.panels.front());
@@ -107,9 +108,14 @@ void FigureView::SetFigure(const bps::FigureData& figure) {
     const bps::FigurePanel& panel = figure.panels[p];
     const std::vector<std::string> names = LegendNames(panel);
     const bool redundant = names.size() == 1 && names.front() == panel.title;
-    const bool legend = !names.empty() && !redundant && (!shared_legend || p == 0);
-    auto* plot = new FigurePanelPlot(panel, color_of, legend, this);
     const int index = static_cast<int>(p);
+    PanelLegend legend = PanelLegend::kNone;
+    if (!names.empty() && !redundant) {
+      legend = !shared_legend || p == 0 ? PanelLegend::kShown
+               : index < columns        ? PanelLegend::kSpaceOnly
+                                        : PanelLegend::kNone;
+    }
+    auto* plot = new FigurePanelPlot(panel, color_of, legend, this);
     grid_->addWidget(plot, index / columns, index % columns);
     panels_.push_back(plot);
   }

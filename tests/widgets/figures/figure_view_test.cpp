@@ -366,15 +366,41 @@ class FigureViewTest : public QObject {
     QCOMPARE(Panel(view, 3)->series_named("eNAC")->pen().color(), enac);
     QVERIFY(Panel(view, 1)->series_named("GPOMDP")->pen().color() != enac);
     // Different names in each panel: each has its own legend.
-    for (int i = 0; i < 6; ++i) QVERIFY(Panel(view, i)->chart()->legend()->isVisible());
+    for (int i = 0; i < 6; ++i) {
+      QCOMPARE(Panel(view, i)->legend(), bps::widgets::PanelLegend::kShown);
+      QVERIFY(Panel(view, i)->chart()->legend()->isVisible());
+    }
 
-    // Every panel the same names (one per parameter, say): one legend, on the first.
+    // Every panel the same names (one per signal, say): one legend, on the first; the rest
+    // of its row keeps the legend's space, drawn invisible; the second row has none.
     FigureData same = SampleFigure();
-    same.panels = {same.panels[1], same.panels[1], same.panels[1]};
+    same.columns = 2;
+    same.panels = {same.panels[1], same.panels[1], same.panels[1], same.panels[1]};
     view.SetFigure(same);
-    QVERIFY(Panel(view, 0)->chart()->legend()->isVisible());
-    QVERIFY(!Panel(view, 1)->chart()->legend()->isVisible());
+    QCOMPARE(Panel(view, 0)->legend(), bps::widgets::PanelLegend::kShown);
+    QCOMPARE(Panel(view, 1)->legend(), bps::widgets::PanelLegend::kSpaceOnly);
+    QCOMPARE(Panel(view, 2)->legend(), bps::widgets::PanelLegend::kNone);
+    QCOMPARE(Panel(view, 3)->legend(), bps::widgets::PanelLegend::kNone);
     QVERIFY(!Panel(view, 2)->chart()->legend()->isVisible());
+    for (QLegendMarker* marker : Panel(view, 0)->chart()->legend()->markers()) {
+      if (marker->isVisible()) QCOMPARE(marker->labelBrush().color().alpha(), 255);
+    }
+    for (QLegendMarker* marker : Panel(view, 1)->chart()->legend()->markers()) {
+      QCOMPARE(marker->labelBrush().color().alpha(), 0);
+      QCOMPARE(marker->brush().color().alpha(), 0);
+      QCOMPARE(marker->pen().color().alpha(), 0);
+    }
+    // The first row's plot areas are in line, and so are the second's.
+    view.resize(960, 700);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTRY_VERIFY(Panel(view, 0)->chart()->plotArea().height() > 100.0);
+    QTest::qWait(50);  // let the labels' relayout settle
+    const auto area = [&view](int i) { return Panel(view, i)->chart()->plotArea(); };
+    QCOMPARE(area(0).top(), area(1).top());
+    QCOMPARE(area(0).height(), area(1).height());
+    QCOMPARE(area(2).top(), area(3).top());
+    QVERIFY(area(2).top() < area(0).top());  // no legend above the second row
   }
 
   void EqualAspectKeepsAUnitAsLongOnBothAxes() {
