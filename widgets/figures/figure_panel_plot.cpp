@@ -96,6 +96,8 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   // A figure for a paper: square corners, no frame, white all over.
   chart()->setBackgroundRoundness(0.0);
   chart_view()->setFrameShape(QFrame::NoFrame);
+  // In a scroll area many panels scroll rather than shrink below a readable size.
+  setMinimumSize(kMinimumWidth, kMinimumHeight);
   SetTitle(QString::fromStdString(panel.title));
   SetAxisTitles(QString::fromStdString(panel.x.Label()), QString::fromStdString(panel.y.Label()));
   shown_x_ = x_axis();
@@ -106,7 +108,7 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   // otherwise: PathPlot draws its circle last for the same reason).
   const SeriesStyle kOrder[] = {SeriesStyle::kBars, SeriesStyle::kBand, SeriesStyle::kScatter,
                                 SeriesStyle::kLine, SeriesStyle::kDashed};
-  // The extent first: bars on a log axis stand on its lower end.
+  // What the ranges depend on besides the extent: scatter pads x, bars start y at zero.
   for (const bps::FigureSeries& series : panel.series) {
     has_scatter_ = has_scatter_ || series.style == SeriesStyle::kScatter;
     has_bars_ = has_bars_ || series.style == SeriesStyle::kBars;

@@ -61,6 +61,9 @@ class FigurePanelPlot : public ChartPlot {
   static constexpr int kMinimumFigureColumns = 1500;
   /// Lines that go back in x (paths) keep every k-th point above this many.
   static constexpr int kMaxPoints = 20000;
+  /// The smallest size a panel is laid out at (px): half its export size.
+  static constexpr int kMinimumWidth = 240;
+  static constexpr int kMinimumHeight = 160;
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
