@@ -93,6 +93,8 @@ bool ExportFigure(const bps::FigureData& figure, const QString& directory, QStri
   // every chart knows its plot area (equal aspect, decimation) before it is drawn.
   FigureView view;
   view.setAttribute(Qt::WA_DontShowOnScreen);
+  // Its going is not the user closing the last window: a headless run must not quit.
+  view.setAttribute(Qt::WA_QuitOnClose, false);
   view.SetFigure(figure);
   view.resize(FigureView::ExportSize(view.panel_count(), figure.columns));
   view.show();

@@ -537,6 +537,23 @@ class FigureViewTest : public QObject {
     QVERIFY(error.contains(QStringLiteral("scale")));
   }
 
+  void ExportDoesNotEndTheApplication() {
+    // ExportFigure lays its view out in a window that never appears; that window's going
+    // must not count as the user closing the last window, or a headless run (nothing else
+    // on screen) would quit. Qt decides that only inside exec(), so the export runs there;
+    // a timer started after it ends the loop with 7, an automatic quit would end it with 0.
+    QObject context;
+    QTemporaryDir dir;
+    QString error;
+    bool exported = false;
+    QTimer::singleShot(0, &context, [&] {
+      exported = ExportFigure(SampleFigure(), dir.path(), &error, 1.0);
+      QTimer::singleShot(200, &context, [] { QCoreApplication::exit(7); });
+    });
+    QCOMPARE(QCoreApplication::exec(), 7);
+    QVERIFY2(exported, qPrintable(error));
+  }
+
   void UnwritablePlacesAreReportedAndLeaveNoFile() {
     const FigureData figure = SampleFigure();
     QTemporaryDir dir;
