@@ -10,21 +10,19 @@
 #include <QFont>
 #include <QFrame>
 #include <QLegend>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPen>
 #include <QScatterSeries>
 #include <QValueAxis>
 
+#include "figures/figure_legend.h"
 #include "plots/series_decimation.h"
 
 namespace bps::widgets {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The reference line's colour: dark grey reads as "not a result" beside the palette.
-const QColor kReferenceColor(70, 70, 70);
 // Scatter plots of this many points are drawn lighter, so that dense regions show as dense.
 constexpr int kManyPoints = 1000;
 
@@ -49,10 +47,6 @@ void EnlargeFonts(QChart* chart) {
     axis->setLabelsFont(Scaled(axis->labelsFont(), kFactor));
     axis->setTitleFont(Scaled(axis->titleFont(), kFactor));
   }
-  QFont title = Scaled(chart->titleFont(), kFactor);
-  title.setBold(true);
-  chart->setTitleFont(title);
-  chart->legend()->setFont(Scaled(chart->legend()->font(), kFactor));
 }
 
 QString DecimalsFormat(double step) {
@@ -84,9 +78,8 @@ QList<QPointF> ScreenPoints(const std::vector<double>& x, const std::vector<doub
 
 FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
                                  const std::function<QColor(const std::string&)>& color_of,
-                                 PanelLegend legend, QWidget* parent)
+                                 QWidget* parent)
     : ChartPlot(parent),
-      legend_(legend),
       x_scale_(panel.x.display_scale),
       y_scale_(panel.y.display_scale),
       x_log_(panel.x.log_scale),
@@ -98,7 +91,6 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   chart_view()->setFrameShape(QFrame::NoFrame);
   // In a scroll area many panels scroll rather than shrink below a readable size.
   setMinimumSize(kMinimumWidth, kMinimumHeight);
-  SetTitle(QString::fromStdString(panel.title));
   SetAxisTitles(QString::fromStdString(panel.x.Label()), QString::fromStdString(panel.y.Label()));
   shown_x_ = x_axis();
   shown_y_ = y_axis();
@@ -121,7 +113,7 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   SetRanges();
   EnlargeFonts(chart());
 
-  SetUpLegend();
+  chart()->legend()->setVisible(false);
   if (equal_aspect_) {
     connect(chart(), &QChart::plotAreaChanged, this, [this] { ApplyEqualAspect(); });
     ApplyEqualAspect();
@@ -184,14 +176,14 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
     extent_.y_high = std::max(extent_.y_high, y[i]);
   }
   const int columns = std::max(DecimationColumns(), kMinimumFigureColumns);
-  Drawn drawn{name, nullptr, nullptr, nullptr};
+  Drawn drawn{name, nullptr, nullptr};
 
   switch (series.style) {
     case SeriesStyle::kLine:
     case SeriesStyle::kDashed: {
       auto* line = new QLineSeries(this);
       line->setName(name);
-      QPen pen(series.style == SeriesStyle::kDashed ? kReferenceColor : color);
+      QPen pen(SeriesColor(series.style, color));
       pen.setWidthF(series.style == SeriesStyle::kDashed ? 1.5 : 2.0);
       if (series.style == SeriesStyle::kDashed) pen.setStyle(Qt::DashLine);
       line->setPen(pen);
@@ -215,8 +207,6 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
       area->setColor(fill);
       area->setBorderColor(Qt::transparent);
       Attach(area);
-      // One legend entry per series: its mean line's.
-      for (QLegendMarker* marker : chart()->legend()->markers(area)) marker->setVisible(false);
       auto* mean = new QLineSeries(this);
       mean->setName(name);
       QPen pen(color);
@@ -243,8 +233,6 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
       for (std::size_t i = 0; i < x.size(); ++i) points.append(QPointF(x[i], y[i]));
       scatter->replace(points);
       Attach(scatter);
-      // The legend shows the colour, not the light fill.
-      for (QLegendMarker* marker : chart()->legend()->markers(scatter)) marker->setBrush(color);
       drawn.main = scatter;
       break;
     }
@@ -287,11 +275,9 @@ void FigurePanelPlot::AddDrawn(const bps::FigureSeries& series, const QColor& co
       Attach(area);
       drawn.main = outline;
       drawn.area = area;
-      drawn.legend_entry = area;
       break;
     }
   }
-  if (!drawn.legend_entry) drawn.legend_entry = drawn.main;
   drawn_.push_back(drawn);
 }
 
@@ -340,24 +326,6 @@ void FigurePanelPlot::SetRanges() {
     SetNiceRange(y_axis(), 0.0, extent_.y_high > 0.0 ? 1.05 * extent_.y_high : 1.0);
   } else {
     SetPaddedRange(y_axis(), extent_.y_low, extent_.y_high);
-  }
-}
-
-void FigurePanelPlot::SetUpLegend() {
-  QLegend* legend = chart()->legend();
-  legend->setAlignment(Qt::AlignTop);
-  legend->setVisible(legend_ != PanelLegend::kNone);
-  QStringList seen;
-  for (const Drawn& drawn : drawn_) {
-    for (QLegendMarker* marker : legend->markers(drawn.legend_entry)) {
-      if (drawn.name.isEmpty() || seen.contains(drawn.name)) marker->setVisible(false);
-      if (legend_ == PanelLegend::kSpaceOnly) {
-        marker->setLabelBrush(Qt::transparent);
-        marker->setBrush(Qt::transparent);
-        marker->setPen(QPen(Qt::transparent));
-      }
-    }
-    seen.append(drawn.name);
   }
 }
 

@@ -26,25 +26,15 @@ class QXYSeries;
 
 namespace bps::widgets {
 
-/// Whether a panel shows its legend (above the plot, never over the data).
-enum class PanelLegend {
-  kShown,
-  /// Laid out but drawn invisible: the neighbours of the panel that shows a shared legend,
-  /// so that the panels of one row keep plot areas of the same height.
-  kSpaceOnly,
-  kNone,
-};
-
 class FigurePanelPlot : public ChartPlot {
   Q_OBJECT
 
  public:
-  /// `color_of` gives a series name's colour (the same in every panel of a figure).
+  /// `color_of` gives a series name's colour (the same in every panel of a figure). The
+  /// panel's title and legend are FigureView's (figure_legend.h): the chart has neither.
   FigurePanelPlot(const bps::FigurePanel& panel,
-                  const std::function<QColor(const std::string&)>& color_of, PanelLegend legend,
+                  const std::function<QColor(const std::string&)>& color_of,
                   QWidget* parent = nullptr);
-
-  PanelLegend legend() const { return legend_; }
 
   /// The axes as drawn: x_axis() / y_axis(), or the QLogValueAxis that replaced one.
   QAbstractAxis* shown_x_axis() const { return shown_x_; }
@@ -73,7 +63,6 @@ class FigurePanelPlot : public ChartPlot {
     QString name;
     QXYSeries* main = nullptr;
     QAreaSeries* area = nullptr;
-    QAbstractSeries* legend_entry = nullptr;  // the series whose marker the legend shows
   };
   /// Display-unit data extent, widened by each drawn point.
   struct Extent {
@@ -88,10 +77,7 @@ class FigurePanelPlot : public ChartPlot {
   /// Widens the x or y range about its centre so that a unit is as long on both axes, with
   /// the same round tick step on both (PathPlot's method).
   void ApplyEqualAspect();
-  /// One entry per name (no nameless ones), shown, invisible or none as legend_ says.
-  void SetUpLegend();
 
-  PanelLegend legend_ = PanelLegend::kShown;
   double x_scale_ = 1.0, y_scale_ = 1.0;
   bool x_log_ = false, y_log_ = false;
   bool equal_aspect_ = false;

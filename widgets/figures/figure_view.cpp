@@ -8,6 +8,7 @@
 #include <QPalette>
 #include <QVBoxLayout>
 
+#include "figures/figure_legend.h"
 #include "figures/figure_panel_plot.h"
 #include "plots/chain_colors.h"
 
@@ -17,16 +18,24 @@ namespace {
 constexpr int kPanelExportWidth = 480;
 constexpr int kPanelExportHeight = 320;
 constexpr int kTitleExportHeight = 40;
+// The charts' fonts are enlarged as much (figure_panel_plot.cpp): captions match them.
+constexpr double kCaptionFontFactor = 1.2;
+constexpr double kTitleFontFactor = 1.4;
 
-// The names a panel's legend lists, in order: each once, nameless series left out.
-std::vector<std::string> LegendNames(const bps::FigurePanel& panel) {
-  std::vector<std::string> names;
-  for (const bps::FigureSeries& series : panel.series) {
-    if (series.name.empty()) continue;
-    if (std::find(names.begin(), names.end(), series.name) == names.end()) {
-      names.push_back(series.name);
-    }
-  }
+QLabel* NewLabel(QWidget* parent, double font_factor, const char* object_name) {
+  auto* label = new QLabel(parent);
+  QFont font = label->font();
+  font.setPointSizeF(font.pointSizeF() * font_factor);
+  label->setFont(font);
+  label->setWordWrap(true);
+  label->setAlignment(Qt::AlignCenter);
+  label->setObjectName(QString::fromLatin1(object_name));
+  return label;
+}
+
+QStringList Names(const std::vector<LegendEntry>& entries) {
+  QStringList names;
+  for (const LegendEntry& entry : entries) names.append(entry.name);
   return names;
 }
 
@@ -34,8 +43,9 @@ std::vector<std::string> LegendNames(const bps::FigurePanel& panel) {
 
 FigureView::FigureView(QWidget* parent)
     : QWidget(parent),
-      title_(new QLabel(this)),
-      notes_(new QLabel(this)),
+      title_(NewLabel(this, kTitleFontFactor, "figure_title")),
+      legend_(NewLabel(this, kCaptionFontFactor, "figure_legend")),
+      notes_(NewLabel(this, 1.0, "figure_notes")),
       grid_(new QGridLayout()) {
   // White, like the page the figure goes on (the export renders the widget as it is).
   QPalette page = palette();
@@ -45,20 +55,22 @@ FigureView::FigureView(QWidget* parent)
   setAutoFillBackground(true);
   QFont title_font = title_->font();
   title_font.setBold(true);
-  title_font.setPointSizeF(title_font.pointSizeF() * 1.25);
   title_->setFont(title_font);
-  title_->setWordWrap(true);
-  title_->setAlignment(Qt::AlignCenter);
-  notes_->setWordWrap(true);
+  legend_->setTextFormat(Qt::RichText);
+  legend_->hide();
+  notes_->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  notes_->setTextFormat(Qt::PlainText);
   QPalette notes_palette = notes_->palette();
   notes_palette.setColor(QPalette::WindowText, QColor(80, 80, 80));
   notes_->setPalette(notes_palette);
   notes_->hide();
-  grid_->setSpacing(2);
+  grid_->setHorizontalSpacing(2);
+  grid_->setVerticalSpacing(0);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->setSpacing(4);
   layout->addWidget(title_);
+  layout->addWidget(legend_);
   layout->addLayout(grid_, 1);
   layout->addWidget(notes_);
 }
@@ -66,7 +78,9 @@ FigureView::FigureView(QWidget* parent)
 void FigureView::SetFigure(const bps::FigureData& figure) {
   figure_ = figure;
   for (ChartPlot* panel : panels_) delete panel;
+  for (QLabel* caption : captions_) delete caption;
   panels_.clear();
+  captions_.clear();
   for (int c = 0; c < grid_->columnCount(); ++c) grid_->setColumnStretch(c, 0);
   for (int r = 0; r < grid_->rowCount(); ++r) grid_->setRowStretch(r, 0);
 
@@ -96,32 +110,47 @@ void FigureView::SetFigure(const bps::FigureData& figure) {
     return ChainColor(found == colour_index.end() ? 0 : found->second);
   };
 
-  // One legend on the first panel when every panel repeats the same names (the rest of the
-  // first row keeps its space, for plot areas in line); else each its own (a panel whose
-  // only series is named as its title needs none).
-  bool shared_legend = figure.panels.size() > 1;
+  // One legend beneath the title when every panel repeats the same names; else each panel
+  // its own (none for a panel whose only series is named as its title).
+  std::vector<std::vector<LegendEntry>> entries;
   for (const bps::FigurePanel& panel : figure.panels) {
-    shared_legend = shared_legend && LegendNames(panel) == LegendNames(figure.panels.front());
+    entries.push_back(PanelLegendEntries(panel, color_of));
   }
+  bool shared = entries.size() > 1 && !entries.front().empty();
+  for (const auto& panel_entries : entries) {
+    shared = shared && Names(panel_entries) == Names(entries.front());
+  }
+  legend_->setText(shared ? LegendHtml(entries.front()) : QString());
+  legend_->setVisible(shared);
+
   const int columns = std::max(figure.columns, 1);
   for (std::size_t p = 0; p < figure.panels.size(); ++p) {
     const bps::FigurePanel& panel = figure.panels[p];
-    const std::vector<std::string> names = LegendNames(panel);
-    const bool redundant = names.size() == 1 && names.front() == panel.title;
-    const int index = static_cast<int>(p);
-    PanelLegend legend = PanelLegend::kNone;
-    if (!names.empty() && !redundant) {
-      legend = !shared_legend || p == 0 ? PanelLegend::kShown
-               : index < columns        ? PanelLegend::kSpaceOnly
-                                        : PanelLegend::kNone;
+    const QString panel_title = QString::fromStdString(panel.title);
+    const bool redundant = entries[p].size() == 1 && entries[p].front().name == panel_title;
+    QStringList caption_lines;
+    if (!panel_title.isEmpty()) {
+      caption_lines.append(QStringLiteral("<b>%1</b>").arg(panel_title.toHtmlEscaped()));
     }
-    auto* plot = new FigurePanelPlot(panel, color_of, legend, this);
-    grid_->addWidget(plot, index / columns, index % columns);
+    if (!shared && !redundant && !entries[p].empty()) {
+      caption_lines.append(LegendHtml(entries[p]));
+    }
+    auto* caption = NewLabel(this, kCaptionFontFactor, "panel_caption");
+    caption->setTextFormat(Qt::RichText);
+    caption->setText(caption_lines.join(QStringLiteral("<br>")));
+    caption->setVisible(!caption_lines.isEmpty());
+    auto* plot = new FigurePanelPlot(panel, color_of, this);
+    const int index = static_cast<int>(p);
+    grid_->addWidget(caption, 2 * (index / columns), index % columns);
+    grid_->addWidget(plot, 2 * (index / columns) + 1, index % columns);
+    captions_.push_back(caption);
     panels_.push_back(plot);
   }
   const int used_columns = std::min(columns, std::max(panel_count(), 1));
   for (int c = 0; c < used_columns; ++c) grid_->setColumnStretch(c, 1);
-  for (int r = 0; r < (panel_count() + columns - 1) / columns; ++r) grid_->setRowStretch(r, 1);
+  for (int r = 0; r < (panel_count() + columns - 1) / columns; ++r) {
+    grid_->setRowStretch(2 * r + 1, 1);
+  }
 
   QStringList notes;
   for (const std::string& note : figure.notes) notes.append(QString::fromStdString(note));

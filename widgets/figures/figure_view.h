@@ -3,7 +3,10 @@
 /// figure's title, its notes beneath. Every axis is titled with its display unit
 /// (FigureAxis::Label) and the values are drawn scaled to it (FigureAxis::display_scale); a
 /// log axis draws only positive values; an equal-aspect panel keeps one x unit as long as one
-/// y unit. Panels that share a legend (the same series names) show it once, on the first.
+/// y unit. Panels that share a legend (the same series names) show it once, beneath the
+/// figure's title (objectName "figure_legend"); else each panel shows its own in its caption
+/// above it (objectName "panel_caption", with its title). Legends wrap, never cover data,
+/// and a row's captions are as tall as its tallest, so the plot areas of a row line up.
 
 #include <QWidget>
 
@@ -37,9 +40,11 @@ class FigureView : public QWidget {
  private:
   bps::FigureData figure_;
   QLabel* title_ = nullptr;
+  QLabel* legend_ = nullptr;  // the shared legend, hidden when the panels have their own
   QLabel* notes_ = nullptr;
-  QGridLayout* grid_ = nullptr;
+  QGridLayout* grid_ = nullptr;  // row 2r: the captions of panel row r; row 2r + 1: the charts
   std::vector<ChartPlot*> panels_;
+  std::vector<QLabel*> captions_;
 };
 
 /// Writes `figure` into `directory` (created if missing) as ID.png, ID.svg, ID.pdf (ID =

@@ -10,13 +10,13 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QChartView>
 #include <QDir>
 #include <QFile>
 #include <QGridLayout>
 #include <QImage>
 #include <QLabel>
 #include <QLegend>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QScatterSeries>
@@ -178,6 +178,16 @@ FigurePanelPlot* Panel(const FigureView& view, int index) {
   return qobject_cast<FigurePanelPlot*>(view.panel(index));
 }
 
+// The caption above panel `index` (its title, and its legend unless the figure shares one).
+QLabel* Caption(const FigureView& view, int index) {
+  const QList<QLabel*> captions = view.findChildren<QLabel*>(QStringLiteral("panel_caption"));
+  return index < captions.size() ? captions[index] : nullptr;
+}
+
+QLabel* Legend(const FigureView& view) {
+  return view.findChild<QLabel*>(QStringLiteral("figure_legend"));
+}
+
 // One CSV record (RFC 4180 quoting, as CsvWriter writes it).
 QStringList SplitCsvLine(const QString& line) {
   QStringList fields;
@@ -232,7 +242,7 @@ class FigureViewTest : public QObject {
       QVERIFY(Panel(view, i));
       int row = -1, column = -1, row_span = 0, column_span = 0;
       grid->getItemPosition(grid->indexOf(view.panel(i)), &row, &column, &row_span, &column_span);
-      QCOMPARE(row, i / 3);
+      QCOMPARE(row, 2 * (i / 3) + 1);  // beneath its caption
       QCOMPARE(column, i % 3);
     }
     // The title says which thesis figure this stands for; the note is shown beneath.
@@ -315,10 +325,6 @@ class FigureViewTest : public QObject {
       QVERIFY(band);
       QVERIFY(band->upperSeries() && band->lowerSeries());
       QVERIFY(band->color().alpha() < 255);  // translucent over the other curve
-      // The band's legend entry is hidden: one entry per name, the mean line's.
-      for (QLegendMarker* marker : convergence->chart()->legend()->markers(band)) {
-        QVERIFY(!marker->isVisible());
-      }
       QVERIFY(qobject_cast<QLineSeries*>(convergence->series_named(QString::fromLatin1(name))));
     }
     const FigureSeries& enac = figure.panels[0].series[0];
@@ -365,42 +371,76 @@ class FigureViewTest : public QObject {
     QCOMPARE(Panel(view, 2)->series_named("eNAC")->pen().color(), enac);
     QCOMPARE(Panel(view, 3)->series_named("eNAC")->pen().color(), enac);
     QVERIFY(Panel(view, 1)->series_named("GPOMDP")->pen().color() != enac);
-    // Different names in each panel: each has its own legend.
-    for (int i = 0; i < 6; ++i) {
-      QCOMPARE(Panel(view, i)->legend(), bps::widgets::PanelLegend::kShown);
-      QVERIFY(Panel(view, i)->chart()->legend()->isVisible());
-    }
+    // The charts' own legends (one row, names cut to "cart...") are never shown.
+    for (int i = 0; i < 6; ++i) QVERIFY(!Panel(view, i)->chart()->legend()->isVisible());
+    // Different names in each panel: each caption has its title and its own legend, the
+    // names in their colours; no shared legend.
+    QVERIFY(Legend(view)->isHidden());
+    QCOMPARE(Caption(view, 1)->text().count(QStringLiteral("eNAC")), 1);
+    QVERIFY(Caption(view, 1)->text().contains(QStringLiteral("GPOMDP")));
+    QVERIFY(Caption(view, 1)->text().contains(QStringLiteral("<b>Tracking, x</b>")));
+    QVERIFY(Caption(view, 1)->text().contains(enac.name()));
+    QVERIFY(Caption(view, 3)->text().contains(QStringLiteral("reference")));
+    QVERIFY(Caption(view, 5)->text().contains(QStringLiteral("AMCMC")));
 
-    // Every panel the same names (one per signal, say): one legend, on the first; the rest
-    // of its row keeps the legend's space, drawn invisible; the second row has none.
+    // Every panel the same names (one per signal, say): one legend, beneath the title; the
+    // captions keep their titles only.
     FigureData same = SampleFigure();
     same.columns = 2;
     same.panels = {same.panels[1], same.panels[1], same.panels[1], same.panels[1]};
+    same.panels[3].title.clear();
     view.SetFigure(same);
-    QCOMPARE(Panel(view, 0)->legend(), bps::widgets::PanelLegend::kShown);
-    QCOMPARE(Panel(view, 1)->legend(), bps::widgets::PanelLegend::kSpaceOnly);
-    QCOMPARE(Panel(view, 2)->legend(), bps::widgets::PanelLegend::kNone);
-    QCOMPARE(Panel(view, 3)->legend(), bps::widgets::PanelLegend::kNone);
-    QVERIFY(!Panel(view, 2)->chart()->legend()->isVisible());
-    for (QLegendMarker* marker : Panel(view, 0)->chart()->legend()->markers()) {
-      if (marker->isVisible()) QCOMPARE(marker->labelBrush().color().alpha(), 255);
+    QVERIFY(!Legend(view)->isHidden());
+    QVERIFY(Legend(view)->text().contains(QStringLiteral("GPOMDP")));
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY(!Caption(view, i)->text().contains(QStringLiteral("GPOMDP")));
+      QVERIFY(Caption(view, i)->text().contains(QStringLiteral("Tracking")));
     }
-    for (QLegendMarker* marker : Panel(view, 1)->chart()->legend()->markers()) {
-      QCOMPARE(marker->labelBrush().color().alpha(), 0);
-      QCOMPARE(marker->brush().color().alpha(), 0);
-      QCOMPARE(marker->pen().color().alpha(), 0);
+    QVERIFY(Caption(view, 3)->isHidden());  // nothing to say
+
+    // One series named as its panel (a column of traces): no legend at all.
+    FigureData traces = SampleFigure();
+    traces.panels = {traces.panels[2], traces.panels[2]};
+    traces.panels[0].title = "eNAC";
+    traces.panels[1].series[0].name = "GPOMDP";
+    traces.panels[1].title = "GPOMDP";
+    view.SetFigure(traces);
+    QVERIFY(Legend(view)->isHidden());
+    QCOMPARE(Caption(view, 0)->text(), QStringLiteral("<b>eNAC</b>"));
+  }
+
+  void PlotAreasOfARowLineUp() {
+    // A long legend wraps onto more lines above one panel than above its neighbour; the
+    // neighbour's caption grows as tall, so the plot areas still start at the same height.
+    FigureData figure = SampleFigure();
+    figure.columns = 2;
+    figure.panels = {figure.panels[1], figure.panels[2], figure.panels[1], figure.panels[2]};
+    for (const char* name : {"cartpole-fuzzy-absolute-reinforce", "cartpole-fuzzy-interval-gpomdp",
+                             "cartpole-fuzzy-absolute-enac"}) {
+      FigureSeries extra = figure.panels[0].series[0];
+      extra.name = name;
+      figure.panels[0].series.push_back(extra);
     }
-    // The first row's plot areas are in line, and so are the second's.
-    view.resize(960, 700);
+    FigureView view;
+    view.SetFigure(figure);
+    view.resize(960, 760);
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     QTRY_VERIFY(Panel(view, 0)->chart()->plotArea().height() > 100.0);
     QTest::qWait(50);  // let the labels' relayout settle
-    const auto area = [&view](int i) { return Panel(view, i)->chart()->plotArea(); };
-    QCOMPARE(area(0).top(), area(1).top());
-    QCOMPARE(area(0).height(), area(1).height());
-    QCOMPARE(area(2).top(), area(3).top());
-    QVERIFY(area(2).top() < area(0).top());  // no legend above the second row
+    // The legend of panel 1 wraps, and is not cut: every name is in it whole.
+    QLabel* short_caption = Caption(view, 1);
+    QVERIFY(Caption(view, 0)->height() >= 2 * short_caption->heightForWidth(short_caption->width()));
+    QCOMPARE(short_caption->height(), Caption(view, 0)->height());
+    QVERIFY(Caption(view, 0)->text().contains(QStringLiteral("cartpole-fuzzy-absolute-reinforce")));
+    const auto top = [&view](int i) {
+      FigurePanelPlot* panel = Panel(view, i);
+      return panel->chart_view()->mapTo(&view, QPoint(0, 0)).y() +
+             panel->chart()->plotArea().top();
+    };
+    QCOMPARE(top(0), top(1));
+    QCOMPARE(top(2), top(3));
+    QVERIFY(top(2) > top(0));
   }
 
   void EqualAspectKeepsAUnitAsLongOnBothAxes() {
