@@ -62,6 +62,23 @@ class PlotExportTest : public QObject {
     QVERIFY(drawn);
   }
 
+  void PngScaleCanBeChosen() {
+    // The README's gallery renders at 1; the default stays kPngScale (above).
+    const QString path = dir_.filePath("scaled.png");
+    QString error;
+    QVERIFY2(ExportChart(plot_.get(), path, &error, 1.0), qPrintable(error));
+    QCOMPARE(QImage(path).size(), QSize(600, 400));
+    QVERIFY2(ExportChart(plot_.get(), path, &error, 1.5), qPrintable(error));
+    QCOMPARE(QImage(path).size(), QSize(900, 600));
+    for (const double bad : {0.0, -2.0, std::nan(""), 1e6}) {
+      const QString bad_path = dir_.filePath("bad.png");
+      error.clear();
+      QVERIFY(!ExportChart(plot_.get(), bad_path, &error, bad));
+      QVERIFY2(error.contains(QStringLiteral("scale")), qPrintable(error));
+      QVERIFY(!QFile::exists(bad_path));
+    }
+  }
+
   void SvgIsXmlWithAnSvgRoot() {
     const QString path = dir_.filePath("trace.SVG");  // the extension's case does not matter
     QString error;
