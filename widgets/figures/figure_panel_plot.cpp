@@ -8,6 +8,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QFrame>
 #include <QLegend>
 #include <QLineSeries>
@@ -117,7 +118,45 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
   if (equal_aspect_) {
     connect(chart(), &QChart::plotAreaChanged, this, [this] { ApplyEqualAspect(); });
     ApplyEqualAspect();
+  } else if (!x_log_) {
+    x_intervals_ = x_axis()->tickCount() - 1;
+    connect(chart(), &QChart::plotAreaChanged, this, [this] { FitXTicks(); });
   }
+}
+
+void FigurePanelPlot::FitXTicks() {
+  // Fewer labels rather than cut ones ("10...", "20..." for 1000, 2000 in a narrow panel):
+  // every 2nd, 5th or 10th of SetNiceRange's ticks when they do not fit side by side.
+  if (fitting_ || x_intervals_ < 1) return;
+  const double width = chart()->plotArea().width();
+  QValueAxis* axis = x_axis();
+  if (width < 1.0 || !(axis->max() > axis->min())) return;
+  fitting_ = true;
+  const QByteArray format = axis->labelFormat().toLatin1();
+  const QFontMetricsF metrics(axis->labelsFont());
+  double label = 0.0;
+  for (const double value : {axis->min(), axis->max(), 0.5 * (axis->min() + axis->max())}) {
+    label = std::max(label, metrics.horizontalAdvance(QString::asprintf(format.constData(), value)));
+  }
+  // A label's width and the gap of an "M" between neighbours.
+  const int fit = std::max(2, static_cast<int>(width / (label + metrics.horizontalAdvance(u'M'))));
+  int every = 1;
+  for (const int candidate : {1, 2, 5, 10, 20, 50}) {
+    every = candidate;
+    if (x_intervals_ / candidate + 1 <= fit) break;
+  }
+  const double step = (axis->max() - axis->min()) / x_intervals_;
+  if (every == 1) {
+    if (axis->tickType() != QValueAxis::TicksFixed) axis->setTickType(QValueAxis::TicksFixed);
+  } else if (axis->tickType() != QValueAxis::TicksDynamic ||
+             axis->tickInterval() != every * step) {
+    // Anchor and interval first, then the type: the ticks are never laid out with a stale
+    // interval (Qt 6.4, see ChartPlot::SetNiceRange).
+    axis->setTickAnchor(axis->min());
+    axis->setTickInterval(every * step);
+    axis->setTickType(QValueAxis::TicksDynamic);
+  }
+  fitting_ = false;
 }
 
 void FigurePanelPlot::ReplaceLogAxes(const bps::FigurePanel& panel) {

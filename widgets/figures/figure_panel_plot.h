@@ -77,11 +77,15 @@ class FigurePanelPlot : public ChartPlot {
   /// Widens the x or y range about its centre so that a unit is as long on both axes, with
   /// the same round tick step on both (PathPlot's method).
   void ApplyEqualAspect();
+  /// Shows every k-th x tick when the plot area is too narrow for all of their labels.
+  void FitXTicks();
 
   double x_scale_ = 1.0, y_scale_ = 1.0;
   bool x_log_ = false, y_log_ = false;
   bool equal_aspect_ = false;
   bool applying_ = false;  // ApplyEqualAspect is running (it must not re-enter)
+  bool fitting_ = false;   // FitXTicks is running
+  int x_intervals_ = 0;    // SetNiceRange's x tick intervals, FitXTicks' starting point
   bool has_scatter_ = false;
   bool has_bars_ = false;
   Extent extent_;

@@ -468,6 +468,33 @@ class FigureViewTest : public QObject {
     QCOMPARE(x->tickInterval(), y->tickInterval());
   }
 
+  void NarrowPanelsShowFewerXLabelsNotCutOnes() {
+    // Rollouts 0 to 6000: seven labels of four digits fit a wide panel, not a narrow one.
+    FigureData figure = SampleFigure();
+    figure.panels = {figure.panels[2]};
+    figure.panels[0].y.log_scale = false;
+    FigureView view;
+    view.SetFigure(figure);
+    auto* x = qobject_cast<QValueAxis*>(Panel(view, 0)->shown_x_axis());
+    QCOMPARE(x->min(), 0.0);
+    QCOMPARE(x->max(), 6000.0);
+    QCOMPARE(x->tickCount(), 7);
+    view.resize(1200, 500);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTRY_VERIFY(Panel(view, 0)->chart()->plotArea().width() > 900.0);
+    QCOMPARE(x->tickType(), QValueAxis::TicksFixed);
+    view.resize(250, 300);
+    QTRY_VERIFY(Panel(view, 0)->chart()->plotArea().width() < 250.0);
+    QTRY_COMPARE(x->tickType(), QValueAxis::TicksDynamic);
+    // Every 2nd or 5th tick of 1000: still round, on the same grid, from the axis' start.
+    QVERIFY(x->tickInterval() == 2000.0 || x->tickInterval() == 5000.0);
+    QCOMPARE(x->tickAnchor(), 0.0);
+    // And back.
+    view.resize(1200, 500);
+    QTRY_COMPARE(x->tickType(), QValueAxis::TicksFixed);
+  }
+
   void BadSeriesDoNotCrash() {
     FigureData figure;
     figure.id = "bad";
