@@ -1,7 +1,6 @@
 #include "plots/time_response_plot.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include <QAction>
@@ -11,10 +10,7 @@
 #include <QChartView>
 #include <QCheckBox>
 #include <QFileDialog>
-#include <QFontMetrics>
 #include <QLabel>
-#include <QLegend>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
@@ -50,19 +46,6 @@ QStringList Key(const std::vector<TimeSignal>& list) {
                QString::number(static_cast<int>(signal.source)));
   }
   return key;
-}
-
-// The widest tick label a value axis draws (its labels are printf-formatted from the range).
-int WidestLabel(const QValueAxis* axis) {
-  const QFontMetrics metrics(axis->labelsFont());
-  const int ticks = std::max(axis->tickCount(), 2);
-  const QByteArray format = axis->labelFormat().toLatin1();
-  int widest = 0;
-  for (int k = 0; k < ticks; ++k) {
-    const double value = axis->min() + (axis->max() - axis->min()) * k / (ticks - 1);
-    widest = std::max(widest, metrics.horizontalAdvance(QString::asprintf(format.constData(), value)));
-  }
-  return widest;
 }
 
 }  // namespace
@@ -325,48 +308,13 @@ void TimeResponsePlot::SetBand(int steps, int band_signals, double dt,
       lo[i] = low[at] * scale;
       hi[i] = high[at] * scale;
     }
-    TimeGroupChart* chart = groups_[static_cast<std::size_t>(signal_group(s))];
-    const QColor colour = series_[s]->pen().color();
-    // The band's outline is every step (a band is smooth; decimating its two edges apart would
-    // pair points of different times).
-    auto* upper = new QLineSeries();
-    auto* lower = new QLineSeries();
-    QList<QPointF> up, down;
-    up.reserve(steps);
-    down.reserve(steps);
-    for (int i = 0; i < steps; ++i) {
-      if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) continue;
-      up.append(QPointF(time[i], hi[i]));
-      down.append(QPointF(time[i], lo[i]));
-    }
-    upper->replace(up);
-    lower->replace(down);
-    auto* area = new QAreaSeries(upper, lower);
-    upper->setParent(area);
-    lower->setParent(area);
-    QColor fill = colour;
-    fill.setAlpha(45);
-    area->setColor(fill);
-    area->setBorderColor(Qt::transparent);
-    area->setName(tr("%1: 90% band").arg(series_[s]->name()));
-    chart->AddSeries(area);
-    auto* line = new QLineSeries(chart);
-    line->setPen(QPen(colour, 1.5, Qt::DotLine));
-    line->setName(tr("%1: median").arg(series_[s]->name()));
-    line->replace(
-        ToPointList(DecimateMinMax(time.data(), m.data(), steps, chart->DecimationColumns())));
-    chart->AddSeries(line);
-    band_areas_[s] = area;
-    band_medians_[s] = line;
-    FiniteMinMax(lo.data(), steps, &band_low_[s], &band_high_[s]);
-    double hl = 0.0, hh = 0.0;
-    if (FiniteMinMax(hi.data(), steps, &hl, &hh)) {
-      band_low_[s] = std::isfinite(band_low_[s]) ? std::min(band_low_[s], hl) : hl;
-      band_high_[s] = std::isfinite(band_high_[s]) ? std::max(band_high_[s], hh) : hh;
-    }
-    // One legend entry per signal is the point estimate's; the box names the band.
-    for (QLegendMarker* marker : chart->chart()->legend()->markers(area)) marker->setVisible(false);
-    for (QLegendMarker* marker : chart->chart()->legend()->markers(line)) marker->setVisible(false);
+    const TimeGroupChart::Band band =
+        groups_[static_cast<std::size_t>(signal_group(s))]->AddBand(
+            time, m, lo, hi, series_[s]->pen().color(), series_[s]->name());
+    band_areas_[s] = band.area;
+    band_medians_[s] = band.median;
+    band_low_[s] = band.low;
+    band_high_[s] = band.high;
   }
   // The point estimate's lines stay on top of the band.
   for (int s = 0; s < signal_count(); ++s) {
@@ -492,20 +440,15 @@ void TimeResponsePlot::FitVisible() {
 }
 
 void TimeResponsePlot::AlignPlotAreas() {
-  // Stacked charts share the time axis only if their plot areas start at the same x: pad each
-  // chart's left margin by how much narrower its tick labels are than the widest.
+  // Stacked charts share the time axis only if their plot areas start at the same x.
   int widest = 0;
   std::vector<int> widths(groups_.size(), 0);
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     if (groups_[g]->isHidden()) continue;
-    widths[g] = WidestLabel(groups_[g]->y_axis());
+    widths[g] = groups_[g]->TickLabelWidth();
     widest = std::max(widest, widths[g]);
   }
-  for (std::size_t g = 0; g < groups_.size(); ++g) {
-    QMargins margins = groups_[g]->chart()->margins();
-    margins.setLeft(4 + widest - widths[g]);
-    groups_[g]->chart()->setMargins(margins);
-  }
+  for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g]->SetLeftPadding(widest - widths[g]);
 }
 
 void TimeResponsePlot::ExportWithDialog() {
