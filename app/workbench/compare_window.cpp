@@ -1,7 +1,12 @@
 #include "compare_window.h"
 
+#include <algorithm>
+#include <optional>
+#include <string>
 
 #include <QComboBox>
+#include <QMenu>
+#include <QToolButton>
 #include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -20,6 +25,8 @@
 #include "experiment/presets/presets.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
+#include "figure_window.h"
+#include "figure_catalog_qt.h"
 #include "plots/return_curve_plot.h"
 
 namespace bps::workbench {
@@ -57,6 +64,12 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
   start_ = new QPushButton(tr("Start"), this);
   stop_ = new QPushButton(tr("Stop"), this);
   export_ = new QPushButton(tr("Export…"), this);
+  figures_ = new QToolButton(this);
+  figures_->setText(tr("Figures"));
+  figures_->setToolTip(tr("Make one of the thesis' figures from this group, with these runs "
+                          "and iterations"));
+  figures_->setPopupMode(QToolButton::InstantPopup);
+  figures_->setMenu(new QMenu(figures_));
   progress_ = new QProgressBar(this);
   status_ = new QLabel(this);
 
@@ -68,6 +81,7 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(start_);
   buttons->addWidget(stop_);
   buttons->addWidget(export_);
+  buttons->addWidget(figures_);
   buttons->addWidget(progress_, 1);
 
   curves_ = new bps::widgets::ReturnCurvePlot(this);
@@ -113,8 +127,35 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
     status_->setText(tr("Error: %1").arg(message));
     UpdateButtons();
   });
+  connect(group_, &QComboBox::currentIndexChanged, this, &CompareWindow::UpdateFiguresMenu);
   resize(1000, 750);
+  UpdateFiguresMenu();
   UpdateButtons();
+}
+
+void CompareWindow::UpdateFiguresMenu() {
+  QMenu* menu = figures_->menu();
+  menu->clear();
+  for (const bps::FigureSpec* spec : bps::FiguresOfGroup(group_->currentText().toStdString())) {
+    const QString id = QString::fromStdString(spec->id);
+    QAction* action = menu->addAction(FigureWindow::EntryText(*spec));
+    action->setData(id);
+    connect(action, &QAction::triggered, this,
+            [this, id] { emit figureRequested(id, runs_->value(), IterationFraction()); });
+  }
+  figures_->setEnabled(!menu->isEmpty());
+}
+
+double CompareWindow::IterationFraction() const {
+  const int iterations = iterations_->value();
+  if (iterations <= 0) return 1.0;
+  int longest = 0;
+  for (const std::string& name : bps::PresetsInGroup(group_->currentText().toStdString())) {
+    const std::optional<std::string> json = bps::PresetJson(name);
+    if (json) longest = std::max(longest, bps::ParseExperiment(*json).algorithm.iterations());
+  }
+  if (longest <= 0) return 1.0;
+  return std::min(1.0, static_cast<double>(iterations) / longest);
 }
 
 bool CompareWindow::SelectGroup(const QString& group) {

@@ -19,6 +19,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QToolButton;
 
 namespace bps::widgets {
 class ReturnCurvePlot;
@@ -45,6 +46,14 @@ class CompareWindow : public QWidget {
   /// Writes the curves plot (PNG, SVG, PDF) and the table and curves (CSV) into `directory`.
   bool ExportTo(const QString& directory, QString* error) const;
 
+  /// The Figures button: its menu lists the thesis figures of the selected group
+  /// (FiguresOfGroup), each action's data the figure's id.
+  QToolButton* figures_button() const { return figures_; }
+  /// The iteration fraction a figure made from this window's settings runs: 1 for "as in the
+  /// preset", else the iterations over the group's largest preset count (at most 1), so that
+  /// the figure keeps the thesis' equal load at about the comparison's length.
+  double IterationFraction() const;
+
   bps::widgets::ReturnCurvePlot* curve_plot() const { return curves_; }
   QTableWidget* table() const { return table_; }
   /// Finished runs so far, in arrival order.
@@ -52,6 +61,8 @@ class CompareWindow : public QWidget {
 
  signals:
   void comparisonFinished(bool stopped);
+  /// The user chose a figure from the Figures button: make `id` with these runs and fraction.
+  void figureRequested(const QString& id, int runs, double iteration_fraction);
 
  private:
   void OnRunFinished(const CompareRunResult& result);
@@ -59,6 +70,7 @@ class CompareWindow : public QWidget {
   void RefreshCurves();
   void RefreshTable();
   void UpdateButtons();
+  void UpdateFiguresMenu();
 
   CompareWorker worker_;
   std::vector<bps::CompareEntry> entries_;  // the plan's, in its (table 5.3) order
@@ -69,6 +81,7 @@ class CompareWindow : public QWidget {
   QPushButton* start_ = nullptr;
   QPushButton* stop_ = nullptr;
   QPushButton* export_ = nullptr;
+  QToolButton* figures_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
   bps::widgets::ReturnCurvePlot* curves_ = nullptr;

@@ -7,11 +7,13 @@
 
 #include "compare_window.h"
 #include "estop_benchmark.h"
+#include "figure_list.h"
 #include "hardware_dock.h"
 #include "language.h"
 #include "link/host/tuning_session.h"
 #include "main_window.h"
 #include "results_view.h"
+#include "scripted_figure.h"
 #include "scripted_run.h"
 #include "workbench_benchmark.h"
 #include "workbench_info.h"
@@ -30,9 +32,25 @@ QString RequestedLanguage(const QStringList& arguments) {
   return QString();
 }
 
+// --figure and --list-figures open no window: without a -platform they run offscreen, so
+// that they work over ssh and in CI with no display.
+bool Headless(int argc, char** argv) {
+  bool headless = false;
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray argument(argv[i]);
+    if (argument == "-platform" || argument.startsWith("-platform=")) return false;
+    if (argument == "--figure" || argument.startsWith("--figure=") ||
+        argument == "--list-figures") {
+      headless = true;
+    }
+  }
+  return headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (Headless(argc, argv)) qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication application(argc, argv);
   QCoreApplication::setOrganizationName(bps::workbench::kOrganisationName);
   QCoreApplication::setApplicationName(bps::workbench::kApplicationName);
@@ -49,6 +67,17 @@ int main(int argc, char** argv) {
     return parsed.exit_code;
   }
   const bps::workbench::WorkbenchOptions& options = *parsed.options;
+  if (options.list_figures) {
+    const QString text = options.markdown ? bps::workbench::GalleryMarkdown()
+                                          : bps::workbench::FigureListText();
+    std::fputs(text.toUtf8().constData(), stdout);
+    return 0;
+  }
+  if (!options.figures.isEmpty()) {
+    bps::workbench::ScriptedFigure script(options);
+    script.Begin();
+    return application.exec();
+  }
 
   bps::workbench::MainWindow window;
   if (!options.preset.isEmpty()) window.LoadPreset(options.preset);

@@ -17,6 +17,9 @@
 #include <QVBoxLayout>
 
 #include "compare_window.h"
+#include "duration_text.h"
+#include "figure_window.h"
+#include "figure_catalog_qt.h"
 #include "experiment/presets/presets.h"
 #include "experiment_file.h"
 #include "forms/experiment_form.h"
@@ -34,14 +37,6 @@ namespace {
 
 // Demonstration speeds offered in the tool bar (iterations per second; 0 = full speed).
 constexpr double kThrottles[] = {0.0, 1000.0, 100.0, 10.0, 2.0};
-
-QString FormatDuration(double seconds) {
-  if (seconds < 0) return QStringLiteral("?");
-  const int total = static_cast<int>(seconds + 0.5);
-  if (total < 60) return QObject::tr("%1 s").arg(total);
-  if (total < 3600) return QObject::tr("%1 min %2 s").arg(total / 60).arg(total % 60);
-  return QObject::tr("%1 h %2 min").arg(total / 3600).arg(total % 3600 / 60);
-}
 
 }  // namespace
 
@@ -180,6 +175,7 @@ void MainWindow::CreateMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(compare_action_);
   CreateHardware(view);
+  CreateFiguresMenu();
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QMenu* language = settings->addMenu(tr("&Language (applies on restart)"));
   const QString current = ResolveLanguage(QString());
@@ -232,8 +228,51 @@ CompareWindow* MainWindow::compare_window() {
   if (compare_ == nullptr) {
     compare_ = new CompareWindow(this);
     compare_->setWindowFlag(Qt::Window);
+    connect(compare_, &CompareWindow::figureRequested, this,
+            [this](const QString& id, int runs, double fraction) {
+              ShowFigure(id);
+              figure_window()->SetRuns(runs);
+              figure_window()->SetFraction(fraction);
+            });
   }
   return compare_;
+}
+
+void MainWindow::CreateFiguresMenu() {
+  figures_menu_ = menuBar()->addMenu(tr("F&igures"));
+  figures_menu_->setToolTipsVisible(true);
+  QAction* all = figures_menu_->addAction(tr("&Thesis figures…"));
+  all->setToolTip(tr("Make any of the thesis' figures from its presets, and export it"));
+  connect(all, &QAction::triggered, this, [this] {
+    figure_window()->show();
+    figure_window()->raise();
+  });
+  figures_menu_->addSeparator();
+  for (const bps::FigureSpec& spec : bps::FigureCatalog()) {
+    const QString id = QString::fromStdString(spec.id);
+    QAction* action = figures_menu_->addAction(FigureWindow::EntryText(spec));
+    action->setData(id);
+    connect(action, &QAction::triggered, this, [this, id] { ShowFigure(id); });
+  }
+  figures_menu_->addSeparator();
+  // Readable but not clickable: a disabled submenu would not even open.
+  QMenu* unmade = figures_menu_->addMenu(tr("Not made (drawings and photographs)"));
+  for (const QString& line : FigureWindow::UnmadeLines()) unmade->addAction(line)->setEnabled(false);
+}
+
+FigureWindow* MainWindow::figure_window() {
+  if (figures_ == nullptr) {
+    figures_ = new FigureWindow(this);
+    figures_->setWindowFlag(Qt::Window);
+  }
+  return figures_;
+}
+
+void MainWindow::ShowFigure(const QString& id) {
+  FigureWindow* window = figure_window();
+  if (!window->running()) window->SelectFigure(id);
+  window->show();
+  window->raise();
 }
 
 bool MainWindow::LoadPreset(const QString& name) {

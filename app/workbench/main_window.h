@@ -28,6 +28,7 @@ class ExperimentForm;
 namespace bps::workbench {
 
 class CompareWindow;
+class FigureWindow;
 class HardwareDock;
 class HardwareTuning;
 class LinkClientHardwareLink;
@@ -60,6 +61,14 @@ class MainWindow : public QMainWindow {
   ResultsView* results() const { return results_; }
   bps::widgets::ExperimentForm* form() const { return form_; }
   CompareWindow* compare_window();
+  /// The Figures window (made on first use); the Figures menu and the Compare window's
+  /// Figures button open it on a figure.
+  FigureWindow* figure_window();
+  /// Opens the Figures window on the catalogue entry `id` (FindFigure's names).
+  void ShowFigure(const QString& id);
+  /// The Figures menu: one action per catalogue entry, "Thesis figures…", and a submenu of
+  /// the figures that are not made (disabled entries saying why).
+  QMenu* figures_menu() const { return figures_menu_; }
   /// The Hardware dock (hardware_dock.h) and its link to the device.
   HardwareDock* hardware() const { return hardware_; }
   QAction* start_action() const { return start_; }
@@ -91,6 +100,7 @@ class MainWindow : public QMainWindow {
   void CreateActions();
   void CreateMenus();
   void CreateDocks();
+  void CreateFiguresMenu();
   void SetExperiment(const bps::Experiment& experiment, const QString& source);
   void OnValidity(bool valid, const QString& message);
   void OnStateChanged(RunController::State state);
@@ -133,6 +143,8 @@ class MainWindow : public QMainWindow {
   QComboBox* preset_box_ = nullptr;
   ResultsView* results_ = nullptr;
   CompareWindow* compare_ = nullptr;
+  FigureWindow* figures_ = nullptr;
+  QMenu* figures_menu_ = nullptr;
   HardwareDock* hardware_ = nullptr;
   QDockWidget* hardware_frame_ = nullptr;
   QAction* new_ = nullptr;

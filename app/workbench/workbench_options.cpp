@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 
 #include "experiment/presets/presets.h"
+#include "figure_catalog_qt.h"
 #include "link/transport/link_address.h"
 
 namespace bps::workbench {
@@ -64,7 +65,8 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("group"));
   const QCommandLineOption runs(
       QStringLiteral("runs"),
-      QCoreApplication::translate("WorkbenchOptions", "Runs per algorithm for --compare."),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Runs per algorithm for --compare and --figure."),
       QStringLiteral("k"));
   const QCommandLineOption link(
       QStringLiteral("link"),
@@ -96,8 +98,36 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
                                   "With --link: once connected, tune the experiment on the device, "
                                   "checkpointed into <dir> (resumed if <dir> holds a checkpoint)."),
       QStringLiteral("dir"));
+  const QCommandLineOption figure(
+      QStringLiteral("figure"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Make the thesis figure <id> (fig-5.8, 5.8 or all) headless and "
+                                  "write ID.png, .svg, .pdf and .csv to the --export folder."),
+      QStringLiteral("id"));
+  const QCommandLineOption fraction(
+      QStringLiteral("fraction"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "For --figure: run this fraction <f> in (0, 1] of every "
+                                  "preset's iterations (equal load kept)."),
+      QStringLiteral("f"));
+  const QCommandLineOption png_scale(
+      QStringLiteral("png-scale"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "For --figure: the PNG's size as a multiple <s> in (0, 8] of "
+                                  "the figure's base size."),
+      QStringLiteral("s"));
+  const QCommandLineOption list_figures(
+      QStringLiteral("list-figures"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "Print the thesis figures that can be made, and those that "
+                                  "cannot with why, and exit."));
+  const QCommandLineOption markdown(
+      QStringLiteral("markdown"),
+      QCoreApplication::translate("WorkbenchOptions",
+                                  "With --list-figures: print README's gallery section."));
   parser.addOptions({preset, iterations, export_directory, start, quit, benchmark, language, view,
-                     compare, runs, link, estop_benchmark, trials, emulator, keep_open, tune});
+                     compare, runs, link, estop_benchmark, trials, emulator, keep_open, tune,
+                     figure, fraction, png_scale, list_figures, markdown});
   parser.addPositionalArgument(
       QStringLiteral("file"),
       QCoreApplication::translate("WorkbenchOptions", "An experiment file to open."),
@@ -193,6 +223,67 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
                                               "--runs: expected an integer from 1 to 100, got '%1'")
                       .arg(parser.value(runs)));
     }
+    options.runs = options.compare_runs;
+  }
+  if (parser.isSet(figure)) {
+    const QString value = parser.value(figure);
+    if (value == QLatin1String("all")) {
+      for (const bps::FigureSpec& spec : bps::FigureCatalog()) {
+        options.figures.append(QString::fromStdString(spec.id));
+      }
+    } else {
+      for (const QString& name : value.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const bps::FigureSpec* spec = bps::FindFigure(name.trimmed().toStdString());
+        if (spec == nullptr) {
+          return fail(QCoreApplication::translate(
+                          "WorkbenchOptions",
+                          "--figure: unknown figure '%1' (--list-figures lists them)")
+                          .arg(name));
+        }
+        options.figures.append(QString::fromStdString(spec->id));
+      }
+      if (options.figures.isEmpty()) {
+        return fail(QCoreApplication::translate("WorkbenchOptions",
+                                                "--figure: expected a figure id, got '%1'")
+                        .arg(value));
+      }
+    }
+    if (options.export_directory.isEmpty()) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--figure needs --export DIR (where the files go)"));
+    }
+  }
+  if (parser.isSet(fraction)) {
+    bool ok = false;
+    options.fraction = parser.value(fraction).toDouble(&ok);
+    // Written so that NaN fails too.
+    if (!ok || !(options.fraction > 0.0 && options.fraction <= 1.0)) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--fraction: expected a number in (0, 1], got '%1'")
+                      .arg(parser.value(fraction)));
+    }
+  }
+  if (parser.isSet(png_scale)) {
+    bool ok = false;
+    options.png_scale = parser.value(png_scale).toDouble(&ok);
+    if (!ok || !(options.png_scale > 0.0 && options.png_scale <= 8.0)) {
+      return fail(QCoreApplication::translate("WorkbenchOptions",
+                                              "--png-scale: expected a number in (0, 8], got '%1'")
+                      .arg(parser.value(png_scale)));
+    }
+  }
+  if ((parser.isSet(fraction) || parser.isSet(png_scale)) && options.figures.isEmpty()) {
+    return fail(QCoreApplication::translate("WorkbenchOptions",
+                                            "--fraction and --png-scale need --figure"));
+  }
+  options.list_figures = parser.isSet(list_figures);
+  options.markdown = parser.isSet(markdown);
+  if (options.markdown && !options.list_figures) {
+    return fail(QCoreApplication::translate("WorkbenchOptions", "--markdown needs --list-figures"));
+  }
+  if (options.list_figures && !options.figures.isEmpty()) {
+    return fail(QCoreApplication::translate("WorkbenchOptions",
+                                            "give either --figure or --list-figures, not both"));
   }
   options.link = parser.value(link);
   if (!options.link.isEmpty()) {

@@ -12,6 +12,9 @@
 /// `--estop-benchmark [--trials N] [--emulator PATH] [--keep-open]` measures the e-stop from
 /// the key press (estop_benchmark.h). `--link LINK --tune DIR` starts the tuning session of
 /// the experiment on the device once connected (or resumes the one in DIR).
+/// The thesis' figures, headless (scripted_figure.h):
+///   bps-workbench --figure ID|NUMBER|all [--runs K] [--fraction F] [--png-scale S] --export DIR
+///   bps-workbench --list-figures [--markdown]
 
 #include <optional>
 
@@ -40,6 +43,14 @@ struct WorkbenchOptions {
   bool keep_open = false;      ///< --keep-open: the e-stop benchmark leaves the window open
   QString tune_directory;      ///< --tune DIR (with --link): the tuning session, resumed if DIR
                                ///< holds a checkpoint
+  /// --figure: the catalogue ids to make (FindFigure's names resolved; "all" is every entry),
+  /// written to export_directory; empty when not given.
+  QStringList figures;
+  std::optional<int> runs;     ///< --runs K when given (--figure: else each figure's own)
+  double fraction = 1.0;       ///< --fraction F in (0, 1]: FigureOptions::iteration_fraction
+  double png_scale = -1.0;     ///< --png-scale S in (0, 8]; < 0: ExportFigure's default
+  bool list_figures = false;   ///< --list-figures: print the catalogue and exit
+  bool markdown = false;       ///< --markdown (with --list-figures): README's gallery section
 };
 
 struct ParsedOptions {
