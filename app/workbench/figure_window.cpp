@@ -136,6 +136,7 @@ FigureWindow::FigureWindow(QWidget* parent) : QWidget(parent) {
           [this](const QString& message) { OnEnded(tr("Error: %1").arg(message), false); });
   resize(1200, 850);
   OnFigureChosen(figure_box_->currentIndex());
+  UpdateButtons();
 }
 
 const bps::FigureSpec* FigureWindow::SelectedSpec() const {

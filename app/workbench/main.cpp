@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!options.figures.isEmpty()) {
+    // ExportFigure renders through a hidden window; its closing must not end the loop.
+    QApplication::setQuitOnLastWindowClosed(false);
     bps::workbench::ScriptedFigure script(options);
     script.Begin();
     return application.exec();
