@@ -51,7 +51,7 @@ QString GalleryMarkdown() {
     QString note = spec.group.empty()
                        ? QStringLiteral("Presets %1").arg(Joined(spec.presets))
                        : QStringLiteral("Group `%1`").arg(QString::fromStdString(spec.group));
-    note += QStringLiteral("; %1 run%2 per algorithm.")
+    note += QStringLiteral("; %1 run%2 per algorithm by default.")
                 .arg(spec.runs)
                 .arg(spec.runs == 1 ? QString() : QStringLiteral("s"));
     if (!spec.note.empty()) note += QLatin1Char(' ') + QString::fromStdString(spec.note);

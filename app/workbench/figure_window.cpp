@@ -6,7 +6,6 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -109,10 +108,18 @@ FigureWindow::FigureWindow(QWidget* parent) : QWidget(parent) {
   scroll_->setWidgetResizable(true);
   scroll_->setWidget(view_);
 
-  auto* controls = new QFormLayout;
-  controls->addRow(tr("Figure:"), figure_box_);
-  controls->addRow(tr("Runs:"), runs_);
-  controls->addRow(tr("Iterations:"), fraction_);
+  // One row: the figure's name wants the width, runs and iterations only their own.
+  figure_box_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  auto* controls = new QHBoxLayout;
+  auto add_labelled = [this, controls](const QString& text, QWidget* field, int stretch) {
+    auto* label = new QLabel(text, this);
+    label->setBuddy(field);
+    controls->addWidget(label);
+    controls->addWidget(field, stretch);
+  };
+  add_labelled(tr("&Figure:"), figure_box_, 1);
+  add_labelled(tr("&Runs:"), runs_, 0);
+  add_labelled(tr("&Iterations:"), fraction_, 0);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(make_);
   buttons->addWidget(stop_);
@@ -131,9 +138,14 @@ FigureWindow::FigureWindow(QWidget* parent) : QWidget(parent) {
   connect(export_, &QPushButton::clicked, this, &FigureWindow::ExportWithDialog);
   connect(&worker_, &FigureWorker::progress, this, &FigureWindow::OnProgress);
   connect(&worker_, &FigureWorker::finished, this, &FigureWindow::OnFinished);
-  connect(&worker_, &FigureWorker::stopped, this, [this] { OnEnded(tr("Stopped."), false); });
-  connect(&worker_, &FigureWorker::failed, this,
-          [this](const QString& message) { OnEnded(tr("Error: %1").arg(message), false); });
+  connect(&worker_, &FigureWorker::stopped, this, [this] {
+    progress_->setFormat(tr("Stopped at %p%"));
+    OnEnded(tr("Stopped; the figure shown (if any) is the one made before."), false);
+  });
+  connect(&worker_, &FigureWorker::failed, this, [this](const QString& message) {
+    status_->setStyleSheet(QStringLiteral("color: #b00020;"));  // as the main window's reasons
+    OnEnded(tr("Error: %1").arg(message), false);
+  });
   resize(1200, 850);
   OnFigureChosen(figure_box_->currentIndex());
   UpdateButtons();
@@ -192,6 +204,7 @@ bool FigureWindow::Make() {
   options.runs = runs_->value();
   options.iteration_fraction = fraction();
   status_->clear();
+  status_->setStyleSheet(QString());
   if (!worker_.Start(*spec, options)) return false;  // failed() has said why
   clock_.start();
   progress_->setValue(0);
@@ -218,12 +231,16 @@ void FigureWindow::OnProgress(double fraction, long long done, long long total) 
 void FigureWindow::OnFinished(const bps::FigureData& figure) {
   figure_ = figure;
   view_->SetFigure(figure_);
-  // A figure of many panels keeps readable panels and scrolls rather than squeezing them:
-  // at least two thirds of the exported size.
+  // A figure of many panels keeps readable panels and scrolls rather than squeezing them.
+  // Below about 0.85 of the exported size Qt Charts elides tick labels to "..." (seen on the
+  // 16 trace panels of Fig. 5.6 at 2/3).
   const QSize size = bps::widgets::FigureView::ExportSize(
       static_cast<int>(figure_.panels.size()), std::max(1, figure_.columns));
-  view_->setMinimumSize(size * 2 / 3);
+  view_->setMinimumSize(size * 0.85);
   const double seconds = static_cast<double>(clock_.elapsed()) / 1000.0;
+  progress_->setValue(progress_->maximum());
+  progress_->setFormat(tr("%1 rollouts in %2").arg(worker_.rollouts_planned())
+                           .arg(FormatDuration(seconds)));
   OnEnded(tr("Fig. %1 made in %2.")
               .arg(QString::fromStdString(figure_.numbers), FormatDuration(seconds)),
           true);

@@ -8,6 +8,7 @@
 #include "compare_window.h"
 #include "estop_benchmark.h"
 #include "figure_list.h"
+#include "figure_window.h"
 #include "hardware_dock.h"
 #include "language.h"
 #include "link/host/tuning_session.h"
@@ -32,19 +33,20 @@ QString RequestedLanguage(const QStringList& arguments) {
   return QString();
 }
 
-// --figure and --list-figures open no window: without a -platform they run offscreen, so
-// that they work over ssh and in CI with no display.
+// --list-figures and --figure with --export open no window: without a -platform they run
+// offscreen, so that they work over ssh and in CI with no display.
 bool Headless(int argc, char** argv) {
-  bool headless = false;
+  bool figure = false;
+  bool exports = false;
+  bool list = false;
   for (int i = 1; i < argc; ++i) {
     const QByteArray argument(argv[i]);
     if (argument == "-platform" || argument.startsWith("-platform=")) return false;
-    if (argument == "--figure" || argument.startsWith("--figure=") ||
-        argument == "--list-figures") {
-      headless = true;
-    }
+    figure = figure || argument == "--figure" || argument.startsWith("--figure=");
+    exports = exports || argument == "--export" || argument.startsWith("--export=");
+    list = list || argument == "--list-figures";
   }
-  return headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+  return (list || (figure && exports)) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
 }  // namespace
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
     std::fputs(text.toUtf8().constData(), stdout);
     return 0;
   }
-  if (!options.figures.isEmpty()) {
+  if (!options.figures.isEmpty() && !options.export_directory.isEmpty()) {
     // ExportFigure renders through a hidden window; its closing must not end the loop.
     QApplication::setQuitOnLastWindowClosed(false);
     bps::workbench::ScriptedFigure script(options);
@@ -124,6 +126,14 @@ int main(int argc, char** argv) {
   if (options.benchmark) {
     bps::workbench::WorkbenchBenchmark benchmark(window, options.benchmark_iterations);
     benchmark.Begin();
+    return application.exec();
+  }
+  if (!options.figures.isEmpty()) {  // one figure, in the Figures window
+    window.ShowFigure(options.figures.front());
+    bps::workbench::FigureWindow* figures = window.figure_window();
+    if (options.runs) figures->SetRuns(*options.runs);
+    figures->SetFraction(options.fraction);
+    figures->Make();
     return application.exec();
   }
   bps::workbench::ScriptedRun script(window, options);

@@ -101,8 +101,10 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
   const QCommandLineOption figure(
       QStringLiteral("figure"),
       QCoreApplication::translate("WorkbenchOptions",
-                                  "Make the thesis figure <id> (fig-5.8, 5.8 or all) headless and "
-                                  "write ID.png, .svg, .pdf and .csv to the --export folder."),
+                                  "Make the thesis figure <id> (fig-5.8, 5.8, a list 5.8,5.9 or "
+                                  "all) headless and write ID.png, .svg, .pdf and .csv to the "
+                                  "--export folder; without --export, open the Figures window "
+                                  "on one figure and make it."),
       QStringLiteral("id"));
   const QCommandLineOption fraction(
       QStringLiteral("fraction"),
@@ -248,9 +250,10 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
                         .arg(value));
       }
     }
-    if (options.export_directory.isEmpty()) {
-      return fail(QCoreApplication::translate("WorkbenchOptions",
-                                              "--figure needs --export DIR (where the files go)"));
+    if (options.export_directory.isEmpty() && options.figures.size() != 1) {
+      return fail(QCoreApplication::translate(
+          "WorkbenchOptions",
+          "--figure with several figures needs --export DIR (where the files go)"));
     }
   }
   if (parser.isSet(fraction)) {

@@ -15,6 +15,8 @@
 /// The thesis' figures, headless (scripted_figure.h):
 ///   bps-workbench --figure ID|NUMBER|all [--runs K] [--fraction F] [--png-scale S] --export DIR
 ///   bps-workbench --list-figures [--markdown]
+/// and, without --export, `--figure ID [--runs K] [--fraction F]` opens the Figures window on
+/// one figure and makes it.
 
 #include <optional>
 
@@ -44,7 +46,8 @@ struct WorkbenchOptions {
   QString tune_directory;      ///< --tune DIR (with --link): the tuning session, resumed if DIR
                                ///< holds a checkpoint
   /// --figure: the catalogue ids to make (FindFigure's names resolved; "all" is every entry),
-  /// written to export_directory; empty when not given.
+  /// written to export_directory (headless), or one id shown in the Figures window when
+  /// export_directory is empty; empty when not given.
   QStringList figures;
   std::optional<int> runs;     ///< --runs K when given (--figure: else each figure's own)
   double fraction = 1.0;       ///< --fraction F in (0, 1]: FigureOptions::iteration_fraction

@@ -52,6 +52,13 @@ class WorkbenchOptionsTest : public QObject {
     QVERIFY2(parsed.options.has_value(), qPrintable(parsed.message));  // (0, 1] includes 1
   }
 
+  void OneFigureWithoutExportOpensTheWindow() {
+    const ParsedOptions parsed = Parse({"--figure", "5.28", "--fraction", "0.1"});
+    QVERIFY2(parsed.options.has_value(), qPrintable(parsed.message));
+    QCOMPARE(parsed.options->figures, QStringList{"fig-5.28"});
+    QVERIFY(parsed.options->export_directory.isEmpty());
+  }
+
   void ListFigures() {
     ParsedOptions parsed = Parse({"--list-figures"});
     QVERIFY2(parsed.options.has_value(), qPrintable(parsed.message));
@@ -70,7 +77,8 @@ class WorkbenchOptionsTest : public QObject {
         << QStringList{"--figure", "5.8,fig-9.1", "--export", "out"} << "fig-9.1";
     QTest::newRow("unmade figure") << QStringList{"--figure", "5.19", "--export", "out"} << "5.19";
     QTest::newRow("empty id") << QStringList{"--figure", ",", "--export", "out"} << "--figure";
-    QTest::newRow("no export") << QStringList{"--figure", "5.8"} << "--export";
+    QTest::newRow("a list without export") << QStringList{"--figure", "5.8,5.9"} << "--export";
+    QTest::newRow("all without export") << QStringList{"--figure", "all"} << "--export";
     QTest::newRow("runs 0") << QStringList{"--figure", "5.8", "--runs", "0", "--export", "out"}
                             << "--runs";
     QTest::newRow("runs text")
