@@ -26,7 +26,7 @@
 #include "export/csv_table.h"
 #include "export/plot_export.h"
 #include "figure_window.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "plots/return_curve_plot.h"
 
 namespace bps::workbench {

@@ -4,7 +4,7 @@
 #include <QStringList>
 
 #include "figure_window.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 
 namespace bps::workbench {
 namespace {

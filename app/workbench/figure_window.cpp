@@ -16,7 +16,7 @@
 #include <QVBoxLayout>
 
 #include "duration_text.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "figures/figure_view.h"
 
 namespace bps::workbench {

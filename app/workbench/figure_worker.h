@@ -11,7 +11,7 @@
 #include <QObject>
 #include <QString>
 
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "figures/figure_data.h"
 #include "figures/figure_run.h"
 

@@ -19,7 +19,7 @@
 #include "compare_window.h"
 #include "duration_text.h"
 #include "figure_window.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "experiment/presets/presets.h"
 #include "experiment_file.h"
 #include "forms/experiment_form.h"

@@ -7,7 +7,7 @@
 #include <QMetaObject>
 
 #include "duration_text.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "figures/figure_view.h"
 
 namespace bps::workbench {

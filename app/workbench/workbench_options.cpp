@@ -8,7 +8,7 @@
 #include <QCoreApplication>
 
 #include "experiment/presets/presets.h"
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "link/transport/link_address.h"
 
 namespace bps::workbench {

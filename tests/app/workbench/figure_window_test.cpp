@@ -9,8 +9,6 @@
 #include <cstdio>
 #include <memory>
 
-#include "figure_catalog_qt.h"  // first: see the header
-
 #include <QAction>
 #include <QComboBox>
 #include <QDir>
@@ -30,6 +28,7 @@
 
 #include "compare_window.h"
 #include "figure_window.h"
+#include "figures/figure_catalog.h"
 #include "figures/figure_run.h"
 #include "figures/figure_view.h"
 #include "main_window.h"

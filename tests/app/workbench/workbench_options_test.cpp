@@ -4,7 +4,7 @@
 // code 2 with a message naming the option and the value; --markdown only with --list-figures.
 #include <QtTest>
 
-#include "figure_catalog_qt.h"
+#include "figures/figure_catalog.h"
 #include "workbench_options.h"
 
 using bps::workbench::ParsedOptions;
