@@ -4,7 +4,7 @@
 #
 #   resources/gallery/make_gallery.sh BPS_WORKBENCH
 #       makes every catalogue figure at the gallery's reduced size (FRACTION of every preset's
-#       iterations, RUNS runs, PNG scale 1), puts the PNGs into resources/gallery/ (the SVG,
+#       iterations, LONGER_FRACTION for the LONGER figures, RUNS runs, PNG scale 1), puts the PNGs into resources/gallery/ (the SVG,
 #       PDF and CSV are not kept: `bps-workbench --figure ID --export DIR` makes them) and
 #       replaces README.md's section between <!-- gallery:begin --> and <!-- gallery:end -->
 #       with `bps-workbench --list-figures --markdown`.
@@ -14,12 +14,17 @@
 #       output; exit 1 (with a diff) when not. CI runs this (.ci/run).
 #
 # FRACTION keeps the whole catalogue at about 3 minutes on a 2-core machine shared with other
-# work (measured with 0.03: 2 min 0 s, 1 min 47 s of CPU, on a quiet machine; 2 min 56 s
-# beside other builds; the three N = 100 particle figures 5.14-5.16 are 90 s of it).
+# work (measured: 2 min 16 s, 2 min 9 s of CPU, on a quiet machine; the three N = 100
+# particle figures 5.14-5.16 are 90 s of it, the four LONGER ones 28 s).
 set -euo pipefail
 
 FRACTION=0.03
 RUNS=2
+# The figures of the ballbot's samples run longer: its adaptive chain (50,000 iterations, a
+# 5,000-iteration pre-run) at 3% has hardly started adapting and its last quarter was one
+# point (375 equal samples in Fig. 5.32); at 10% it holds about 250 distinct points.
+LONGER_FRACTION=0.1
+LONGER=(fig-5.30 fig-5.31 fig-5.32 fig-5.33)
 
 usage() {
   echo "usage: $0 BPS_WORKBENCH [--check DIR]" >&2
@@ -54,8 +59,20 @@ mapfile -t ids < <(grep -o 'resources/gallery/[^)]*\.png' "$scratch/section.md" 
                    sed 's|resources/gallery/||; s|\.png$||')
 [[ ${#ids[@]} -gt 0 ]] || { echo "$0: error: the --markdown output shows no figure" >&2; exit 1; }
 
-"$workbench" -platform offscreen --figure all --fraction "$FRACTION" --runs "$RUNS" \
-  --png-scale 1 --export "$out"
+shorter=()
+for id in "${ids[@]}"; do
+  [[ " ${LONGER[*]} " == *" $id "* ]] || shorter+=("$id")
+done
+make_figures() {  # FRACTION ID...
+  local fraction=$1
+  shift
+  local list
+  list=$(IFS=,; echo "$*")
+  "$workbench" -platform offscreen --figure "$list" --fraction "$fraction" --runs "$RUNS" \
+    --png-scale 1 --export "$out"
+}
+make_figures "$FRACTION" "${shorter[@]}"
+make_figures "$LONGER_FRACTION" "${LONGER[@]}"
 
 missing=0
 for id in "${ids[@]}"; do
