@@ -4,8 +4,10 @@
 // ends a figure; the Figures menu has one action per catalogue entry and lists the unmade
 // ones; the Compare window's Figures button lists its group's figures and opens the window
 // with its runs and fraction. Headless: `bps-workbench --figure` writes valid PNG, SVG, PDF
-// and the run's CSV for figures of four different parts, refuses bad options with exit code
-// 2 and a failed export with 1; `--list-figures` lists every entry, `--markdown` the gallery.
+// and the run's CSV for figures of four different parts, its convergence bands equal `bps
+// compare`'s curves, it refuses bad options with exit code 2 and a failed export with 1; `--list-figures` lists every entry, `--markdown` the gallery.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -16,9 +18,11 @@
 #include <QImage>
 #include <QLabel>
 #include <QMenu>
+#include <QMap>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -32,6 +36,7 @@
 #include "figures/figure_run.h"
 #include "figures/figure_view.h"
 #include "main_window.h"
+#include "support/cli_files.h"
 #include "support/cli_runner.h"
 
 using bps::workbench::CompareWindow;
@@ -278,6 +283,67 @@ class FigureWindowTest : public QObject {
     // PNG scale 1 is the figure's base size: one panel of 5.32 about 480 x 320 plus title.
     const QImage scatter(QDir(directory.path()).filePath(QStringLiteral("fig-5.32.png")));
     QCOMPARE(scatter.size(), bps::widgets::FigureView::ExportSize(1, 1));
+  }
+
+  void HeadlessConvergenceBandsEqualBpsCompare() {
+    // Fig. 5.8 from `bps-workbench --figure` against `bps compare`'s curves.csv, two programs
+    // sharing only the core's comparison. At 0.001 of the iterations the PMMH preset runs 50
+    // of its 50,000 and the gradient presets 1 of their 500 (FigureRun rounds, at least 1):
+    // `bps compare --iterations 50` then has the same PMMH runs, `--iterations 1` the same
+    // gradient runs. Every point of a band is (rollouts, mean, mean - sd, mean + sd).
+    QTemporaryDir directory;
+    const QDir dir(directory.path());
+    bps::testing::CliResult result = RunWorkbench({"--figure", "5.8", "--runs", "2", "--fraction",
+                                                   "0.001", "--export", directory.path()});
+    QVERIFY2(result.exit_code == 0, qPrintable(result.err));
+    struct Point {
+      double mean = 0.0;
+      double sd = 0.0;
+    };
+    QMap<QString, Point> expected;  // "preset@rollouts"
+    for (const char* iterations : {"1", "50"}) {
+      const QString out = dir.filePath(QStringLiteral("compare_") + iterations);
+      result = bps::testing::RunCli(
+          QStringLiteral(BPS_CLI_PATH), directory.path(),
+          {"compare", "thesis-5.2-interval", "--runs", "2", "--iterations", iterations, "--quiet",
+           "--out", out},
+          kTimeoutMs);
+      QVERIFY2(result.exit_code == 0, qPrintable(result.err));
+      // preset,algorithm,quantity,iteration,rollouts,mean,sd,runs
+      const QStringList lines = bps::testing::ReadLines(out + QStringLiteral("/curves.csv"));
+      QVERIFY(lines.size() > 1);
+      for (const QString& line : lines.mid(1)) {
+        const QStringList fields = line.split(QLatin1Char(','));
+        QCOMPARE(fields.size(), 8);
+        const bool pmmh = fields[1] == QLatin1String("pmmh");
+        if (pmmh != (QLatin1String(iterations) == QLatin1String("50"))) continue;
+        expected.insert(fields[0] + QLatin1Char('@') + fields[4],
+                        {fields[5].toDouble(), fields[6].toDouble()});
+      }
+    }
+    // panel,panel_title,series,style,x_quantity,x_unit,x,y_quantity,y_unit,y,low,high (no
+    // field of this figure holds a comma, so a plain split reads it)
+    const QStringList lines = bps::testing::ReadLines(dir.filePath(QStringLiteral("fig-5.8.csv")));
+    QVERIFY(lines.size() > 1);
+    QSet<QString> seen;
+    for (const QString& line : lines.mid(1)) {
+      const QStringList fields = line.split(QLatin1Char(','));
+      QCOMPARE(fields.size(), 12);
+      QCOMPARE(fields[3], QStringLiteral("band"));
+      const QString key = fields[2] + QLatin1Char('@') + fields[6];
+      QVERIFY2(expected.contains(key), qPrintable(key));
+      const Point point = expected.value(key);
+      // The same runs' doubles: only mean -/+ sd is computed on each side, so a rounding of
+      // the last bit is all that may differ.
+      const double tolerance = 1e-12 * std::max(1.0, std::abs(point.mean) + point.sd);
+      QVERIFY2(std::abs(fields[9].toDouble() - point.mean) <= tolerance, qPrintable(line));
+      QVERIFY2(std::abs(fields[10].toDouble() - (point.mean - point.sd)) <= tolerance,
+               qPrintable(line));
+      QVERIFY2(std::abs(fields[11].toDouble() - (point.mean + point.sd)) <= tolerance,
+               qPrintable(line));
+      seen.insert(key);
+    }
+    QCOMPARE(seen.size(), static_cast<int>(expected.size()));  // every point of every curve
   }
 
   void HeadlessRefusalsAndFailures() {
