@@ -7,11 +7,14 @@
 
 #include "compare_window.h"
 #include "estop_benchmark.h"
+#include "figure_list.h"
+#include "figure_window.h"
 #include "hardware_dock.h"
 #include "language.h"
 #include "link/host/tuning_session.h"
 #include "main_window.h"
 #include "results_view.h"
+#include "scripted_figure.h"
 #include "scripted_run.h"
 #include "workbench_benchmark.h"
 #include "workbench_info.h"
@@ -30,9 +33,26 @@ QString RequestedLanguage(const QStringList& arguments) {
   return QString();
 }
 
+// --list-figures and --figure with --export open no window: without a -platform they run
+// offscreen, so that they work over ssh and in CI with no display.
+bool Headless(int argc, char** argv) {
+  bool figure = false;
+  bool exports = false;
+  bool list = false;
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray argument(argv[i]);
+    if (argument == "-platform" || argument.startsWith("-platform=")) return false;
+    figure = figure || argument == "--figure" || argument.startsWith("--figure=");
+    exports = exports || argument == "--export" || argument.startsWith("--export=");
+    list = list || argument == "--list-figures";
+  }
+  return (list || (figure && exports)) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (Headless(argc, argv)) qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication application(argc, argv);
   QCoreApplication::setOrganizationName(bps::workbench::kOrganisationName);
   QCoreApplication::setApplicationName(bps::workbench::kApplicationName);
@@ -49,6 +69,19 @@ int main(int argc, char** argv) {
     return parsed.exit_code;
   }
   const bps::workbench::WorkbenchOptions& options = *parsed.options;
+  if (options.list_figures) {
+    const QString text = options.markdown ? bps::workbench::GalleryMarkdown()
+                                          : bps::workbench::FigureListText();
+    std::fputs(text.toUtf8().constData(), stdout);
+    return 0;
+  }
+  if (!options.figures.isEmpty() && !options.export_directory.isEmpty()) {
+    // ExportFigure renders through a hidden window; its closing must not end the loop.
+    QApplication::setQuitOnLastWindowClosed(false);
+    bps::workbench::ScriptedFigure script(options);
+    script.Begin();
+    return application.exec();
+  }
 
   bps::workbench::MainWindow window;
   if (!options.preset.isEmpty()) window.LoadPreset(options.preset);
@@ -93,6 +126,14 @@ int main(int argc, char** argv) {
   if (options.benchmark) {
     bps::workbench::WorkbenchBenchmark benchmark(window, options.benchmark_iterations);
     benchmark.Begin();
+    return application.exec();
+  }
+  if (!options.figures.isEmpty()) {  // one figure, in the Figures window
+    window.ShowFigure(options.figures.front());
+    bps::workbench::FigureWindow* figures = window.figure_window();
+    if (options.runs) figures->SetRuns(*options.runs);
+    figures->SetFraction(options.fraction);
+    figures->Make();
     return application.exec();
   }
   bps::workbench::ScriptedRun script(window, options);
