@@ -20,8 +20,8 @@ foreach(source ${BPS_TEST_SOURCES})
     target_link_libraries(${target_name} PRIVATE bps_widgets)
   elseif(relative MATCHES "^app/workbench/")
     target_link_libraries(${target_name} PRIVATE bps_workbench_lib)
-    # The scripted-mode test runs the real executable.
-    add_dependencies(${target_name} bps-workbench)
+    # The scripted-mode tests run the real executable; the figure tests also compare with bps.
+    add_dependencies(${target_name} bps-workbench bps)
     target_compile_definitions(${target_name} PRIVATE
                                BPS_WORKBENCH_PATH="$<TARGET_FILE:bps-workbench>"
                                BPS_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")

@@ -7,6 +7,7 @@
 
 #include "experiment/types/algorithms/pmmh_type.h"
 #include "figures/display_unit.h"
+#include "figures/entry_labels.h"
 #include "figures/figure_parts.h"
 #include "rollout/plant.h"
 #include "rollout/policy.h"
@@ -16,7 +17,7 @@ namespace internal {
 
 FigureInputs::FigureInputs(const FigureSpec& spec, const ComparePlan& plan,
                            const std::vector<FigureRunRecord>& records)
-    : spec_(spec), plan_(plan), runs_(plan.entries.size()) {
+    : spec_(spec), plan_(plan), labels_(EntryLabels(plan)), runs_(plan.entries.size()) {
   for (const CompareEntry& entry : plan_.entries) {
     models_.push_back(std::make_unique<ExperimentModel>(entry.experiment));
   }

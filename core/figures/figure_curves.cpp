@@ -63,7 +63,7 @@ void AddNormalisedReturn(const FigureInputs& inputs, FigureData& figure) {
     }
     const double range = high - low;
     FigureSeries series;
-    series.name = inputs.entry(e).name;
+    series.name = inputs.label(e);
     for (const CurvePoint& point : points) {
       series.x.push_back(static_cast<double>(point.iteration));
       // A flat curve has no range to rescale by: it is drawn at 0.
@@ -94,7 +94,7 @@ void AddConvergence(const FigureInputs& inputs, FigureData& figure) {
       continue;
     }
     FigureSeries series;
-    series.name = inputs.entry(e).name;
+    series.name = inputs.label(e);
     series.style = SeriesStyle::kBand;
     for (const CurvePoint& point : points) {
       // One run has no sd (NaN): its band is the line itself.

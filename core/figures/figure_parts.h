@@ -28,6 +28,8 @@ class FigureInputs {
   const ComparePlan& plan() const { return plan_; }
   int entries() const { return static_cast<int>(plan_.entries.size()); }
   const CompareEntry& entry(int e) const { return plan_.entries[e]; }
+  /// Entry e's name in legends and panel titles (EntryLabels: "MCMC", "eNAC, absolute reward").
+  const std::string& label(int e) const { return labels_[e]; }
   const ExperimentModel& model(int e) const { return *models_[e]; }
   /// Entry e's runs in run order; empty when none ran.
   const std::vector<const FigureRunRecord*>& runs(int e) const { return runs_[e]; }
@@ -47,6 +49,7 @@ class FigureInputs {
   const FigureSpec& spec_;
   const ComparePlan& plan_;
   std::vector<std::unique_ptr<ExperimentModel>> models_;
+  std::vector<std::string> labels_;
   std::vector<std::vector<const FigureRunRecord*>> runs_;
 };
 

@@ -61,7 +61,7 @@ void AddTraces(const FigureInputs& inputs, FigureData& figure) {
   for (int k = 0; k < rows; ++k) {
     for (int e = 0; e < inputs.entries(); ++e) {
       FigurePanel panel;
-      panel.title = k == 0 ? inputs.entry(e).name : "";
+      panel.title = k == 0 ? inputs.label(e) : "";
       panel.x = MakeAxis("iteration", "", "");
       const FigureRunRecord* record = inputs.first_run(e);
       if (k >= inputs.parameter_dim(e) || record == nullptr) {
@@ -70,7 +70,7 @@ void AddTraces(const FigureInputs& inputs, FigureData& figure) {
       }
       panel.y = inputs.ParameterAxis(e, k);
       FigureSeries series;
-      series.name = inputs.entry(e).name;
+      series.name = inputs.label(e);
       const int count = k < static_cast<int>(record->theta.size()) ? RecordRows(*record) : 0;
       const int stride = std::max(1, (count + kMaxTracePoints - 1) / kMaxTracePoints);
       for (int i = 0; i < count; i += stride) {
@@ -123,7 +123,7 @@ void AddHistograms(const FigureInputs& inputs, FigureData& figure) {
         counts[bin] += 1.0;
       }
       FigureSeries series;
-      series.name = inputs.entry(entries[j]).name;
+      series.name = inputs.label(entries[j]);
       series.style = SeriesStyle::kBars;
       series.bar_width = width;
       for (int b = 0; b < kHistogramBins; ++b) {
@@ -154,7 +154,7 @@ void AddScatter(const FigureInputs& inputs, FigureData& figure) {
   panel.y = inputs.ParameterAxis(owner, second);
   for (int e : entries) {
     FigureSeries series;
-    series.name = inputs.entry(e).name;
+    series.name = inputs.label(e);
     series.style = SeriesStyle::kScatter;
     series.x = LastQuarter(inputs, e, first);
     series.y = LastQuarter(inputs, e, second);

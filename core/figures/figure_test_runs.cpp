@@ -105,7 +105,7 @@ void AddTestRuns(const FigureInputs& inputs, FigureData& figure) {
       found = true;
       const Trajectory& trajectory = inputs.first_run(e)->run.score.trajectory;
       FigureSeries series;
-      series.name = inputs.entry(e).name;
+      series.name = inputs.label(e);
       series.y = SignalValues(plant, trajectory, where);
       for (std::size_t t = 0; t < series.y.size(); ++t) {
         series.x.push_back(static_cast<double>(t) * trajectory.dt);
@@ -139,7 +139,7 @@ void AddPaths(const FigureInputs& inputs, FigureData& figure) {
     // The reference is a function of time alone: the longest run's covers every other.
     if (path.reference_xy.size() > reference.size()) reference = path.reference_xy;
     FigureSeries series;
-    series.name = inputs.entry(e).name;
+    series.name = inputs.label(e);
     for (std::size_t i = 0; i + 1 < path.actual_xy.size(); i += 2) {
       series.x.push_back(path.actual_xy[i]);
       series.y.push_back(path.actual_xy[i + 1]);

@@ -11,6 +11,7 @@
 #include <QtTest>
 
 #include "core/figures/figure_test_support.h"
+#include "figures/entry_labels.h"
 
 namespace bps {
 
@@ -50,8 +51,10 @@ class FigureCurvesCliTest : public QObject {
     }
     const FigureData figure = run->Build();
     QCOMPARE(rows.size(), run->plan().entries.size());
-    for (const CompareEntry& entry : run->plan().entries) {
-      const testing::CsvSeries csv = testing::ReadCsvSeries(figure, 0, entry.name);
+    const std::vector<std::string> labels = EntryLabels(run->plan());  // the legend's names
+    for (std::size_t e = 0; e < labels.size(); ++e) {
+      const CompareEntry& entry = run->plan().entries[e];
+      const testing::CsvSeries csv = testing::ReadCsvSeries(figure, 0, labels[e]);
       const std::vector<std::vector<double>>& expected = rows[entry.name];
       QVERIFY(!expected.empty());
       QCOMPARE(csv.x.size(), expected.size());

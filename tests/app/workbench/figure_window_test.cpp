@@ -32,6 +32,7 @@
 
 #include "compare_window.h"
 #include "figure_window.h"
+#include "figures/entry_labels.h"
 #include "figures/figure_catalog.h"
 #include "figures/figure_run.h"
 #include "figures/figure_view.h"
@@ -300,7 +301,17 @@ class FigureWindowTest : public QObject {
       double mean = 0.0;
       double sd = 0.0;
     };
-    QMap<QString, Point> expected;  // "preset@rollouts"
+    QMap<QString, Point> expected;  // "legend label@rollouts"
+    // The figure names its presets by their legend labels (figures/entry_labels.h).
+    QMap<QString, QString> label_of;  // preset -> label
+    {
+      const bps::FigureRun plan_only(*bps::FindFigure("5.8"), bps::FigureOptions{});
+      const std::vector<std::string> labels = bps::EntryLabels(plan_only.plan());
+      for (std::size_t e = 0; e < labels.size(); ++e) {
+        label_of.insert(QString::fromStdString(plan_only.plan().entries[e].name),
+                        QString::fromStdString(labels[e]));
+      }
+    }
     for (const char* iterations : {"1", "50"}) {
       const QString out = dir.filePath(QStringLiteral("compare_") + iterations);
       result = bps::testing::RunCli(
@@ -317,7 +328,8 @@ class FigureWindowTest : public QObject {
         QCOMPARE(fields.size(), 8);
         const bool pmmh = fields[1] == QLatin1String("pmmh");
         if (pmmh != (QLatin1String(iterations) == QLatin1String("50"))) continue;
-        expected.insert(fields[0] + QLatin1Char('@') + fields[4],
+        QVERIFY2(label_of.contains(fields[0]), qPrintable(fields[0]));
+        expected.insert(label_of.value(fields[0]) + QLatin1Char('@') + fields[4],
                         {fields[5].toDouble(), fields[6].toDouble()});
       }
     }

@@ -12,6 +12,7 @@
 #include "compare/compare_statistics.h"
 #include "compare/comparison.h"
 #include "core/figures/figure_test_support.h"
+#include "figures/entry_labels.h"
 #include "figures/figure_catalog.h"
 #include "figures/figure_run.h"
 
@@ -62,7 +63,7 @@ class FigureCurvesTest : public QObject {
     QVERIFY(!panel.y.log_scale);
     QCOMPARE(panel.series.size(), run->plan().entries.size());
     for (int e = 0; e < static_cast<int>(run->plan().entries.size()); ++e) {
-      const std::string& name = run->plan().entries[e].name;
+      const std::string name = EntryLabels(run->plan())[e];
       const CsvSeries csv = ReadCsvSeries(figure, 0, name);
       const std::vector<CurvePoint> expected = ExpectedStatistics(*run, e);
       QVERIFY(!expected.empty());
@@ -102,7 +103,7 @@ class FigureCurvesTest : public QObject {
     const FigurePanel& panel = figure.panels.at(0);
     QCOMPARE(panel.y.quantity, std::string("-R"));
     QVERIFY(panel.y.log_scale);
-    const std::string& name = run->plan().entries[0].name;
+    const std::string name = EntryLabels(run->plan())[0];
     const CsvSeries csv = ReadCsvSeries(figure, 0, name);
     const std::vector<CurvePoint> expected = ExpectedStatistics(*run, 0);
     QCOMPARE(csv.y.size(), expected.size());
@@ -124,7 +125,7 @@ class FigureCurvesTest : public QObject {
     const FigureData figure = run->Build();
     std::vector<std::string> drawn;
     for (const FigureSeries& series : figure.panels.at(0).series) drawn.push_back(series.name);
-    QVERIFY(drawn == std::vector<std::string>({"pantograph-5p3-pmmh", "pantograph-5p3-enac"}));
+    QVERIFY(drawn == std::vector<std::string>({"MCMC", "eNAC"}));
     QVERIFY(HasNote(figure, "pantograph-5p3-adaptive-pd has no return curve"));
     QVERIFY(HasNote(figure, FindFigure("5.20")->note));
   }
@@ -138,7 +139,7 @@ class FigureCurvesTest : public QObject {
     QCOMPARE(panel.y.quantity, std::string("normalised return"));
     QCOMPARE(panel.series.size(), std::size_t{4});
     for (int e = 0; e < 4; ++e) {
-      const CsvSeries csv = ReadCsvSeries(figure, 0, run->plan().entries[e].name);
+      const CsvSeries csv = ReadCsvSeries(figure, 0, EntryLabels(run->plan())[e]);
       const std::vector<CurvePoint> expected = ExpectedStatistics(*run, e);
       QCOMPARE(csv.y.size(), expected.size());
       QCOMPARE(csv.y.size(), std::size_t{20});

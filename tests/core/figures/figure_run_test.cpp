@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include "core/figures/figure_test_support.h"
+#include "figures/entry_labels.h"
 #include "experiment/presets/presets.h"
 #include "experiment/types/algorithms/pmmh_type.h"
 
@@ -174,8 +175,8 @@ class FigureRunTest : public QObject {
     QCOMPARE(figure.panels.size(), std::size_t{4 * 2 + 1});
     for (int p = 0; p < 8; ++p) QCOMPARE(figure.panels[p].x.quantity, std::string("iteration"));
     QCOMPARE(figure.panels[8].x.quantity, std::string("rollouts"));
-    QCOMPARE(figure.panels[0].title, run->plan().entries[0].name);
-    QCOMPARE(figure.panels[1].title, run->plan().entries[1].name);
+    QCOMPARE(figure.panels[0].title, EntryLabels(run->plan())[0]);
+    QCOMPARE(figure.panels[1].title, EntryLabels(run->plan())[1]);
     QCOMPARE(figure.panels[2].title, std::string());
   }
 

@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include "core/figures/figure_test_support.h"
+#include "figures/entry_labels.h"
 #include "experiment/run/experiment_runner.h"
 #include "figures/display_unit.h"
 #include "rollout/plant.h"
@@ -55,6 +56,7 @@ class FigureSamplesTest : public QObject {
     QCOMPARE(static_cast<int>(figure.panels.size()), 4 * presets);  // 4 gains each
     for (int e = 0; e < presets; ++e) {
       const CompareEntry& entry = run->plan().entries[e];
+      const std::string label = EntryLabels(run->plan())[e];  // the legend's and title's name
       // The same run by hand: its records (chain 0) are the trace's points.
       const Experiment experiment = RunExperimentOf(entry, 1);
       const ExperimentModel model(experiment);
@@ -69,12 +71,12 @@ class FigureSamplesTest : public QObject {
       for (int k = 0; k < 4; ++k) {
         const int index = k * presets + e;  // row k (parameter), column e (preset)
         const FigurePanel& panel = figure.panels[index];
-        QCOMPARE(panel.title, k == 0 ? entry.name : std::string());
+        QCOMPARE(panel.title, k == 0 ? label : std::string());
         QCOMPARE(panel.x.quantity, std::string("iteration"));
         QCOMPARE(panel.y.quantity, names[k]);
         QCOMPARE(panel.y.unit, units[k]);
         QCOMPARE(panel.y.display_unit, DisplayUnitOf(units[k], "cart_pole").unit);
-        const CsvSeries csv = ReadCsvSeries(figure, index, entry.name);
+        const CsvSeries csv = ReadCsvSeries(figure, index, label);
         QCOMPARE(csv.style, std::string("line"));
         QCOMPARE(csv.x.size(), records.size());
         for (std::size_t i = 0; i < records.size(); ++i) {
@@ -151,7 +153,7 @@ class FigureSamplesTest : public QObject {
         double sum = 0.0;
         for (double value : samples) sum += value;
         QCOMPARE(sum / static_cast<double>(samples.size()), record.run.point_estimate[k]);
-        const FigureSeries& series = testing::SeriesNamed(panel, run->plan().entries[e].name);
+        const FigureSeries& series = testing::SeriesNamed(panel, EntryLabels(run->plan())[e]);
         QCOMPARE(series.style, SeriesStyle::kBars);
         QCOMPARE(series.bar_width, width);
         const CsvSeries csv = ReadCsvSeries(figure, k, series.name);
@@ -182,7 +184,7 @@ class FigureSamplesTest : public QObject {
     const FigureData figure = run.Build();
     for (const FigurePanel& panel : figure.panels) {
       QCOMPARE(panel.series.size(), std::size_t{1});
-      QCOMPARE(panel.series[0].name, std::string("cartpole-interval-n1"));
+      QCOMPARE(panel.series[0].name, std::string("MCMC"));
     }
     QVERIFY(std::find(figure.notes.begin(), figure.notes.end(),
                       "MCMC samples only: cartpole-interval-enac, cartpole-interval-gpomdp and "
@@ -202,7 +204,7 @@ class FigureSamplesTest : public QObject {
     const std::vector<double> x = LastQuarter(record, 2);
     const std::vector<double> y = LastQuarter(record, 3);
     QCOMPARE(x.size(), std::size_t{25});  // rows 76..100 of 0..100
-    const CsvSeries csv = ReadCsvSeries(figure, 0, run->plan().entries[0].name);
+    const CsvSeries csv = ReadCsvSeries(figure, 0, EntryLabels(run->plan())[0]);
     QCOMPARE(csv.style, std::string("scatter"));
     QVERIFY(csv.x == x);
     QVERIFY(csv.y == y);

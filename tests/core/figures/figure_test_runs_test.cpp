@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include "core/figures/figure_test_support.h"
+#include "figures/entry_labels.h"
 #include "metrics/planar_path.h"
 #include "metrics/test_run.h"
 #include "rollout/plant.h"
@@ -79,7 +80,7 @@ class FigureTestRunsTest : public QObject {
       const int phi = IndexOf(model.plant().state_names(), "phi");
       const int p = IndexOf(model.plant().state_names(), "p");
       QVERIFY(phi >= 0 && p >= 0);
-      const std::string& name = run->plan().entries[e].name;
+      const std::string name = EntryLabels(run->plan())[e];
       const CsvSeries csv_phi = ReadCsvSeries(figure, 0, name);
       const CsvSeries csv_p = ReadCsvSeries(figure, 1, name);
       const CsvSeries csv_a = ReadCsvSeries(figure, 2, name);
@@ -113,7 +114,7 @@ class FigureTestRunsTest : public QObject {
     QCOMPARE(figure.panels[0].y.display_scale, 1.0);
     const TestRunScore score = ScoreAgain(*run, 0);
     const Trajectory& trajectory = score.trajectory;
-    const std::string& name = run->plan().entries[0].name;
+    const std::string name = EntryLabels(run->plan())[0];
     const CsvSeries csv1 = ReadCsvSeries(figure, 0, name);
     const CsvSeries csv2 = ReadCsvSeries(figure, 1, name);
     QCOMPARE(static_cast<int>(csv1.y.size()), trajectory.steps());
@@ -148,7 +149,7 @@ class FigureTestRunsTest : public QObject {
       const Trajectory& trajectory = ScoreAgain(*run, e).trajectory;
       const ExperimentModel model(run->plan().entries[e].experiment);
       const int e_x = IndexOf(model.plant().state_names(), "e_x");
-      const CsvSeries csv = ReadCsvSeries(figure, 0, run->plan().entries[e].name);
+      const CsvSeries csv = ReadCsvSeries(figure, 0, EntryLabels(run->plan())[e]);
       QCOMPARE(static_cast<int>(csv.y.size()), trajectory.steps());
       QCOMPARE(csv.y_unit, std::string("m"));  // the CSV stays in SI
       for (int t = 0; t < trajectory.steps(); ++t) {
@@ -173,7 +174,7 @@ class FigureTestRunsTest : public QObject {
     for (int e = 0; e < 3; ++e) {
       const ExperimentModel model(run->plan().entries[e].experiment);
       const PlanarPath path = ComputePlanarPath(model, ScoreAgain(*run, e).trajectory);
-      const CsvSeries csv = ReadCsvSeries(figure, 0, run->plan().entries[e].name);
+      const CsvSeries csv = ReadCsvSeries(figure, 0, EntryLabels(run->plan())[e]);
       QCOMPARE(csv.style, std::string("line"));
       QCOMPARE(csv.x.size() * 2, path.actual_xy.size());
       for (std::size_t i = 0; i < csv.x.size(); ++i) {
