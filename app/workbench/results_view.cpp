@@ -510,7 +510,7 @@ std::vector<NamedPlot> ResultsView::plots() const {
   if (tabs_->isTabVisible(tabs_->indexOf(adaptation_page_))) {
     plots.push_back({QStringLiteral("adaptation"), adaptation_});
   }
-  plots.push_back({QStringLiteral("time_response"), time_response_});
+  plots.push_back({QStringLiteral("time_response"), time_response_->page()});
   if (tabs_->isTabVisible(tabs_->indexOf(path_page_))) {
     plots.push_back({QStringLiteral("path"), path_});
   }

@@ -54,9 +54,12 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent) : QWidget(parent), list_(new
   // The title over the stack of charts on the left, the list of signals on the right.
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(0, 0, 0, 0);
-  auto* column = new QVBoxLayout();
+  // The charts' page is its own widget: what an export saves, without the list beside it.
+  page_ = new QWidget(this);
+  auto* column = new QVBoxLayout(page_);
+  column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(2);
-  title_ = new QLabel(tr("Test run"), this);
+  title_ = new QLabel(tr("Test run"), page_);
   title_->setAlignment(Qt::AlignCenter);
   title_->setWordWrap(true);
   QFont bold = title_->font();
@@ -66,15 +69,15 @@ TimeResponsePlot::TimeResponsePlot(QWidget* parent) : QWidget(parent), list_(new
   stack_ = new QVBoxLayout();
   stack_->setSpacing(0);
   column->addLayout(stack_, 1);
-  empty_ = new QLabel(tr("Tick a signal in the list to show it."), this);
+  empty_ = new QLabel(tr("Tick a signal in the list to show it."), page_);
   empty_->setAlignment(Qt::AlignCenter);
   column->addWidget(empty_, 1);
-  band_note_ = new QLabel(this);
+  band_note_ = new QLabel(page_);
   band_note_->setAlignment(Qt::AlignCenter);
   band_note_->setWordWrap(true);
   band_note_->hide();
   column->addWidget(band_note_, 0);
-  row->addLayout(column, 1);
+  row->addWidget(page_, 1);
   auto* side = new QVBoxLayout();
   side->addWidget(list_, 1);
   band_box_ = new QCheckBox(tr("posterior band"), this);
@@ -208,7 +211,7 @@ void TimeResponsePlot::Rebuild(std::vector<TimeSignal> shown) {
     const auto found = std::find(keys.begin(), keys.end(), signal.group());
     auto group = static_cast<int>(found - keys.begin());
     if (found == keys.end()) {
-      auto* chart = new TimeGroupChart(this);
+      auto* chart = new TimeGroupChart(page_);
       // Its context menu saves the whole stack, not one chart of it.
       for (QAction* action : chart->chart_view()->actions()) {
         chart->chart_view()->removeAction(action);
@@ -457,7 +460,7 @@ void TimeResponsePlot::ExportWithDialog() {
       tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
   if (path.isEmpty()) return;
   QString error;
-  if (!ExportChart(this, path, &error)) QMessageBox::warning(this, tr("Export plot"), error);
+  if (!ExportChart(page_, path, &error)) QMessageBox::warning(this, tr("Export plot"), error);
 }
 
 }  // namespace bps::widgets

@@ -113,6 +113,10 @@ class TimeResponsePlot : public QWidget {
   /// True while the group has a signal ticked (else its chart is hidden).
   bool group_shown(int group) const;
 
+  /// The title, the stack of charts and the band's note, without the signal list: what an
+  /// export saves (a figure for a page has no check boxes).
+  QWidget* page() const { return page_; }
+
   /// Asks for a file name and saves the whole stack there (PNG, SVG or PDF); every chart's
   /// context menu offers it.
   void ExportWithDialog();
@@ -130,6 +134,7 @@ class TimeResponsePlot : public QWidget {
   void UpdateBandVisibility();
   void RemoveBand();
 
+  QWidget* page_ = nullptr;
   QLabel* title_ = nullptr;
   QVBoxLayout* stack_ = nullptr;
   QLabel* empty_ = nullptr;  // shown while no signal is ticked
