@@ -28,6 +28,141 @@
     </message>
 </context>
 <context>
+    <name>FigureCatalog</name>
+    <message>
+        <source>Normalised average return for eNAC and GPOMDP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for eNAC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for GPOMDP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for REINFORCE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC and gradient-based algorithms, interval reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters, interval reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Convergence at equal load, interval reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A test run of each algorithm, interval reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC and gradient-based algorithms, quadratic reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters, quadratic reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Convergence at equal load, quadratic reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A test run of each algorithm, quadratic reward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC traces with N = 1, 10 and 100 particles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC return with N = 1, 10 and 100 particles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC histograms with N = 1, 10 and 100 particles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC with a small and a large Sigma_q, sigma = 2.5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCMC with a small and a large Sigma_q, sigma = 1.5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Average return of MCMC and eNAC, 2-D manipulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC, eNAC and adaptive PD, 2-D manipulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters (last quarter), 2-D manipulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracking error in x and in y, 2-D manipulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circular reference and actual path, 2-D manipulator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace plots of adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histograms of adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Learned policy (theta_1, theta_2), adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Learned policy (theta_3, theta_4), adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expected return of adaptive MCMC on a log scale, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Torque profiles of adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time responses of adaptive MCMC, ballbot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace plots and average return, manipulator (chapter 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Position error in x and in y, manipulator (chapter 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Torque profiles generated by the motors (chapter 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circular reference and actual path, manipulator (chapter 6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>FigureExport</name>
     <message>
         <source>Cannot write &quot;%1&quot;: no temporary file for the table.</source>
@@ -1189,10 +1324,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Runs per algorithm for --compare.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>--view: expected one of %1, got &apos;%2&apos;</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1242,6 +1373,62 @@
     </message>
     <message>
         <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs per algorithm for --compare and --figure.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the thesis figure &lt;id&gt; (fig-5.8, 5.8, a list 5.8,5.9 or all) headless and write ID.png, .svg, .pdf and .csv to the --export folder; without --export, open the Figures window on one figure and make it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For --figure: run this fraction &lt;f&gt; in (0, 1] of every preset&apos;s iterations (equal load kept).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For --figure: the PNG&apos;s size as a multiple &lt;s&gt; in (0, 8] of the figure&apos;s base size.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the thesis figures that can be made, and those that cannot with why, and exit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --list-figures: print README&apos;s gallery section.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--figure: unknown figure &apos;%1&apos; (--list-figures lists them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--figure: expected a figure id, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--figure with several figures needs --export DIR (where the files go)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--fraction: expected a number in (0, 1], got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--png-scale: expected a number in (0, 8], got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--fraction and --png-scale need --figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--markdown needs --list-figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --figure or --list-figures, not both</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1836,6 +2023,17 @@ torques zero · Clear fault, then Enable</source>
     </message>
 </context>
 <context>
+    <name>bps::widgets::TimeGroupChart</name>
+    <message>
+        <source>%1: 90% band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: median</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::TimeResponsePlot</name>
     <message>
         <source>Tick the signals to show</source>
@@ -1850,23 +2048,11 @@ torques zero · Clear fault, then Enable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>value (SI units)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>reward</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Test run at iteration %1, θ = (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>action (SI units)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>action [%1]</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
@@ -1889,11 +2075,34 @@ torques zero · Clear fault, then Enable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: 90% band</source>
+        <source>Tick a signal in the list to show it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: median</source>
+        <source>Export this plot (PNG, SVG, PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shaded: 90% band of %1 posterior draws&apos; test runs; dotted: their median</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n signals</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2049,6 +2258,14 @@ torques zero · Clear fault, then Enable</source>
         <source>IAE %1 (mm·s)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make one of the thesis&apos; figures from this group, with these runs and iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::CompareWorker</name>
@@ -2058,6 +2275,161 @@ torques zero · Clear fault, then Enable</source>
     </message>
     <message>
         <source>Choose at least one experiment and one run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::FigureWindow</name>
+    <message>
+        <source>the comparison group %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the preset(s) %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thesis Fig. %1, made from %2; the thesis shows %3 run(s) per algorithm.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. %1 – %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. %1 is not made: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thesis figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The thesis&apos; figures that come from runs. Not made (drawings and photographs):
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Independent runs per algorithm (seeds seed, seed + 1, ...); the sd bands of the convergence figures need at least 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>full (as in the thesis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1/10 of the iterations (quick look)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1/100 of the iterations (a glance)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every algorithm runs this fraction of its iterations, so that the equal load between them is kept; the shape shows, the final values are not the thesis&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the figure&apos;s presets and draw it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the figure as PNG, SVG and PDF and its numbers as CSV into a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Figure:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Runs:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Iterations:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped at %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped; the figure shown (if any) is the one made before.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of the iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a figure first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 rollouts planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Making Fig. %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 rollouts, about %3 left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 rollouts in %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. %1 made in %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no figure yet: press Make first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the figure to a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1.png, .svg, .pdf and .csv to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::FigureWorker</name>
+    <message>
+        <source>A figure is already being made.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2739,6 +3111,22 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
 (Resume in the tool bar continues the session.)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>F&amp;igures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Thesis figures…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make any of the thesis&apos; figures from its presets, and export it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not made (drawings and photographs)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::ResultsView</name>
@@ -2811,6 +3199,45 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     <name>bps::workbench::RunController</name>
     <message>
         <source>no experiment to run</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ScriptedFigure</name>
+    <message>
+        <source>stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (Fig. %2): %3 rollouts…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 figure(s) made in %2, written to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 figure(s) failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2% (%3 of %4 rollouts), %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export to %1 failed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: made in %2, wrote %3.png, .svg, .pdf, .csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bps-workbench: error: %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -28,6 +28,141 @@
     </message>
 </context>
 <context>
+    <name>FigureCatalog</name>
+    <message>
+        <source>Normalised average return for eNAC and GPOMDP</source>
+        <translation>eNAC ve GPOMDP için normalize ortalama getiri</translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for eNAC</source>
+        <translation>eNAC için kapalı çevrim yanıtları</translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for GPOMDP</source>
+        <translation>GPOMDP için kapalı çevrim yanıtları</translation>
+    </message>
+    <message>
+        <source>Closed-loop responses for REINFORCE</source>
+        <translation>REINFORCE için kapalı çevrim yanıtları</translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC and gradient-based algorithms, interval reward</source>
+        <translation>MCMC ve gradyan tabanlı algoritmaların iz grafikleri, aralık ödülü</translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters, interval reward</source>
+        <translation>MCMC politika parametrelerinin histogramları, aralık ödülü</translation>
+    </message>
+    <message>
+        <source>Convergence at equal load, interval reward</source>
+        <translation>Eşit yükte yakınsama, aralık ödülü</translation>
+    </message>
+    <message>
+        <source>A test run of each algorithm, interval reward</source>
+        <translation>Her algoritmanın bir test koşusu, aralık ödülü</translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC and gradient-based algorithms, quadratic reward</source>
+        <translation>MCMC ve gradyan tabanlı algoritmaların iz grafikleri, karesel ödül</translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters, quadratic reward</source>
+        <translation>MCMC politika parametrelerinin histogramları, karesel ödül</translation>
+    </message>
+    <message>
+        <source>Convergence at equal load, quadratic reward</source>
+        <translation>Eşit yükte yakınsama, karesel ödül</translation>
+    </message>
+    <message>
+        <source>A test run of each algorithm, quadratic reward</source>
+        <translation>Her algoritmanın bir test koşusu, karesel ödül</translation>
+    </message>
+    <message>
+        <source>MCMC traces with N = 1, 10 and 100 particles</source>
+        <translation>N = 1, 10 ve 100 parçacıkla MCMC izleri</translation>
+    </message>
+    <message>
+        <source>MCMC return with N = 1, 10 and 100 particles</source>
+        <translation>N = 1, 10 ve 100 parçacıkla MCMC getirisi</translation>
+    </message>
+    <message>
+        <source>MCMC histograms with N = 1, 10 and 100 particles</source>
+        <translation>N = 1, 10 ve 100 parçacıkla MCMC histogramları</translation>
+    </message>
+    <message>
+        <source>MCMC with a small and a large Sigma_q, sigma = 2.5</source>
+        <translation>Küçük ve büyük Sigma_q ile MCMC, sigma = 2.5</translation>
+    </message>
+    <message>
+        <source>MCMC with a small and a large Sigma_q, sigma = 1.5</source>
+        <translation>Küçük ve büyük Sigma_q ile MCMC, sigma = 1.5</translation>
+    </message>
+    <message>
+        <source>Average return of MCMC and eNAC, 2-D manipulator</source>
+        <translation>MCMC ve eNAC ortalama getirisi, 2 boyutlu manipülatör</translation>
+    </message>
+    <message>
+        <source>Trace plots for MCMC, eNAC and adaptive PD, 2-D manipulator</source>
+        <translation>MCMC, eNAC ve uyarlamalı PD iz grafikleri, 2 boyutlu manipülatör</translation>
+    </message>
+    <message>
+        <source>Histograms of the MCMC policy parameters (last quarter), 2-D manipulator</source>
+        <translation>MCMC politika parametrelerinin histogramları (son çeyrek), 2 boyutlu manipülatör</translation>
+    </message>
+    <message>
+        <source>Tracking error in x and in y, 2-D manipulator</source>
+        <translation>x ve y eksenlerinde izleme hatası, 2 boyutlu manipülatör</translation>
+    </message>
+    <message>
+        <source>Circular reference and actual path, 2-D manipulator</source>
+        <translation>Dairesel referans ve gerçek yol, 2 boyutlu manipülatör</translation>
+    </message>
+    <message>
+        <source>Trace plots of adaptive MCMC, ballbot</source>
+        <translation>Uyarlamalı MCMC iz grafikleri, ballbot</translation>
+    </message>
+    <message>
+        <source>Histograms of adaptive MCMC, ballbot</source>
+        <translation>Uyarlamalı MCMC histogramları, ballbot</translation>
+    </message>
+    <message>
+        <source>Learned policy (theta_1, theta_2), adaptive MCMC, ballbot</source>
+        <translation>Öğrenilen politika (theta_1, theta_2), uyarlamalı MCMC, ballbot</translation>
+    </message>
+    <message>
+        <source>Learned policy (theta_3, theta_4), adaptive MCMC, ballbot</source>
+        <translation>Öğrenilen politika (theta_3, theta_4), uyarlamalı MCMC, ballbot</translation>
+    </message>
+    <message>
+        <source>Expected return of adaptive MCMC on a log scale, ballbot</source>
+        <translation>Uyarlamalı MCMC beklenen getirisi, logaritmik ölçek, ballbot</translation>
+    </message>
+    <message>
+        <source>Torque profiles of adaptive MCMC, ballbot</source>
+        <translation>Uyarlamalı MCMC tork profilleri, ballbot</translation>
+    </message>
+    <message>
+        <source>Time responses of adaptive MCMC, ballbot</source>
+        <translation>Uyarlamalı MCMC zaman yanıtları, ballbot</translation>
+    </message>
+    <message>
+        <source>Trace plots and average return, manipulator (chapter 6)</source>
+        <translation>İz grafikleri ve ortalama getiri, manipülatör (6. bölüm)</translation>
+    </message>
+    <message>
+        <source>Position error in x and in y, manipulator (chapter 6)</source>
+        <translation>x ve y eksenlerinde konum hatası, manipülatör (6. bölüm)</translation>
+    </message>
+    <message>
+        <source>Torque profiles generated by the motors (chapter 6)</source>
+        <translation>Motorların ürettiği tork profilleri (6. bölüm)</translation>
+    </message>
+    <message>
+        <source>Circular reference and actual path, manipulator (chapter 6)</source>
+        <translation>Dairesel referans ve gerçek yol, manipülatör (6. bölüm)</translation>
+    </message>
+</context>
+<context>
     <name>FigureExport</name>
     <message>
         <source>Cannot write &quot;%1&quot;: no temporary file for the table.</source>
@@ -1189,10 +1324,6 @@
         <translation>Karşılaştırma penceresini &lt;group&gt; hazır ayar grubuyla aç ve başlat.</translation>
     </message>
     <message>
-        <source>Runs per algorithm for --compare.</source>
-        <translation>--compare için algoritma başına koşu sayısı.</translation>
-    </message>
-    <message>
         <source>--view: expected one of %1, got &apos;%2&apos;</source>
         <translation>--view: %1 değerlerinden biri bekleniyordu, &apos;%2&apos; verildi</translation>
     </message>
@@ -1243,6 +1374,62 @@
     <message>
         <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
         <translation>Sonuçlar sekmesini &lt;name&gt; gösterir (traces, histograms, return, acceptance, adaptation, time, path, animation).</translation>
+    </message>
+    <message>
+        <source>Runs per algorithm for --compare and --figure.</source>
+        <translation>--compare ve --figure için algoritma başına koşu sayısı.</translation>
+    </message>
+    <message>
+        <source>Make the thesis figure &lt;id&gt; (fig-5.8, 5.8, a list 5.8,5.9 or all) headless and write ID.png, .svg, .pdf and .csv to the --export folder; without --export, open the Figures window on one figure and make it.</source>
+        <translation>Tez şekli &lt;id&gt; (fig-5.8, 5.8, 5.8,5.9 gibi bir liste ya da all) arayüzsüz üretilir ve ID.png, .svg, .pdf ve .csv --export klasörüne yazılır; --export olmadan Şekiller penceresi tek bir şekilde açılır ve şekil üretilir.</translation>
+    </message>
+    <message>
+        <source>For --figure: run this fraction &lt;f&gt; in (0, 1] of every preset&apos;s iterations (equal load kept).</source>
+        <translation>--figure için: her hazır ayarın yinelemelerinin (0, 1] aralığındaki &lt;f&gt; kesri koşulur (eşit yük korunur).</translation>
+    </message>
+    <message>
+        <source>For --figure: the PNG&apos;s size as a multiple &lt;s&gt; in (0, 8] of the figure&apos;s base size.</source>
+        <translation>--figure için: PNG boyutu, şeklin temel boyutunun (0, 8] aralığındaki &lt;s&gt; katı.</translation>
+    </message>
+    <message>
+        <source>Print the thesis figures that can be made, and those that cannot with why, and exit.</source>
+        <translation>Üretilebilen tez şekillerini ve üretilemeyenleri nedenleriyle yazdır ve çık.</translation>
+    </message>
+    <message>
+        <source>With --list-figures: print README&apos;s gallery section.</source>
+        <translation>--list-figures ile: README&apos;nin galeri bölümünü yazdır.</translation>
+    </message>
+    <message>
+        <source>--figure: unknown figure &apos;%1&apos; (--list-figures lists them)</source>
+        <translation>--figure: bilinmeyen şekil &apos;%1&apos; (--list-figures hepsini listeler)</translation>
+    </message>
+    <message>
+        <source>--figure: expected a figure id, got &apos;%1&apos;</source>
+        <translation>--figure: bir şekil kimliği bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
+    <message>
+        <source>--figure with several figures needs --export DIR (where the files go)</source>
+        <translation>--figure birden çok şekille --export DIR ister (dosyaların yazılacağı yer)</translation>
+    </message>
+    <message>
+        <source>--fraction: expected a number in (0, 1], got &apos;%1&apos;</source>
+        <translation>--fraction: (0, 1] aralığında bir sayı bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
+    <message>
+        <source>--png-scale: expected a number in (0, 8], got &apos;%1&apos;</source>
+        <translation>--png-scale: (0, 8] aralığında bir sayı bekleniyordu, &apos;%1&apos; verildi</translation>
+    </message>
+    <message>
+        <source>--fraction and --png-scale need --figure</source>
+        <translation>--fraction ve --png-scale, --figure ister</translation>
+    </message>
+    <message>
+        <source>--markdown needs --list-figures</source>
+        <translation>--markdown, --list-figures ister</translation>
+    </message>
+    <message>
+        <source>give either --figure or --list-figures, not both</source>
+        <translation>ya --figure ya da --list-figures verin, ikisini birden değil</translation>
     </message>
 </context>
 <context>
@@ -1839,6 +2026,17 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     </message>
 </context>
 <context>
+    <name>bps::widgets::TimeGroupChart</name>
+    <message>
+        <source>%1: 90% band</source>
+        <translation>%1: %90 bandı</translation>
+    </message>
+    <message>
+        <source>%1: median</source>
+        <translation>%1: ortanca</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::TimeResponsePlot</name>
     <message>
         <source>Tick the signals to show</source>
@@ -1853,24 +2051,12 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
         <translation>zaman [s]</translation>
     </message>
     <message>
-        <source>value (SI units)</source>
-        <translation>değer (SI birimleri)</translation>
-    </message>
-    <message>
         <source>reward</source>
         <translation>ödül</translation>
     </message>
     <message>
         <source>Test run at iteration %1, θ = (%2)</source>
         <translation>%1. iterasyondaki test koşusu, θ = (%2)</translation>
-    </message>
-    <message>
-        <source>action (SI units)</source>
-        <translation>eylem (SI birimleri)</translation>
-    </message>
-    <message>
-        <source>action [%1]</source>
-        <translation>eylem [%1]</translation>
     </message>
     <message numerus="yes">
         <source>… %n values in all</source>
@@ -1891,12 +2077,34 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
         <translation>sonsal bant (%1 çekiliş)</translation>
     </message>
     <message>
-        <source>%1: 90% band</source>
-        <translation>%1: yüzde 90 bandı</translation>
+        <source>Tick a signal in the list to show it.</source>
+        <translation>Göstermek için listeden bir sinyal işaretleyin.</translation>
     </message>
     <message>
-        <source>%1: median</source>
-        <translation>%1: medyan</translation>
+        <source>Export this plot (PNG, SVG, PDF)…</source>
+        <translation>Bu grafiği dışa aktar (PNG, SVG, PDF)…</translation>
+    </message>
+    <message>
+        <source>shaded: 90% band of %1 posterior draws&apos; test runs; dotted: their median</source>
+        <translation>gölgeli: %1 sonsal çekilişin test koşularının %90 bandı; noktalı: ortancaları</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n signals</source>
+        <translation>
+            <numerusform>%n sinyal</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Grafiği dışa aktar</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG görüntüsü (*.png);;SVG çizimi (*.svg);;PDF belgesi (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -2051,6 +2259,14 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
         <source>IAE %1 (mm·s)</source>
         <translation>IAE %1 (mm·s)</translation>
     </message>
+    <message>
+        <source>Figures</source>
+        <translation>Şekiller</translation>
+    </message>
+    <message>
+        <source>Make one of the thesis&apos; figures from this group, with these runs and iterations</source>
+        <translation>Bu gruptan, bu koşu ve yineleme sayılarıyla tezin şekillerinden birini üret</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::CompareWorker</name>
@@ -2061,6 +2277,162 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     <message>
         <source>Choose at least one experiment and one run.</source>
         <translation>En az bir deney ve bir koşu seçin.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::FigureWindow</name>
+    <message>
+        <source>the comparison group %1</source>
+        <translation>%1 karşılaştırma grubu</translation>
+    </message>
+    <message>
+        <source>the preset(s) %1</source>
+        <translation>%1 hazır ayar(lar)ı</translation>
+    </message>
+    <message>
+        <source>Thesis Fig. %1, made from %2; the thesis shows %3 run(s) per algorithm.</source>
+        <translation>Tez Şekil %1, %2 ile üretilir; tez algoritma başına %3 koşu gösterir.</translation>
+    </message>
+    <message>
+        <source>Fig. %1 – %2</source>
+        <translation>Şekil %1 – %2</translation>
+    </message>
+    <message>
+        <source>Fig. %1 is not made: %2</source>
+        <translation>Şekil %1 üretilmez: %2</translation>
+    </message>
+    <message>
+        <source>Thesis figures</source>
+        <translation>Tez şekilleri</translation>
+    </message>
+    <message>
+        <source>The thesis&apos; figures that come from runs. Not made (drawings and photographs):
+%1</source>
+        <translation>Tezin koşulardan gelen şekilleri. Üretilmeyenler (çizimler ve fotoğraflar):
+%1</translation>
+    </message>
+    <message>
+        <source>Independent runs per algorithm (seeds seed, seed + 1, ...); the sd bands of the convergence figures need at least 2.</source>
+        <translation>Algoritma başına bağımsız koşular (tohumlar seed, seed + 1, ...); yakınsama şekillerinin standart sapma bantları en az 2 koşu ister.</translation>
+    </message>
+    <message>
+        <source>full (as in the thesis)</source>
+        <translation>tam (tezdeki gibi)</translation>
+    </message>
+    <message>
+        <source>1/10 of the iterations (quick look)</source>
+        <translation>yinelemelerin 1/10’u (hızlı bakış)</translation>
+    </message>
+    <message>
+        <source>1/100 of the iterations (a glance)</source>
+        <translation>yinelemelerin 1/100’ü (göz atma)</translation>
+    </message>
+    <message>
+        <source>Every algorithm runs this fraction of its iterations, so that the equal load between them is kept; the shape shows, the final values are not the thesis&apos;.</source>
+        <translation>Her algoritma yinelemelerinin bu kesrini koşar, böylece aralarındaki eşit yük korunur; şekil görünür, son değerler tezinkiler değildir.</translation>
+    </message>
+    <message>
+        <source>Make</source>
+        <translation>Üret</translation>
+    </message>
+    <message>
+        <source>Run the figure&apos;s presets and draw it</source>
+        <translation>Şeklin hazır ayarlarını koş ve çiz</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Durdur</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Dışa aktar…</translation>
+    </message>
+    <message>
+        <source>Write the figure as PNG, SVG and PDF and its numbers as CSV into a folder</source>
+        <translation>Şekli PNG, SVG ve PDF olarak, sayılarını CSV olarak bir klasöre yaz</translation>
+    </message>
+    <message>
+        <source>&amp;Figure:</source>
+        <translation>&amp;Şekil:</translation>
+    </message>
+    <message>
+        <source>&amp;Runs:</source>
+        <translation>&amp;Koşular:</translation>
+    </message>
+    <message>
+        <source>&amp;Iterations:</source>
+        <translation>&amp;Yinelemeler:</translation>
+    </message>
+    <message>
+        <source>Stopped at %p%</source>
+        <translation>%p% noktasında durduruldu</translation>
+    </message>
+    <message>
+        <source>Stopped; the figure shown (if any) is the one made before.</source>
+        <translation>Durduruldu; gösterilen şekil (varsa) daha önce üretilendir.</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Hata: %1</translation>
+    </message>
+    <message>
+        <source>%1 of the iterations</source>
+        <translation>yinelemelerin %1 kadarı</translation>
+    </message>
+    <message>
+        <source>Choose a figure first.</source>
+        <translation>Önce bir şekil seçin.</translation>
+    </message>
+    <message>
+        <source>%1 rollouts planned</source>
+        <translation>%1 yürütme planlandı</translation>
+    </message>
+    <message>
+        <source>Making Fig. %1…</source>
+        <translation>Şekil %1 üretiliyor…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 rollouts, about %3 left</source>
+        <translation>%1 / %2 yürütme, yaklaşık %3 kaldı</translation>
+    </message>
+    <message>
+        <source>%1 rollouts in %2</source>
+        <translation>%2 içinde %1 yürütme</translation>
+    </message>
+    <message>
+        <source>Fig. %1 made in %2.</source>
+        <translation>Şekil %1, %2 içinde üretildi.</translation>
+    </message>
+    <message>
+        <source>there is no figure yet: press Make first</source>
+        <translation>henüz şekil yok: önce Üret’e basın</translation>
+    </message>
+    <message>
+        <source>Export the figure to a folder</source>
+        <translation>Şekli bir klasöre dışa aktar</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Dışa aktarma başarısız oldu</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Dışa aktarma başarısız oldu: %1</translation>
+    </message>
+    <message>
+        <source>Exported %1.png, .svg, .pdf and .csv to %2</source>
+        <translation>%1.png, .svg, .pdf ve .csv, %2 klasörüne dışa aktarıldı</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::FigureWorker</name>
+    <message>
+        <source>A figure is already being made.</source>
+        <translation>Zaten bir şekil üretiliyor.</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -2746,6 +3118,22 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
         <translation>Operatör için duraklatıldı: %1
 (Araç çubuğundaki Sürdür oturumu devam ettirir.)</translation>
     </message>
+    <message>
+        <source>F&amp;igures</source>
+        <translation>Şe&amp;killer</translation>
+    </message>
+    <message>
+        <source>&amp;Thesis figures…</source>
+        <translation>&amp;Tez şekilleri…</translation>
+    </message>
+    <message>
+        <source>Make any of the thesis&apos; figures from its presets, and export it</source>
+        <translation>Tezin herhangi bir şeklini hazır ayarlarından üret ve dışa aktar</translation>
+    </message>
+    <message>
+        <source>Not made (drawings and photographs)</source>
+        <translation>Üretilmeyenler (çizimler ve fotoğraflar)</translation>
+    </message>
 </context>
 <context>
     <name>bps::workbench::ResultsView</name>
@@ -2819,6 +3207,45 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>no experiment to run</source>
         <translation>çalıştırılacak deney yok</translation>
+    </message>
+</context>
+<context>
+    <name>bps::workbench::ScriptedFigure</name>
+    <message>
+        <source>stopped</source>
+        <translation>durduruldu</translation>
+    </message>
+    <message>
+        <source>unknown figure</source>
+        <translation>bilinmeyen şekil</translation>
+    </message>
+    <message>
+        <source>%1 (Fig. %2): %3 rollouts…</source>
+        <translation>%1 (Şekil %2): %3 yürütme…</translation>
+    </message>
+    <message>
+        <source>%1 figure(s) made in %2, written to %3</source>
+        <translation>%1 şekil %2 içinde üretildi, %3 klasörüne yazıldı</translation>
+    </message>
+    <message>
+        <source>%1 of %2 figure(s) failed</source>
+        <translation>%2 şeklin %1 tanesi başarısız oldu</translation>
+    </message>
+    <message>
+        <source>%1: %2% (%3 of %4 rollouts), %5</source>
+        <translation>%1: %%2 (%3 / %4 yürütme), %5</translation>
+    </message>
+    <message>
+        <source>export to %1 failed: %2</source>
+        <translation>%1 klasörüne dışa aktarma başarısız oldu: %2</translation>
+    </message>
+    <message>
+        <source>%1: made in %2, wrote %3.png, .svg, .pdf, .csv</source>
+        <translation>%1: %2 içinde üretildi, %3.png, .svg, .pdf, .csv yazıldı</translation>
+    </message>
+    <message>
+        <source>bps-workbench: error: %1: %2</source>
+        <translation>bps-workbench: hata: %1: %2</translation>
     </message>
 </context>
 <context>

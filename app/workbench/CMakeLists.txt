@@ -16,13 +16,16 @@ target_link_libraries(bps-workbench PRIVATE bps_workbench_lib bps_warnings)
 
 # English and Turkish: translations/*.ts compiled to .qm and embedded in the library as
 # :/i18n/bps_<lang>.qm (the tests load them too). `cmake --build ... --target update_translations`
-# runs lupdate over app/workbench, widgets/ and the option schema's strings in core/.
+# runs lupdate over app/workbench, widgets/, the option schema's strings in core/ and the
+# figure catalogue's titles.
 file(GLOB BPS_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
 file(GLOB_RECURSE BPS_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
      # The option schema's labels and tooltips (QT_TRANSLATE_NOOP("OptionSchema", ...) in core/).
-     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp)
+     ${PROJECT_SOURCE_DIR}/core/experiment/*.cpp
+     # The thesis figures' titles (QT_TRANSLATE_NOOP("FigureCatalog", ...)).
+     ${PROJECT_SOURCE_DIR}/core/figures/figure_catalog.cpp)
 qt_add_translations(bps_workbench_lib
   TS_FILES ${BPS_TS_FILES}
   RESOURCE_PREFIX /i18n
