@@ -49,13 +49,18 @@ QString GalleryMarkdown() {
     const QString id = QString::fromStdString(spec.id);
     const QString numbers = QString::fromStdString(spec.numbers);
     QString note = spec.group.empty()
-                       ? QStringLiteral("Presets %1").arg(Joined(spec.presets))
+                       ? (spec.presets.size() == 1 ? QStringLiteral("Preset %1")
+                                                   : QStringLiteral("Presets %1"))
+                             .arg(Joined(spec.presets))
                        : QStringLiteral("Group `%1`").arg(QString::fromStdString(spec.group));
     note += QStringLiteral("; %1 run%2 per algorithm by default.")
                 .arg(spec.runs)
                 .arg(spec.runs == 1 ? QString() : QStringLiteral("s"));
     if (!spec.note.empty()) note += QLatin1Char(' ') + QString::fromStdString(spec.note);
-    text += QStringLiteral("| %1 | ![Fig. %2](resources/gallery/%3.png) | "
+    // A thumbnail that links to the full picture: a table of 33 full-width images would be
+    // a long scroll.
+    text += QStringLiteral("| %1 | [<img src=\"resources/gallery/%3.png\" width=\"320\" "
+                           "alt=\"Fig. %2\">](resources/gallery/%3.png) | "
                            "`bps-workbench --figure %2 --export figures` | %4 |\n")
                 .arg(Cell(QStringLiteral("**%1** %2")
                               .arg(numbers, QString::fromStdString(spec.title))),

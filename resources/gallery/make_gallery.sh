@@ -55,8 +55,8 @@ if [[ $mode == make ]]; then out=$scratch/figures; fi
 
 "$workbench" -platform offscreen --list-figures --markdown > "$scratch/section.md"
 # The catalogue's ids, from the pictures the section shows.
-mapfile -t ids < <(grep -o 'resources/gallery/[^)]*\.png' "$scratch/section.md" |
-                   sed 's|resources/gallery/||; s|\.png$||')
+mapfile -t ids < <(grep -o '](resources/gallery/[^)]*\.png)' "$scratch/section.md" |
+                   sed 's|^](resources/gallery/||; s|\.png)$||')
 [[ ${#ids[@]} -gt 0 ]] || { echo "$0: error: the --markdown output shows no figure" >&2; exit 1; }
 
 shorter=()
