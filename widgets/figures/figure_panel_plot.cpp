@@ -18,6 +18,7 @@
 #include <QValueAxis>
 
 #include "figures/figure_legend.h"
+#include "plots/equal_aspect.h"
 #include "plots/series_decimation.h"
 
 namespace bps::widgets {
@@ -398,21 +399,7 @@ void FigurePanelPlot::ApplyEqualAspect() {
   double x_low = extent_.x_low - margin, x_high = extent_.x_high + margin;
   double y_low = extent_.y_low - margin, y_high = extent_.y_high + margin;
   const QRectF area = chart()->plotArea();
-  if (area.width() >= 1.0 && area.height() >= 1.0) {
-    const double x_per_pixel = (x_high - x_low) / area.width();
-    const double y_per_pixel = (y_high - y_low) / area.height();
-    if (x_per_pixel < y_per_pixel) {
-      const double half = 0.5 * y_per_pixel * area.width();
-      const double centre = 0.5 * (x_low + x_high);
-      x_low = centre - half;
-      x_high = centre + half;
-    } else {
-      const double half = 0.5 * x_per_pixel * area.height();
-      const double centre = 0.5 * (y_low + y_high);
-      y_low = centre - half;
-      y_high = centre + half;
-    }
-  }
+  WidenToEqualAspect(area, x_low, x_high, y_low, y_high);
   // One round step on both axes (the same unit): ticks at its multiples, however the ranges
   // were widened. The ticks are fixed while the range changes and dynamic only once both are
   // set (Qt 6.4 would otherwise lay out the old interval over the new range first).

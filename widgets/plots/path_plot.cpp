@@ -9,6 +9,8 @@
 #include <QPen>
 #include <QValueAxis>
 
+#include "plots/equal_aspect.h"
+
 namespace bps::widgets {
 namespace {
 
@@ -92,21 +94,7 @@ void PathPlot::ApplyEqualAspect() {
   applying_ = true;
   const QRectF area = chart()->plotArea();
   double x_low = x_low_, x_high = x_high_, y_low = y_low_, y_high = y_high_;
-  if (area.width() >= 1.0 && area.height() >= 1.0) {
-    const double x_per_pixel = (x_high - x_low) / area.width();
-    const double y_per_pixel = (y_high - y_low) / area.height();
-    if (x_per_pixel < y_per_pixel) {
-      const double half = 0.5 * y_per_pixel * area.width();
-      const double centre = 0.5 * (x_low + x_high);
-      x_low = centre - half;
-      x_high = centre + half;
-    } else {
-      const double half = 0.5 * x_per_pixel * area.height();
-      const double centre = 0.5 * (y_low + y_high);
-      y_low = centre - half;
-      y_high = centre + half;
-    }
-  }
+  WidenToEqualAspect(area, x_low, x_high, y_low, y_high);
   // Only a real change is applied: new labels could move the plot area and call us again.
   constexpr double kRelativeTolerance = 1e-9;
   const auto differs = [](QValueAxis* axis, double low, double high) {

@@ -21,17 +21,11 @@
 namespace bps {
 
 using testing::CsvSeries;
+using testing::FirstRun;
 using testing::ReadCsvSeries;
 using testing::RunFigure;
 
 namespace {
-
-const FigureRunRecord& FirstRun(const FigureRun& run, int entry) {
-  for (const FigureRunRecord& record : run.records()) {
-    if (record.run.entry == entry && record.run.run == 1) return record;
-  }
-  throw std::runtime_error("no run 1 of entry " + std::to_string(entry));
-}
 
 // The last quarter of run 1's samples of parameter k: PmmhRunner::PointEstimate's rows.
 std::vector<double> LastQuarter(const FigureRunRecord& record, int k) {

@@ -20,17 +20,11 @@
 namespace bps {
 
 using testing::CsvSeries;
+using testing::FirstRun;
 using testing::ReadCsvSeries;
 using testing::RunFigure;
 
 namespace {
-
-const FigureRunRecord& FirstRun(const FigureRun& run, int entry) {
-  for (const FigureRunRecord& record : run.records()) {
-    if (record.run.entry == entry && record.run.run == 1) return record;
-  }
-  throw std::runtime_error("no run 1 of entry " + std::to_string(entry));
-}
 
 // The test run scored again by hand: run 1's experiment and point estimate, from the first
 // entry's test-run state (as Comparison scores every entry of a group).

@@ -28,6 +28,14 @@ inline std::unique_ptr<FigureRun> RunFigure(const std::string& id, int runs, dou
   return run;
 }
 
+/// Run 1 of entry `entry` of a finished figure run; std::runtime_error when it has none.
+inline const FigureRunRecord& FirstRun(const FigureRun& run, int entry) {
+  for (const FigureRunRecord& record : run.records()) {
+    if (record.run.entry == entry && record.run.run == 1) return record;
+  }
+  throw std::runtime_error("no run 1 of entry " + std::to_string(entry));
+}
+
 /// One series of a figure's CSV: its rows' numbers.
 struct CsvSeries {
   std::string style;
