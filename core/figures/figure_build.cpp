@@ -2,6 +2,8 @@
 // layout and the notes. The parts themselves are in figure_curves.cpp, figure_samples.cpp and
 // figure_test_runs.cpp.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <stdexcept>
 
@@ -79,6 +81,54 @@ std::string JoinNames(const std::vector<std::string>& names) {
     text += names[i];
   }
   return text;
+}
+
+void KeepOutlierOffAxis(FigurePanel& panel, FigureData& figure) {
+  struct Extent {
+    double low = std::numeric_limits<double>::infinity();
+    double high = -std::numeric_limits<double>::infinity();
+    void Add(double value) {
+      if (!std::isfinite(value)) return;
+      low = std::min(low, value);
+      high = std::max(high, value);
+    }
+    bool empty() const { return !(low <= high); }
+    double span() const { return high - low; }
+  };
+  if (panel.series.size() < 2 || panel.y.log_scale) return;
+  std::vector<Extent> extents(panel.series.size());
+  for (std::size_t s = 0; s < panel.series.size(); ++s) {
+    const FigureSeries& series = panel.series[s];
+    for (double value : series.y) extents[s].Add(value);
+    for (double value : series.low) extents[s].Add(value);
+    for (double value : series.high) extents[s].Add(value);
+  }
+  std::size_t widest = 0;
+  for (std::size_t s = 1; s < extents.size(); ++s) {
+    if (extents[s].span() > extents[widest].span()) widest = s;
+  }
+  Extent others;
+  for (std::size_t s = 0; s < extents.size(); ++s) {
+    if (s == widest || extents[s].empty()) continue;
+    others.Add(extents[s].low);
+    others.Add(extents[s].high);
+  }
+  if (others.empty() || extents[widest].empty()) return;
+  // A flat rest (a constant curve) still needs room to show: measure it against its magnitude.
+  const double scale = std::max(others.span(), 1e-3 * std::max(std::abs(others.low),
+                                                                 std::abs(others.high)));
+  if (!(scale > 0.0) || extents[widest].span() <= kOutlierSpanRatio * scale) return;
+  panel.y.view_low = others.low;
+  panel.y.view_high = others.high;
+  const Extent& outlier = extents[widest];
+  const double reach = std::abs(outlier.low - others.low) > std::abs(outlier.high - others.high)
+                           ? outlier.low
+                           : outlier.high;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.3g", reach * panel.y.display_scale);
+  figure.notes.push_back(panel.series[widest].name + " leaves the axis (its " +
+                         panel.y.quantity + " reaches " + value +
+                         (panel.y.display_unit.empty() ? "" : " " + panel.y.display_unit) + ")");
 }
 
 }  // namespace internal

@@ -108,6 +108,7 @@ void AddConvergence(const FigureInputs& inputs, FigureData& figure) {
     panel.series.push_back(std::move(series));
   }
   NoteLeftOut(inputs, left_out, figure);
+  KeepOutlierOffAxis(panel, figure);
   figure.panels.push_back(std::move(panel));
 }
 

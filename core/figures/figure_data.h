@@ -4,7 +4,9 @@
 /// (widgets/figures/figure_view.h) and write it (PNG, SVG, PDF), and WriteFigureCsv writes the
 /// very numbers drawn, so that the picture and its CSV cannot disagree.
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,12 @@ struct FigureAxis {
   std::string display_unit;  ///< as drawn: "mm"; equal to unit when no conversion
   double display_scale = 1.0;  ///< drawn value = stored value * display_scale
   bool log_scale = false;    ///< a log axis (thesis Fig. 5.34); only positive values are drawn
+  /// When both are finite, the range drawn (stored unit): a series far outside it (a
+  /// diverging curve that would flatten the others) runs off the axis, and the figure's notes
+  /// say so. NaN: the range of the data.
+  double view_low = std::numeric_limits<double>::quiet_NaN();
+  double view_high = std::numeric_limits<double>::quiet_NaN();
+  bool has_view() const { return std::isfinite(view_low) && std::isfinite(view_high); }
   /// "quantity [display_unit]", or the bare quantity when it has no unit.
   std::string Label() const;
 };

@@ -61,6 +61,13 @@ FigureAxis MakeAxis(const std::string& quantity, const std::string& unit,
 /// rows - max(1, (rows - 1) / 4), the window PmmhRunner::PointEstimate averages.
 int LastQuarterBegin(int rows);
 
+/// When one series of `panel` spans more than kOutlierSpanRatio times the range of all the
+/// others together (a diverging REINFORCE curve, a test run that fell), sets panel.y's view
+/// to the others' range and notes "<series> leaves the axis (its <quantity> reaches V)", so
+/// that the others stay readable. Needs at least two series; the data are unchanged.
+void KeepOutlierOffAxis(FigurePanel& panel, FigureData& figure);
+inline constexpr double kOutlierSpanRatio = 10.0;
+
 /// "a, b and c".
 std::string JoinNames(const std::vector<std::string>& names);
 

@@ -113,6 +113,7 @@ void AddTestRuns(const FigureInputs& inputs, FigureData& figure) {
       panel.series.push_back(std::move(series));
     }
     if (found) {
+      KeepOutlierOffAxis(panel, figure);
       figure.panels.push_back(std::move(panel));
     } else {
       unknown.push_back(signal);

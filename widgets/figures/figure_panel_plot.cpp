@@ -86,6 +86,9 @@ FigurePanelPlot::FigurePanelPlot(const bps::FigurePanel& panel,
       y_scale_(panel.y.display_scale),
       x_log_(panel.x.log_scale),
       y_log_(panel.y.log_scale),
+      y_view_low_(panel.y.view_low * panel.y.display_scale),
+      y_view_high_(panel.y.view_high * panel.y.display_scale),
+      y_has_view_(panel.y.has_view()),
       equal_aspect_(panel.equal_aspect),
       extent_{kInf, -kInf, kInf, -kInf} {
   // A figure for a paper: square corners, no frame, white all over.
@@ -359,6 +362,10 @@ void FigurePanelPlot::SetRanges() {
   }
   if (y_log_) {
     set_log(shown_y_, extent_.y_low, extent_.y_high);
+  } else if (y_has_view_) {
+    // The core kept a diverging series off the axis (its notes say so): the others' range.
+    SetPaddedRange(y_axis(), std::min(y_view_low_, y_view_high_),
+                   std::max(y_view_low_, y_view_high_));
   } else if (empty_y) {
     SetNiceRange(y_axis(), 0.0, 1.0);
   } else if (has_bars_ && extent_.y_low >= 0.0) {

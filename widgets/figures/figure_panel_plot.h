@@ -82,6 +82,9 @@ class FigurePanelPlot : public ChartPlot {
 
   double x_scale_ = 1.0, y_scale_ = 1.0;
   bool x_log_ = false, y_log_ = false;
+  // FigureAxis::view_low/high of y in display units (NaN: the data's range).
+  double y_view_low_ = 0.0, y_view_high_ = 0.0;
+  bool y_has_view_ = false;
   bool equal_aspect_ = false;
   bool applying_ = false;  // ApplyEqualAspect is running (it must not re-enter)
   bool fitting_ = false;   // FitXTicks is running

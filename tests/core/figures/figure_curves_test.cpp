@@ -13,6 +13,7 @@
 #include "compare/comparison.h"
 #include "core/figures/figure_test_support.h"
 #include "figures/entry_labels.h"
+#include "figures/figure_parts.h"
 #include "figures/figure_catalog.h"
 #include "figures/figure_run.h"
 
@@ -51,6 +52,39 @@ class FigureCurvesTest : public QObject {
   Q_OBJECT
 
  private slots:
+  void ADivergingCurveIsKeptOffTheAxis() {
+    // Two curves within [-800, 0] and one that falls to -1.2e7 (REINFORCE in Fig. 5.12): the
+    // axis keeps the two readable and the note says where the third went.
+    FigurePanel panel;
+    panel.y = internal::MakeAxis("return R", "", "");
+    const auto curve = [](const std::string& name, std::vector<double> y) {
+      FigureSeries series;
+      series.name = name;
+      series.y = std::move(y);
+      series.x = std::vector<double>(series.y.size(), 0.0);
+      return series;
+    };
+    panel.series = {curve("MCMC", {-800.0, -10.0, 0.0}), curve("eNAC", {-760.0, -700.0}),
+                    curve("REINFORCE", {-750.0, -2e5, -1.2e7})};
+    FigureData figure;
+    internal::KeepOutlierOffAxis(panel, figure);
+    QVERIFY(panel.y.has_view());
+    QCOMPARE(panel.y.view_low, -800.0);
+    QCOMPARE(panel.y.view_high, 0.0);
+    QCOMPARE(figure.notes.size(), std::size_t{1});
+    QCOMPARE(figure.notes[0],
+             std::string("REINFORCE leaves the axis (its return R reaches -1.2e+07)"));
+    QCOMPARE(panel.series[2].y.back(), -1.2e7);  // the data stay as they are
+
+    // Spans within a factor of ten of the others' range: no view, no note.
+    panel.series[2] = curve("REINFORCE", {-750.0, -5000.0});
+    panel.y.view_low = panel.y.view_high = std::nan("");
+    FigureData calm;
+    internal::KeepOutlierOffAxis(panel, calm);
+    QVERIFY(!panel.y.has_view());
+    QVERIFY(calm.notes.empty());
+  }
+
   void ConvergenceIsMeanAndSdOverRuns() {
     // Fig. 5.8 (PMMH, eNAC, GPOMDP, REINFORCE, interval reward), 3 runs: PMMH 100 iterations,
     // the gradient methods 1 batch of 100 episodes each.

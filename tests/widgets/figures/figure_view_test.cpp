@@ -293,6 +293,37 @@ class FigureViewTest : public QObject {
     QVERIFY(y_axis->max() > 0.4 && y_axis->max() < 1.0);
   }
 
+  void AViewRangeKeepsADivergingSeriesOffTheAxis() {
+    // The core's view (FigureAxis::view_low/high, display-scaled) sets the y range; the series
+    // that leaves it is still drawn whole (clipped by the plot area).
+    FigureData figure;
+    figure.id = "fig-view";
+    FigurePanel panel;
+    panel.y.quantity = "e_x";
+    panel.y.unit = "m";
+    panel.y.display_unit = "mm";
+    panel.y.display_scale = 1000.0;
+    panel.y.view_low = -0.001;
+    panel.y.view_high = 0.001;
+    FigureSeries calm;
+    calm.name = "MCMC";
+    calm.x = {0.0, 1.0};
+    calm.y = {-0.001, 0.001};
+    FigureSeries wild = calm;
+    wild.name = "eNAC";
+    wild.y = {0.0, -5.0};
+    panel.series = {calm, wild};
+    figure.panels.push_back(panel);
+    FigureView view;
+    view.SetFigure(figure);
+    auto* y_axis = qobject_cast<QValueAxis*>(Panel(view, 0)->shown_y_axis());
+    QVERIFY(y_axis);
+    // +-1 mm padded by 5 % and widened to round ticks: well inside +-2 mm, far from -5000 mm.
+    QVERIFY(y_axis->min() <= -1.0 && y_axis->min() > -2.0);
+    QVERIFY(y_axis->max() >= 1.0 && y_axis->max() < 2.0);
+    QCOMPARE(Panel(view, 0)->series_named(QStringLiteral("eNAC"))->points().back().y(), -5000.0);
+  }
+
   void LogAxisDrawsOnlyPositiveValues() {
     FigureView view;
     view.SetFigure(SampleFigure());
