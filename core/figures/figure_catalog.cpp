@@ -104,7 +104,9 @@ std::vector<FigureSpec> MakeCatalog() {
                                 reward.group));
   }
 
-  // The number of particles (Figs. 5.14-5.16) and the proposal's size (5.17, 5.18).
+  // The number of particles (Figs. 5.14-5.16) and the proposal's size (5.17, 5.18; the thesis
+  // draws their traces and returns, and the histograms are added: the issue asks each variant
+  // group for traces, returns and histograms).
   figures.push_back(FromGroup(
       Figure("5.14", QT_TRANSLATE_NOOP("FigureCatalog", "MCMC traces with N = 1, 10 and 100 particles"),
              {P::kTraces}),
@@ -119,11 +121,11 @@ std::vector<FigureSpec> MakeCatalog() {
       "thesis-5.2-particles"));
   figures.push_back(FromGroup(
       Figure("5.17", QT_TRANSLATE_NOOP("FigureCatalog", "MCMC with a small and a large Sigma_q, sigma = 2.5"),
-             {P::kTraces, P::kConvergence}),
+             {P::kTraces, P::kConvergence, P::kHistograms}),
       "thesis-5.2-sigmaq-sigma2p5"));
   figures.push_back(FromGroup(
       Figure("5.18", QT_TRANSLATE_NOOP("FigureCatalog", "MCMC with a small and a large Sigma_q, sigma = 1.5"),
-             {P::kTraces, P::kConvergence}),
+             {P::kTraces, P::kConvergence, P::kHistograms}),
       "thesis-5.2-sigmaq-sigma1p5"));
 
   // Thesis 5.3, the pantograph (Figs. 5.20-5.28).

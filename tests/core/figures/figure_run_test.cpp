@@ -168,13 +168,18 @@ class FigureRunTest : public QObject {
   }
 
   void SeveralPartsFollowOneAnother() {
-    // Fig. 5.17: the small and the large Sigma_q, traces (4 rows x 2 columns) then convergence.
+    // Fig. 5.17: the small and the large Sigma_q, traces (4 rows x 2 columns), convergence,
+    // then one histogram per gain.
     const auto run = testing::RunFigure("5.17", 1, 0.002);
     const FigureData figure = run->Build();
     QCOMPARE(figure.columns, 2);
-    QCOMPARE(figure.panels.size(), std::size_t{4 * 2 + 1});
+    QCOMPARE(figure.panels.size(), std::size_t{4 * 2 + 1 + 4});
     for (int p = 0; p < 8; ++p) QCOMPARE(figure.panels[p].x.quantity, std::string("iteration"));
     QCOMPARE(figure.panels[8].x.quantity, std::string("rollouts"));
+    for (int p = 9; p < 13; ++p) {
+      QCOMPARE(figure.panels[p].y.quantity, std::string("count"));
+      QCOMPARE(figure.panels[p].series.size(), std::size_t{2});  // small and large overlaid
+    }
     QCOMPARE(figure.panels[0].title, EntryLabels(run->plan())[0]);
     QCOMPARE(figure.panels[1].title, EntryLabels(run->plan())[1]);
     QCOMPARE(figure.panels[2].title, std::string());
