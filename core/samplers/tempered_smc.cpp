@@ -1,0 +1,368 @@
+#include "samplers/tempered_smc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Cholesky>
+
+#include "filters/resampling.h"
+#include "samplers/tempering_schedule.h"
+
+namespace bps {
+
+namespace {
+
+constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
+
+// Empty if `matrix` is a d x d symmetric positive definite matrix, else the problem (the same
+// test as MetropolisHastingsOptions::IsValid's).
+std::string CheckSpd(const Eigen::MatrixXd& matrix, int d) {
+  std::ostringstream problem;
+  if (matrix.rows() != d || matrix.cols() != d) {
+    problem << "expected a " << d << "x" << d << " matrix, got " << matrix.rows() << "x"
+            << matrix.cols();
+  } else if (!matrix.allFinite()) {
+    problem << "has a non-finite entry";
+  } else if ((matrix - matrix.transpose()).cwiseAbs().maxCoeff() >
+             1e-12 * std::max(1.0, matrix.cwiseAbs().maxCoeff())) {
+    problem << "is not symmetric";
+  } else if (Eigen::LLT<Eigen::MatrixXd>(matrix).info() != Eigen::Success) {
+    problem << "is not positive definite";
+  }
+  return problem.str();
+}
+
+std::string CheckSchedule(const std::vector<double>& schedule, double final_beta) {
+  std::ostringstream problem;
+  for (std::size_t s = 0; s < schedule.size(); ++s) {
+    if (!std::isfinite(schedule[s])) {
+      problem << "entry " << s << " is not finite";
+    } else if (s == 0 && !(schedule[s] > 0.0)) {
+      problem << "must start above 0, got " << schedule[s];
+    } else if (s > 0 && !(schedule[s] > schedule[s - 1])) {
+      problem << "must increase strictly, entry " << s << " (" << schedule[s]
+              << ") follows " << schedule[s - 1];
+    } else {
+      continue;
+    }
+    return problem.str();
+  }
+  if (!schedule.empty() && schedule.back() != final_beta) {
+    problem << "must end at final_beta = " << final_beta << ", ends at " << schedule.back();
+  }
+  return problem.str();
+}
+
+double LogSumExp(const std::vector<double>& values) {
+  double largest = kMinusInfinity;
+  for (double value : values) largest = std::max(largest, value);
+  if (largest == kMinusInfinity) return kMinusInfinity;
+  double sum = 0.0;
+  for (double value : values) sum += std::exp(value - largest);
+  return largest + std::log(sum);
+}
+
+AbortableLogTarget NeverAborting(LogTarget log_target) {
+  if (!log_target) throw std::invalid_argument("TemperedSmc: no log-target");
+  return [target = std::move(log_target)](const Eigen::VectorXd& theta, Rng& rng) {
+    return LogTargetResult{target(theta, rng), false};
+  };
+}
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+double TemperedSmcOptions::scale() const {
+  return proposal_scale > 0.0 ? proposal_scale : 2.38 / std::sqrt(std::max(1, dimension()));
+}
+
+bool TemperedSmcOptions::IsValid(std::string* error) const {
+  const int d = dimension();
+  std::ostringstream message;
+  std::string problem;
+  if (particles < 2) {
+    message << "particles: must be >= 2, got " << particles;
+  } else if (!(target_ess_fraction > 0.0 && target_ess_fraction < 1.0)) {
+    message << "target_ess_fraction: must be in (0, 1), got " << target_ess_fraction;
+  } else if (!(ess_tolerance > 0.0 && ess_tolerance <= 0.1)) {
+    message << "ess_tolerance: must be in (0, 0.1], got " << ess_tolerance;
+  } else if (!(final_beta > 0.0 && std::isfinite(final_beta))) {
+    message << "final_beta: must be > 0 and finite, got " << final_beta;
+  } else if (!(problem = CheckSchedule(schedule, final_beta)).empty()) {
+    message << "schedule: " << problem;
+  } else if (moves_per_stage < 1) {
+    message << "moves_per_stage: must be >= 1, got " << moves_per_stage;
+  } else if (!(proposal_scale >= 0.0 && std::isfinite(proposal_scale))) {
+    message << "proposal_scale: must be >= 0 and finite (0: 2.38 / sqrt(d)), got "
+            << proposal_scale;
+  } else if (!(covariance_jitter > 0.0 && std::isfinite(covariance_jitter))) {
+    message << "covariance_jitter: must be > 0 and finite, got " << covariance_jitter;
+  } else if (max_stages < 1) {
+    message << "max_stages: must be >= 1, got " << max_stages;
+  } else if (d < 1) {
+    message << "prior_mean: must have at least one entry";
+  } else if (!prior_mean.allFinite()) {
+    message << "prior_mean: has a non-finite entry";
+  } else if (!(problem = CheckSpd(prior_cov, d)).empty()) {
+    message << "prior_cov: " << problem;
+  } else {
+    return true;
+  }
+  if (error != nullptr) *error = message.str();
+  return false;
+}
+
+std::uint64_t ParticleStreamSeed(std::uint64_t seed, int stage, int particle) {
+  const std::uint64_t stage_seed = SplitMix64(SplitMix64(seed) ^ static_cast<std::uint64_t>(stage));
+  return SplitMix64(stage_seed ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(particle) + 1));
+}
+
+Eigen::VectorXd SmcPopulation::WeightedMean() const { return theta.transpose() * weights; }
+
+Eigen::MatrixXd SmcPopulation::WeightedCovariance() const {
+  const Eigen::MatrixXd centred = theta.rowwise() - WeightedMean().transpose();
+  return centred.transpose() * weights.asDiagonal() * centred;
+}
+
+TemperedSmc::TemperedSmc(TemperedSmcOptions options, LogTarget log_target, std::uint64_t seed)
+    : TemperedSmc(std::move(options), NeverAborting(std::move(log_target)), seed) {}
+
+TemperedSmc::TemperedSmc(TemperedSmcOptions options, AbortableLogTarget log_target,
+                         std::uint64_t seed)
+    : options_(std::move(options)), log_target_(std::move(log_target)), seed_(seed) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  if (!log_target_) throw std::invalid_argument("TemperedSmc: no log-target");
+  const int d = options_.dimension();
+  const Eigen::LLT<Eigen::MatrixXd> prior_llt(options_.prior_cov);
+  prior_factor_ = prior_llt.matrixL();
+  prior_precision_ = prior_llt.solve(Eigen::MatrixXd::Identity(d, d));
+  // log N normaliser: -d/2 log(2 pi) - 1/2 log det Sigma_mu, log det from the Cholesky.
+  prior_log_normaliser_ = -0.5 * d * std::log(2.0 * std::numbers::pi) -
+                          prior_factor_.diagonal().array().log().sum();
+}
+
+double TemperedSmc::LogPrior(const Eigen::VectorXd& theta) const {
+  const Eigen::VectorXd centred = theta - options_.prior_mean;
+  return prior_log_normaliser_ - 0.5 * centred.dot(prior_precision_ * centred);
+}
+
+TemperedSmc::Estimate TemperedSmc::Evaluate(const Eigen::VectorXd& theta, Rng& rng) {
+  ++estimates_;
+  const LogTargetResult result = log_target_(theta, rng);
+  if (result.aborted) {
+    ++aborted_;
+    return {kMinusInfinity, true};
+  }
+  if (std::isnan(result.log_j_hat)) {
+    ++nan_;
+    return {kMinusInfinity, false};
+  }
+  if (result.log_j_hat == std::numeric_limits<double>::infinity()) {
+    std::ostringstream message;
+    message << "tempered SMC: the log-target returned +inf at theta = ("
+            << theta.transpose() << "); an estimate of log J must be finite or -inf";
+    throw std::runtime_error(message.str());
+  }
+  return {result.log_j_hat, false};
+}
+
+void TemperedSmc::Initialize() {
+  const int m = options_.particles, d = options_.dimension();
+  stages_.clear();
+  populations_.clear();
+  estimates_ = 0;
+  aborted_ = 0;
+  nan_ = 0;
+  SmcPopulation population;
+  population.theta.resize(m, d);
+  population.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
+  population.log_j_hat.resize(m);
+  Eigen::VectorXd z(d);
+  for (int i = 0; i < m; ++i) {
+    Rng rng(ParticleStreamSeed(seed_, 0, i));
+    for (int k = 0; k < d; ++k) z[k] = StandardNormal(rng);
+    const Eigen::VectorXd theta = options_.prior_mean + prior_factor_ * z;
+    population.theta.row(i) = theta.transpose();
+    // An aborted initial estimate stays -inf (header): Evaluate returns -inf for it.
+    population.log_j_hat[i] = Evaluate(theta, rng).log_j_hat;
+  }
+  SmcStageRecord record;
+  record.estimates = estimates_;
+  record.aborted = aborted_;
+  record.nan = nan_;
+  stages_.push_back(record);
+  populations_.push_back(std::move(population));
+}
+
+bool TemperedSmc::done() const {
+  return !stages_.empty() && stages_.back().beta == options_.final_beta;
+}
+
+double TemperedSmc::beta() const {
+  if (stages_.empty()) throw std::logic_error("TemperedSmc::beta before Initialize");
+  return stages_.back().beta;
+}
+
+double TemperedSmc::log_evidence() const {
+  if (stages_.empty()) throw std::logic_error("TemperedSmc::log_evidence before Initialize");
+  return stages_.back().log_evidence;
+}
+
+const SmcPopulation& TemperedSmc::population() const {
+  if (populations_.empty()) throw std::logic_error("TemperedSmc::population before Initialize");
+  return populations_.back();
+}
+
+double TemperedSmc::NextBeta(const std::vector<double>& log_j_hat, int stage,
+                             SmcStageRecord* record) const {
+  const double beta = stages_.back().beta;
+  if (!options_.schedule.empty()) return options_.schedule[stage - 1];
+  std::vector<double> log_weights(log_j_hat.size());
+  for (std::size_t i = 0; i < log_j_hat.size(); ++i) {
+    log_weights[i] = std::log(populations_.back().weights[static_cast<Eigen::Index>(i)]);
+  }
+  const NextTemperature next =
+      FindNextTemperature(log_weights, log_j_hat, beta, options_.final_beta,
+                          options_.target_ess_fraction, options_.ess_tolerance);
+  record->capped = next.capped;
+  return next.beta;
+}
+
+const SmcStageRecord& TemperedSmc::Step() {
+  if (stages_.empty()) throw std::logic_error("TemperedSmc::Step before Initialize");
+  if (done()) throw std::logic_error("TemperedSmc::Step after the final temperature");
+  const int stage = static_cast<int>(stages_.size());
+  const double previous_beta = stages_.back().beta;
+  if (options_.schedule.empty() && stage > options_.max_stages) {
+    std::ostringstream message;
+    message << "tempered SMC: " << options_.max_stages << " stages (max_stages) reached at beta = "
+            << previous_beta << ", below final_beta = " << options_.final_beta;
+    throw std::runtime_error(message.str());
+  }
+  const int m = options_.particles, d = options_.dimension();
+  const SmcPopulation& previous = populations_.back();
+  std::vector<double> log_j_hat(previous.log_j_hat.data(), previous.log_j_hat.data() + m);
+  const auto all_zero = [&](double beta) {
+    std::ostringstream message;
+    message << "tempered SMC: stage " << stage << " (beta " << previous_beta << " -> " << beta
+            << "): every particle has zero weight (every log J_hat is -inf)";
+    throw std::runtime_error(message.str());
+  };
+  if (std::none_of(log_j_hat.begin(), log_j_hat.end(),
+                   [](double value) { return value > kMinusInfinity; })) {
+    all_zero(previous_beta);
+  }
+
+  SmcStageRecord record;
+  record.stage = stage;
+  record.beta = NextBeta(log_j_hat, stage, &record);
+  const double delta = record.beta - previous_beta;
+
+  // Reweighting: log(W_i w_i), w_i = J_hat_i^delta (0 for J_hat = 0), and the stage's factor
+  // of Z, sum_i W_i w_i, in log-sum-exp form.
+  std::vector<double> log_before(m), log_after(m);
+  for (int i = 0; i < m; ++i) {
+    log_before[i] = std::log(previous.weights[i]);
+    log_after[i] =
+        log_j_hat[i] == kMinusInfinity ? kMinusInfinity : log_before[i] + delta * log_j_hat[i];
+  }
+  const double log_sum_after = LogSumExp(log_after);
+  if (log_sum_after == kMinusInfinity) all_zero(record.beta);
+  record.log_evidence = stages_.back().log_evidence + log_sum_after - LogSumExp(log_before);
+  std::vector<double> weights(m);
+  double sum_squares = 0.0;
+  for (int i = 0; i < m; ++i) {
+    weights[i] = std::exp(log_after[i] - log_sum_after);
+    sum_squares += weights[i] * weights[i];
+  }
+  record.ess_fraction = 1.0 / (m * sum_squares);
+
+  // The random walk's factor from the reweighted population (before resampling, which only
+  // adds noise to the covariance).
+  SmcPopulation reweighted;
+  reweighted.theta = previous.theta;
+  reweighted.weights = Eigen::Map<const Eigen::VectorXd>(weights.data(), m);
+  const double c = options_.scale();
+  const Eigen::MatrixXd population_cov = reweighted.WeightedCovariance();
+  Eigen::MatrixXd factor;
+  double jitter = options_.covariance_jitter;
+  // c^2 Sigma_hat is positive semi-definite up to rounding; the jitter makes it definite. A
+  // rounding error larger than the jitter (theta of a huge scale) is met by a larger jitter.
+  for (int attempt = 0; attempt < 30 && factor.size() == 0; ++attempt, jitter *= 10.0) {
+    const Eigen::LLT<Eigen::MatrixXd> llt(c * c * population_cov +
+                                          jitter * Eigen::MatrixXd::Identity(d, d));
+    if (llt.info() == Eigen::Success) factor = llt.matrixL();
+  }
+  if (factor.size() == 0 || !factor.allFinite()) {
+    std::ostringstream message;
+    message << "tempered SMC: stage " << stage << ": the population covariance is not usable";
+    throw std::runtime_error(message.str());
+  }
+
+  // Systematic resampling at every stage (header), from the stage's own stream.
+  std::vector<int> ancestors(m);
+  Rng resampling_rng(ParticleStreamSeed(seed_, stage, -1));
+  Resample(Resampling::kSystematic, weights, resampling_rng, ancestors);
+
+  // K pseudo-marginal moves per particle at beta_s, each particle from its own stream.
+  SmcPopulation next;
+  next.theta.resize(m, d);
+  next.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
+  next.log_j_hat.resize(m);
+  const double beta = record.beta;
+  Eigen::VectorXd z(d), proposed(d);
+  for (int i = 0; i < m; ++i) {
+    Rng rng(ParticleStreamSeed(seed_, stage, i));
+    Eigen::VectorXd theta = previous.theta.row(ancestors[i]).transpose();
+    double log_j = log_j_hat[ancestors[i]];
+    double log_prior = LogPrior(theta);
+    for (int k = 0; k < options_.moves_per_stage; ++k) {
+      for (int j = 0; j < d; ++j) z[j] = StandardNormal(rng);
+      proposed = theta + factor * z;
+      const double proposed_log_prior = LogPrior(proposed);
+      const Estimate estimate = Evaluate(proposed, rng);
+      if (estimate.aborted) continue;  // no decision, no u drawn
+      ++record.moves;
+      const double log_u = std::log(Uniform01(rng));
+      bool accept = false;
+      if (estimate.log_j_hat == kMinusInfinity) {
+        accept = false;
+      } else if (log_j == kMinusInfinity) {
+        accept = true;  // any finite proposal beats a zero target
+      } else {
+        accept = log_u < proposed_log_prior + beta * estimate.log_j_hat - log_prior -
+                             beta * log_j;
+      }
+      if (accept) {
+        theta = proposed;
+        log_j = estimate.log_j_hat;
+        log_prior = proposed_log_prior;
+        ++record.accepted;
+      }
+    }
+    next.theta.row(i) = theta.transpose();
+    next.log_j_hat[i] = log_j;
+  }
+  record.acceptance_rate =
+      record.moves > 0 ? static_cast<double>(record.accepted) / record.moves : 0.0;
+  record.estimates = estimates_;
+  record.aborted = aborted_;
+  record.nan = nan_;
+  stages_.push_back(record);
+  populations_.push_back(std::move(next));
+  return stages_.back();
+}
+
+}  // namespace bps

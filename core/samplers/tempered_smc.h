@@ -1,0 +1,177 @@
+#pragma once
+/// A tempered SMC sampler over theta (issue 13): a population of M theta-particles carried
+/// through the targets
+///
+///   pi_beta(theta) ~ mu(theta) J(theta)^beta,   beta = 0 = beta_0 < beta_1 < ... < beta_S = final_beta,
+///
+/// from the Gaussian prior mu = N(m_mu, Sigma_mu) (as MetropolisHastingsOptions gives it) to the
+/// posterior (final_beta = 1 keeps kappa's meaning), with the marginal likelihood estimated on
+/// the way. Stage 0 (Initialize) draws the particles from the prior and estimates each one's
+/// log J_hat once. Stage s >= 1 (Step):
+///   1. beta_s: adaptively, the beta whose conditional ESS of the incremental weights
+///      w_i = J_hat_i^(beta_s - beta_{s-1}) is target_ess_fraction * M (bisection,
+///      samplers/tempering_schedule.h; capped at final_beta, so the last beta is exactly
+///      final_beta), or the next entry of a fixed schedule;
+///   2. log Z += log sum_i W_i w_i (W the normalised weights before the stage; log-sum-exp);
+///      the weights become W_i w_i, normalised;
+///   3. systematic resampling at EVERY stage (chosen over an ESS trigger: the adaptive step
+///      already fixes the ESS at the target, so a trigger would fire at every stage anyway for
+///      targets below it; always resampling keeps W = 1/M before every stage, so the
+///      conditional ESS is the plain ESS of w and the record's ESS is both);
+///   4. K moves per particle: the random walk theta' = theta + L z, L L' = c^2 Sigma_hat +
+///      jitter I, Sigma_hat the weighted population covariance after step 2, c = 2.38 / sqrt(d)
+///      by default; accepted when
+///        log u < log mu(theta') + beta_s log J_hat' - log mu(theta) - beta_s log J_hat.
+///
+/// Pseudo-marginal: every particle carries its own log J_hat, estimated once when the particle
+/// is drawn or a move to it is accepted, and never recomputed: the reweighting uses the stored
+/// value. With an unbiased J_hat(theta, u) the moves are MH moves on the extended space (theta,
+/// u) with the target mu(theta) p(u) J_hat(theta, u)^beta, whose theta-marginal at beta = 1 is
+/// the posterior mu J / Z (the density-tempered SMC of Duan and Fulop 2015, "Density-tempered
+/// marginalized sequential Monte Carlo samplers", J. Bus. Econ. Stat. 33(2), and the SMC^2
+/// moves of Chopin, Jacob and Papaspiliopoulos 2013, JRSS B 75(3)). For beta < 1 the
+/// theta-marginal is mu E_u[J_hat^beta], which is NOT mu J^beta: with an estimated J only the
+/// final target at final_beta = 1 (and its Z = E_mu[J]) is the exact one; with an exact log J
+/// every stage is.
+///
+/// Bad estimates: NaN is taken as -inf (counted). -inf (a failing policy) gives weight 0 and a
+/// move to it is rejected; a particle at -inf accepts any finite proposal. If every weight is
+/// zero at a stage the sampler throws std::runtime_error naming the stage and beta. An aborted
+/// estimate (samplers/log_target.h) in a move skips that move (the particle keeps its state and
+/// estimate; counted, no u drawn); an aborted initial estimate leaves the particle at -inf
+/// (weight 0 from stage 1 on, which biases Z down by the aborted share; counted).
+///
+/// Randomness (for a later MPI version that spreads particles over ranks): nothing is drawn
+/// from a shared generator. Particle i's draws at stage s (its prior draw and initial estimate
+/// at s = 0, its K moves and their estimates at s >= 1) come from its own std::mt19937_64
+/// seeded ParticleStreamSeed(seed, s, i); the stage's resampling uniform from
+/// ParticleStreamSeed(seed, s, -1). Given the population, a stage's result therefore does not
+/// depend on which process moves which particle or in which order, and the reductions (sums of
+/// weights, the covariance) are done here in particle order: a distributed version that gathers
+/// the particles back in index order and reduces in the same order gives bit-identical output.
+///
+/// Steppable (STYLE.md): Initialize(), then Step() until done(). Same seed, same output.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "samplers/log_target.h"
+
+namespace bps {
+
+struct TemperedSmcOptions {
+  int particles = 1000;              ///< M >= 2 theta-particles
+  /// Target conditional ESS of a stage's reweighting as a fraction of M, in (0, 1).
+  double target_ess_fraction = 0.5;
+  /// Absolute tolerance of the bisection on the ESS fraction, in (0, 0.1].
+  double ess_tolerance = 1e-4;
+  /// Empty: adaptive temperatures. Otherwise the fixed temperatures beta_1 < ... < beta_S,
+  /// strictly increasing, beta_1 > 0, beta_S == final_beta exactly.
+  std::vector<double> schedule;
+  double final_beta = 1.0;           ///< > 0, finite; 1: the posterior mu J
+  int moves_per_stage = 5;           ///< K >= 1 MH moves per particle and stage
+  /// c of the random walk's covariance c^2 Sigma_hat + jitter I; 0 (default) means
+  /// 2.38 / sqrt(d) (Roberts, Gelman and Gilks 1997). >= 0, finite.
+  double proposal_scale = 0.0;
+  /// Added to the diagonal of the proposal covariance (units of theta^2) so that a collapsed
+  /// population still moves; > 0, finite.
+  double covariance_jitter = 1e-9;
+  /// An adaptive run that has not reached final_beta after this many stages throws
+  /// std::runtime_error (a stall, e.g. from an estimator whose noise keeps every step tiny).
+  int max_stages = 1000;
+  Eigen::VectorXd prior_mean;        ///< m_mu, d >= 1
+  Eigen::MatrixXd prior_cov;         ///< Sigma_mu, d x d, symmetric positive definite
+
+  int dimension() const { return static_cast<int>(prior_mean.size()); }
+  /// The random walk's c: proposal_scale, or 2.38 / sqrt(d) when it is 0.
+  double scale() const;
+  /// False, with `error` naming the field and the allowed range, when an option is invalid.
+  bool IsValid(std::string* error) const;
+};
+
+/// The seed of particle `particle`'s generator at stage `stage` (-1: the stage's resampling):
+/// SplitMix64(SplitMix64(SplitMix64(seed) ^ stage) ^ (particle + 1)), SplitMix64 the output
+/// function of Steele, Lea and Flood 2014 (the same as experiment/run/pmmh_run.h's).
+std::uint64_t ParticleStreamSeed(std::uint64_t seed, int stage, int particle);
+
+/// What one stage did.
+struct SmcStageRecord {
+  int stage = 0;               ///< 0 for the initial population
+  double beta = 0.0;           ///< the stage's temperature
+  /// ESS of the reweighted population before resampling, / M (the conditional ESS, as W = 1/M
+  /// before every stage); 1 at stage 0.
+  double ess_fraction = 1.0;
+  /// The adaptive step stopped at final_beta with an ESS fraction above the target (always
+  /// false for a fixed schedule and at stage 0).
+  bool capped = false;
+  int moves = 0;               ///< MH moves decided (not aborted) this stage; 0 at stage 0
+  int accepted = 0;            ///< of those, accepted
+  double acceptance_rate = 0.0;  ///< accepted / moves; 0 when no move was decided
+  double log_evidence = 0.0;   ///< log Z_hat up to and including this stage; 0 at stage 0
+  std::int64_t estimates = 0;  ///< log-target evaluations (rollouts or filter runs) so far
+  int aborted = 0;             ///< aborted estimates so far
+  int nan = 0;                 ///< NaN estimates so far (each taken as -inf)
+};
+
+/// The population after a stage's moves (after Initialize for stage 0).
+struct SmcPopulation {
+  Eigen::MatrixXd theta;      ///< M x d, row i particle i
+  Eigen::VectorXd weights;    ///< M normalised weights (1/M after resampling)
+  Eigen::VectorXd log_j_hat;  ///< M stored estimates (-inf allowed)
+
+  Eigen::VectorXd WeightedMean() const;
+  /// sum_i W_i (theta_i - mean)(theta_i - mean)'.
+  Eigen::MatrixXd WeightedCovariance() const;
+};
+
+class TemperedSmc {
+ public:
+  /// Throws std::invalid_argument (the IsValid message) for invalid options or no log-target.
+  TemperedSmc(TemperedSmcOptions options, LogTarget log_target, std::uint64_t seed);
+  TemperedSmc(TemperedSmcOptions options, AbortableLogTarget log_target, std::uint64_t seed);
+
+  /// Stage 0: the prior draw and its estimates. Must be called once before Step().
+  void Initialize();
+  /// One stage (steps 1-4 above); returns its record. Requires Initialize() and !done().
+  /// Throws std::runtime_error when every weight is zero or max_stages is exceeded.
+  const SmcStageRecord& Step();
+  /// The last stage reached final_beta.
+  bool done() const;
+
+  double beta() const;
+  double log_evidence() const;
+  /// Stage 0 .. the last stage done.
+  const std::vector<SmcStageRecord>& stages() const { return stages_; }
+  /// One population per stage, index = stage.
+  const std::vector<SmcPopulation>& populations() const { return populations_; }
+  const SmcPopulation& population() const;
+  const TemperedSmcOptions& options() const { return options_; }
+
+  /// log N(theta; m_mu, Sigma_mu), normalised.
+  double LogPrior(const Eigen::VectorXd& theta) const;
+
+ private:
+  struct Estimate {
+    double log_j_hat = 0.0;
+    bool aborted = false;
+  };
+  Estimate Evaluate(const Eigen::VectorXd& theta, Rng& rng);
+  double NextBeta(const std::vector<double>& log_j_hat, int stage, SmcStageRecord* record) const;
+
+  TemperedSmcOptions options_;
+  AbortableLogTarget log_target_;
+  std::uint64_t seed_;
+  Eigen::MatrixXd prior_factor_;     // lower Cholesky factor of Sigma_mu
+  Eigen::MatrixXd prior_precision_;
+  double prior_log_normaliser_ = 0.0;
+  std::vector<SmcStageRecord> stages_;
+  std::vector<SmcPopulation> populations_;
+  std::int64_t estimates_ = 0;
+  int aborted_ = 0;
+  int nan_ = 0;
+};
+
+}  // namespace bps
