@@ -128,6 +128,21 @@ std::uint64_t ParticleStreamSeed(std::uint64_t seed, int stage, int particle) {
   return SplitMix64(stage_seed ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(particle) + 1));
 }
 
+std::string SmcStageRecord::BriefReport() const {
+  std::ostringstream line;
+  line.setf(std::ios::fixed);
+  line.precision(4);
+  line << "stage " << stage << ": beta " << beta;
+  line.precision(1);
+  line << ", ESS " << 100.0 * ess_fraction << "%" << (capped ? " (capped)" : "")
+       << ", acceptance " << 100.0 * acceptance_rate << "%";
+  line.precision(4);
+  line << ", log Z " << log_evidence << ", " << estimates << " estimates";
+  if (aborted > 0) line << ", " << aborted << " aborted";
+  if (nan > 0) line << ", " << nan << " NaN";
+  return line.str();
+}
+
 Eigen::VectorXd SmcPopulation::WeightedMean() const { return theta.transpose() * weights; }
 
 Eigen::MatrixXd SmcPopulation::WeightedCovariance() const {

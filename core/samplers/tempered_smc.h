@@ -114,6 +114,10 @@ struct SmcStageRecord {
   std::int64_t estimates = 0;  ///< log-target evaluations (rollouts or filter runs) so far
   int aborted = 0;             ///< aborted estimates so far
   int nan = 0;                 ///< NaN estimates so far (each taken as -inf)
+
+  /// One line, e.g. "stage 3: beta 0.4123, ESS 50.0%, acceptance 31.2%, log Z -3.1801,
+  /// 16000 estimates".
+  std::string BriefReport() const;
 };
 
 /// The population after a stage's moves (after Initialize for stage 0).

@@ -285,7 +285,11 @@ class TemperedSmcTest : public QObject {
     QCOMPARE(stages.front().beta, 0.0);
     QVERIFY(stages.back().beta == final_beta);  // exactly, not to rounding
     for (std::size_t s = 1; s < stages.size(); ++s) {
+      qInfo("%s", stages[s].BriefReport().c_str());
       QVERIFY2(stages[s].beta > stages[s - 1].beta, qPrintable(QString("stage %1").arg(s)));
+      // Every move decided (nothing aborts here), some accepted and some not.
+      QCOMPARE(stages[s].moves, options.particles * options.moves_per_stage);
+      QVERIFY(stages[s].acceptance_rate > 0.0 && stages[s].acceptance_rate < 1.0);
       QVERIFY(std::isfinite(stages[s].log_evidence));
       QCOMPARE(stages[s].stage, static_cast<int>(s));
       if (stages[s].capped) {
@@ -320,6 +324,31 @@ class TemperedSmcTest : public QObject {
     }
     // Rollouts: M at stage 0, then M * K per stage.
     QCOMPARE(smc.stages().back().estimates, std::int64_t{200 + 4 * 200});
+  }
+
+  void proposalScaleIsUsed() {
+    // c defaults to 2.38 / sqrt(d); a c ten times larger proposes far outside the posterior
+    // (sd 0.7 against steps of about 17 sds), so its moves accept far less often. Averaged
+    // over all stages' moves (M K = 1000 per stage), the default accepts about 0.4, the wide
+    // one under 1 per cent (measured 0.36 and 0.007): the ordering is far beyond chance.
+    TemperedSmcOptions options = Options(200, 5);
+    QCOMPARE(options.scale(), 2.38 / std::sqrt(2.0));
+    const auto acceptance = [this](const TemperedSmcOptions& o) {
+      TemperedSmc smc(o, ExactTarget(problem_), 11);
+      RunToEnd(smc);
+      int moves = 0, accepted = 0;
+      for (const SmcStageRecord& stage : smc.stages()) {
+        moves += stage.moves;
+        accepted += stage.accepted;
+      }
+      return static_cast<double>(accepted) / moves;
+    };
+    const double default_rate = acceptance(options);
+    options.proposal_scale = 10.0 * options.scale();
+    QCOMPARE(options.scale(), 23.8 / std::sqrt(2.0));
+    const double wide_rate = acceptance(options);
+    qInfo("acceptance: default c %.3f, 10 c %.3f", default_rate, wide_rate);
+    QVERIFY(wide_rate < 0.5 * default_rate);
   }
 
   void sameSeedSameRun() {
