@@ -173,16 +173,18 @@ double TemperedSmc::LogPrior(const Eigen::VectorXd& theta) const {
   return prior_log_normaliser_ - 0.5 * centred.dot(prior_precision_ * centred);
 }
 
-TemperedSmc::Estimate TemperedSmc::Evaluate(const Eigen::VectorXd& theta, Rng& rng) {
-  ++estimates_;
+double TemperedSmc::Evaluate(const Eigen::VectorXd& theta, Rng& rng, SmcMovedParticle* counts,
+                             bool* aborted) const {
+  ++counts->estimates;
   const LogTargetResult result = log_target_(theta, rng);
+  *aborted = result.aborted;
   if (result.aborted) {
-    ++aborted_;
-    return {kMinusInfinity, true};
+    ++counts->aborted;
+    return kMinusInfinity;
   }
   if (std::isnan(result.log_j_hat)) {
-    ++nan_;
-    return {kMinusInfinity, false};
+    ++counts->nan;
+    return kMinusInfinity;
   }
   if (result.log_j_hat == std::numeric_limits<double>::infinity()) {
     std::ostringstream message;
@@ -190,7 +192,7 @@ TemperedSmc::Estimate TemperedSmc::Evaluate(const Eigen::VectorXd& theta, Rng& r
             << theta.transpose() << "); an estimate of log J must be finite or -inf";
     throw std::runtime_error(message.str());
   }
-  return {result.log_j_hat, false};
+  return result.log_j_hat;
 }
 
 void TemperedSmc::Initialize() {
@@ -205,14 +207,19 @@ void TemperedSmc::Initialize() {
   population.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
   population.log_j_hat.resize(m);
   Eigen::VectorXd z(d);
+  SmcMovedParticle counts;
   for (int i = 0; i < m; ++i) {
     Rng rng(ParticleStreamSeed(seed_, 0, i));
     for (int k = 0; k < d; ++k) z[k] = StandardNormal(rng);
     const Eigen::VectorXd theta = options_.prior_mean + prior_factor_ * z;
     population.theta.row(i) = theta.transpose();
     // An aborted initial estimate stays -inf (header): Evaluate returns -inf for it.
-    population.log_j_hat[i] = Evaluate(theta, rng).log_j_hat;
+    bool aborted = false;
+    population.log_j_hat[i] = Evaluate(theta, rng, &counts, &aborted);
   }
+  estimates_ += counts.estimates;
+  aborted_ += counts.aborted;
+  nan_ += counts.nan;
   SmcStageRecord record;
   record.estimates = estimates_;
   record.aborted = aborted_;
@@ -255,9 +262,9 @@ double TemperedSmc::NextBeta(const std::vector<double>& log_j_hat, int stage,
   return next.beta;
 }
 
-const SmcStageRecord& TemperedSmc::Step() {
-  if (stages_.empty()) throw std::logic_error("TemperedSmc::Step before Initialize");
-  if (done()) throw std::logic_error("TemperedSmc::Step after the final temperature");
+SmcStagePlan TemperedSmc::PlanStage() const {
+  if (stages_.empty()) throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) before Initialize");
+  if (done()) throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) after the final temperature");
   const int stage = static_cast<int>(stages_.size());
   const double previous_beta = stages_.back().beta;
   if (options_.schedule.empty() && stage > options_.max_stages) {
@@ -280,7 +287,8 @@ const SmcStageRecord& TemperedSmc::Step() {
     all_zero(previous_beta);
   }
 
-  SmcStageRecord record;
+  SmcStagePlan plan;
+  SmcStageRecord& record = plan.record;
   record.stage = stage;
   record.beta = NextBeta(log_j_hat, stage, &record);
   const double delta = record.beta - previous_beta;
@@ -311,7 +319,7 @@ const SmcStageRecord& TemperedSmc::Step() {
   reweighted.weights = Eigen::Map<const Eigen::VectorXd>(weights.data(), m);
   const double c = options_.scale();
   const Eigen::MatrixXd population_cov = reweighted.WeightedCovariance();
-  Eigen::MatrixXd factor;
+  Eigen::MatrixXd& factor = plan.factor;
   double jitter = options_.covariance_jitter;
   // c^2 Sigma_hat is positive semi-definite up to rounding; the jitter makes it definite. A
   // rounding error larger than the jitter (theta of a huge scale) is met by a larger jitter.
@@ -327,48 +335,90 @@ const SmcStageRecord& TemperedSmc::Step() {
   }
 
   // Systematic resampling at every stage (header), from the stage's own stream.
-  std::vector<int> ancestors(m);
+  plan.ancestors.resize(m);
   Rng resampling_rng(ParticleStreamSeed(seed_, stage, -1));
-  Resample(Resampling::kSystematic, weights, resampling_rng, ancestors);
+  Resample(Resampling::kSystematic, weights, resampling_rng, plan.ancestors);
+  return plan;
+}
 
-  // K pseudo-marginal moves per particle at beta_s, each particle from its own stream.
+
+SmcMovedParticle TemperedSmc::MoveParticle(const SmcStagePlan& plan, int particle) const {
+  if (populations_.empty()) throw std::logic_error("TemperedSmc::MoveParticle before Initialize");
+  const SmcPopulation& previous = populations_.back();
+  const int m = options_.particles, d = options_.dimension();
+  if (particle < 0 || particle >= m || static_cast<int>(plan.ancestors.size()) != m ||
+      plan.factor.rows() != d || plan.factor.cols() != d) {
+    throw std::invalid_argument("TemperedSmc::MoveParticle: particle " +
+                                std::to_string(particle) + " or the plan does not fit");
+  }
+  // K pseudo-marginal moves at beta_s from the particle's own stream.
+  const double beta = plan.record.beta;
+  const int ancestor = plan.ancestors[particle];
+  SmcMovedParticle moved;
+  Rng rng(ParticleStreamSeed(seed_, plan.record.stage, particle));
+  Eigen::VectorXd theta = previous.theta.row(ancestor).transpose();
+  double log_j = previous.log_j_hat[ancestor];
+  double log_prior = LogPrior(theta);
+  Eigen::VectorXd z(d), proposed(d);
+  for (int k = 0; k < options_.moves_per_stage; ++k) {
+    for (int j = 0; j < d; ++j) z[j] = StandardNormal(rng);
+    proposed = theta + plan.factor * z;
+    const double proposed_log_prior = LogPrior(proposed);
+    bool aborted = false;
+    const double proposed_log_j = Evaluate(proposed, rng, &moved, &aborted);
+    if (aborted) continue;  // no decision, no u drawn
+    ++moved.moves;
+    const double log_u = std::log(Uniform01(rng));
+    bool accept = false;
+    if (proposed_log_j == kMinusInfinity) {
+      accept = false;
+    } else if (log_j == kMinusInfinity) {
+      accept = true;  // any finite proposal beats a zero target
+    } else {
+      accept = log_u < proposed_log_prior + beta * proposed_log_j - log_prior - beta * log_j;
+    }
+    if (accept) {
+      theta = proposed;
+      log_j = proposed_log_j;
+      log_prior = proposed_log_prior;
+      ++moved.accepted;
+    }
+  }
+  moved.theta = std::move(theta);
+  moved.log_j_hat = log_j;
+  return moved;
+}
+
+const SmcStageRecord& TemperedSmc::FinishStage(SmcStagePlan plan,
+                                               std::vector<SmcMovedParticle> moved) {
+  const int m = options_.particles, d = options_.dimension();
+  if (static_cast<int>(moved.size()) != m) {
+    throw std::invalid_argument("TemperedSmc::FinishStage: " + std::to_string(moved.size()) +
+                                " moved particles, expected " + std::to_string(m));
+  }
+  if (plan.record.stage != static_cast<int>(stages_.size())) {
+    throw std::invalid_argument("TemperedSmc::FinishStage: the plan is of stage " +
+                                std::to_string(plan.record.stage) + ", this is stage " +
+                                std::to_string(stages_.size()));
+  }
+  SmcStageRecord& record = plan.record;
   SmcPopulation next;
   next.theta.resize(m, d);
   next.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
   next.log_j_hat.resize(m);
-  const double beta = record.beta;
-  Eigen::VectorXd z(d), proposed(d);
+  // Sums in particle order, whatever order the particles were moved in.
   for (int i = 0; i < m; ++i) {
-    Rng rng(ParticleStreamSeed(seed_, stage, i));
-    Eigen::VectorXd theta = previous.theta.row(ancestors[i]).transpose();
-    double log_j = log_j_hat[ancestors[i]];
-    double log_prior = LogPrior(theta);
-    for (int k = 0; k < options_.moves_per_stage; ++k) {
-      for (int j = 0; j < d; ++j) z[j] = StandardNormal(rng);
-      proposed = theta + factor * z;
-      const double proposed_log_prior = LogPrior(proposed);
-      const Estimate estimate = Evaluate(proposed, rng);
-      if (estimate.aborted) continue;  // no decision, no u drawn
-      ++record.moves;
-      const double log_u = std::log(Uniform01(rng));
-      bool accept = false;
-      if (estimate.log_j_hat == kMinusInfinity) {
-        accept = false;
-      } else if (log_j == kMinusInfinity) {
-        accept = true;  // any finite proposal beats a zero target
-      } else {
-        accept = log_u < proposed_log_prior + beta * estimate.log_j_hat - log_prior -
-                             beta * log_j;
-      }
-      if (accept) {
-        theta = proposed;
-        log_j = estimate.log_j_hat;
-        log_prior = proposed_log_prior;
-        ++record.accepted;
-      }
+    if (moved[i].theta.size() != d) {
+      throw std::invalid_argument("TemperedSmc::FinishStage: particle " + std::to_string(i) +
+                                  " has the wrong dimension");
     }
-    next.theta.row(i) = theta.transpose();
-    next.log_j_hat[i] = log_j;
+    next.theta.row(i) = moved[i].theta.transpose();
+    next.log_j_hat[i] = moved[i].log_j_hat;
+    record.moves += moved[i].moves;
+    record.accepted += moved[i].accepted;
+    estimates_ += moved[i].estimates;
+    aborted_ += moved[i].aborted;
+    nan_ += moved[i].nan;
   }
   record.acceptance_rate =
       record.moves > 0 ? static_cast<double>(record.accepted) / record.moves : 0.0;
@@ -378,6 +428,14 @@ const SmcStageRecord& TemperedSmc::Step() {
   stages_.push_back(record);
   populations_.push_back(std::move(next));
   return stages_.back();
+}
+
+const SmcStageRecord& TemperedSmc::Step() {
+  SmcStagePlan plan = PlanStage();
+  std::vector<SmcMovedParticle> moved;
+  moved.reserve(static_cast<std::size_t>(options_.particles));
+  for (int i = 0; i < options_.particles; ++i) moved.push_back(MoveParticle(plan, i));
+  return FinishStage(std::move(plan), std::move(moved));
 }
 
 }  // namespace bps

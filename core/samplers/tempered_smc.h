@@ -49,6 +49,8 @@
 /// depend on which process moves which particle or in which order, and the reductions (sums of
 /// weights, the covariance) are done here in particle order: a distributed version that gathers
 /// the particles back in index order and reduces in the same order gives bit-identical output.
+/// PlanStage / MoveParticle / FinishStage below are that seam (a test moves the particles in
+/// reverse order and gets Step()'s bits).
 ///
 /// Steppable (STYLE.md): Initialize(), then Step() until done(). Same seed, same output.
 
@@ -131,6 +133,25 @@ struct SmcPopulation {
   Eigen::MatrixXd WeightedCovariance() const;
 };
 
+/// Steps 1-3 of a stage, everything but the moves: what a process needs to move any particle
+/// (PlanStage), the same on every process.
+struct SmcStagePlan {
+  SmcStageRecord record;        ///< stage, beta, ESS, capped, log Z; the counts come later
+  Eigen::MatrixXd factor;       ///< L of the random walk, d x d lower triangular
+  std::vector<int> ancestors;   ///< M ancestors from the systematic resampling, ascending
+};
+
+/// Step 4 for one particle: its state after the K moves and what they cost.
+struct SmcMovedParticle {
+  Eigen::VectorXd theta;
+  double log_j_hat = 0.0;
+  int moves = 0;       ///< decided (not aborted)
+  int accepted = 0;
+  int estimates = 0;
+  int aborted = 0;
+  int nan = 0;
+};
+
 class TemperedSmc {
  public:
   /// Throws std::invalid_argument (the IsValid message) for invalid options or no log-target.
@@ -145,6 +166,17 @@ class TemperedSmc {
   /// The last stage reached final_beta.
   bool done() const;
 
+  /// Step() in three parts, for a caller that spreads the moves over threads or processes:
+  /// PlanStage(), MoveParticle(plan, i) for every i in any order and anywhere (it changes
+  /// nothing here; a particle's result depends only on the plan, the population and i), then
+  /// FinishStage with the M results in index order. Step() is exactly these three calls.
+  /// PlanStage has Step()'s preconditions and errors; MoveParticle calls the log-target, so
+  /// concurrent calls need a log-target that allows them (a filter per thread).
+  SmcStagePlan PlanStage() const;
+  SmcMovedParticle MoveParticle(const SmcStagePlan& plan, int particle) const;
+  /// Throws std::invalid_argument unless `moved` has M particles of dimension d.
+  const SmcStageRecord& FinishStage(SmcStagePlan plan, std::vector<SmcMovedParticle> moved);
+
   double beta() const;
   double log_evidence() const;
   /// Stage 0 .. the last stage done.
@@ -158,11 +190,9 @@ class TemperedSmc {
   double LogPrior(const Eigen::VectorXd& theta) const;
 
  private:
-  struct Estimate {
-    double log_j_hat = 0.0;
-    bool aborted = false;
-  };
-  Estimate Evaluate(const Eigen::VectorXd& theta, Rng& rng);
+  // The estimate at theta with NaN taken as -inf; counts into `counts`.
+  double Evaluate(const Eigen::VectorXd& theta, Rng& rng, SmcMovedParticle* counts,
+                  bool* aborted) const;
   double NextBeta(const std::vector<double>& log_j_hat, int stage, SmcStageRecord* record) const;
 
   TemperedSmcOptions options_;

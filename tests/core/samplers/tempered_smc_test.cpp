@@ -4,7 +4,8 @@
 // with the exact log J and with the particle filter's estimate (N = 1 and N = 100) the final
 // population's mean, sd and the evidence estimate agree with the grid within Monte Carlo error;
 // temperatures increase to exactly final_beta, adaptively at the target ESS or along a given
-// schedule; the same seed gives the same run; bad options and bad estimates are reported.
+// schedule; the same seed gives the same run, also with the particles moved one by one in
+// another order; bad options and bad estimates are reported.
 //
 // Monte Carlo error: an SMC run's population is not an iid sample (resampled duplicates, few
 // moves), so its MCSE is not sd / sqrt(M). It is estimated honestly from R independent runs
@@ -360,6 +361,35 @@ class TemperedSmcTest : public QObject {
     RunToEnd(c);
     QVERIFY(SameRun(a, b));
     QVERIFY(!SameRun(a, c));
+  }
+
+  void particlesMoveIndependently() {
+    // The seam of a distributed run: moving the particles in reverse order, each through
+    // MoveParticle, gives the bits of Step() (each particle has its own stream and the sums are
+    // taken in index order by FinishStage). The filter's target draws from the stream it is
+    // given, so its estimates are part of the check.
+    TemperedSmcOptions options = Options(200, 3);
+    options.target_ess_fraction = 0.8;
+    const AbortableLogTarget target = FilterTarget(problem_, 5);
+    TemperedSmc stepped(options, target, 21), split(options, target, 21);
+    RunToEnd(stepped);
+    split.Initialize();
+    while (!split.done()) {
+      SmcStagePlan plan = split.PlanStage();
+      std::vector<SmcMovedParticle> moved(options.particles);
+      for (int i = options.particles - 1; i >= 0; --i) moved[i] = split.MoveParticle(plan, i);
+      split.FinishStage(std::move(plan), std::move(moved));
+    }
+    QVERIFY(stepped.stages().size() >= 3);
+    QVERIFY(SameRun(stepped, split));
+    // FinishStage refuses a wrong number of particles.
+    TemperedSmc short_of_one(options, target, 21);
+    short_of_one.Initialize();
+    SmcStagePlan plan = short_of_one.PlanStage();
+    std::vector<SmcMovedParticle> moved;
+    for (int i = 0; i + 1 < options.particles; ++i) moved.push_back(short_of_one.MoveParticle(plan, i));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             short_of_one.FinishStage(std::move(plan), std::move(moved)));
   }
 
   void streamsArePerStageAndParticle() {
