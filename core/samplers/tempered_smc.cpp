@@ -124,8 +124,10 @@ bool TemperedSmcOptions::IsValid(std::string* error) const {
 }
 
 std::uint64_t ParticleStreamSeed(std::uint64_t seed, int stage, int particle) {
-  const std::uint64_t stage_seed = SplitMix64(SplitMix64(seed) ^ static_cast<std::uint64_t>(stage));
-  return SplitMix64(stage_seed ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(particle) + 1));
+  const std::uint64_t stage_seed =
+      SplitMix64(SplitMix64(seed) ^ static_cast<std::uint64_t>(stage));
+  // particle + 1 >= 0, so the resampling stream (-1) maps to 0 and particle i to i + 1.
+  return SplitMix64(stage_seed ^ static_cast<std::uint64_t>(std::int64_t{particle} + 1));
 }
 
 std::string SmcStageRecord::BriefReport() const {
@@ -263,8 +265,12 @@ double TemperedSmc::NextBeta(const std::vector<double>& log_j_hat, int stage,
 }
 
 SmcStagePlan TemperedSmc::PlanStage() const {
-  if (stages_.empty()) throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) before Initialize");
-  if (done()) throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) after the final temperature");
+  if (stages_.empty()) {
+    throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) before Initialize");
+  }
+  if (done()) {
+    throw std::logic_error("TemperedSmc: a stage (Step or PlanStage) after the final beta");
+  }
   const int stage = static_cast<int>(stages_.size());
   const double previous_beta = stages_.back().beta;
   if (options_.schedule.empty() && stage > options_.max_stages) {

@@ -2,7 +2,7 @@
 /// A tempered SMC sampler over theta (issue 13): a population of M theta-particles carried
 /// through the targets
 ///
-///   pi_beta(theta) ~ mu(theta) J(theta)^beta,   beta = 0 = beta_0 < beta_1 < ... < beta_S = final_beta,
+///   pi_beta(theta) ~ mu(theta) J(theta)^beta,   0 = beta_0 < beta_1 < ... < beta_S = final_beta,
 ///
 /// from the Gaussian prior mu = N(m_mu, Sigma_mu) (as MetropolisHastingsOptions gives it) to the
 /// posterior (final_beta = 1 keeps kappa's meaning), with the marginal likelihood estimated on

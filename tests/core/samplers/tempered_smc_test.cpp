@@ -117,7 +117,11 @@ AbortableLogTarget Abortable(LogTarget target) {
 //     runs' sd spread, printed, is a few per cent);
 //   - Z: the average of Z_r / Z_exact within 4 of its MCSE of 1 (Z_r is unbiased, its log is
 //     not, so the ratio is averaged rather than log Z);
-// and the figures printed.
+// and the figures printed. SMC estimates also carry an O(1/M) bias (self-normalised weights,
+// adaptive temperatures) that the repeats' SE does not contain; at M = 1000 it was not
+// distinguishable from noise when measured (7 other seed bases, M = 250 and 4000).
+// The seeds are fixed; with 4 other seed bases the whole test failed once (N = 1, k_1 at
+// 4.1 SE, SE itself estimated from 40 runs), about what 4-SE checks on ~20 numbers give.
 QStringList CheckRuns(const TemperedSmcOptions& options, const AbortableLogTarget& target,
                       int repeats, const testing::GridPosterior& exact, const QString& label) {
   std::vector<std::vector<double>> means(2), sds(2);
@@ -387,7 +391,9 @@ class TemperedSmcTest : public QObject {
     short_of_one.Initialize();
     SmcStagePlan plan = short_of_one.PlanStage();
     std::vector<SmcMovedParticle> moved;
-    for (int i = 0; i + 1 < options.particles; ++i) moved.push_back(short_of_one.MoveParticle(plan, i));
+    for (int i = 0; i + 1 < options.particles; ++i) {
+      moved.push_back(short_of_one.MoveParticle(plan, i));
+    }
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              short_of_one.FinishStage(std::move(plan), std::move(moved)));
   }
@@ -511,7 +517,8 @@ class TemperedSmcTest : public QObject {
     // (1 + e^delta)^2 / (2 (1 + e^(2 delta))). A dead particle drops out for delta > 0.
     const std::vector<double> log_w = {std::log(0.5), std::log(0.5)};
     const double delta = 0.7;
-    const double expected = std::pow(1.0 + std::exp(delta), 2) / (2.0 * (1.0 + std::exp(2 * delta)));
+    const double expected =
+        std::pow(1.0 + std::exp(delta), 2) / (2.0 * (1.0 + std::exp(2.0 * delta)));
     QVERIFY(std::abs(ConditionalEssFraction(log_w, {0.0, 1.0}, delta) - expected) < 1e-14);
     QCOMPARE(ConditionalEssFraction(log_w, {0.0, kMinusInfinity}, 0.0), 1.0);
     QVERIFY(std::abs(ConditionalEssFraction(log_w, {0.0, kMinusInfinity}, 0.1) - 0.5) < 1e-14);
