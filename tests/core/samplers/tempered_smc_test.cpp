@@ -120,8 +120,10 @@ AbortableLogTarget Abortable(LogTarget target) {
 // and the figures printed. SMC estimates also carry an O(1/M) bias (self-normalised weights,
 // adaptive temperatures) that the repeats' SE does not contain; at M = 1000 it was not
 // distinguishable from noise when measured (7 other seed bases, M = 250 and 4000).
-// The seeds are fixed; with 4 other seed bases the whole test failed once (N = 1, k_1 at
-// 4.1 SE, SE itself estimated from 40 runs), about what 4-SE checks on ~20 numbers give.
+// The seeds are fixed. With 3 other seed bases the whole test failed once (N = 1, k_1 at
+// 4.1 SE, the SE itself estimated from 40 runs): for ~30 pooled-mean checks with t tails
+// that is a 1-in-100 event, so a small bias with N = 1 (about 0.003, 0.4% of the sd) is not
+// excluded.
 QStringList CheckRuns(const TemperedSmcOptions& options, const AbortableLogTarget& target,
                       int repeats, const testing::GridPosterior& exact, const QString& label) {
   std::vector<std::vector<double>> means(2), sds(2);
