@@ -11,30 +11,12 @@
 
 #include <Eigen/Cholesky>
 
+#include "math/spd_check.h"
 #include "samplers/gaussian_random_walk.h"
 
 namespace bps {
 
 namespace {
-
-bool AllFinite(const Eigen::MatrixXd& matrix) { return matrix.allFinite(); }
-
-// Empty if `matrix` is a d x d symmetric positive definite matrix, else the problem.
-std::string CheckSpd(const Eigen::MatrixXd& matrix, int d) {
-  std::ostringstream problem;
-  if (matrix.rows() != d || matrix.cols() != d) {
-    problem << "expected a " << d << "x" << d << " matrix, got " << matrix.rows() << "x"
-            << matrix.cols();
-  } else if (!AllFinite(matrix)) {
-    problem << "has a non-finite entry";
-  } else if ((matrix - matrix.transpose()).cwiseAbs().maxCoeff() >
-             1e-12 * std::max(1.0, matrix.cwiseAbs().maxCoeff())) {
-    problem << "is not symmetric";
-  } else if (Eigen::LLT<Eigen::MatrixXd>(matrix).info() != Eigen::Success) {
-    problem << "is not positive definite";
-  }
-  return problem.str();
-}
 
 // IsValid, with the proposal covariance checked only if `check_proposal` (a caller-supplied
 // proposal does not use it).
@@ -58,9 +40,9 @@ bool CheckOptions(const MetropolisHastingsOptions& options, bool check_proposal,
     message << "prior_mean: expected " << d << " entries, got " << prior_mean.size();
   } else if (!prior_mean.allFinite()) {
     message << "prior_mean: has a non-finite entry";
-  } else if (check_proposal && !(problem = CheckSpd(proposal_cov, d)).empty()) {
+  } else if (check_proposal && !(problem = SpdProblem(proposal_cov, d)).empty()) {
     message << "proposal_cov: " << problem;
-  } else if (!(problem = CheckSpd(prior_cov, d)).empty()) {
+  } else if (!(problem = SpdProblem(prior_cov, d)).empty()) {
     message << "prior_cov: " << problem;
   } else if (options.chain < 0) {
     message << "chain: must be >= 0, got " << options.chain;

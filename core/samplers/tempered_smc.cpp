@@ -11,6 +11,8 @@
 #include <Eigen/Cholesky>
 
 #include "filters/resampling.h"
+#include "math/split_mix64.h"
+#include "math/spd_check.h"
 #include "samplers/tempering_schedule.h"
 
 namespace bps {
@@ -19,23 +21,6 @@ namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 
-// Empty if `matrix` is a d x d symmetric positive definite matrix, else the problem (the same
-// test as MetropolisHastingsOptions::IsValid's).
-std::string CheckSpd(const Eigen::MatrixXd& matrix, int d) {
-  std::ostringstream problem;
-  if (matrix.rows() != d || matrix.cols() != d) {
-    problem << "expected a " << d << "x" << d << " matrix, got " << matrix.rows() << "x"
-            << matrix.cols();
-  } else if (!matrix.allFinite()) {
-    problem << "has a non-finite entry";
-  } else if ((matrix - matrix.transpose()).cwiseAbs().maxCoeff() >
-             1e-12 * std::max(1.0, matrix.cwiseAbs().maxCoeff())) {
-    problem << "is not symmetric";
-  } else if (Eigen::LLT<Eigen::MatrixXd>(matrix).info() != Eigen::Success) {
-    problem << "is not positive definite";
-  }
-  return problem.str();
-}
 
 std::string CheckSchedule(const std::vector<double>& schedule, double final_beta) {
   std::ostringstream problem;
@@ -74,12 +59,6 @@ AbortableLogTarget NeverAborting(LogTarget log_target) {
   };
 }
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 }  // namespace
 
@@ -114,7 +93,7 @@ bool TemperedSmcOptions::IsValid(std::string* error) const {
     message << "prior_mean: must have at least one entry";
   } else if (!prior_mean.allFinite()) {
     message << "prior_mean: has a non-finite entry";
-  } else if (!(problem = CheckSpd(prior_cov, d)).empty()) {
+  } else if (!(problem = SpdProblem(prior_cov, d)).empty()) {
     message << "prior_cov: " << problem;
   } else {
     return true;

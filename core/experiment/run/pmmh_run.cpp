@@ -25,12 +25,6 @@ const PmmhSpec& SpecOf(const ExperimentModel& model) {
 
 }  // namespace
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 std::uint64_t PmmhChainSeed(std::uint64_t seed, int chain) {
   return chain == 0 ? seed : SplitMix64(seed + static_cast<std::uint64_t>(chain));

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "experiment/experiment.h"
+#include "math/split_mix64.h"
 #include "samplers/metropolis_hastings.h"
 
 namespace bps {
@@ -31,10 +32,6 @@ std::unique_ptr<MetropolisHastings> MakePmmhSampler(const ExperimentModel& model
 /// PmmhChainStart(spec, seed, chain). Throws as MakePmmhSampler.
 std::unique_ptr<MetropolisHastings> MakePmmhChain(const ExperimentModel& model, std::uint64_t seed,
                                                   int chain);
-
-/// SplitMix64's output function (Steele, Lea and Flood 2014) of x: a bijection of 64-bit words
-/// whose outputs for neighbouring inputs look independent.
-std::uint64_t SplitMix64(std::uint64_t x);
 
 /// The generator seed of chain k: the run's seed itself for k = 0 (one chain is unchanged),
 /// SplitMix64(seed + k) for k >= 1 (distinct, unrelated streams of std::mt19937_64).
