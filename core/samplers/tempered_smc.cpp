@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "filters/resampling.h"
+#include "math/log_sum_exp.h"
 #include "math/split_mix64.h"
 #include "math/spd_check.h"
 #include "samplers/tempering_schedule.h"
@@ -41,15 +42,6 @@ std::string CheckSchedule(const std::vector<double>& schedule, double final_beta
     problem << "must end at final_beta = " << final_beta << ", ends at " << schedule.back();
   }
   return problem.str();
-}
-
-double LogSumExp(const std::vector<double>& values) {
-  double largest = kMinusInfinity;
-  for (double value : values) largest = std::max(largest, value);
-  if (largest == kMinusInfinity) return kMinusInfinity;
-  double sum = 0.0;
-  for (double value : values) sum += std::exp(value - largest);
-  return largest + std::log(sum);
 }
 
 AbortableLogTarget NeverAborting(LogTarget log_target) {

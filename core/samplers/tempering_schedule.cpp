@@ -7,21 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "math/log_sum_exp.h"
+
 namespace bps {
 
 namespace {
 
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-
-// log sum_i exp(values_i); -inf when every value is -inf.
-double LogSumExp(const std::vector<double>& values) {
-  double largest = kMinusInfinity;
-  for (double value : values) largest = std::max(largest, value);
-  if (largest == kMinusInfinity) return kMinusInfinity;
-  double sum = 0.0;
-  for (double value : values) sum += std::exp(value - largest);
-  return largest + std::log(sum);
-}
 
 // delta * log_j_hat with the convention w = J_hat^0 = 1 at delta = 0 (also for J_hat = 0).
 double Scaled(double delta, double log_j_hat) { return delta == 0.0 ? 0.0 : delta * log_j_hat; }
