@@ -52,9 +52,22 @@
 /// PlanStage / MoveParticle / FinishStage below are that seam (a test moves the particles in
 /// reverse order and gets Step()'s bits).
 ///
+/// Correlated moves (options.rho, issue 13 point 1, "as in the efficiency issue"): with the
+/// NoiseLogTarget constructor every particle carries the D standard normals u its estimate was
+/// made with (log J_hat(theta, u) is then a fixed function, ParticleFilter::EstimateLogJ(theta,
+/// normals)); a move proposes u' = rho u + sqrt(1 - rho^2) eps with eps ~ N(0, I_D) together
+/// with theta', and an accepted move takes both (Deligiannidis, Doucet and Pitt 2018). This
+/// is an MH move on (theta, u) with the target mu(theta) N(u; 0, I) J_hat(theta, u)^beta, the
+/// same extended target as above, so the final stage still targets the posterior; rho = 0
+/// draws a fresh u per move (ordinary pseudo-marginal moves, with the normals as the
+/// estimator's randomness). u is drawn at stage 0 from the particle's own stream and copied
+/// with its particle by the resampling. Memory: M x D doubles for the current population only
+/// (earlier stages' populations keep no u).
+///
 /// Steppable (STYLE.md): Initialize(), then Step() until done(). Same seed, same output.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,6 +97,9 @@ struct TemperedSmcOptions {
   /// An adaptive run that has not reached final_beta after this many stages throws
   /// std::runtime_error (a stall, e.g. from an estimator whose noise keeps every step tiny).
   int max_stages = 1000;
+  /// Correlation of a move's u' with the particle's u, in [0, 1); > 0 needs the NoiseLogTarget
+  /// constructor (see the file comment). 0 with that constructor: a fresh u per move.
+  double rho = 0.0;
   Eigen::VectorXd prior_mean;        ///< m_mu, d >= 1
   Eigen::MatrixXd prior_cov;         ///< Sigma_mu, d x d, symmetric positive definite
 
@@ -127,6 +143,9 @@ struct SmcPopulation {
   Eigen::MatrixXd theta;      ///< M x d, row i particle i
   Eigen::VectorXd weights;    ///< M normalised weights (1/M after resampling)
   Eigen::VectorXd log_j_hat;  ///< M stored estimates (-inf allowed)
+  /// M x D, row i particle i's normals u: the current population of a NoiseLogTarget run
+  /// only; 0 x 0 otherwise (and in every earlier stage's population, to bound the memory).
+  Eigen::MatrixXd noise;
 
   Eigen::VectorXd WeightedMean() const;
   /// sum_i W_i (theta_i - mean)(theta_i - mean)'.
@@ -145,6 +164,7 @@ struct SmcStagePlan {
 struct SmcMovedParticle {
   Eigen::VectorXd theta;
   double log_j_hat = 0.0;
+  Eigen::VectorXd noise;  ///< its u after the moves (NoiseLogTarget runs), else empty
   int moves = 0;       ///< decided (not aborted)
   int accepted = 0;
   int estimates = 0;
@@ -152,11 +172,21 @@ struct SmcMovedParticle {
   int nan = 0;
 };
 
+/// log J_hat(theta, u) for the D standard normals `normals` = u: deterministic given both
+/// (NaN taken as -inf, as for the other log-targets). A device cannot take given normals, so
+/// correlated moves need a simulated plant.
+using NoiseLogTarget = std::function<double(const Eigen::VectorXd& theta, const double* normals)>;
+
 class TemperedSmc {
  public:
   /// Throws std::invalid_argument (the IsValid message) for invalid options or no log-target.
   TemperedSmc(TemperedSmcOptions options, LogTarget log_target, std::uint64_t seed);
   TemperedSmc(TemperedSmcOptions options, AbortableLogTarget log_target, std::uint64_t seed);
+  /// Correlated moves over u in R^D (the file comment); rho may be 0. Throws
+  /// std::invalid_argument for invalid options, no log-target or noise_dimension < 1. The
+  /// other constructors throw std::invalid_argument for rho > 0.
+  TemperedSmc(TemperedSmcOptions options, NoiseLogTarget log_target, int noise_dimension,
+              std::uint64_t seed);
 
   /// Stage 0: the prior draw and its estimates. Must be called once before Step().
   void Initialize();
@@ -185,6 +215,8 @@ class TemperedSmc {
   const std::vector<SmcPopulation>& populations() const { return populations_; }
   const SmcPopulation& population() const;
   const TemperedSmcOptions& options() const { return options_; }
+  /// D of a NoiseLogTarget run, 0 otherwise.
+  int noise_dimension() const { return noise_dimension_; }
 
   /// log N(theta; m_mu, Sigma_mu), normalised.
   double LogPrior(const Eigen::VectorXd& theta) const;
@@ -197,6 +229,8 @@ class TemperedSmc {
 
   TemperedSmcOptions options_;
   AbortableLogTarget log_target_;
+  NoiseLogTarget noise_log_target_;  // set for a correlated run (then log_target_ is empty)
+  int noise_dimension_ = 0;
   std::uint64_t seed_;
   Eigen::MatrixXd prior_factor_;     // lower Cholesky factor of Sigma_mu
   Eigen::MatrixXd prior_precision_;

@@ -7,6 +7,7 @@
 /// batch, an adaptive-PD run. Each Step() returns that iteration's record; the runner keeps
 /// them all (a 50,000-iteration run is a few MB).
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -45,6 +46,12 @@ struct RunObjective {
   const char* title = "";       ///< the curve's title, "log Ĵ of the chain's state"
   const char* axis = "";        ///< its value axis, "log Ĵ"
   const char* iterations = "";  ///< its iteration axis, "iteration" or "run"
+};
+
+/// A table a run writes beside its main one (tempered SMC: stages.csv, populations.csv).
+struct RunTable {
+  std::string name;  ///< the file name, "stages.csv"
+  std::string csv;   ///< its whole text: RFC 4180 CSV with a header row, ending in '\n'
 };
 
 class ExperimentRunner {
@@ -105,6 +112,14 @@ class ExperimentRunner {
   virtual std::vector<std::string> theta_columns() const;
   /// The names of IterationRecord::values, in order ("log_J_hat", "log_prior", "accepted").
   virtual std::vector<std::string> value_columns() const = 0;
+  /// The first of records() that the main table (samples.csv) holds: 0, every record, unless
+  /// the run's answer is a part of them. Tempered SMC: the newest stage's population, so that
+  /// samples.csv is the weighted posterior sample and the earlier stages go to
+  /// populations.csv (extra_tables). run_writer, the CmdStan output and the workbench's
+  /// histograms start here.
+  virtual std::size_t table_first_record() const { return 0; }
+  /// Tables written beside the main one; none unless the algorithm has them. Requires done().
+  virtual std::vector<RunTable> extra_tables() const { return {}; }
   /// The algorithm's own summary.json fields, as the text of one JSON object; requires a
   /// finished run (done()). `seconds` is the run's wall time.
   virtual std::string SummaryFields(double seconds) const = 0;
