@@ -1,8 +1,11 @@
 #include "results_view.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 
+#include <QAreaSeries>
 #include <QChartView>
 #include <QCheckBox>
 #include <QCoreApplication>
@@ -11,6 +14,7 @@
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QValueAxis>
 #include <QVBoxLayout>
 
 #include "adaptation_settings.h"
@@ -20,6 +24,7 @@
 #include "animation/animation_view.h"
 #include "qt_strings.h"
 #include "animation/plant_drawing_registry.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 #include "metrics/planar_path.h"
 #include "plots/acceptance_plot.h"
 #include "plots/adaptation_plot.h"
@@ -31,6 +36,9 @@
 #include "plots/parameter_trace_panel.h"
 #include "plots/path_plot.h"
 #include "plots/return_curve_plot.h"
+#include "plots/smc_stage_page.h"
+#include "plots/smc_stage_histogram_panel.h"
+#include "plots/smc_stage_table.h"
 #include "plots/time_response_plot.h"
 #include "plots/trace_plot.h"
 
@@ -132,7 +140,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
                           "75 % keeps the last quarter, the thesis' point estimate."));
   // Above the tabs: the burn-in shades the traces and cuts the histograms alike.
   auto* controls = new QHBoxLayout;
-  controls->addWidget(new QLabel(tr("Burn-in (traces and histograms):"), this));
+  burn_in_label_ = new QLabel(tr("Burn-in (traces and histograms):"), this);
+  controls->addWidget(burn_in_label_);
   controls->addWidget(burn_in_);
   controls->addSpacing(24);
   controls->addWidget(picker_);
@@ -145,6 +154,10 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   histograms_page_ = Scrolling(histograms_, this);
   tabs_->addTab(traces_page_, tr("Traces"));
   tabs_->addTab(histograms_page_, tr("Histograms"));
+  stages_ = new bps::widgets::SmcStagePage(this);
+  stages_page_ = Scrolling(stages_, this);
+  tabs_->addTab(stages_page_, tr("Stages"));
+  tabs_->setTabVisible(tabs_->indexOf(stages_page_), false);  // a tempered SMC run's (BeginRun)
   tabs_->addTab(diagnostics_, tr("Diagnostics"));
   autocorrelation_page_ = Scrolling(autocorrelation_, this);
   tabs_->addTab(autocorrelation_page_, tr("Autocorrelation"));
@@ -204,7 +217,40 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
                                translate(info.objective.axis));
   return_curve_->SetSingleRun(nullptr, 0, first_iteration_);
   acceptance_->SetData(nullptr, 0, 1);
-  tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance);
+  // A tempered SMC run: the Stages tab, M records per stage. Its per-record "accepted" (a
+  // particle moved at least once in its stage) is no MH chain's acceptance: the Stages tab
+  // shows each stage's move acceptance instead of the Acceptance tab.
+  const bool smc = experiment.algorithm.Holds<bps::SmcTemperedSpec>();
+  smc_population_ = 0;
+  smc_first_row_ = -1;
+  if (smc) {
+    const bps::TemperedSmcOptions& options = experiment.algorithm.As<bps::SmcTemperedSpec>().smc;
+    smc_population_ = std::max(options.particles, 1);
+    stages_->BeginRun(names, units, smc_population_,
+                      options.schedule.empty() ? options.target_ess_fraction
+                                               : std::numeric_limits<double>::quiet_NaN());
+    stages_->histograms()->SetMinimumRowHeight(kMinimumPlotRowHeight);
+    // The traces' x axis: the records in stage-then-particle order.
+    for (int k = 0; k < traces_->plot_count(); ++k) {
+      bps::widgets::TracePlot* plot = traces_->plot(k);
+      plot->SetAxisTitles(tr("record (stage × %1 + particle)").arg(smc_population_),
+                          plot->y_axis()->titleText());
+    }
+  }
+  tabs_->setTabVisible(tabs_->indexOf(stages_page_), smc);
+  burn_in_->setEnabled(!smc);
+  burn_in_label_->setEnabled(!smc);
+  const QString burn_in_tip =
+      smc ? tr("A tempered SMC run has no burn-in: the histograms show the newest complete "
+               "stage's population (at the end, the weighted posterior sample), and the traces "
+               "shade the stages before it. The Stages tab shows every stage.")
+          : tr("Samples discarded as burn-in, as a share of the iterations so far. "
+               "75 % keeps the last quarter, the thesis' point estimate.");
+  burn_in_->setToolTip(burn_in_tip);
+  burn_in_label_->setToolTip(burn_in_tip);
+  burn_in_label_->setText(smc ? tr("Burn-in (none for SMC: histograms show the newest stage):")
+                              : tr("Burn-in (traces and histograms):"));
+  tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance && !smc);
   // The adaptation page: an MCMC run that adapts its proposal (it has a scale column). A plain
   // run's acceptance is the Acceptance tab's; one more tab would crowd a narrow window.
   has_scale_ = info.has_scale;
@@ -247,8 +293,8 @@ bool ResultsView::RefreshPending() {
 
 void ResultsView::RefreshAllPages() {
   RefreshDiagnosticsNow();
-  for (unsigned page :
-       {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage, kAdaptationPage}) {
+  for (unsigned page : {kTracesPage, kHistogramsPage, kReturnPage, kAcceptancePage,
+                        kAdaptationPage, kStagesPage}) {
     RefreshPage(page);
   }
 }
@@ -260,6 +306,7 @@ void ResultsView::RefreshVisiblePage(bool full) {
   if (current == return_curve_) RefreshPage(kReturnPage);
   if (current == acceptance_page_) RefreshPage(kAcceptancePage);
   if (current == adaptation_page_) RefreshPage(kAdaptationPage);
+  if (current == stages_page_) RefreshPage(kStagesPage);
 }
 
 int ResultsView::NextShownTrace() {
@@ -279,8 +326,10 @@ void ResultsView::ApplyParameterSelection() {
   traces_->SetShown(picker_->selection());
   histograms_->SetShown(picker_->selection());
   autocorrelation_->SetShown(picker_->selection());
+  stages_->histograms()->SetColumns(columns);
+  stages_->histograms()->SetShown(picker_->selection());
   // The plots shown now may never have been drawn (hidden plots are skipped).
-  stale_pages_ |= kTracesPage | kHistogramsPage;
+  stale_pages_ |= kTracesPage | kHistogramsPage | kStagesPage;
   traces_behind_ = traces_->shown_count();
   RefreshVisiblePage();
 }
@@ -318,7 +367,7 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
     if (k >= 0 && k < static_cast<int>(rows.theta.size())) {
       traces_->plot(k)->SetData(rows.theta[k].data(), static_cast<int>(rows.theta[k].size()),
                                 first_iteration_);
-      traces_->plot(k)->SetBurnIn(first_iteration_ + rows_ * burn_in_->value() / 100);
+      traces_->plot(k)->SetBurnIn(KeptFromIteration());
     }
     // The others are a refresh or three behind until their turn; the page stays stale so that
     // a full refresh (the run's end, an export, the tab shown) redraws them all.
@@ -327,7 +376,7 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
   }
   rows_ = source_->size();  // the caller may have cleared its rows since RefreshRows
   const RunRows& rows = *source_;
-  const int burn_in = first_iteration_ + rows_ * burn_in_->value() / 100;
+  const int burn_in = KeptFromIteration();
   if (page == kTracesPage) {
     traces_behind_ = 0;
     traces_->SetParameterColumns(rows.theta, first_iteration_);
@@ -335,6 +384,22 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
   } else if (page == kHistogramsPage) {
     histograms_->SetParameterColumns(rows.theta, first_iteration_);
     histograms_->SetBurnIn(burn_in);
+    if (smc_population_ > 0) {
+      // Say which population the histograms are (the plots' own name is "after burn-in").
+      const auto row = static_cast<std::size_t>(std::max(smc_first_row_, 0));
+      const bool known = smc_first_row_ >= 0 && rows.values.size() > bps::widgets::kSmcBeta &&
+                         row < rows.values[bps::widgets::kSmcBeta].size();
+      const QString name =
+          known ? tr("population of stage %1 (β %2)")
+                      .arg(std::lround(rows.values[bps::widgets::kSmcStage][row]))
+                      .arg(rows.values[bps::widgets::kSmcBeta][row], 0, 'g', 3)
+                : tr("no complete stage yet");
+      for (int k = 0; k < histograms_->plot_count(); ++k) {
+        histograms_->plot(k)->histogram_series()->setName(name);
+      }
+    }
+  } else if (page == kStagesPage) {
+    if (smc_population_ > 0) stages_->SetRows(rows.theta, rows.values);
   } else if (page == kReturnPage) {
     return_curve_->SetSingleRun(rows.objective.data(), rows_, first_iteration_);
   } else if (page == kAcceptancePage || page == kAdaptationPage) {
@@ -446,6 +511,7 @@ bool ResultsView::ShowPage(const QString& name) {
       {QStringLiteral("autocorrelation"), autocorrelation_page_},
       {QStringLiteral("return"), return_curve_},      {QStringLiteral("acceptance"), acceptance_page_},
       {QStringLiteral("adaptation"), adaptation_page_},
+      {QStringLiteral("stages"), stages_page_},
       {QStringLiteral("time"), time_response_},       {QStringLiteral("path"), path_page_},
       {QStringLiteral("animation"), animation_}};
   for (const auto& [page_name, page] : pages) {
@@ -474,6 +540,17 @@ void ResultsView::SetLive(bool live) {
 void ResultsView::SetBurnInPercent(int percent) { burn_in_->setValue(percent); }
 int ResultsView::burn_in_percent() const { return burn_in_->value(); }
 
+int ResultsView::KeptFromIteration() {
+  if (smc_population_ <= 0) return first_iteration_ + rows_ * burn_in_->value() / 100;
+  smc_first_row_ = -1;
+  if (source_ == nullptr) return first_iteration_;
+  const bps::widgets::SmcStageTable table = bps::widgets::ReadSmcStages(source_->values);
+  const int newest = table.NewestComplete(smc_population_);
+  if (newest < 0) return first_iteration_ + rows_;  // nothing complete: nothing counted yet
+  smc_first_row_ = table.first_row[static_cast<std::size_t>(newest)];
+  return source_->iteration[static_cast<std::size_t>(smc_first_row_)];
+}
+
 void ResultsView::ApplyBurnIn() {
   RequestDiagnostics(/*force=*/true);
   stale_pages_ |= kTracesPage | kHistogramsPage;
@@ -491,7 +568,7 @@ void ResultsView::LayOutHiddenPages() const {
   }
   // A hidden scroll area resizes its content only when shown: size the grids as it would.
   for (QWidget* grid : {static_cast<QWidget*>(traces_), static_cast<QWidget*>(histograms_),
-                        static_cast<QWidget*>(autocorrelation_)}) {
+                        static_cast<QWidget*>(autocorrelation_), static_cast<QWidget*>(stages_)}) {
     if (grid->isVisible()) continue;
     grid->resize(size.width(), std::max(size.height(), grid->minimumSizeHint().height()));
     if (grid->layout() != nullptr) grid->layout()->activate();
@@ -509,6 +586,9 @@ std::vector<NamedPlot> ResultsView::plots() const {
   }
   if (tabs_->isTabVisible(tabs_->indexOf(adaptation_page_))) {
     plots.push_back({QStringLiteral("adaptation"), adaptation_});
+  }
+  if (tabs_->isTabVisible(tabs_->indexOf(stages_page_))) {
+    plots.push_back({QStringLiteral("stages"), stages_});
   }
   plots.push_back({QStringLiteral("time_response"), time_response_->page()});
   if (tabs_->isTabVisible(tabs_->indexOf(path_page_))) {

@@ -7,6 +7,10 @@
 /// (RefreshRows) and each new test run (ShowTestRun); every plot is reachable for export (plots()).
 /// A policy with many gains (the ballbot's 30) shows the traces and histograms of the parameters
 /// chosen in a picker above the tabs (four at a time to start), in pages that scroll.
+/// A tempered SMC run (issue 13) has a Stages tab (temperature, ESS and acceptance per stage,
+/// the population's histograms at a few stages); its Histograms tab shows the newest complete
+/// stage's population (the weighted posterior sample at the end) instead of a burn-in share,
+/// its traces shade the stages before it, and the burn-in control is disabled and says so.
 
 #include <vector>
 
@@ -34,6 +38,7 @@ class ParameterPicker;
 class ParameterTracePanel;
 class PathPlot;
 class ReturnCurvePlot;
+class SmcStagePage;
 class TimeResponsePlot;
 }  // namespace bps::widgets
 
@@ -82,7 +87,7 @@ class ResultsView : public QWidget {
   bool RefreshPending();
 
   /// Shows the tab named "traces", "histograms", "diagnostics", "autocorrelation", "return",
-  /// "acceptance", "adaptation", "time", "path" or "animation"; false for another name or a
+  /// "acceptance", "adaptation", "stages", "time", "path" or "animation"; false for another name or a
   /// hidden tab.
   bool ShowPage(const QString& name);
 
@@ -119,12 +124,23 @@ class ResultsView : public QWidget {
   QCheckBox* per_chain_box() const { return per_chain_; }
   bps::widgets::PathPlot* path() const { return path_; }
   bps::widgets::AnimationView* animation() const { return animation_; }
+  /// The Stages tab's page (shown for a tempered SMC run only).
+  bps::widgets::SmcStagePage* stages() const { return stages_; }
+  /// M, the records per stage of a tempered SMC run; 0 for any other run.
+  int smc_population() const { return smc_population_; }
+  /// A tempered SMC run: the first row of the newest complete stage (what the Histograms tab
+  /// shows from); -1 before one is complete or for another run.
+  int smc_histogram_first_row() const { return smc_first_row_; }
 
  private:
   // Pages whose plots are drawn from the rows (bits of stale_pages_).
   static constexpr unsigned kTracesPage = 1, kHistogramsPage = 2, kReturnPage = 4,
-                            kAcceptancePage = 8, kAdaptationPage = 16, kAllPages = 31;
+                            kAcceptancePage = 8, kAdaptationPage = 16, kStagesPage = 32,
+                            kAllPages = 63;
   void ApplyBurnIn();
+  // The first iteration kept after burn-in: the newest complete stage's first record for a tempered
+  // SMC run (smc_first_row_ updated), else burn_in_ percent of the rows.
+  int KeptFromIteration();
   // `full`: every plot of the page; otherwise, while live, one trace plot per call (below).
   void RefreshVisiblePage(bool full = true);
   void RefreshPage(unsigned page, bool full = true);
@@ -149,6 +165,11 @@ class ResultsView : public QWidget {
   int first_iteration_ = 0;
   QTabWidget* tabs_ = nullptr;
   QSpinBox* burn_in_ = nullptr;
+  QLabel* burn_in_label_ = nullptr;
+  bps::widgets::SmcStagePage* stages_ = nullptr;
+  QWidget* stages_page_ = nullptr;
+  int smc_population_ = 0;
+  int smc_first_row_ = -1;
   bps::widgets::ParameterTracePanel* traces_ = nullptr;
   bps::widgets::ParameterHistogramPanel* histograms_ = nullptr;
   bps::widgets::ReturnCurvePlot* return_curve_ = nullptr;

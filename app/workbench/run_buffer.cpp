@@ -35,6 +35,11 @@ void RunRows::Append(const RunRows& more) {
   AppendColumn(accepted, more.accepted);
   AppendColumn(running_acceptance, more.running_acceptance);
   AppendColumn(scale, more.scale);
+  if (values.empty()) values.resize(more.values.size());
+  if (values.size() != more.values.size()) {
+    throw std::invalid_argument("RunRows::Append: a different number of value columns");
+  }
+  for (std::size_t c = 0; c < values.size(); ++c) AppendColumn(values[c], more.values[c]);
 }
 
 void RunBuffer::Reset(std::vector<std::string> parameter_names, bps::RunObjective objective,
@@ -81,6 +86,12 @@ void RunBuffer::Append(const IterationRecord& record) {
     rows_.theta[k].push_back(record.theta[static_cast<Eigen::Index>(k)]);
   }
   rows_.objective.push_back(record.objective);
+  // The first record fixes the value columns (a runner's are the same on every record).
+  if (rows_.iteration.size() == 1) rows_.values.resize(record.values.size());
+  for (std::size_t c = 0; c < rows_.values.size(); ++c) {
+    rows_.values[c].push_back(c < record.values.size() ? record.values[c]
+                                                       : std::numeric_limits<double>::quiet_NaN());
+  }
   rows_.accepted.push_back(record.accepted ? 1 : 0);
   // Per chain: chain c's accepted proposals over its own iterations.
   const auto chain = static_cast<std::size_t>(record.chain);
@@ -118,6 +129,8 @@ RunRows RunBuffer::CopyRows(int first) const {
   copy.accepted = Tail(rows_.accepted, first);
   copy.running_acceptance = Tail(rows_.running_acceptance, first);
   if (info_.has_scale) copy.scale = Tail(rows_.scale, first);
+  copy.values.reserve(rows_.values.size());
+  for (const std::vector<double>& column : rows_.values) copy.values.push_back(Tail(column, first));
   return copy;
 }
 

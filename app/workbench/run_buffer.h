@@ -35,6 +35,10 @@ struct RunRows {
   /// The adaptive proposal's global scale the row's iteration used (the runner's "scale" value
   /// column; NaN where a record lacks it); empty for a run without one (RunInfo::has_scale).
   std::vector<double> scale;
+  /// values[c][i]: IterationRecord::values[c] of row i (ExperimentRunner::value_columns()
+  /// order; NaN where a record has fewer), as many columns as the run's first record has. The
+  /// tempered SMC's stage view reads its stage figures here (plots/smc_stage_table.h).
+  std::vector<std::vector<double>> values;
 
   int size() const { return static_cast<int>(iteration.size()); }
   /// Appends `more`, which must continue these rows (more.first_row == first_row + size());
