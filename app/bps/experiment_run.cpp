@@ -76,14 +76,9 @@ RunResult RunExperiment(const Experiment& experiment, const std::string& source,
   result.curve_first_iteration = records.empty() ? 0 : records.front().iteration;
   result.curve.reserve(records.size());
   for (const IterationRecord& record : records) result.curve.push_back(record.objective);
-  std::string cmdstan_files;
-  if (format == RunFormat::kCmdStan) {
-    int chains = 0;
-    for (const IterationRecord& record : records) chains = std::max(chains, record.chain + 1);
-    cmdstan_files = chains == 1 ? ",output_1.csv" : ",output_{1.." + std::to_string(chains) + "}.csv";
-  }
-  result.report = runner->Report(result.seconds) + "wrote " + directory + "/{" + table +
-                  cmdstan_files + ",summary.json,experiment.json}\n";
+  std::string files;
+  for (const std::string& name : outputs.written()) files += (files.empty() ? "" : ",") + name;
+  result.report = runner->Report(result.seconds) + "wrote " + directory + "/{" + files + "}\n";
   return result;
 }
 

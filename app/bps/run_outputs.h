@@ -2,7 +2,8 @@
 /// The files `bps run` leaves in its output directory, whichever the algorithm (the runner
 /// names its table and fields; experiment/run/run_writer.h writes them):
 ///   samples.csv or learning.csv, summary.json, experiment.json
-/// and with RunFormat::kCmdStan (`--format cmdstan`, MCMC only) also output_1.csv, ... one
+/// the runner's extra tables (ExperimentRunner::extra_tables(): a tempered SMC run's
+/// stages.csv and populations.csv) beside them, and with RunFormat::kCmdStan (`--format cmdstan`, MCMC only) also output_1.csv, ... one
 /// CmdStan CSV per chain (experiment/run/cmdstan_output.h).
 /// All are written to temporary names first and renamed together only when every one was
 /// written completely; summary.json is renamed last, so its presence marks a complete run.
@@ -35,12 +36,17 @@ class RunOutputs {
   void Write(const ExperimentRunner& runner, const Experiment& experiment,
              const std::string& source, double seconds);
 
+  /// The names of the files Write() wrote, in the order `bps run` lists them ("samples.csv",
+  /// "output_1.csv", "stages.csv", ..., "summary.json", "experiment.json"); empty before.
+  const std::vector<std::string>& written() const { return written_; }
+
  private:
   std::string directory_;
   RunFormat format_;
   AtomicOutputFile table_;
   AtomicOutputFile experiment_;
   AtomicOutputFile summary_;
+  std::vector<std::string> written_;
 };
 
 }  // namespace bps::cli

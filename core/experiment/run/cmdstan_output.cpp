@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "experiment/types/algorithms/pmmh_type.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 
 namespace bps {
 
@@ -26,8 +27,9 @@ std::string Number(double value) {
 
 const PmmhSpec& PmmhOf(const Experiment& experiment) {
   if (!experiment.algorithm.Holds<PmmhSpec>()) {
-    throw ExperimentError("algorithm.type", "CmdStan output is for MCMC (pmmh) runs; this one is '" +
-                                                experiment.algorithm.type() + "'");
+    throw ExperimentError("algorithm.type",
+                          "CmdStan output is for MCMC (pmmh) and tempered SMC (smc_tempered) "
+                          "runs; this one is '" + experiment.algorithm.type() + "'");
   }
   return experiment.algorithm.As<PmmhSpec>();
 }
@@ -40,10 +42,23 @@ int ColumnIndex(const std::vector<std::string>& columns, const std::string& name
 }  // namespace
 
 CmdStanConfig PmmhCmdStanConfig(const Experiment& experiment, double seconds) {
-  const PmmhSpec& spec = PmmhOf(experiment);
   CmdStanConfig config;
   config.model = experiment.name.empty() ? "bps" : CmdStanName(experiment.name);
   config.seed = experiment.seed;
+  config.seconds = seconds;
+  if (experiment.algorithm.Holds<SmcTemperedSpec>()) {
+    const SmcTemperedSpec& spec = experiment.algorithm.As<SmcTemperedSpec>();
+    config.algorithm = "smc_tempered";
+    config.settings = {{"population", std::to_string(spec.smc.particles)},
+                       {"particles", std::to_string(spec.filter.particles)},
+                       {"moves", std::to_string(spec.smc.moves_per_stage)},
+                       {"stages", std::to_string(spec.max_stages)},
+                       {"kappa", Number(experiment.kappa)},
+                       {"final_beta", Number(spec.smc.final_beta)},
+                       {"metric", "dense_e"}};  // the moves' covariance is a full matrix
+    return config;
+  }
+  const PmmhSpec& spec = PmmhOf(experiment);
   config.algorithm = "pmmh";
   config.settings = {{"iterations", std::to_string(spec.mh.iterations)},
                      {"particles", std::to_string(spec.filter.particles)},
@@ -56,7 +71,6 @@ CmdStanConfig PmmhCmdStanConfig(const Experiment& experiment, double seconds) {
   // A full proposal covariance, CmdStan's dense_e; CmdStanPy reads no sample file without a
   // metric (it then finds no adaptation block and reads the file as fixed_param's).
   config.settings.emplace_back("metric", "dense_e");
-  config.seconds = seconds;
   return config;
 }
 
@@ -88,11 +102,40 @@ std::vector<CmdStanChain> PmmhCmdStanChains(const ExperimentRunner& runner) {
   const std::vector<std::string> columns = runner.value_columns();
   const int log_j_hat = ColumnIndex(columns, "log_J_hat");
   const int log_prior = ColumnIndex(columns, "log_prior");
+  const int weight = ColumnIndex(columns, "weight");
+  const int beta = ColumnIndex(columns, "beta");
+  if (log_j_hat >= 0 && log_prior >= 0 && weight >= 0 && beta >= 0) {
+    // Tempered SMC: one chain, the final population (table_first_record on).
+    CmdStanChain chain;
+    chain.id = 1;
+    chain.sampler_columns = {"accept_stat__", "log_J_hat__", "weight__"};
+    chain.parameters = CmdStanNames(runner.parameter_names());
+    const std::vector<IterationRecord>& records = runner.records();
+    for (std::size_t r = runner.table_first_record(); r < records.size(); ++r) {
+      const IterationRecord& record = records[r];
+      const std::vector<double>& values = record.values;
+      if (record.theta.size() != static_cast<Eigen::Index>(chain.parameters.size())) {
+        throw std::invalid_argument("CmdStan output: a theta of " +
+                                    std::to_string(record.theta.size()) + " values for " +
+                                    std::to_string(chain.parameters.size()) + " parameters");
+      }
+      // The stage's target log mu + beta log J_hat (-inf log J_hat at beta 0 counts as 0).
+      const double tempered = values[beta] == 0.0 ? 0.0 : values[beta] * values[log_j_hat];
+      chain.values.push_back(values[log_prior] + tempered);
+      chain.values.push_back(record.accepted ? 1.0 : 0.0);
+      chain.values.push_back(values[log_j_hat]);
+      chain.values.push_back(values[weight]);
+      chain.values.insert(chain.values.end(), record.theta.data(),
+                          record.theta.data() + record.theta.size());
+    }
+    return {std::move(chain)};
+  }
   const int accepted = ColumnIndex(columns, "accepted");
   const int scale = ColumnIndex(columns, "scale");
   if (log_j_hat < 0 || log_prior < 0 || accepted < 0) {
     throw std::invalid_argument(
-        "CmdStan output needs an MCMC run's log_J_hat, log_prior and accepted columns");
+        "CmdStan output needs an MCMC run's log_J_hat, log_prior and accepted columns (or a "
+        "tempered SMC run's log_J_hat, log_prior, weight and beta)");
   }
   std::map<int, CmdStanChain> chains;  // by IterationRecord::chain, in order
   for (const IterationRecord& record : runner.records()) {

@@ -16,6 +16,13 @@
 /// CmdStan file holds no initial values either). num_warmup is 0: the burn-in of the summary
 /// (the last quarter) is a reporting window, and even an adaptive chain's pre-run is part of
 /// its draws as samples.csv has them; a reader drops a burn-in by slicing the draws.
+///
+/// A tempered SMC run ("smc_tempered") is one chain, output_1.csv, whose draws are the final
+/// population (the records from table_first_record(), samples.csv's rows): lp__ is its
+/// stage's target log mu(theta) + beta log J_hat, accept_stat__ whether any of the
+/// particle's last moves was accepted, log_J_hat__ as above, and weight__ the particle's
+/// normalised weight (an extra sampler column: readers take every "__" column as a sampler
+/// statistic; weight them, or not: after the final resampling they are all 1/M).
 
 #include <string>
 #include <vector>
@@ -32,8 +39,9 @@ namespace bps {
 /// seed, algorithm = pmmh with iterations, particles, kappa, adaptive (0/1) and metric =
 /// dense_e (our proposal covariance is a full matrix, as CmdStan's dense_e metric; CmdStanPy
 /// needs a metric to read a sample file at all), and `seconds`, the run's wall time (chains
-/// that ran together each get it). Throws ExperimentError ("algorithm.type") for an
-/// experiment whose algorithm is not an MCMC one.
+/// that ran together each get it). A tempered SMC experiment's: algorithm = smc_tempered
+/// with population, particles, moves, stages, kappa, final_beta, metric. Throws
+/// ExperimentError ("algorithm.type") for an experiment whose algorithm is neither.
 CmdStanConfig PmmhCmdStanConfig(const Experiment& experiment, double seconds);
 
 /// An empty chain `id` (from 1) with the columns above.
@@ -44,8 +52,9 @@ void AppendPmmhDraw(CmdStanChain& chain, const Eigen::VectorXd& theta, double lo
                     double log_prior, bool accepted, double scale);
 
 /// The chains of a PMMH runner's records, in chain order (chain c is id c + 1; records of
-/// iteration 0 are skipped). Throws std::invalid_argument for a runner without the PMMH
-/// value columns log_J_hat, log_prior, accepted.
+/// iteration 0 are skipped); a tempered SMC runner's one chain (see above). Throws
+/// std::invalid_argument for a runner with neither the PMMH value columns log_J_hat,
+/// log_prior, accepted nor the SMC ones log_J_hat, log_prior, weight, beta.
 std::vector<CmdStanChain> PmmhCmdStanChains(const ExperimentRunner& runner);
 
 /// log mu(theta) of a PMMH experiment's Gaussian prior N(prior_mean, prior_cov), normalised:

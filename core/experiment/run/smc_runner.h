@@ -97,6 +97,11 @@ class SmcRunner final : public ExperimentRunner {
   bool stopped_at_stage_limit() const;
 
  private:
+  // Record `particle` of stage `stage` (computed by the sampler); `accepted` as the header says.
+  IterationRecord MakeRecord(int stage, int particle, bool accepted) const;
+  // Stages the sampler has computed after the initial one (records_ may lag by one).
+  int StagesComputed() const;
+
   const ExperimentModel& model_;
   std::optional<std::uint64_t> seed_override_;
   ParticleMover mover_;
@@ -106,6 +111,7 @@ class SmcRunner final : public ExperimentRunner {
   // Records computed, not yet handed out (the current stage's).
   std::vector<IterationRecord> queued_;
   std::size_t queue_next_ = 0;
+  bool initialized_ = false;
 };
 
 }  // namespace bps

@@ -5,6 +5,7 @@
 #include "experiment/types/algorithms/adaptive_pd_type.h"
 #include "experiment/types/algorithms/pmmh_type.h"
 #include "experiment/types/algorithms/policy_gradient_type.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 #include "experiment/types/plants/ballbot_type.h"
 #include "experiment/types/plants/cart_pole_type.h"
 #include "experiment/types/plants/linear_gaussian_type.h"
@@ -51,6 +52,7 @@ const std::vector<const AlgorithmType*>& AlgorithmTypes() {
   static const std::vector<const AlgorithmType*> types = {
       // The order of the thesis' tables 5.3 and 5.5, which comparisons keep.
       &PmmhAlgorithmType(),
+      &SmcTemperedAlgorithmType(),
       &EnacAlgorithmType(),
       &GpomdpAlgorithmType(),
       &ReinforceAlgorithmType(),
