@@ -44,6 +44,27 @@ std::string CheckSchedule(const std::vector<double>& schedule, double final_beta
   return problem.str();
 }
 
+// The prior's Cholesky factor, precision and log normaliser, after checking the options (the
+// constructors' common part; throws std::invalid_argument with the IsValid message).
+struct PriorFactors {
+  Eigen::MatrixXd factor, precision;
+  double log_normaliser = 0.0;
+};
+
+PriorFactors FactorPrior(const TemperedSmcOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const int d = options.dimension();
+  const Eigen::LLT<Eigen::MatrixXd> prior_llt(options.prior_cov);
+  PriorFactors prior;
+  prior.factor = prior_llt.matrixL();
+  prior.precision = prior_llt.solve(Eigen::MatrixXd::Identity(d, d));
+  // log N normaliser: -d/2 log(2 pi) - 1/2 log det Sigma_mu, log det from the Cholesky.
+  prior.log_normaliser = -0.5 * d * std::log(2.0 * std::numbers::pi) -
+                         prior.factor.diagonal().array().log().sum();
+  return prior;
+}
+
 AbortableLogTarget NeverAborting(LogTarget log_target) {
   if (!log_target) throw std::invalid_argument("TemperedSmc: no log-target");
   return [target = std::move(log_target)](const Eigen::VectorXd& theta, Rng& rng) {
@@ -81,6 +102,8 @@ bool TemperedSmcOptions::IsValid(std::string* error) const {
     message << "covariance_jitter: must be > 0 and finite, got " << covariance_jitter;
   } else if (max_stages < 1) {
     message << "max_stages: must be >= 1, got " << max_stages;
+  } else if (!(rho >= 0.0 && rho < 1.0)) {
+    message << "rho: must be in [0, 1), got " << rho;
   } else if (d < 1) {
     message << "prior_mean: must have at least one entry";
   } else if (!prior_mean.allFinite()) {
@@ -129,43 +152,42 @@ TemperedSmc::TemperedSmc(TemperedSmcOptions options, LogTarget log_target, std::
 TemperedSmc::TemperedSmc(TemperedSmcOptions options, AbortableLogTarget log_target,
                          std::uint64_t seed)
     : options_(std::move(options)), log_target_(std::move(log_target)), seed_(seed) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  PriorFactors prior = FactorPrior(options_);
+  if (options_.rho > 0.0) {
+    std::ostringstream message;
+    message << "rho: " << options_.rho
+            << " > 0 needs given normals (the NoiseLogTarget constructor); this log-target "
+               "draws its own randomness, so rho must be 0";
+    throw std::invalid_argument(message.str());
+  }
   if (!log_target_) throw std::invalid_argument("TemperedSmc: no log-target");
-  const int d = options_.dimension();
-  const Eigen::LLT<Eigen::MatrixXd> prior_llt(options_.prior_cov);
-  prior_factor_ = prior_llt.matrixL();
-  prior_precision_ = prior_llt.solve(Eigen::MatrixXd::Identity(d, d));
-  // log N normaliser: -d/2 log(2 pi) - 1/2 log det Sigma_mu, log det from the Cholesky.
-  prior_log_normaliser_ = -0.5 * d * std::log(2.0 * std::numbers::pi) -
-                          prior_factor_.diagonal().array().log().sum();
+  prior_factor_ = std::move(prior.factor);
+  prior_precision_ = std::move(prior.precision);
+  prior_log_normaliser_ = prior.log_normaliser;
+}
+
+TemperedSmc::TemperedSmc(TemperedSmcOptions options, NoiseLogTarget log_target,
+                         int noise_dimension, std::uint64_t seed)
+    : options_(std::move(options)),
+      noise_log_target_(std::move(log_target)),
+      noise_dimension_(noise_dimension),
+      seed_(seed) {
+  PriorFactors prior = FactorPrior(options_);
+  if (!noise_log_target_) {
+    throw std::invalid_argument("TemperedSmc: no log-target (an empty NoiseLogTarget)");
+  }
+  if (noise_dimension_ < 1) {
+    throw std::invalid_argument("TemperedSmc: noise_dimension must be >= 1, got " +
+                                std::to_string(noise_dimension_));
+  }
+  prior_factor_ = std::move(prior.factor);
+  prior_precision_ = std::move(prior.precision);
+  prior_log_normaliser_ = prior.log_normaliser;
 }
 
 double TemperedSmc::LogPrior(const Eigen::VectorXd& theta) const {
   const Eigen::VectorXd centred = theta - options_.prior_mean;
   return prior_log_normaliser_ - 0.5 * centred.dot(prior_precision_ * centred);
-}
-
-double TemperedSmc::Evaluate(const Eigen::VectorXd& theta, Rng& rng, SmcMovedParticle* counts,
-                             bool* aborted) const {
-  ++counts->estimates;
-  const LogTargetResult result = log_target_(theta, rng);
-  *aborted = result.aborted;
-  if (result.aborted) {
-    ++counts->aborted;
-    return kMinusInfinity;
-  }
-  if (std::isnan(result.log_j_hat)) {
-    ++counts->nan;
-    return kMinusInfinity;
-  }
-  if (result.log_j_hat == std::numeric_limits<double>::infinity()) {
-    std::ostringstream message;
-    message << "tempered SMC: the log-target returned +inf at theta = ("
-            << theta.transpose() << "); an estimate of log J must be finite or -inf";
-    throw std::runtime_error(message.str());
-  }
-  return result.log_j_hat;
 }
 
 void TemperedSmc::Initialize() {
@@ -179,16 +201,25 @@ void TemperedSmc::Initialize() {
   population.theta.resize(m, d);
   population.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
   population.log_j_hat.resize(m);
-  Eigen::VectorXd z(d);
+  if (noise_log_target_) population.noise.resize(m, noise_dimension_);
+  Eigen::VectorXd z(d), u(noise_dimension_);
   SmcMovedParticle counts;
   for (int i = 0; i < m; ++i) {
+    // theta's d normals first, then (correlated runs) u's D: the same theta as a run without
+    // given normals with the same seed.
     Rng rng(ParticleStreamSeed(seed_, 0, i));
     for (int k = 0; k < d; ++k) z[k] = StandardNormal(rng);
     const Eigen::VectorXd theta = options_.prior_mean + prior_factor_ * z;
     population.theta.row(i) = theta.transpose();
-    // An aborted initial estimate stays -inf (header): Evaluate returns -inf for it.
-    bool aborted = false;
-    population.log_j_hat[i] = Evaluate(theta, rng, &counts, &aborted);
+    if (noise_log_target_) {
+      for (int k = 0; k < noise_dimension_; ++k) u[k] = StandardNormal(rng);
+      population.noise.row(i) = u.transpose();
+      population.log_j_hat[i] = Evaluate(theta, u, &counts);
+    } else {
+      // An aborted initial estimate stays -inf (header): Evaluate returns -inf for it.
+      bool aborted = false;
+      population.log_j_hat[i] = Evaluate(theta, rng, &counts, &aborted);
+    }
   }
   estimates_ += counts.estimates;
   aborted_ += counts.aborted;
@@ -317,102 +348,4 @@ SmcStagePlan TemperedSmc::PlanStage() const {
   Resample(Resampling::kSystematic, weights, resampling_rng, plan.ancestors);
   return plan;
 }
-
-
-SmcMovedParticle TemperedSmc::MoveParticle(const SmcStagePlan& plan, int particle) const {
-  if (populations_.empty()) throw std::logic_error("TemperedSmc::MoveParticle before Initialize");
-  const SmcPopulation& previous = populations_.back();
-  const int m = options_.particles, d = options_.dimension();
-  if (particle < 0 || particle >= m || static_cast<int>(plan.ancestors.size()) != m ||
-      plan.factor.rows() != d || plan.factor.cols() != d) {
-    throw std::invalid_argument("TemperedSmc::MoveParticle: particle " +
-                                std::to_string(particle) + " or the plan does not fit");
-  }
-  // K pseudo-marginal moves at beta_s from the particle's own stream.
-  const double beta = plan.record.beta;
-  const int ancestor = plan.ancestors[particle];
-  SmcMovedParticle moved;
-  Rng rng(ParticleStreamSeed(seed_, plan.record.stage, particle));
-  Eigen::VectorXd theta = previous.theta.row(ancestor).transpose();
-  double log_j = previous.log_j_hat[ancestor];
-  double log_prior = LogPrior(theta);
-  Eigen::VectorXd z(d), proposed(d);
-  for (int k = 0; k < options_.moves_per_stage; ++k) {
-    for (int j = 0; j < d; ++j) z[j] = StandardNormal(rng);
-    proposed = theta + plan.factor * z;
-    const double proposed_log_prior = LogPrior(proposed);
-    bool aborted = false;
-    const double proposed_log_j = Evaluate(proposed, rng, &moved, &aborted);
-    if (aborted) continue;  // no decision, no u drawn
-    ++moved.moves;
-    const double log_u = std::log(Uniform01(rng));
-    bool accept = false;
-    if (proposed_log_j == kMinusInfinity) {
-      accept = false;
-    } else if (log_j == kMinusInfinity) {
-      accept = true;  // any finite proposal beats a zero target
-    } else {
-      accept = log_u < proposed_log_prior + beta * proposed_log_j - log_prior - beta * log_j;
-    }
-    if (accept) {
-      theta = proposed;
-      log_j = proposed_log_j;
-      log_prior = proposed_log_prior;
-      ++moved.accepted;
-    }
-  }
-  moved.theta = std::move(theta);
-  moved.log_j_hat = log_j;
-  return moved;
-}
-
-const SmcStageRecord& TemperedSmc::FinishStage(SmcStagePlan plan,
-                                               std::vector<SmcMovedParticle> moved) {
-  const int m = options_.particles, d = options_.dimension();
-  if (static_cast<int>(moved.size()) != m) {
-    throw std::invalid_argument("TemperedSmc::FinishStage: " + std::to_string(moved.size()) +
-                                " moved particles, expected " + std::to_string(m));
-  }
-  if (plan.record.stage != static_cast<int>(stages_.size())) {
-    throw std::invalid_argument("TemperedSmc::FinishStage: the plan is of stage " +
-                                std::to_string(plan.record.stage) + ", this is stage " +
-                                std::to_string(stages_.size()));
-  }
-  SmcStageRecord& record = plan.record;
-  SmcPopulation next;
-  next.theta.resize(m, d);
-  next.weights = Eigen::VectorXd::Constant(m, 1.0 / m);
-  next.log_j_hat.resize(m);
-  // Sums in particle order, whatever order the particles were moved in.
-  for (int i = 0; i < m; ++i) {
-    if (moved[i].theta.size() != d) {
-      throw std::invalid_argument("TemperedSmc::FinishStage: particle " + std::to_string(i) +
-                                  " has the wrong dimension");
-    }
-    next.theta.row(i) = moved[i].theta.transpose();
-    next.log_j_hat[i] = moved[i].log_j_hat;
-    record.moves += moved[i].moves;
-    record.accepted += moved[i].accepted;
-    estimates_ += moved[i].estimates;
-    aborted_ += moved[i].aborted;
-    nan_ += moved[i].nan;
-  }
-  record.acceptance_rate =
-      record.moves > 0 ? static_cast<double>(record.accepted) / record.moves : 0.0;
-  record.estimates = estimates_;
-  record.aborted = aborted_;
-  record.nan = nan_;
-  stages_.push_back(record);
-  populations_.push_back(std::move(next));
-  return stages_.back();
-}
-
-const SmcStageRecord& TemperedSmc::Step() {
-  SmcStagePlan plan = PlanStage();
-  std::vector<SmcMovedParticle> moved;
-  moved.reserve(static_cast<std::size_t>(options_.particles));
-  for (int i = 0; i < options_.particles; ++i) moved.push_back(MoveParticle(plan, i));
-  return FinishStage(std::move(plan), std::move(moved));
-}
-
 }  // namespace bps

@@ -60,9 +60,11 @@
 /// is an MH move on (theta, u) with the target mu(theta) N(u; 0, I) J_hat(theta, u)^beta, the
 /// same extended target as above, so the final stage still targets the posterior; rho = 0
 /// draws a fresh u per move (ordinary pseudo-marginal moves, with the normals as the
-/// estimator's randomness). u is drawn at stage 0 from the particle's own stream and copied
-/// with its particle by the resampling. Memory: M x D doubles for the current population only
-/// (earlier stages' populations keep no u).
+/// estimator's randomness). u is drawn at stage 0 from the particle's own stream, after its
+/// theta (so stage 0's theta is the same as without given normals for the same seed), and
+/// copied with its particle by the resampling. Per move the particle's stream gives theta's d
+/// normals, then eps's D, then the MH uniform. A NoiseLogTarget never aborts. Memory: M x D
+/// doubles for the current population only (earlier stages' populations keep no u).
 ///
 /// Steppable (STYLE.md): Initialize(), then Step() until done(). Same seed, same output.
 
@@ -225,6 +227,9 @@ class TemperedSmc {
   // The estimate at theta with NaN taken as -inf; counts into `counts`.
   double Evaluate(const Eigen::VectorXd& theta, Rng& rng, SmcMovedParticle* counts,
                   bool* aborted) const;
+  // The same for a NoiseLogTarget run at the given normals u (never aborted).
+  double Evaluate(const Eigen::VectorXd& theta, const Eigen::VectorXd& normals,
+                  SmcMovedParticle* counts) const;
   double NextBeta(const std::vector<double>& log_j_hat, int stage, SmcStageRecord* record) const;
 
   TemperedSmcOptions options_;
