@@ -382,9 +382,20 @@ void ResultsView::RefreshPage(unsigned page, bool full) {
     traces_->SetParameterColumns(rows.theta, first_iteration_);
     traces_->SetBurnIn(burn_in);
   } else if (page == kHistogramsPage) {
-    histograms_->SetParameterColumns(rows.theta, first_iteration_);
-    histograms_->SetBurnIn(burn_in);
-    if (smc_population_ > 0) {
+    if (smc_population_ <= 0) {
+      histograms_->SetParameterColumns(rows.theta, first_iteration_);
+      histograms_->SetBurnIn(burn_in);
+    } else {
+      // The newest complete stage's records only: a later stage's first records (read while
+      // the worker hands them out) are not yet a population.
+      const int first = std::max(smc_first_row_, 0);
+      const int end = smc_first_row_ >= 0 ? std::min(first + smc_population_, rows_) : 0;
+      std::vector<std::vector<double>> population;
+      for (const std::vector<double>& column : rows.theta) {
+        population.emplace_back(column.begin() + first, column.begin() + end);
+      }
+      histograms_->SetParameterColumns(population, burn_in);
+      histograms_->SetBurnIn(burn_in);
       // Say which population the histograms are (the plots' own name is "after burn-in").
       const auto row = static_cast<std::size_t>(std::max(smc_first_row_, 0));
       const bool known = smc_first_row_ >= 0 && rows.values.size() > bps::widgets::kSmcBeta &&

@@ -94,6 +94,8 @@ class ResultsView : public QWidget {
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).
   void SetBurnInPercent(int percent);
   int burn_in_percent() const;
+  /// The burn-in spin box (disabled for a tempered SMC run, which has none).
+  QSpinBox* burn_in_box() const { return burn_in_; }
 
   /// Computes the diagnostics of the rows now, on this thread, and shows them (before an
   /// export; a live run has them recomputed on a thread about once a second instead).

@@ -11,12 +11,14 @@
 #include "chain_rows.h"
 #include "experiment/run/cmdstan_output.h"
 #include "experiment/types/algorithms/pmmh_type.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 #include "experiment_file.h"
 #include "export/csv_table.h"
 #include "export/plot_export.h"
 #include "metrics/planar_path.h"
 #include "qt_strings.h"
 #include "plots/diagnostics_table.h"
+#include "plots/smc_stage_table.h"
 #include "plots/time_response_plot.h"
 #include "results_view.h"
 #include "run_diagnostics.h"
@@ -46,6 +48,56 @@ bool ExportSamples(const RunRows& rows, const RunInfo& info, const QString& path
   }
   if (!bps::widgets::WriteSamplesCsv(path, table, error)) return false;
   return true;
+}
+
+// A tempered SMC run's rows [first, end): iteration, theta, log_J_hat, stage, particle, weight
+// (the record's normalised weight), as the CLI's samples.csv and populations.csv hold them.
+bool ExportSmcRows(const RunRows& rows, const RunInfo& info, int first, int end,
+                   const QString& path, QString* error) {
+  using bps::widgets::CsvNumber;
+  QStringList header{QStringLiteral("iteration")};
+  header << ToQStringList(info.parameter_names) << QString::fromStdString(info.objective_name)
+         << QStringLiteral("stage") << QStringLiteral("particle") << QStringLiteral("weight");
+  const bool has_values = rows.values.size() >= bps::widgets::kSmcValueColumnCount;
+  std::vector<QStringList> table;
+  for (int i = std::max(first, 0); i < std::min(end, rows.size()); ++i) {
+    QStringList row{QString::number(rows.iteration[i])};
+    for (const std::vector<double>& column : rows.theta) row << CsvNumber(column[i]);
+    row << CsvNumber(rows.objective[i]);
+    for (int c : {bps::widgets::kSmcStage, bps::widgets::kSmcParticle, bps::widgets::kSmcWeight}) {
+      row << (has_values ? CsvNumber(rows.values[static_cast<std::size_t>(c)][i]) : QString());
+    }
+    table.push_back(std::move(row));
+  }
+  return bps::widgets::WriteCsvTable(path, header, table, error);
+}
+
+// A tempered SMC run: samples.csv is the newest complete stage's population (at the end the
+// weighted posterior sample), populations.csv every stage's, stages.csv one row per stage.
+bool ExportSmc(const RunRows& rows, const RunInfo& info, int population, const QDir& dir,
+               QString* error) {
+  using bps::widgets::CsvNumber;
+  const bps::widgets::SmcStageTable stages = bps::widgets::ReadSmcStages(rows.values);
+  const int newest = stages.NewestComplete(population);
+  const int first = newest >= 0 ? stages.first_row[static_cast<std::size_t>(newest)] : 0;
+  const int end = newest >= 0 ? first + stages.rows[static_cast<std::size_t>(newest)] : 0;
+  if (!ExportSmcRows(rows, info, first, end, dir.filePath(QStringLiteral("samples.csv")), error) ||
+      !ExportSmcRows(rows, info, 0, rows.size(), dir.filePath(QStringLiteral("populations.csv")),
+                     error)) {
+    return false;
+  }
+  std::vector<QStringList> table;
+  for (int s = 0; s < stages.size(); ++s) {
+    const auto at = static_cast<std::size_t>(s);
+    table.push_back({QString::number(stages.stage[at]), CsvNumber(stages.beta[at]),
+                     CsvNumber(stages.ess[at]), CsvNumber(stages.acceptance[at]),
+                     CsvNumber(stages.log_evidence[at]), QString::number(stages.rows[at])});
+  }
+  return bps::widgets::WriteCsvTable(
+      dir.filePath(QStringLiteral("stages.csv")),
+      {QStringLiteral("stage"), QStringLiteral("beta"), QStringLiteral("ess"),
+       QStringLiteral("acceptance"), QStringLiteral("log_evidence"), QStringLiteral("records")},
+      table, error);
 }
 
 // output_K.csv, the CmdStan files of an MCMC run (experiment/run/cmdstan_output.h), one per
@@ -206,7 +258,12 @@ bool ExportRun(const ResultsView& results, const bps::Experiment& experiment,
   // One snapshot for both files (a paused run's worker may still finish its step).
   const RunRows rows = buffer.ReadAll();
   const RunInfo info = buffer.info();
-  if (!ExportSamples(rows, info, dir.filePath(QStringLiteral("samples.csv")), error)) return false;
+  if (experiment.algorithm.Holds<bps::SmcTemperedSpec>()) {
+    const int population = experiment.algorithm.As<bps::SmcTemperedSpec>().smc.particles;
+    if (!ExportSmc(rows, info, population, dir, error)) return false;
+  } else if (!ExportSamples(rows, info, dir.filePath(QStringLiteral("samples.csv")), error)) {
+    return false;
+  }
   if (!ExportCmdStan(experiment, rows, info, dir, error)) return false;
   const int first = rows.size() > 0 ? rows.iteration.front() : 0;
   if (!bps::widgets::WriteCurvesCsv(

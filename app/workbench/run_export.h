@@ -10,6 +10,11 @@
 /// "autocorrelation"), and the posterior band of the time response when one is shown
 /// (time_response_band.csv: t_s, then <signal>_median, _q05, _q95); the caller refreshes the view first (ResultsView::RefreshAllPages). CSV files are RFC 4180 with a header row
 /// and units in the column names. samples.csv of several chains ends with a "chain" column.
+/// Issue 13: a tempered SMC run's samples.csv is the newest complete stage's population
+/// (iteration, theta, log_J_hat, stage, particle, weight: at the end the weighted posterior
+/// sample), populations.csv every stage's records in those columns, stages.csv one row per
+/// stage (stage, beta, ess, acceptance, log_evidence, records) and the Stages page is among
+/// the plots ("stages").
 
 #include <QString>
 
