@@ -233,7 +233,8 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
     // The traces' x axis: the records in stage-then-particle order.
     for (int k = 0; k < traces_->plot_count(); ++k) {
       bps::widgets::TracePlot* plot = traces_->plot(k);
-      plot->SetAxisTitles(tr("record (stage × %1 + particle)").arg(smc_population_),
+      // Short: a quarter-window plot cuts a longer title ("record (stage × 200 + ...").
+      plot->SetAxisTitles(tr("record, %1 a stage").arg(smc_population_),
                           plot->y_axis()->titleText());
     }
   }
@@ -248,7 +249,7 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
                "75 % keeps the last quarter, the thesis' point estimate.");
   burn_in_->setToolTip(burn_in_tip);
   burn_in_label_->setToolTip(burn_in_tip);
-  burn_in_label_->setText(smc ? tr("Burn-in (none for SMC: histograms show the newest stage):")
+  burn_in_label_->setText(smc ? tr("Burn-in: none for SMC (see the tooltip)")
                               : tr("Burn-in (traces and histograms):"));
   tabs_->setTabVisible(tabs_->indexOf(acceptance_page_), info.has_acceptance && !smc);
   // The adaptation page: an MCMC run that adapts its proposal (it has a scale column). A plain

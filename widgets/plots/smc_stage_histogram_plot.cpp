@@ -26,7 +26,13 @@ SmcStageHistogramPlot::SmcStageHistogramPlot(QWidget* parent) : ChartPlot(parent
     line->setVisible(false);
     lines_.push_back(line);
   }
-  chart()->legend()->setAlignment(Qt::AlignRight);
+  // One legend for all parameters' plots: the page's (SmcStagePage), which names the stages;
+  // in each plot it would take half of a narrow chart. The density's values say little (its
+  // shape does): no tick labels, room for the data.
+  chart()->legend()->hide();
+  y_axis()->setLabelsVisible(false);
+  x_axis()->setTickCount(3);
+  x_axis()->setLabelFormat(QStringLiteral("%.3g"));
   SetAxisTitles(tr("value"), tr("density"));
 }
 

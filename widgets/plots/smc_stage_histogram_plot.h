@@ -1,7 +1,7 @@
 #pragma once
 /// One parameter's population at a few stages of a tempered SMC run, overlaid (issue 13): each
 /// chosen stage's histogram as a step line, lighter for earlier stages and darker for later
-/// ones, named "stage s, β b" in the legend, so that a reader sees at a glance how the
+/// ones, named "stage s, β b" (the page shows one legend for all plots, SmcStagePage), so that a reader sees at a glance how the
 /// population narrows from the prior (stage 0) to the posterior (beta = 1). Overlaid rather
 /// than one stage at a time behind a slider: the comparison is the point, and a slider hides
 /// it behind an interaction a new user must find.

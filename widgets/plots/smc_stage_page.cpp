@@ -26,6 +26,9 @@ SmcStagePage::SmcStagePage(QWidget* parent) : QWidget(parent) {
   histograms_ = new SmcStageHistogramPanel(this);
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
+  legend_ = new QLabel(this);
+  legend_->setWordWrap(true);
+  legend_->setTextFormat(Qt::RichText);
   auto* top = new QHBoxLayout;
   top->addWidget(temperature_, 1);
   top->addWidget(rates_, 1);
@@ -34,6 +37,7 @@ SmcStagePage::SmcStagePage(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
   layout->addWidget(summary_);
+  layout->addWidget(legend_);
   layout->addWidget(histograms_, 2);
 }
 
@@ -47,6 +51,7 @@ void SmcStagePage::BeginRun(const QStringList& names, const QStringList& units, 
   temperature_->SetStages(table_);
   rates_->SetStages(table_);
   summary_->setText(tr("No stage yet."));
+  legend_->clear();
 }
 
 void SmcStagePage::SetRows(const std::vector<std::vector<double>>& theta,
@@ -56,6 +61,16 @@ void SmcStagePage::SetRows(const std::vector<std::vector<double>>& theta,
   temperature_->SetStages(table_);
   rates_->SetStages(table_);
   histograms_->SetStages(theta, table_, overlaid_);
+  QStringList entries;
+  const int shown = static_cast<int>(overlaid_.size());
+  for (int j = 0; j < shown; ++j) {
+    const auto s = static_cast<std::size_t>(overlaid_[static_cast<std::size_t>(j)]);
+    entries << QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>&nbsp;%2")
+                   .arg(SmcStageColor(j, shown).name(),
+                        tr("stage %1, β %2").arg(table_.stage[s]).arg(table_.beta[s], 0, 'g', 3)
+                            .toHtmlEscaped());
+  }
+  legend_->setText(entries.join(QStringLiteral(" &nbsp;&nbsp; ")));
   const int newest = table_.NewestComplete(population_);
   if (newest < 0) {
     summary_->setText(tr("No complete stage yet."));
@@ -63,9 +78,9 @@ void SmcStagePage::SetRows(const std::vector<std::vector<double>>& theta,
   }
   const auto at = static_cast<std::size_t>(newest);
   summary_->setText(
-      tr("Stage %1 of the run, temperature β = %2, log evidence %3; %n particles per stage. "
-         "The histograms overlay the population at the first, some intermediate and the "
-         "newest stage (lighter: earlier).",
+      tr("Newest stage %1: temperature β = %2, log evidence %3; %n particles per stage. Below, "
+         "each parameter's population at the first, some intermediate and the newest stage, "
+         "lighter to darker:",
          nullptr, population_)
           .arg(table_.stage[at])
           .arg(table_.beta[at], 0, 'g', 4)

@@ -44,12 +44,15 @@ class SmcStagePage : public QWidget {
   SmcStageRatePlot* rates() const { return rates_; }
   SmcStageHistogramPanel* histograms() const { return histograms_; }
   QLabel* summary() const { return summary_; }
+  /// The histograms' legend: a swatch and "stage s, β b" per overlaid stage.
+  QLabel* legend() const { return legend_; }
 
  private:
   SmcStageTemperaturePlot* temperature_ = nullptr;
   SmcStageRatePlot* rates_ = nullptr;
   SmcStageHistogramPanel* histograms_ = nullptr;
   QLabel* summary_ = nullptr;
+  QLabel* legend_ = nullptr;
   SmcStageTable table_;
   std::vector<int> overlaid_;
   int population_ = 1;

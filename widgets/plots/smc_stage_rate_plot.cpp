@@ -14,25 +14,25 @@ SmcStageRatePlot::SmcStageRatePlot(QWidget* parent)
       ess_(new QLineSeries(this)),
       acceptance_(new QLineSeries(this)),
       target_(new QLineSeries(this)) {
-  ess_->setName(tr("ESS fraction"));
+  ess_->setName(tr("ESS"));
   QPen ess_pen(QColor(31, 119, 180));
   ess_pen.setWidthF(2.0);
   ess_->setPen(ess_pen);
   ess_->setPointsVisible(true);
-  acceptance_->setName(tr("move acceptance"));
+  acceptance_->setName(tr("acceptance"));
   QPen acceptance_pen(QColor(0, 150, 100));
   acceptance_pen.setWidthF(2.0);
   acceptance_->setPen(acceptance_pen);
   acceptance_->setPointsVisible(true);
-  target_->setName(tr("target ESS"));
+  target_->setName(tr("target"));
   QPen target_pen(QColor(31, 119, 180, 140));
   target_pen.setStyle(Qt::DashLine);
   target_->setPen(target_pen);
   AddSeries(target_);
   AddSeries(ess_);
   AddSeries(acceptance_);
-  SetTitle(tr("ESS and move acceptance per stage"));
-  SetAxisTitles(tr("stage"), tr("fraction"));
+  SetTitle(tr("ESS and acceptance per stage"));
+  SetAxisTitles(tr("stage"), tr("fraction of M"));
   SetNiceRange(x_axis(), 0.0, 1.0);
   SetNiceRange(y_axis(), 0.0, 1.0);
 }

@@ -13,6 +13,8 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QCheckBox>
+#include <QLabel>
 #include <QAreaSeries>
 #include <QLineSeries>
 #include <QSignalSpy>
@@ -174,11 +176,21 @@ class SmcStageViewTest : public QObject {
     QVERIFY(view.ShowPage(QStringLiteral("stages")));
     const widgets::SmcStagePage* page = view.stages();
     QCOMPARE(page->table().size(), 5);
-    // Temperature: one point per stage seen, at (stage, beta).
-    const QList<QPointF> beta = page->temperature()->beta_series()->points();
+    // Temperature: one point per stage seen, at (stage, beta); on the default log axis
+    // stage 0's beta = 0 is left out, on the linear one it is drawn.
+    QVERIFY(page->temperature()->log_scale());
+    QList<QPointF> beta = page->temperature()->beta_series()->points();
+    QCOMPARE(beta.size(), 4);
+    QCOMPARE(beta[1], QPointF(2.0, 4.0 / 9.0));
+    QCOMPARE(beta[2], QPointF(3.0, 1.0));
+    page->temperature()->log_box()->setChecked(false);
+    QVERIFY(!page->temperature()->log_scale());
+    beta = page->temperature()->beta_series()->points();
     QCOMPARE(beta.size(), 5);
-    QCOMPARE(beta[2], QPointF(2.0, 4.0 / 9.0));
+    QCOMPARE(beta[0], QPointF(0.0, 0.0));
     QCOMPARE(beta[3], QPointF(3.0, 1.0));
+    page->temperature()->SetLogScale(true);
+    QVERIFY(page->temperature()->log_box()->isChecked());
     // ESS and acceptance from stage 1 on; the adaptive schedule's target (default 0.5).
     const QList<QPointF> acceptance = page->rates()->acceptance_series()->points();
     QCOMPARE(acceptance.size(), 4);
@@ -194,6 +206,9 @@ class SmcStageViewTest : public QObject {
     QVERIFY(histogram->stage_series(0)->pen().color().value() >
             histogram->stage_series(3)->pen().color().value());
     QVERIFY(histogram->stage_series(4) == nullptr);
+    // One legend for the page's histograms, a swatch and the stage's name each.
+    QCOMPARE(page->legend()->text().count(QStringLiteral("&#9632;")), 4);
+    QVERIFY(page->legend()->text().contains(QStringLiteral("stage 3, β 1")));
     // Density: each stage's step outline encloses area 1 (kBins bars of width w).
     for (int i = 0; i < 4; ++i) {
       const QList<QPointF> points = histogram->stage_series(i)->points();
@@ -221,7 +236,7 @@ class SmcStageViewTest : public QObject {
     QVERIFY(view.ShowPage(QStringLiteral("traces")));
     QCOMPARE(view.traces()->plot(0)->burn_in(), 3 * kPopulation);
     QCOMPARE(view.traces()->plot(0)->x_axis()->titleText(),
-             QStringLiteral("record (stage × 50 + particle)"));
+             QStringLiteral("record, 50 a stage"));
     // The page is exported with the others.
     bool exported = false;
     for (const auto& plot : view.plots()) exported = exported || plot.stem == "stages";
@@ -283,7 +298,8 @@ class SmcStageViewTest : public QObject {
     }
     QCOMPARE(table.beta.front(), 0.0);
     QCOMPARE(table.beta.back(), 1.0);  // exactly: the schedule ends at final_beta
-    QCOMPARE(view.stages()->temperature()->beta_series()->points().size(), stages);
+    // Log axis: every stage but stage 0 (beta = 0).
+    QCOMPARE(view.stages()->temperature()->beta_series()->points().size(), stages - 1);
     const std::vector<int>& shown = view.stages()->histograms()->plot(0)->shown_stages();
     QCOMPARE(shown.front(), 0);
     QCOMPARE(shown.back(), stages - 1);
