@@ -11,6 +11,11 @@
 
 namespace bps::widgets {
 
+int SmcStageHistogramPlot::BinCount(int samples) {
+  return std::clamp(static_cast<int>(std::lround(std::sqrt(std::max(samples, 0)))), kMinBins,
+                    kMaxBins);
+}
+
 QColor SmcStageColor(int i, int count) {
   const double t = count > 1 ? static_cast<double>(i) / (count - 1) : 1.0;
   // Saturation up and value down along the run: pale blue to dark navy, told apart in grey too.
@@ -31,16 +36,15 @@ SmcStageHistogramPlot::SmcStageHistogramPlot(QWidget* parent) : ChartPlot(parent
   // shape does): no tick labels, room for the data.
   chart()->legend()->hide();
   y_axis()->setLabelsVisible(false);
-  x_axis()->setTickCount(3);
-  x_axis()->setLabelFormat(QStringLiteral("%.3g"));
-  SetAxisTitles(tr("value"), tr("density"));
+  SetAxisTitles(tr("value"), QString());
 }
 
 void SmcStageHistogramPlot::SetParameter(const QString& name, const QString& unit) {
   unit_ = unit;
   SetTitle(name);
-  SetAxisTitles(unit.isEmpty() ? name : tr("%1 [%2]").arg(name, unit),
-                unit.isEmpty() ? tr("density") : tr("density [1/(%1)]").arg(unit));
+  // The density has no tick labels, and no title either: Qt 6.4 leaves a label-less axis's
+  // title no room and draws it as "…" (seen on the workbench's Stages tab).
+  SetAxisTitles(unit.isEmpty() ? name : tr("%1 [%2]").arg(name, unit), QString());
 }
 
 QLineSeries* SmcStageHistogramPlot::stage_series(int i) const {
@@ -95,17 +99,18 @@ void SmcStageHistogramPlot::SetStages(const double* values, int count, const Smc
       low -= 0.5;
       high += 0.5;
     }
-    const double width = (high - low) / kBins;
-    std::vector<double> counts(kBins, 0.0);
+    const int bins = BinCount(static_cast<int>(sample.size()));
+    const double width = (high - low) / bins;
+    std::vector<double> counts(static_cast<std::size_t>(bins), 0.0);
     for (double v : sample) {
-      const int b = std::clamp(static_cast<int>(std::floor((v - low) / width)), 0, kBins - 1);
+      const int b = std::clamp(static_cast<int>(std::floor((v - low) / width)), 0, bins - 1);
       counts[static_cast<std::size_t>(b)] += 1.0;
     }
     // The outline of the bars: up and down at every edge, from and back to zero.
     QList<QPointF> points;
-    points.reserve(2 * kBins + 2);
+    points.reserve(2 * bins + 2);
     points.append(QPointF(low, 0.0));
-    for (int b = 0; b < kBins; ++b) {
+    for (int b = 0; b < bins; ++b) {
       const double density = counts[static_cast<std::size_t>(b)] / (sample.size() * width);
       points.append(QPointF(low + b * width, density));
       points.append(QPointF(low + (b + 1) * width, density));
@@ -116,7 +121,12 @@ void SmcStageHistogramPlot::SetStages(const double* values, int count, const Smc
     x_low = std::min(x_low, low);
     x_high = std::max(x_high, high);
   }
-  if (x_low < x_high) SetPaddedRange(x_axis(), x_low, x_high);
+  if (x_low < x_high) {
+    SetPaddedRange(x_axis(), x_low, x_high);
+    // Three ticks (both ends and the middle): a quarter-window plot cuts five or more labels
+    // to "-...".
+    x_axis()->setTickCount(3);
+  }
   SetNiceRange(y_axis(), 0.0, y_high > 0.0 ? y_high : 1.0);
 }
 

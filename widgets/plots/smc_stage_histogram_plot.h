@@ -6,7 +6,7 @@
 /// than one stage at a time behind a slider: the comparison is the point, and a slider hides
 /// it behind an interaction a new user must find.
 ///
-/// Each stage is binned over its own range (kBins equal bins) and drawn as a density (count /
+/// Each stage is binned over its own range (BinCount equal bins) and drawn as a density (count /
 /// (samples x bin width), unit 1/[parameter]), so that a wide prior and a narrow posterior are
 /// both drawn with their shape and equal areas; on shared bins the posterior would be one bar.
 
@@ -40,7 +40,11 @@ class SmcStageHistogramPlot : public ChartPlot {
   /// The samples binned for the i-th stage drawn.
   int stage_samples(int i) const;
 
-  static constexpr int kBins = 24;
+  /// Bins of a stage of `samples` values: sqrt(samples) in [kMinBins, kMaxBins] (a common
+  /// rule; 24 bins made a 200-particle population's five overlaid outlines a jagged tangle).
+  static int BinCount(int samples);
+  static constexpr int kMinBins = 8;
+  static constexpr int kMaxBins = 40;
   /// At most this many stages are overlaid (more lines would not be told apart).
   static constexpr int kMaxStages = 6;
 

@@ -24,11 +24,11 @@ SmcStageTemperaturePlot::SmcStageTemperaturePlot(QWidget* parent)
   // Both y axes stay on the chart (it owns them); the series is attached to one at a time.
   log_axis_->setBase(10.0);
   log_axis_->setLabelFormat(QStringLiteral("%.0e"));
-  log_axis_->setTitleText(tr("temperature β"));
+  log_axis_->setTitleText(tr("β"));
   chart()->addAxis(log_axis_, Qt::AlignLeft);
   log_axis_->setVisible(false);
   SetTitle(tr("Temperature β per stage"));
-  SetAxisTitles(tr("stage"), tr("temperature β"));
+  SetAxisTitles(tr("stage"), tr("β"));  // "temperature β" is cut in a quarter window
   SetNiceRange(x_axis(), 0.0, 1.0);
   SetNiceRange(y_axis(), 0.0, 1.0);
   log_box_ = new QCheckBox(tr("log scale"), this);
