@@ -68,7 +68,8 @@ void SmcStagePage::SetRows(const std::vector<std::vector<double>>& theta,
     entries << QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>&nbsp;%2")
                    .arg(SmcStageColor(j, shown).name(),
                         tr("stage %1, β %2").arg(table_.stage[s]).arg(table_.beta[s], 0, 'g', 3)
-                            .toHtmlEscaped());
+                            .toHtmlEscaped()
+                            .replace(QLatin1Char(' '), QStringLiteral("&nbsp;")));  // one line each
   }
   legend_->setText(entries.join(QStringLiteral(" &nbsp;&nbsp; ")));
   const int newest = table_.NewestComplete(population_);

@@ -208,12 +208,14 @@ class SmcStageViewTest : public QObject {
     QVERIFY(histogram->stage_series(4) == nullptr);
     // One legend for the page's histograms, a swatch and the stage's name each.
     QCOMPARE(page->legend()->text().count(QStringLiteral("&#9632;")), 4);
-    QVERIFY(page->legend()->text().contains(QStringLiteral("stage 3, β 1")));
+    QVERIFY(page->legend()->text().contains(QStringLiteral("stage&nbsp;3,&nbsp;β&nbsp;1")));
     // Density: each stage's step outline encloses area 1 (kBins bars of width w).
     for (int i = 0; i < 4; ++i) {
       const QList<QPointF> points = histogram->stage_series(i)->points();
       double area = 0.0;
-      for (int b = 0; b < widgets::SmcStageHistogramPlot::kBins; ++b) {
+      const int bins = widgets::SmcStageHistogramPlot::BinCount(kPopulation);
+      QCOMPARE(points.size(), 2 * bins + 2);  // from zero, two points a bar, back to zero
+      for (int b = 0; b < bins; ++b) {
         area += (points[2 * b + 2].x() - points[2 * b + 1].x()) * points[2 * b + 1].y();
       }
       QVERIFY2(std::abs(area - 1.0) < 1e-9, "a density's area is 1 up to rounding");
