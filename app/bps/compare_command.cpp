@@ -62,7 +62,9 @@ const char kCompareUsage[] =
     "thesis' table 5.3 (interval reward: MCMC 1256.1, eNAC 821.7, GPOMDP 2210.1, REINFORCE\n"
     "2349.1; quadratic: MCMC 378.2, eNAC 418.8, GPOMDP 454.8, REINFORCE did not converge).\n"
     "A run counts as balanced when its test run has no failure and, for the cart-pole,\n"
-    "|phi| <= 12 deg at every step.\n"
+    "|phi| <= 12 deg at every step. \"100 starts\": the share of 100 noise-free test runs\n"
+    "of the run's point estimate, from starts drawn from the plant's initial distribution\n"
+    "(the same starts for every run), that balanced, averaged over the runs.\n"
     "\n"
     "Options:\n"
     "  --runs K          runs per preset (K >= 1; default 5, as the thesis' 5.2 curves)\n"
@@ -122,6 +124,13 @@ std::string RunDetail(const Comparison& comparison) {
   return buffer;
 }
 
+// ", 97 of 100 starts balanced", or "" for a task that does not balance.
+std::string BalanceNote(const CompareRun& run) {
+  if (run.balance.starts == 0) return "";
+  return ", " + std::to_string(run.balance.balanced) + " of " +
+         std::to_string(run.balance.starts) + " starts balanced";
+}
+
 // One line on stderr per finished run.
 std::string RunNote(const Comparison& comparison) {
   const CompareRun& run = comparison.finished_runs().back();
@@ -130,12 +139,12 @@ std::string RunNote(const Comparison& comparison) {
   char note[256];
   std::snprintf(note, sizeof note,
                 "bps compare: %s run %d/%d (seed %llu) done in %.1f s; final %s %.6g; test "
-                "run %s %.5g (no dt), %s",
+                "run %s %.5g (no dt), %s%s",
                 entry.name.c_str(), run.run, comparison.plan().runs,
                 static_cast<unsigned long long>(run.seed), run.seconds,
                 run.curve_quantity.c_str(), run.curve.empty() ? NAN : run.curve.back(),
                 total.name.c_str(), total.step_sum,
-                run.score.balanced ? "balanced" : "not balanced");
+                run.score.balanced ? "balanced" : "not balanced", BalanceNote(run).c_str());
   return note;
 }
 

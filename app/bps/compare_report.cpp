@@ -87,12 +87,20 @@ std::string MeanSdText(const MeanSd& moments) {
          mark;
 }
 
+// The mean balance rate from many starts as a percentage, "-" when none was measured.
+std::string BalanceRateText(double rate) {
+  if (std::isnan(rate)) return "-";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.0f%%", 100.0 * rate);
+  return text;
+}
+
 void PrintBlock(const std::vector<CompareRow>& rows, bool with_dt, int name_width) {
   const std::vector<std::string>& names = rows.front().figure_names;
   const int count = static_cast<int>(names.size());
   std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
   for (int i = 0; i < count; ++i) std::printf("  %18s", names[i].c_str());
-  std::printf("  %8s%s\n", "balanced", with_dt ? "" : "  thesis 5.3");
+  std::printf("  %8s  %10s%s\n", "balanced", "100 starts", with_dt ? "" : "  thesis 5.3");
   for (const CompareRow& row : rows) {
     std::printf("  %-11s  %-*s", row.algorithm.c_str(), name_width, row.name.c_str());
     for (int i = 0; i < count; ++i) {
@@ -100,7 +108,7 @@ void PrintBlock(const std::vector<CompareRow>& rows, bool with_dt, int name_widt
     }
     char balanced[32];
     std::snprintf(balanced, sizeof balanced, "%d/%d", row.balanced, row.runs);
-    std::printf("  %8s", balanced);
+    std::printf("  %8s  %10s", balanced, BalanceRateText(row.mean_balance_rate).c_str());
     if (!with_dt) std::printf("  %s", row.reference.empty() ? "-" : row.reference.c_str());
     std::printf("\n");
   }
@@ -160,7 +168,7 @@ void WriteTestRuns(std::FILE* file, const Comparison& comparison) {
   CsvWriter csv(file);
   const std::vector<std::string> stems = ColumnStems(CompareTable(comparison));
   std::vector<std::string> header = {"preset", "algorithm", "run", "seed", "seconds",
-                                     "failed_at", "balanced", "diverged"};
+                                     "failed_at", "balanced", "diverged", "balance_rate"};
   for (const std::string& stem : stems) header.push_back("iae_" + stem);
   for (const std::string& stem : stems) header.push_back("sum_" + stem);
   header.insert(header.end(), {"final_curve_value", "point_estimate"});
@@ -172,6 +180,7 @@ void WriteTestRuns(std::FILE* file, const Comparison& comparison) {
       csv.Int(static_cast<long long>(run.seed)).Double(run.seconds);
       csv.Int(run.score.trajectory.failed_at).Int(run.score.balanced ? 1 : 0);
       csv.Int(run.score.diverged ? 1 : 0);
+      csv.Double(run.balance.starts > 0 ? run.balance.rate() : NAN);
       for (const SignalIae& figure : run.score.figures) csv.Double(figure.iae);
       for (const SignalIae& figure : run.score.figures) csv.Double(figure.step_sum);
       csv.Double(run.curve.empty() ? NAN : run.curve.back());
@@ -185,7 +194,8 @@ void WriteComparison(std::FILE* file, const Comparison& comparison) {
   CsvWriter csv(file);
   const std::vector<CompareRow> rows = CompareTable(comparison);
   const std::vector<std::string> stems = ColumnStems(rows);
-  std::vector<std::string> header = {"preset", "algorithm", "runs", "balanced", "diverged"};
+  std::vector<std::string> header = {"preset", "algorithm", "runs", "balanced", "diverged",
+                                     "mean_balance_rate"};
   for (const char* prefix : {"iae_", "sum_"}) {
     for (const std::string& stem : stems) {
       header.push_back(prefix + stem + "_mean");
@@ -205,7 +215,7 @@ void WriteComparison(std::FILE* file, const Comparison& comparison) {
   for (std::size_t e = 0; e < rows.size(); ++e) {
     const CompareRow& row = rows[e];
     csv.Text(row.name).Text(row.algorithm);
-    csv.Int(row.runs).Int(row.balanced).Int(row.diverged);
+    csv.Int(row.runs).Int(row.balanced).Int(row.diverged).Double(row.mean_balance_rate);
     for (const std::vector<MeanSd>* figures : {&row.iae, &row.step_sum}) {
       for (const MeanSd& moments : *figures) csv.Double(moments.mean).Double(moments.sd);
     }

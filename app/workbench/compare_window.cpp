@@ -1,6 +1,7 @@
 #include "compare_window.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -235,7 +236,7 @@ void CompareWindow::RefreshTable() {
     }
   }
   // Columns: algorithm, preset, one per reported figure (the last is the total), balanced,
-  // the reference. The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps
+  // the balance rate from 100 starts, the reference. The cart-pole's figures on the thesis' scale (table 5.3: the sum over steps
   // without dt); the pantograph's as IAE = sum |e| dt in mm s (table 5.5).
   // A plant that tracks a planar path reports its errors in mm (its figures are m s in SI).
   const bool pantograph =
@@ -245,7 +246,7 @@ void CompareWindow::RefreshTable() {
   for (const QString& name : figure_names) {
     headers.append(pantograph ? tr("IAE %1 (mm·s)").arg(name) : tr("IAE %1 (Σ|x|)").arg(name));
   }
-  headers.append({tr("balanced"), tr("thesis")});
+  headers.append({tr("balanced"), tr("100 starts"), tr("thesis")});
   table_->clear();
   table_->setColumnCount(headers.size());
   table_->setHorizontalHeaderLabels(headers);
@@ -263,6 +264,14 @@ void CompareWindow::RefreshTable() {
     }
     table_->setItem(r, column++,
                     new QTableWidgetItem(tr("%1 of %2").arg(row.balanced).arg(row.runs)));
+    auto* starts = new QTableWidgetItem(
+        std::isnan(row.mean_balance_rate)
+            ? QStringLiteral("–")
+            : QStringLiteral("%1 %").arg(100.0 * row.mean_balance_rate, 0, 'f', 0));
+    starts->setToolTip(tr("The share of 100 noise-free test runs of each run's answer, from "
+                          "random starts of the plant's initial distribution, that balanced; "
+                          "the mean over the runs."));
+    table_->setItem(r, column++, starts);
     table_->setItem(r, column++, new QTableWidgetItem(QString::fromStdString(row.reference)));
   }
 }

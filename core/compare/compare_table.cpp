@@ -1,5 +1,6 @@
 #include "compare/compare_table.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -42,13 +43,20 @@ CompareRow SummarizeRuns(const CompareEntry& entry, const std::vector<CompareRun
   const std::size_t figures = row.figure_names.size();
   row.mean_point_estimate = Eigen::VectorXd::Zero(runs.front().point_estimate.size());
   double settled = 0.0;
+  double balance_sum = 0.0;
+  int balance_runs = 0;
   for (const CompareRun& run : runs) {
+    if (run.balance.starts > 0) {
+      balance_sum += run.balance.rate();
+      ++balance_runs;
+    }
     row.balanced += run.score.balanced ? 1 : 0;
     row.diverged += run.score.diverged ? 1 : 0;
     row.mean_point_estimate += run.point_estimate;
     settled += SettledIteration(run.curve, run.curve_first_iteration);
   }
   row.mean_point_estimate /= static_cast<double>(runs.size());
+  row.mean_balance_rate = balance_runs > 0 ? balance_sum / balance_runs : NAN;
   row.mean_settled_iteration = settled / static_cast<double>(runs.size());
   row.iterations_done = runs.front().iterations_done;
   for (std::size_t i = 0; i < figures; ++i) {

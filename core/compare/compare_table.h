@@ -21,6 +21,9 @@ struct CompareRow {
   int runs = 0;           ///< finished runs summarised
   int balanced = 0;       ///< runs whose test run balanced (TestRunScore::balanced)
   int diverged = 0;       ///< runs whose test run blew up (left out of the moments)
+  /// Over the runs, the mean of each run's balance rate from kBalanceStarts starts
+  /// (CompareRun::balance), in [0, 1]; NaN when no run measured one (a tracking task).
+  double mean_balance_rate = 0.0;
   /// The reported signals' names, then the total's ("phi", "p", "a", "phi+p+a").
   std::vector<std::string> figure_names;
   /// Per figure: FiniteMoments over the runs of IAE = sum_t |x_t| dt (unit of the signal x s)

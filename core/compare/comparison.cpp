@@ -76,6 +76,9 @@ void Comparison::FinishRun() {
       static_cast<int>(initial_state_.size()) == model_->plant().state_dim();
   run.score = same_plant ? ScoreTestRun(*model_, run.point_estimate, initial_state_)
                          : ScoreTestRun(*model_, run.point_estimate);
+  if (!model_->plant().task().success_bounds.empty()) {
+    run.balance = MeasureBalanceRate(*model_, run.point_estimate);
+  }
   iterations_before_ += run.iterations_done;
   rollouts_before_ += static_cast<long long>(run.iterations_done +
                                              (DescribeAlgorithm(current_experiment_).evaluates_initial_state ? 1 : 0)) *

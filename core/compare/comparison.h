@@ -16,6 +16,7 @@
 #include "compare/compare_plan.h"
 #include "experiment/experiment.h"
 #include "experiment/run/experiment_runner.h"
+#include "metrics/balance_rate.h"
 #include "metrics/test_run.h"
 
 namespace bps {
@@ -38,6 +39,10 @@ struct CompareRun {
   /// PMMH: the posterior mean over the last quarter of the samples; the others the final theta.
   Eigen::VectorXd point_estimate;
   TestRunScore score;  ///< the noise-free test run of point_estimate
+  /// point_estimate's noise-free test runs from kBalanceStarts starts of the plant's initial
+  /// distribution (metrics/balance_rate.h); no runs (starts 0) for a task without success
+  /// bounds (the pantograph tracks, it does not balance).
+  BalanceRate balance;
 };
 
 /// The run's curve as a return R per iteration, so that algorithms overlay on one axis: a

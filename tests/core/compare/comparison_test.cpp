@@ -11,6 +11,7 @@
 #include "compare/compare_table.h"
 #include "compare/comparison.h"
 #include "experiment/run/experiment_runner.h"
+#include "metrics/balance_rate.h"
 #include "metrics/test_run.h"
 #include "support/experiment_access.h"
 
@@ -74,6 +75,9 @@ class ComparisonTest : public QObject {
           ScoreTestRun(model, run.point_estimate, comparison.test_initial_state());
       QCOMPARE(run.score.figures.back().step_sum, score.figures.back().step_sum);
       QCOMPARE(run.score.balanced, score.balanced);
+      // And from the 100 random starts, as MeasureBalanceRate counts them itself.
+      QCOMPARE(run.balance.starts, kBalanceStarts);
+      QCOMPARE(run.balance.balanced, MeasureBalanceRate(model, run.point_estimate).balanced);
     }
     QVERIFY(comparison.test_initial_state() ==
             TestRunInitialState(ExperimentModel(comparison.plan().entries.front().experiment)));
@@ -93,6 +97,9 @@ class ComparisonTest : public QObject {
       }
     }
     QCOMPARE(finished, 3);
+    // The pantograph tracks a path; it has no success bounds, so no balance rate.
+    for (const CompareRun& run : comparison.finished_runs()) QCOMPARE(run.balance.starts, 0);
+    QVERIFY(std::isnan(CompareTable(comparison).front().mean_balance_rate));
     QVERIFY_THROWS_EXCEPTION(std::logic_error, comparison.Step());
   }
 
@@ -131,6 +138,8 @@ class ComparisonTest : public QObject {
                               SettledIteration(runs[1].curve, runs[1].curve_first_iteration)) /
                              2.0;
       QCOMPARE(row.mean_settled_iteration, settled);
+      QCOMPARE(row.mean_balance_rate,
+               (runs[0].balance.rate() + runs[1].balance.rate()) / 2.0);
     }
     // The references of thesis table 5.3, from the preset files.
     QCOMPARE(rows[0].reference, std::string("378.2"));
