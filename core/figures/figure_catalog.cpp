@@ -1,5 +1,9 @@
 #include "figures/figure_catalog.h"
 
+#include <algorithm>
+
+#include "experiment/presets/presets.h"
+
 // The titles are translated by the workbench (context "FigureCatalog"); the core has no Qt.
 #define QT_TRANSLATE_NOOP(context, text) text
 
@@ -17,7 +21,19 @@ FigureSpec Figure(std::string numbers, const char* title, std::vector<FigurePart
   return spec;
 }
 
+// The group "thesis-5.2-smc" holds this project's additions to the thesis' 5.2 groups (the
+// tempered SMC presets, issue 13). A thesis figure draws the thesis' runs: from a group it
+// takes the members that are not additions, and keeps the group's name for the Compare
+// window's list of the group's figures.
+constexpr char kAdditionsGroup[] = "thesis-5.2-smc";
+
 FigureSpec FromGroup(FigureSpec spec, std::string group, int runs = 1) {
+  const std::vector<std::string> additions = PresetsInGroup(kAdditionsGroup);
+  for (const std::string& name : PresetsInGroup(group)) {
+    if (std::find(additions.begin(), additions.end(), name) == additions.end()) {
+      spec.presets.push_back(name);
+    }
+  }
   spec.group = std::move(group);
   spec.runs = runs;
   return spec;

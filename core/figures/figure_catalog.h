@@ -40,8 +40,10 @@ struct FigureSpec {
   std::string numbers;  ///< "5.8", "5.26-5.27"
   std::string title;    ///< the thesis' caption, shortened (English; translated in the GUI)
   std::vector<FigurePart> parts;
-  /// The presets that run, in this order; or empty and `group` names a comparison group,
-  /// whose presets run in table 5.3's order (compare/compare_plan.h).
+  /// The presets that run (in table 5.3's order, compare/compare_plan.h). A figure of a
+  /// comparison group names the group too: its presets are then the group's thesis runs, the
+  /// group's members less this project's additions (the group "thesis-5.2-smc"), so a thesis
+  /// figure keeps drawing what the thesis drew. Empty presets: the whole group runs.
   std::vector<std::string> presets;
   std::string group;
   /// Runs per preset: the thesis' 5 where it shows sd bands, else 1.
