@@ -1,6 +1,7 @@
 // The catalogue of the thesis' figures (core/figures/figure_catalog.h): every entry's presets
 // and group exist and plan (figure_run.h's FigureRun), ids are unique file stems, lookups by id
 // and by number (also inside a range "5.22-5.24"), and the figures not made are not in it.
+#include <algorithm>
 #include <cctype>
 #include <set>
 #include <stdexcept>
@@ -24,18 +25,29 @@ class FigureCatalogTest : public QObject {
       const std::string& id = spec.id;
       QVERIFY2(!spec.parts.empty(), id.c_str());
       QVERIFY2(spec.runs >= 1, id.c_str());
-      // Either presets or a group, never both, and each exists.
-      QVERIFY2(spec.presets.empty() != spec.group.empty(), id.c_str());
+      // Presets, each of which exists; a group figure's are the group's thesis runs: members
+      // of the group that are not this project's additions (thesis-5.2-smc).
+      QVERIFY2(!spec.presets.empty(), id.c_str());
       for (const std::string& preset : spec.presets) {
         QVERIFY2(PresetJson(preset).has_value(), (id + ": " + preset).c_str());
       }
       if (!spec.group.empty()) {
-        QVERIFY2(!PresetsInGroup(spec.group).empty(), (id + ": " + spec.group).c_str());
+        const std::vector<std::string> members = PresetsInGroup(spec.group);
+        const std::vector<std::string> additions = PresetsInGroup("thesis-5.2-smc");
+        std::size_t thesis_members = 0;
+        for (const std::string& member : members) {
+          const bool added =
+              std::find(additions.begin(), additions.end(), member) != additions.end();
+          const bool drawn =
+              std::find(spec.presets.begin(), spec.presets.end(), member) != spec.presets.end();
+          QVERIFY2(added != drawn, (id + ": " + member).c_str());
+          if (!added) ++thesis_members;
+        }
+        QCOMPARE(spec.presets.size(), thesis_members);
       }
       // It plans (nothing runs until Step()): every preset validates, and with the spec's runs.
       const FigureRun run(spec, FigureOptions{});
-      const std::size_t expected =
-          spec.group.empty() ? spec.presets.size() : PresetsInGroup(spec.group).size();
+      const std::size_t expected = spec.presets.size();
       QCOMPARE(run.plan().entries.size(), expected);
       QCOMPARE(run.plan().runs, spec.runs);
       QVERIFY(!run.done());
