@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <type_traits>
 
 #include <QAreaSeries>
 #include <QChartView>
@@ -89,6 +90,23 @@ QStringList ParameterUnits(const bps::Experiment& experiment, const QStringList&
 constexpr int kMinimumPlotRowHeight = 260;
 // More plots shown than this: three columns, not two, so that 30 scroll through 10 rows.
 constexpr int kTwoColumnPlots = 8;
+
+// Rows [first, end) of `rows` (a tempered SMC run's newest population) as rows of their own.
+RunRows SliceRows(const RunRows& rows, int first, int end) {
+  const auto cut = [first, end](const auto& column) {
+    using Column = std::decay_t<decltype(column)>;
+    if (static_cast<int>(column.size()) < end) return Column{};
+    return Column(column.begin() + first, column.begin() + end);
+  };
+  RunRows slice;
+  slice.iteration = cut(rows.iteration);
+  slice.chain = cut(rows.chain);
+  for (const std::vector<double>& column : rows.theta) slice.theta.push_back(cut(column));
+  slice.objective = cut(rows.objective);
+  slice.accepted = cut(rows.accepted);
+  slice.running_acceptance = cut(rows.running_acceptance);
+  return slice;
+}
 
 QScrollArea* Scrolling(QWidget* content, QWidget* parent) {
   auto* area = new QScrollArea(parent);
@@ -480,7 +498,18 @@ void ResultsView::RefreshDiagnosticsNow() {
 
 void ResultsView::RequestBand() {
   if (!time_response_->band_shown() || source_ == nullptr || source_->size() == 0) return;
-  std::vector<Eigen::VectorXd> thetas = PosteriorDraws(*source_, burn_in_->value(), kBandDraws);
+  std::vector<Eigen::VectorXd> thetas;
+  if (smc_population_ > 0) {
+    // A tempered SMC run: the draws are the newest complete stage's population.
+    rows_ = source_->size();
+    KeptFromIteration();
+    if (smc_first_row_ < 0) return;
+    const RunRows population = SliceRows(
+        *source_, smc_first_row_, std::min(smc_first_row_ + smc_population_, source_->size()));
+    thetas = PosteriorDraws(population, 0, kBandDraws);
+  } else {
+    thetas = PosteriorDraws(*source_, burn_in_->value(), kBandDraws);
+  }
   if (thetas.empty()) return;
   band_refresh_->Request(experiment_, std::move(thetas));
 }

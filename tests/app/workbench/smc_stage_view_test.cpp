@@ -35,6 +35,7 @@
 #include "plots/smc_stage_rate_plot.h"
 #include "plots/smc_stage_table.h"
 #include "plots/smc_stage_temperature_plot.h"
+#include "plots/time_response_plot.h"
 #include "plots/trace_plot.h"
 #include "plots/parameter_trace_panel.h"
 #include "results_view.h"
@@ -308,6 +309,12 @@ class SmcStageViewTest : public QObject {
     QVERIFY(view.ShowPage(QStringLiteral("histograms")));
     QCOMPARE(view.histograms()->plot(0)->counted_samples(), kPopulation);
     QCOMPARE(view.histograms()->plot(1)->counted_samples(), kPopulation);
+
+    // The posterior band's draws come from the newest population (M = kBandDraws here, so
+    // this checks that a band is drawn, not which rows it took).
+    view.time_response()->SetBandShown(true);
+    view.RefreshBandNow();
+    QCOMPARE(view.band().draws, kPopulation);
 
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
