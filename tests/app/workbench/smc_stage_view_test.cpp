@@ -39,6 +39,7 @@
 #include "plots/trace_plot.h"
 #include "plots/parameter_trace_panel.h"
 #include "results_view.h"
+#include "run_buffer.h"
 #include "run_controller.h"
 #include "run_export.h"
 
@@ -136,6 +137,39 @@ class SmcStageViewTest : public QObject {
     QCOMPARE(table.NewestComplete(kPopulation), 3);  // stage 4 has 20 of its 50 records
     // Fewer columns than the layout (another runner's rows): no table, no crash.
     QCOMPARE(widgets::ReadSmcStages(std::vector<std::vector<double>>(3)).size(), 0);
+  }
+
+  void BufferCarriesTheValueColumns() {
+    bps::workbench::RunBuffer buffer;
+    buffer.Reset({"k_1", "k_2"}, bps::RunObjective{}, true, 0, 2, 3 * kPopulation);
+    bps::workbench::RunCursor cursor;
+    RunRows read;
+    for (int i = 0; i < 3 * kPopulation; ++i) {
+      bps::IterationRecord record;
+      record.iteration = i;
+      record.theta = Eigen::Vector2d(i, -i);
+      // The first record fixes the column count; a shorter later one is padded with NaN.
+      record.values = i == 70 ? std::vector<double>{1.0}
+                              : std::vector<double>(widgets::kSmcValueColumnCount, i + 0.5);
+      buffer.Append(record);
+      if (i % 40 == 0) read.Append(buffer.ReadNew(&cursor));  // the GUI's growing copy
+    }
+    read.Append(buffer.ReadNew(&cursor));
+    const RunRows all = buffer.ReadAll();
+    QCOMPARE(static_cast<int>(all.values.size()), int{widgets::kSmcValueColumnCount});
+    // The copy grown read by read holds what the buffer holds (NaN where NaN: != itself).
+    QCOMPARE(read.values.size(), all.values.size());
+    for (std::size_t c = 0; c < all.values.size(); ++c) {
+      QCOMPARE(read.values[c].size(), std::size_t{3 * kPopulation});
+      for (std::size_t i = 0; i < all.values[c].size(); ++i) {
+        const double a = read.values[c][i];
+        const double b = all.values[c][i];
+        QVERIFY(a == b || (std::isnan(a) && std::isnan(b)));
+      }
+    }
+    QCOMPARE(all.values[widgets::kSmcBeta][149], 149.5);
+    QCOMPARE(all.values[0][70], 1.0);
+    QVERIFY(std::isnan(all.values[1][70]));
   }
 
   void PickSpreadsFirstToNewest() {
