@@ -87,8 +87,8 @@ class ResultsView : public QWidget {
   bool RefreshPending();
 
   /// Shows the tab named "traces", "histograms", "diagnostics", "autocorrelation", "return",
-  /// "acceptance", "adaptation", "stages", "time", "path" or "animation"; false for another name or a
-  /// hidden tab.
+  /// "acceptance", "adaptation", "stages", "time", "path" or "animation"; false for another
+  /// name or a hidden tab.
   bool ShowPage(const QString& name);
 
   /// Burn-in as a percentage of the iterations done (default 75: the thesis' last quarter).

@@ -1,14 +1,15 @@
 #pragma once
 /// One parameter's population at a few stages of a tempered SMC run, overlaid (issue 13): each
 /// chosen stage's histogram as a step line, lighter for earlier stages and darker for later
-/// ones, named "stage s, β b" (the page shows one legend for all plots, SmcStagePage), so that a reader sees at a glance how the
-/// population narrows from the prior (stage 0) to the posterior (beta = 1). Overlaid rather
-/// than one stage at a time behind a slider: the comparison is the point, and a slider hides
-/// it behind an interaction a new user must find.
+/// ones, named "stage s, β b" (the page shows one legend for all plots, SmcStagePage), so
+/// that a reader sees at a glance how the population narrows from the prior (stage 0) to the
+/// posterior (beta = 1). Overlaid rather than one stage at a time behind a slider: the
+/// comparison is the point, and a slider hides it behind an interaction a new user must find.
 ///
-/// Each stage is binned over its own range (BinCount equal bins) and drawn as a density (count /
-/// (samples x bin width), unit 1/[parameter]), so that a wide prior and a narrow posterior are
-/// both drawn with their shape and equal areas; on shared bins the posterior would be one bar.
+/// Each stage is binned over its own range (BinCount equal bins) and drawn as a density
+/// (count / (samples x bin width); its ticks are not labelled, the shape is what matters), so
+/// that a wide prior and a narrow posterior are both drawn with their shape and equal areas;
+/// on shared bins a narrow posterior would be one bar.
 
 #include <vector>
 

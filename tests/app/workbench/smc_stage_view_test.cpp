@@ -56,9 +56,8 @@ constexpr int kPopulation = 50;
 // The linear-Gaussian example (two gains, exact log J: fast) with its algorithm replaced by
 // `algorithm`.
 bps::Experiment Example(const QJsonObject& algorithm) {
-  QJsonObject document =
-      QJsonDocument::fromJson(QByteArray::fromStdString(*bps::PresetJson("linear-gaussian-example")))
-          .object();
+  const std::string preset = *bps::PresetJson("linear-gaussian-example");
+  QJsonObject document = QJsonDocument::fromJson(QByteArray::fromStdString(preset)).object();
   if (!algorithm.isEmpty()) document.insert(QStringLiteral("algorithm"), algorithm);
   return bps::ParseExperiment(QJsonDocument(document).toJson().toStdString());
 }
