@@ -474,7 +474,23 @@ void ResultsView::RequestDiagnostics(bool force) {
     return;
   }
   diagnostics_behind_ = false;
+  if (smc_population_ > 0) {
+    // A tempered SMC run: the figures of the newest complete stage's population, the sample
+    // the histograms show (a burn-in share of every stage's records would mix temperatures).
+    const RunRows population = NewestPopulation();
+    if (population.size() > 0) diagnostics_refresh_->Request(population, 0);
+    return;
+  }
   diagnostics_refresh_->Request(*source_, burn_in_->value());
+}
+
+RunRows ResultsView::NewestPopulation() {
+  if (source_ == nullptr || smc_population_ <= 0) return {};
+  rows_ = source_->size();
+  KeptFromIteration();
+  if (smc_first_row_ < 0) return {};
+  return SliceRows(*source_, smc_first_row_,
+                   std::min(smc_first_row_ + smc_population_, source_->size()));
 }
 
 void ResultsView::ShowDiagnostics(const RunDiagnostics& diagnostics) {
@@ -492,6 +508,13 @@ void ResultsView::ShowDiagnostics(const RunDiagnostics& diagnostics) {
 void ResultsView::RefreshDiagnosticsNow() {
   if (source_ == nullptr || source_->size() == 0) return;
   diagnostics_refresh_->Cancel();  // a running one would show older rows after this
+  if (smc_population_ > 0) {
+    const RunRows population = NewestPopulation();
+    if (population.size() == 0) return;
+    const ChainColumns chains = SplitChains(population);
+    ShowDiagnostics(ComputeRunDiagnostics(chains, BurnInIteration(chains, 0)));
+    return;
+  }
   const ChainColumns chains = SplitChains(*source_);
   ShowDiagnostics(ComputeRunDiagnostics(chains, BurnInIteration(chains, burn_in_->value())));
 }
@@ -501,12 +524,7 @@ void ResultsView::RequestBand() {
   std::vector<Eigen::VectorXd> thetas;
   if (smc_population_ > 0) {
     // A tempered SMC run: the draws are the newest complete stage's population.
-    rows_ = source_->size();
-    KeptFromIteration();
-    if (smc_first_row_ < 0) return;
-    const RunRows population = SliceRows(
-        *source_, smc_first_row_, std::min(smc_first_row_ + smc_population_, source_->size()));
-    thetas = PosteriorDraws(population, 0, kBandDraws);
+    thetas = PosteriorDraws(NewestPopulation(), 0, kBandDraws);
   } else {
     thetas = PosteriorDraws(*source_, burn_in_->value(), kBandDraws);
   }

@@ -143,6 +143,9 @@ class ResultsView : public QWidget {
   // The first iteration kept after burn-in: the newest complete stage's first record for a tempered
   // SMC run (smc_first_row_ updated), else burn_in_ percent of the rows.
   int KeptFromIteration();
+  // A tempered SMC run's newest complete stage's records (empty before one, or another run):
+  // what its histograms, diagnostics and posterior band are of.
+  RunRows NewestPopulation();
   // `full`: every plot of the page; otherwise, while live, one trace plot per call (below).
   void RefreshVisiblePage(bool full = true);
   void RefreshPage(unsigned page, bool full = true);

@@ -343,6 +343,10 @@ class SmcStageViewTest : public QObject {
     QCOMPARE(view.histograms()->plot(0)->counted_samples(), kPopulation);
     QCOMPARE(view.histograms()->plot(1)->counted_samples(), kPopulation);
 
+    // The diagnostics are of the newest population too: M draws, one chain.
+    view.RefreshDiagnosticsNow();
+    QCOMPARE(view.diagnostics().rows, kPopulation);
+
     // The posterior band's draws come from the newest population (M = kBandDraws here, so
     // this checks that a band is drawn, not which rows it took).
     view.time_response()->SetBandShown(true);
