@@ -260,9 +260,10 @@ void ResultsView::BeginRun(const bps::Experiment& experiment, const RunInfo& inf
   burn_in_->setEnabled(!smc);
   burn_in_label_->setEnabled(!smc);
   const QString burn_in_tip =
-      smc ? tr("A tempered SMC run has no burn-in: the histograms show the newest complete "
-               "stage's population (at the end, the weighted posterior sample), and the traces "
-               "shade the stages before it. The Stages tab shows every stage.")
+      smc ? tr("A tempered SMC run has no burn-in: the histograms, the diagnostics and the "
+               "posterior band are of the newest complete stage's population (at the end, the "
+               "weighted posterior sample), and the traces shade the stages before it. The "
+               "Stages tab shows every stage.")
           : tr("Samples discarded as burn-in, as a share of the iterations so far. "
                "75 % keeps the last quarter, the thesis' point estimate.");
   burn_in_->setToolTip(burn_in_tip);

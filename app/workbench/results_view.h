@@ -8,9 +8,10 @@
 /// A policy with many gains (the ballbot's 30) shows the traces and histograms of the parameters
 /// chosen in a picker above the tabs (four at a time to start), in pages that scroll.
 /// A tempered SMC run (issue 13) has a Stages tab (temperature, ESS and acceptance per stage,
-/// the population's histograms at a few stages); its Histograms tab shows the newest complete
-/// stage's population (the weighted posterior sample at the end) instead of a burn-in share,
-/// its traces shade the stages before it, and the burn-in control is disabled and says so.
+/// the population's histograms at a few stages); its Histograms tab, diagnostics and posterior
+/// band are of the newest complete stage's population (the weighted posterior sample at the
+/// end) instead of a burn-in share, its traces shade the stages before it, its Acceptance tab
+/// is hidden (the Stages tab has each stage's), and the burn-in control is disabled and says so.
 
 #include <vector>
 
