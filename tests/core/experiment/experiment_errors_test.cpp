@@ -223,7 +223,7 @@ class ExperimentErrorsTest : public QObject {
         "reward.type", "unknown reward type 'cubic' (known: interval, absolute, quadratic, "
         "bounded_quadratic)");
     row("unknown algorithm type", cart, R"("type": "pmmh")", R"("type": "mh")", "algorithm.type",
-        "unknown algorithm type 'mh' (known: pmmh, enac, gpomdp, reinforce, adaptive_pd)");
+        "unknown algorithm type 'mh' (known: pmmh, smc_tempered, enac, gpomdp, reinforce, adaptive_pd)");
     row("unknown resampling", cart, R"("multinomial")", R"("bogus")", "algorithm.resampling",
         "unknown resampling scheme 'bogus' (known: multinomial, systematic, stratified, "
         "residual)");
