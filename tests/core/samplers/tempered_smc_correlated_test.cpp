@@ -114,7 +114,9 @@ QStringList TemperatureProblems(const TemperedSmc& smc, const QString& label) {
 // 4 of them is a looser bound than 4 normal SEs would be: P(|t_(R-1)| > 4) is 0.005 for R = 8
 // and 3e-4 for R = 40 (per check; 6 checks per row). SMC's O(1/M) bias (self-normalised
 // weights, resampled duplicates: the sd comes out a few per cent low at M = 200) is not in the
-// repeats' SE; the 10% on the sd covers it, and the means' bias was below their SE here.
+// repeats' SE; the 10% on the sd covers it, and the means' bias was below their SE here. The
+// seeds are fixed; with the seed bases 3000, 4000, 5000 and 6000 instead of 2000 every row
+// passed as well.
 QStringList CheckRuns(const TemperedSmcOptions& options, const NoiseTarget& target, int repeats,
                       const testing::GridPosterior& exact, const QString& label) {
   std::vector<std::vector<double>> means(2), sds(2);
@@ -253,9 +255,10 @@ class TemperedSmcCorrelatedTest : public QObject {
     // With N = 1 (Var log J_hat about 4 near the posterior) a fresh u per move makes the
     // estimate's noise dominate the MH ratio; rho = 0.9 keeps u' close to u, so the ratio
     // mostly sees theta's change and accepts more often (the point of correlated moves).
-    // Measured over about 4500 decisions each: 0.208 (rho 0) and 0.298 (rho 0.9), binomial
-    // SE about 0.007 each (more in truth: a particle's K moves are dependent). The bound, 1.2
-    // times rho 0's rate, sits about 5 SEs of the difference below the measured gap.
+    // Measured over about 4500 decisions each: 0.208 (rho 0) and 0.298 (rho 0.9) with this
+    // seed; with seeds 32-34 0.225-0.226 and 0.296-0.332, ratios 1.32-1.48. The bound, 1.2
+    // times rho 0's rate, is below all of them by 0.03-0.06 in rate, against a seed-to-seed
+    // spread of the rates of about 0.01-0.02.
     const NoiseTarget target = FilterNoiseTarget(problem_, 1);
     TemperedSmc fresh(Options(300, 5, 0.0), target.target, target.dimension, 31);
     TemperedSmc correlated(Options(300, 5, 0.9), target.target, target.dimension, 31);
