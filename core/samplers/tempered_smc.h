@@ -206,7 +206,10 @@ class TemperedSmc {
   /// concurrent calls need a log-target that allows them (a filter per thread).
   SmcStagePlan PlanStage() const;
   SmcMovedParticle MoveParticle(const SmcStagePlan& plan, int particle) const;
-  /// Throws std::invalid_argument unless `moved` has M particles of dimension d.
+  /// Throws std::invalid_argument, naming the first wrong particle, unless `moved` has M
+  /// particles of dimension d, each carrying noise_dimension() normals (none without a
+  /// NoiseLogTarget); a refused call changes nothing. The previous population's noise is
+  /// released (0 x 0) here.
   const SmcStageRecord& FinishStage(SmcStagePlan plan, std::vector<SmcMovedParticle> moved);
 
   double beta() const;
