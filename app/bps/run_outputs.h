@@ -3,8 +3,9 @@
 /// names its table and fields; experiment/run/run_writer.h writes them):
 ///   samples.csv or learning.csv, summary.json, experiment.json
 /// the runner's extra tables (ExperimentRunner::extra_tables(): a tempered SMC run's
-/// stages.csv and populations.csv) beside them, and with RunFormat::kCmdStan (`--format cmdstan`, MCMC only) also output_1.csv, ... one
-/// CmdStan CSV per chain (experiment/run/cmdstan_output.h).
+/// stages.csv and populations.csv) beside them, and with RunFormat::kCmdStan (`--format
+/// cmdstan`, PMMH and tempered SMC only) also output_1.csv, ... one CmdStan CSV per chain
+/// (experiment/run/cmdstan_output.h).
 /// All are written to temporary names first and renamed together only when every one was
 /// written completely; summary.json is renamed last, so its presence marks a complete run.
 

@@ -78,7 +78,9 @@ void SmcRunner::set_particle_mover(ParticleMover mover) {
 
 void SmcRunner::Initialize() {
   // A fresh sampler each time, so that a restarted run repeats the same numbers.
-  if (!records_.empty()) smc_ = MakeSampler(model_, seed_override_.value_or(model_.experiment().seed));
+  if (!records_.empty()) {
+    smc_ = MakeSampler(model_, seed_override_.value_or(model_.experiment().seed));
+  }
   smc_->Initialize();
   records_.clear();
   queued_.clear();

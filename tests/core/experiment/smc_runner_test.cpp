@@ -201,7 +201,8 @@ class SmcRunnerTest : public QObject {
     const std::unique_ptr<ExperimentRunner> a = RunToEnd(model);
     const std::unique_ptr<ExperimentRunner> b = RunToEnd(model);
     QCOMPARE(RunTableText(*a, a->table_first_record()), RunTableText(*b, b->table_first_record()));
-    QCOMPARE(TableText(a->extra_tables(), "stages.csv"), TableText(b->extra_tables(), "stages.csv"));
+    QCOMPARE(TableText(a->extra_tables(), "stages.csv"),
+             TableText(b->extra_tables(), "stages.csv"));
     QCOMPARE(TableText(a->extra_tables(), "populations.csv"),
              TableText(b->extra_tables(), "populations.csv"));
     QCOMPARE(a->SummaryFields(1.0), b->SummaryFields(1.0));
