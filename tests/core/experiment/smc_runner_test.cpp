@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -216,6 +217,38 @@ class SmcRunnerTest : public QObject {
     other->Initialize();
     while (!other->done()) other->Step();
     QVERIFY(TableText(other->extra_tables(), "populations.csv") != first);
+  }
+
+  void anotherMoverGivesTheSameBits() {
+    // The MPI seam: a mover that computes the particles in reverse order (as a distributed
+    // one computes them anywhere) and returns them in index order changes nothing.
+    const Experiment experiment = SmcExperiment(6, R"({"population": 30, "particles": 3})");
+    const ExperimentModel model(experiment);
+    const std::unique_ptr<ExperimentRunner> plain = RunToEnd(model);
+    SmcRunner reversed(model, std::nullopt);
+    reversed.set_particle_mover([](const TemperedSmc& smc, const SmcStagePlan& plan) {
+      const int m = smc.options().particles;
+      std::vector<SmcMovedParticle> moved(static_cast<std::size_t>(m));
+      for (int i = m - 1; i >= 0; --i) {
+        moved[static_cast<std::size_t>(i)] = smc.MoveParticle(plan, i);
+      }
+      return moved;
+    });
+    reversed.Initialize();
+    while (!reversed.done()) reversed.Step();
+    QCOMPARE(TableText(reversed.extra_tables(), "populations.csv"),
+             TableText(plain->extra_tables(), "populations.csv"));
+    QCOMPARE(reversed.SummaryFields(1.0), plain->SummaryFields(1.0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, reversed.set_particle_mover(nullptr));
+    // A mover that loses a particle is refused by the sampler, not a crash.
+    SmcRunner broken(model, std::nullopt);
+    broken.set_particle_mover([](const TemperedSmc& smc, const SmcStagePlan& plan) {
+      std::vector<SmcMovedParticle> moved = MoveParticlesInTurn(smc, plan);
+      moved.pop_back();
+      return moved;
+    });
+    broken.Initialize();
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, broken.Step());
   }
 
   void recordsAndTablesLayout() {
