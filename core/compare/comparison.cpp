@@ -67,9 +67,8 @@ void Comparison::FinishRun() {
   run.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start_).count();
   run.curve_quantity = runner_->objective_name();
-  run.curve.reserve(runner_->records().size());
-  for (const IterationRecord& record : runner_->records()) run.curve.push_back(record.objective);
-  run.curve_first_iteration = runner_->records().empty() ? 0 : runner_->records().front().iteration;
+  run.curve = runner_->LearningCurve();
+  run.curve_first_iteration = runner_->learning_curve_first_iteration();
   run.rollouts_per_iteration = runner_->rollouts_per_iteration();
   run.point_estimate = runner_->PointEstimate();
   const bool same_plant =

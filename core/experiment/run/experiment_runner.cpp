@@ -14,6 +14,17 @@ std::vector<std::string> ExperimentRunner::theta_columns() const {
   return columns;
 }
 
+std::vector<double> ExperimentRunner::LearningCurve() const {
+  std::vector<double> curve;
+  curve.reserve(records().size());
+  for (const IterationRecord& record : records()) curve.push_back(record.objective);
+  return curve;
+}
+
+int ExperimentRunner::learning_curve_first_iteration() const {
+  return records().empty() ? 0 : records().front().iteration;
+}
+
 std::string ExperimentRunner::SaveCheckpoint() const {
   throw std::logic_error("this algorithm's runs cannot be checkpointed");
 }

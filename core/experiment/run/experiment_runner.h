@@ -102,6 +102,13 @@ class ExperimentRunner {
   virtual Eigen::VectorXd PointEstimate() const = 0;
   /// Rollouts simulated per iteration (PMMH the particle count, a gradient method its batch).
   virtual int rollouts_per_iteration() const = 0;
+  /// The learning curve a comparison draws, one value of objective() per iteration from
+  /// learning_curve_first_iteration() on. By default every record's objective (PMMH log J_hat
+  /// at iterations 0..K, a gradient method's average return at 1..K); an algorithm with
+  /// several records per iteration says better (tempered SMC: one value per stage).
+  virtual std::vector<double> LearningCurve() const;
+  /// The iteration of LearningCurve()'s first value: the first record's iteration by default.
+  virtual int learning_curve_first_iteration() const;
 
   /// The policy's parameter names, e.g. "k_phi".
   const std::vector<std::string>& parameter_names() const { return parameter_names_; }

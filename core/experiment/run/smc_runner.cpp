@@ -1,5 +1,6 @@
 #include "experiment/run/smc_runner.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -180,6 +181,21 @@ Eigen::VectorXd SmcRunner::PointEstimate() const {
 int SmcRunner::rollouts_per_iteration() const {
   const SmcTemperedSpec& spec = model_.experiment().algorithm.As<SmcTemperedSpec>();
   return spec.smc.particles * spec.smc.moves_per_stage * spec.filter.particles;
+}
+
+std::vector<double> SmcRunner::LearningCurve() const {
+  std::vector<double> curve;
+  if (!initialized_) return curve;
+  const std::size_t m = static_cast<std::size_t>(smc_->options().particles);
+  std::vector<double> stage_values(m);
+  for (std::size_t first = 0; first + m <= records_.size(); first += m) {
+    for (std::size_t i = 0; i < m; ++i) stage_values[i] = records_[first + i].objective;
+    // The lower median for an even M: a value some particle has.
+    std::nth_element(stage_values.begin(), stage_values.begin() + (m - 1) / 2,
+                     stage_values.end());
+    curve.push_back(stage_values[(m - 1) / 2]);
+  }
+  return curve;
 }
 
 std::vector<std::string> SmcRunner::value_columns() const {

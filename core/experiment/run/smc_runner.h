@@ -81,6 +81,11 @@ class SmcRunner final : public ExperimentRunner {
   Eigen::VectorXd PointEstimate() const override;
   /// M K N: one stage's rollouts.
   int rollouts_per_iteration() const override;
+  /// One value per stage handed out, stage 0 first: the median of the population's log J_hat
+  /// (a typical particle: robust to the -inf of failing policies and to the few lucky
+  /// estimates that dominate a mean of J_hat).
+  std::vector<double> LearningCurve() const override;
+  int learning_curve_first_iteration() const override { return 0; }
 
   std::vector<std::string> value_columns() const override;
   std::size_t table_first_record() const override;

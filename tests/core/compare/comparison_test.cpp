@@ -34,7 +34,8 @@ void RunToTheEnd(Comparison& comparison) {
   long long last = -1;
   while (!comparison.done()) {
     comparison.Step();
-    QVERIFY(comparison.iterations_done() > last);
+    // >=: a tempered SMC stage is M steps (one record each), so not every step ends one.
+    QVERIFY(comparison.iterations_done() >= last);
     QVERIFY(comparison.iterations_done() <= comparison.iterations_planned());
     last = comparison.iterations_done();
   }
@@ -52,7 +53,8 @@ class ComparisonTest : public QObject {
     QVERIFY(comparison.runner() == nullptr);
     RunToTheEnd(comparison);
     const std::vector<CompareRun>& runs = comparison.finished_runs();
-    QCOMPARE(runs.size(), std::size_t{4 * 2});
+    // The thesis' four methods and the tempered SMC sampler (issue 13), 2 runs each.
+    QCOMPARE(runs.size(), std::size_t{5 * 2});
     QCOMPARE(comparison.iterations_done(), comparison.iterations_planned());
     QCOMPARE(comparison.rollouts_done(), comparison.rollouts_planned());
     for (const CompareRun& run : runs) {
@@ -64,11 +66,18 @@ class ComparisonTest : public QObject {
       std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
       runner->Initialize();
       while (!runner->done()) runner->Step();
-      QCOMPARE(run.curve.size(), runner->records().size());
-      for (std::size_t i = 0; i < run.curve.size(); ++i) {
-        QCOMPARE(run.curve[i], runner->records()[i].objective);
+      QVERIFY(run.curve == runner->LearningCurve());
+      if (experiment.algorithm.type() != "smc_tempered") {
+        // One value per record: PMMH from its initial state, the gradient methods from 1.
+        QCOMPARE(run.curve.size(), runner->records().size());
+        for (std::size_t i = 0; i < run.curve.size(); ++i) {
+          QCOMPARE(run.curve[i], runner->records()[i].objective);
+        }
       }
-      QCOMPARE(run.curve_first_iteration, experiment.algorithm.Holds<PmmhSpec>() ? 0 : 1);
+      QCOMPARE(run.curve_first_iteration, experiment.algorithm.Holds<PmmhSpec>() ||
+                                                  experiment.algorithm.type() == "smc_tempered"
+                                              ? 0
+                                              : 1);
       QVERIFY(run.point_estimate == runner->PointEstimate());
       // Scored from the first entry's test-run state, which is the cart-pole's phi = 10 deg.
       const TestRunScore score =
@@ -122,7 +131,7 @@ class ComparisonTest : public QObject {
     Comparison comparison(SmallPlan("thesis-5.2-quadratic", 2, 2));
     RunToTheEnd(comparison);
     const std::vector<CompareRow> rows = CompareTable(comparison);
-    QCOMPARE(rows.size(), std::size_t{4});
+    QCOMPARE(rows.size(), std::size_t{5});
     for (std::size_t e = 0; e < rows.size(); ++e) {
       const CompareRow& row = rows[e];
       const std::vector<CompareRun> runs = comparison.RunsOf(static_cast<int>(e));
@@ -143,9 +152,11 @@ class ComparisonTest : public QObject {
     }
     // The references of thesis table 5.3, from the preset files.
     QCOMPARE(rows[0].reference, std::string("378.2"));
-    QCOMPARE(rows[1].reference, std::string("418.8"));
-    QCOMPARE(rows[2].reference, std::string("454.8"));
-    QCOMPARE(rows[3].reference, std::string("did not converge"));
+    QCOMPARE(rows[1].algorithm, std::string("smc_tempered"));
+    QCOMPARE(rows[1].reference, std::string());  // not in the thesis
+    QCOMPARE(rows[2].reference, std::string("418.8"));
+    QCOMPARE(rows[3].reference, std::string("454.8"));
+    QCOMPARE(rows[4].reference, std::string("did not converge"));
     // A row of no runs yet keeps its name and reference.
     const CompareRow empty = SummarizeRuns(comparison.plan().entries[0], {});
     QCOMPARE(empty.runs, 0);

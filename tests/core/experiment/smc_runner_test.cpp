@@ -376,6 +376,27 @@ class SmcRunnerTest : public QObject {
     QVERIFY(!QString::fromStdString(full->Report(1.0)).contains("stopped at the stage limit"));
   }
 
+  void learningCurveHasOneMedianPerStage() {
+    const Experiment experiment =
+        SmcExperiment(6, R"({"population": 41, "target_ess": 0.8})");
+    const ExperimentModel model(experiment);
+    const std::unique_ptr<ExperimentRunner> runner = RunToEnd(model);
+    const std::vector<double> curve = runner->LearningCurve();
+    const int stages = runner->iterations_done();
+    QVERIFY(stages >= 2);
+    QCOMPARE(static_cast<int>(curve.size()), stages + 1);
+    QCOMPARE(runner->learning_curve_first_iteration(), 0);
+    // Stage s's value is the median of its 41 particles' objectives: the 21st smallest.
+    for (int s = 0; s <= stages; ++s) {
+      std::vector<double> values;
+      for (int i = 0; i < 41; ++i) values.push_back(runner->records()[s * 41 + i].objective);
+      std::sort(values.begin(), values.end());
+      QCOMPARE(curve[s], values[20]);
+    }
+    // The population climbs from the prior towards the posterior's typical log J.
+    QVERIFY(curve.back() > curve.front());
+  }
+
   void fixedScheduleIsFollowed() {
     const Experiment experiment =
         SmcExperiment(5, R"({"population": 30, "schedule": [0.1, 0.4, 1.0]})");
