@@ -16,10 +16,27 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 
 option(BPS_BUILD_TESTS "Build the test suite" ON)
+# MPI (issue 13): `mpirun -np R bps run FILE` spreads a tempered SMC run's moves over R ranks
+# (app/bps/mpi_*.cpp). Optional: without it (not found, or OFF) bps runs on one process.
+option(BPS_WITH_MPI "Build bps with MPI (OpenMPI's C API) when it is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+
+if(BPS_WITH_MPI)
+  # FindMPI's C component checks its library with the C compiler (bps calls the C API from C++).
+  enable_language(C)
+  find_package(MPI QUIET COMPONENTS C)
+endif()
+if(BPS_WITH_MPI AND MPI_C_FOUND)
+  set(BPS_HAVE_MPI ON)
+  message(STATUS "MPI ${MPI_C_VERSION} found: bps runs tempered SMC across ranks under mpirun")
+else()
+  set(BPS_HAVE_MPI OFF)
+  message(STATUS "MPI not used (BPS_WITH_MPI=${BPS_WITH_MPI}, found: ${MPI_C_FOUND}): "
+                 "bps runs on one process")
+endif()
 
 # Warnings apply to the project's own targets only.
 add_library(bps_warnings INTERFACE)

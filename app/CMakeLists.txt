@@ -5,6 +5,11 @@ add_executable(bps ${BPS_CLI_SOURCES})
 # nlohmann-json is a private dependency of bps_core, so bps links it itself (summary.json).
 target_link_libraries(bps PRIVATE bps_core nlohmann_json::nlohmann_json bps_warnings)
 target_compile_definitions(bps PRIVATE BPS_VERSION="${PROJECT_VERSION}")
+if(BPS_HAVE_MPI)
+  # The MPI mover and session (app/bps/mpi_*.cpp); core/ never sees MPI.
+  target_link_libraries(bps PRIVATE MPI::MPI_C)
+  target_compile_definitions(bps PRIVATE BPS_HAVE_MPI)
+endif()
 
 add_subdirectory(workbench)
 add_subdirectory(emulator)
