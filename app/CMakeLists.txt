@@ -8,7 +8,9 @@ target_compile_definitions(bps PRIVATE BPS_VERSION="${PROJECT_VERSION}")
 if(BPS_HAVE_MPI)
   # The MPI mover and session (app/bps/mpi_*.cpp); core/ never sees MPI.
   target_link_libraries(bps PRIVATE MPI::MPI_C)
-  target_compile_definitions(bps PRIVATE BPS_HAVE_MPI)
+  # mpi.h under a C++ compiler pulls in the removed C++ bindings unless told not to: bps
+  # calls the C API only.
+  target_compile_definitions(bps PRIVATE BPS_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()
 
 add_subdirectory(workbench)

@@ -39,7 +39,7 @@ void SetIterations(Experiment& experiment, int iterations) {
 
 RunResult RunExperiment(const Experiment& experiment, const std::string& source,
                         const std::string& directory, const RunObserver& observer,
-                        RunFormat format) {
+                        RunFormat format, const RunnerPreparation& prepare) {
   const ExperimentModel model(experiment);
   const std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
   const std::string table = DescribeAlgorithm(experiment).table_name;
@@ -54,6 +54,7 @@ RunResult RunExperiment(const Experiment& experiment, const std::string& source,
   result.curve_quantity = runner->objective().name;
   RunProgress progress;
   progress.iterations_total = result.iterations_total;
+  if (prepare) prepare(*runner);
   const Clock::time_point start = Clock::now();
   runner->Initialize();
   while (!runner->done() && !InterruptRequested()) {

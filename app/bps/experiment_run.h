@@ -14,7 +14,15 @@
 #include "experiment/experiment.h"
 #include "run_outputs.h"
 
+namespace bps {
+class ExperimentRunner;
+}  // namespace bps
+
 namespace bps::cli {
+
+/// Called with the run's runner before its Initialize(): an MPI run gives an SmcRunner its
+/// particle mover here (run_command.cpp). May be empty.
+using RunnerPreparation = std::function<void(ExperimentRunner&)>;
 
 /// What the run reports after every step, for a progress line.
 struct RunProgress {
@@ -62,9 +70,11 @@ void SetIterations(Experiment& experiment, int iterations);
 /// summary.json. Checks InterruptRequested() between steps (the caller installs the handler):
 /// if set, stops and returns complete = false having written nothing. `observer` (may be
 /// empty) is called after every step. `format` kCmdStan also writes the CmdStan files
-/// (run_outputs.h; an MCMC experiment only, ExperimentError otherwise).
+/// (run_outputs.h; an MCMC experiment only, ExperimentError otherwise). `prepare` (may be
+/// empty) is called with the runner before its Initialize().
 RunResult RunExperiment(const Experiment& experiment, const std::string& source,
                         const std::string& directory, const RunObserver& observer,
-                        RunFormat format = RunFormat::kCsv);
+                        RunFormat format = RunFormat::kCsv,
+                        const RunnerPreparation& prepare = {});
 
 }  // namespace bps::cli

@@ -1,15 +1,20 @@
 // bps: the headless command line of the Bayesian policy search workbench. Dispatches to one
 // subcommand per source file and turns every error into one line on stderr and an exit status
 // (0 success, 1 runtime error, 2 usage error, 130 interrupted); it never ends in a crash.
+//
+// Under mpirun (mpi_session.h) every rank runs main: `run` and `bench` take part on every
+// rank (an smc_tempered run and `bench mpi` are distributed; only rank 0 prints and writes),
+// every other command runs on rank 0 alone while the others wait. At the end all ranks agree
+// on one outcome (the lowest failing rank's), rank 0 prints its message, and all ranks exit
+// with its status.
 
 #include <cstdio>
-#include <exception>
 #include <string>
 #include <vector>
 
 #include "cli_error.h"
 #include "commands.h"
-#include "experiment/experiment.h"
+#include "mpi_session.h"
 
 #ifndef BPS_VERSION
 #define BPS_VERSION "unknown"  // set by app/CMakeLists.txt from the project version
@@ -18,6 +23,8 @@
 namespace {
 
 using bps::cli::Arguments;
+using bps::cli::MpiDistributed;
+using bps::cli::MpiRank;
 
 constexpr char kUsage[] =
     "Usage: bps COMMAND [OPTIONS]\n"
@@ -53,27 +60,30 @@ constexpr Command kCommands[] = {
     {"compare", bps::cli::CompareCommand},   {"hw", bps::cli::HwCommand},
 };
 
-int PrintError(const std::string& message, int status) {
-  std::fprintf(stderr, "bps: error: %s\n", message.c_str());
-  return status;
-}
-
 int Dispatch(const std::vector<std::string>& words) {
   if (words.empty()) {
-    std::fputs(kUsage, stderr);
+    if (MpiRank() == 0) std::fputs(kUsage, stderr);
     return bps::cli::kExitUsage;
   }
   const std::string& name = words.front();
   if (name == "--help" || name == "-h" || name == "help") {
-    std::fputs(kUsage, stdout);
+    if (MpiRank() == 0) std::fputs(kUsage, stdout);
     return bps::cli::kExitSuccess;
   }
   if (name == "--version") {
-    std::printf("bps %s\n", BPS_VERSION);
+    if (MpiRank() == 0) std::printf("bps %s\n", BPS_VERSION);
     return bps::cli::kExitSuccess;
   }
   for (const Command& command : kCommands) {
-    if (name == command.name) return command.run(Arguments(words.begin() + 1, words.end()));
+    if (name != command.name) continue;
+    const bool takes_part = name == "run" || name == "bench";
+    if (MpiDistributed() && !takes_part) {
+      if (MpiRank() != 0) return bps::cli::kExitSuccess;
+      std::fprintf(stderr, "bps: note: under mpirun only 'bps run' of an smc_tempered "
+                           "experiment and 'bps bench mpi' are distributed; '%s' runs on rank "
+                           "0 alone\n", name.c_str());
+    }
+    return command.run(Arguments(words.begin() + 1, words.end()));
   }
   throw bps::cli::UsageError(name, "unknown command (commands: presets, run, compare, "
                                    "estimate, gradient, simulate, bench, hw; see bps --help)");
@@ -82,19 +92,12 @@ int Dispatch(const std::vector<std::string>& words) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return Dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const bps::cli::UsageError& error) {
-    return PrintError(error.what(), bps::cli::kExitUsage);
-  } catch (const bps::ExperimentError& error) {
-    // ParseTheta and friends name command-line options ("--theta"): those are usage errors;
-    // everything else is a bad experiment file.
-    const bool is_option = error.field().rfind("--", 0) == 0;
-    return PrintError(error.what(),
-                      is_option ? bps::cli::kExitUsage : bps::cli::kExitRuntimeError);
-  } catch (const std::exception& error) {
-    return PrintError(error.what(), bps::cli::kExitRuntimeError);
-  } catch (...) {
-    return PrintError("unexpected internal error", bps::cli::kExitRuntimeError);
+  const bps::cli::MpiSession session(&argc, &argv);
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  bps::cli::CommandOutcome outcome = bps::cli::CatchOutcome([&] { return Dispatch(words); });
+  outcome = bps::cli::MpiAgree(outcome);  // one process: unchanged
+  if (!outcome.message.empty() && bps::cli::MpiRank() == 0) {
+    std::fprintf(stderr, "bps: error: %s\n", outcome.message.c_str());
   }
+  return outcome.status;
 }

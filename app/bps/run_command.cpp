@@ -12,8 +12,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cli_error.h"
 #include "command_line_args.h"
@@ -21,7 +24,13 @@
 #include "experiment/experiment.h"
 #include "experiment_run.h"
 #include "experiment_source.h"
+#include "experiment/run/experiment_runner.h"
+#include "experiment/run/smc_runner.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
+#include "experiment/types/descriptors.h"
 #include "interrupt.h"
+#include "mpi_particle_mover.h"
+#include "mpi_session.h"
 #include "output_directory.h"
 #include "progress_reporter.h"
 
@@ -140,9 +149,17 @@ double ParseRho(const std::string& text) {
   return value;
 }
 
-}  // namespace
+// What PrepareRun read from the command line.
+struct PreparedRun {
+  Experiment experiment;
+  std::string source;  // "preset NAME" or the file, for summary.json
+  std::string out;
+  RunFormat format = RunFormat::kCsv;
+  bool quiet = false;
+};
 
-int RunCommand(const Arguments& arguments) {
+// The command line read and checked, nothing created yet; nullopt for --help.
+std::optional<PreparedRun> PrepareRun(const Arguments& arguments) {
   const CommandLineArgs args(arguments,
                              {{"--preset", true},
                               {"--iterations", true},
@@ -157,8 +174,8 @@ int RunCommand(const Arguments& arguments) {
                               {"--quiet", false}},
                              1);
   if (args.help()) {
-    std::fputs(kRunUsage, stdout);
-    return kExitSuccess;
+    if (MpiRank() == 0) std::fputs(kRunUsage, stdout);
+    return std::nullopt;
   }
   // Every check before any file or directory is created.
   const std::string out = args.RequiredValue("--out");
@@ -193,16 +210,22 @@ int RunCommand(const Arguments& arguments) {
   ValidateExperiment(experiment);
   const std::string source =
       args.Has("--preset") ? "preset " + *args.Value("--preset") : args.positional().front();
+  return PreparedRun{std::move(experiment), source, out, format, args.Has("--quiet")};
+}
 
-  OutputDirectory directory(out);
-  const int total = PlannedIterations(experiment);
-  ProgressReporter progress("bps run", total, "it", !args.Has("--quiet"));
+// The run into `directory`, reporting on stderr and stdout: what `bps run` has always done on
+// one process, and rank 0's part of a distributed run (`prepare` gives the runner its mover;
+// there the interrupt handler stays out, Ctrl-C ending every rank through mpirun).
+int RunAndReport(const PreparedRun& run, OutputDirectory& directory,
+                 bool install_interrupt_handler, const RunnerPreparation& prepare = {}) {
+  const int total = PlannedIterations(run.experiment);
+  ProgressReporter progress("bps run", total, "it", !run.quiet);
   RunProgress last;
-  InstallInterruptHandler();
+  if (install_interrupt_handler) InstallInterruptHandler();
   // The acceptance rate for MCMC, the runner's own figure for the others.
   const RunResult result =
       RunExperiment(
-          experiment, source, directory.path(),
+          run.experiment, run.source, directory.path(),
           [&](const RunProgress& tick) {
             last = tick;
             if (tick.acceptance < 0.0) {
@@ -211,7 +234,7 @@ int RunCommand(const Arguments& arguments) {
               progress.Update(tick.iterations_done, tick.acceptance);
             }
           },
-          format);
+          run.format, prepare);
   if (last.acceptance < 0.0) {
     progress.Finish(result.iterations_done, last.detail);
   } else {
@@ -225,6 +248,69 @@ int RunCommand(const Arguments& arguments) {
   directory.Keep();
   std::fputs(result.report.c_str(), stdout);
   return kExitSuccess;
+}
+
+// A rank other than 0 of a distributed smc_tempered run: the same runner with the same mover,
+// stepped to the end in silence (every rank's sampler is identical; rank 0 writes the files).
+void RunSilently(const Experiment& experiment, const RunnerPreparation& prepare) {
+  const ExperimentModel model(experiment);
+  const std::unique_ptr<ExperimentRunner> runner = ExperimentRunner::Make(model);
+  prepare(*runner);
+  runner->Initialize();
+  while (!runner->done()) runner->Step();
+}
+
+// Under mpirun with R > 1 ranks (mpi_session.h): the setup agreed on by all ranks (a file
+// missing on one machine fails every rank), then an smc_tempered run on all ranks with the
+// MPI mover, or any other algorithm on rank 0 alone (the others wait).
+int RunDistributed(const Arguments& arguments) {
+  std::optional<PreparedRun> prepared;
+  std::optional<OutputDirectory> directory;
+  const int rank = MpiRank();
+  MpiAgreeOrThrow([&] {
+    prepared = PrepareRun(arguments);
+    if (prepared && rank == 0) directory.emplace(prepared->out);
+  });
+  if (!prepared) return kExitSuccess;  // --help, printed by rank 0
+  const bool smc = prepared->experiment.algorithm.type() == SmcTemperedAlgorithmType().name();
+  if (!smc) {
+    if (rank != 0) return kExitSuccess;
+    std::fprintf(stderr, "bps run: note: only smc_tempered runs are distributed over MPI "
+                         "ranks; this '%s' run goes on rank 0 alone\n",
+                 prepared->experiment.algorithm.type().c_str());
+    return RunAndReport(*prepared, *directory, false);
+  }
+#ifdef BPS_HAVE_MPI
+  const ParticleMover mover = MakeMpiParticleMover();
+  const RunnerPreparation prepare = [&mover](ExperimentRunner& runner) {
+    auto* smc_runner = dynamic_cast<SmcRunner*>(&runner);
+    if (smc_runner == nullptr) {
+      throw std::logic_error("bps run: an smc_tempered experiment without an SmcRunner");
+    }
+    smc_runner->set_particle_mover(mover);
+  };
+  if (rank != 0) {
+    RunSilently(prepared->experiment, prepare);
+    return kExitSuccess;
+  }
+  if (!prepared->quiet) {
+    std::fprintf(stderr, "bps run: the moves of each stage spread over %d MPI ranks\n",
+                 MpiSize());
+  }
+  return RunAndReport(*prepared, *directory, false, prepare);
+#else
+  throw std::logic_error("bps run: MPI ranks in a build without MPI");
+#endif
+}
+
+}  // namespace
+
+int RunCommand(const Arguments& arguments) {
+  if (MpiDistributed()) return RunDistributed(arguments);
+  const std::optional<PreparedRun> run = PrepareRun(arguments);
+  if (!run) return kExitSuccess;
+  OutputDirectory directory(run->out);
+  return RunAndReport(*run, directory, true);
 }
 
 }  // namespace bps::cli
