@@ -8,6 +8,10 @@ target_include_directories(bps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bps_test_support PUBLIC bps_core Qt6::Core Qt6::Test PRIVATE bps_warnings)
 
 file(GLOB_RECURSE BPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The MPI test (tests/app/bps_mpi_test.cpp) runs bps under mpirun: only with MPI.
+if(NOT BPS_HAVE_MPI)
+  list(FILTER BPS_TEST_SOURCES EXCLUDE REGEX "/app/bps_mpi_test\\.cpp$")
+endif()
 foreach(source ${BPS_TEST_SOURCES})
   file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(REGEX REPLACE "\\.cpp$" "" stem ${relative})
@@ -37,11 +41,18 @@ endforeach()
 # The command-line tests (tests/app) run the built bps executable, so build it first; they use
 # moc for their test class (set per target, so this works with or without CMAKE_AUTOMOC).
 file(GLOB BPS_APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+if(NOT BPS_HAVE_MPI)
+  list(FILTER BPS_APP_TEST_SOURCES EXCLUDE REGEX "/bps_mpi_test\\.cpp$")
+endif()
 foreach(source ${BPS_APP_TEST_SOURCES})
   get_filename_component(stem ${source} NAME_WE)
   add_dependencies(app_${stem} bps)
   set_target_properties(app_${stem} PROPERTIES AUTOMOC ON)
 endforeach()
+
+if(BPS_HAVE_MPI)
+  target_compile_definitions(app_bps_mpi_test PRIVATE BPS_MPIRUN_PATH="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # The CI check that every CMake package the build found is installed by .ci/install-dependencies
 # (through Depends, not Recommends). It asks dpkg and apt-cache, so it exists on Debian only.
