@@ -23,6 +23,10 @@
 //     50,000 samples of 4 parameters, bench_whole_run.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
+//
+// `bps bench mpi` (bench_mpi.cpp, issue 13) is separate: run under `mpirun -np 2`, it times a
+// tempered SMC run's stages on one rank and spread over the ranks (target >= 1.8x). Under
+// mpirun the other figures run on rank 0 alone.
 
 #include <algorithm>
 #include <chrono>
@@ -38,12 +42,14 @@
 #include "bench_chains.h"
 #include "bench_correlated.h"
 #include "bench_diagnostics.h"
+#include "bench_mpi.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "bench_whole_run.h"
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
+#include "mpi_session.h"
 #include "experiment/experiment.h"
 #include "experiment/run/pmmh_run.h"
 #include "filters/particle_filter.h"
@@ -57,6 +63,7 @@ namespace bps::cli {
 
 const char kBenchUsage[] =
     "Usage: bps bench [--quick]\n"
+    "       mpirun -np R bps bench mpi [--quick]\n"
     "\n"
     "Measures, for the thesis' cart-pole (n = 1000, dt = 0.01 s, RK4; linear policy with\n"
     "sigma = 2; quadratic reward; theta = the LQR gain 73.8,15.8,10.9,12.7), on one thread:\n"
@@ -91,6 +98,13 @@ const char kBenchUsage[] =
     "      chain summary of 50,000 samples x 4 parameters (ESS, R-hat, bulk/tail ESS, MCSE)\n"
     "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 80 s\n"
     "on an idle machine.\n"
+    "\n"
+    "bps bench mpi, under mpirun with R >= 2 ranks (e.g. mpirun -np 2 --oversubscribe bps\n"
+    "bench mpi), times instead a tempered SMC run of cartpole-quadratic-default's model\n"
+    "(M = 400, N = 1, K = 5, 4 stages; --quick: M = 100, K = 2) with every particle moved on\n"
+    "rank 0 and spread over the R ranks (best of 3, alternating): the wall times of the stages,\n"
+    "the speed-up (target >= 1.8x with 2 ranks on a 2-core machine), whether both runs' records\n"
+    "are identical, and the scaling law M K N t_rollout / R + one allgather per stage.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each, (j) with 2,000 iterations (a smoke test; the figures\n"
@@ -188,13 +202,41 @@ double ReturnDifference(const EpisodeModel& model, int episodes) {
   return largest;
 }
 
+// bps bench mpi: collective on every rank; rank 0 prints.
+int BenchMpiCommand(bool quick) {
+  if (!MpiDistributed()) {
+    throw UsageError("mpi", "needs two or more MPI ranks: run it as 'mpirun -np 2 "
+                            "--oversubscribe bps bench mpi' (add --allow-run-as-root as root)");
+  }
+  const MpiBenchFigures figures =
+      quick ? BenchMpi(100, 2, 4, 1) : BenchMpi(400, 5, 4, 3);
+  if (MpiRank() == 0) {
+    std::fputs(figures.Lines("(k)").c_str(), stdout);
+    std::fflush(stdout);
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 int BenchCommand(const Arguments& arguments) {
-  const CommandLineArgs args(arguments, {{"--quick", false}}, 0);
+  const CommandLineArgs args(arguments, {{"--quick", false}}, 1);
   if (args.help()) {
-    std::fputs(kBenchUsage, stdout);
+    if (MpiRank() == 0) std::fputs(kBenchUsage, stdout);
     return kExitSuccess;
+  }
+  if (!args.positional().empty()) {
+    if (args.positional().front() != "mpi") {
+      throw UsageError(args.positional().front(), "unknown figure (bps bench [--quick], or "
+                                                  "mpirun -np 2 bps bench mpi [--quick])");
+    }
+    return BenchMpiCommand(args.Has("--quick"));
+  }
+  // The single-process figures: on rank 0 alone under mpirun.
+  if (MpiDistributed()) {
+    if (MpiRank() != 0) return kExitSuccess;
+    std::fprintf(stderr, "bps bench: note: under mpirun only 'bps bench mpi' uses the ranks; "
+                         "these figures run on rank 0 alone\n");
   }
   BenchSettings settings;
   if (args.Has("--quick")) settings = {1, 0.05, 100, 1};

@@ -60,8 +60,8 @@ SmcMovedParticle UnpackMovedParticle(const double* in, int dimension, int noise_
 
 #ifdef BPS_HAVE_MPI
 
-ParticleMover MakeMpiParticleMover(MPI_Comm comm) {
-  return [comm](const TemperedSmc& smc, const SmcStagePlan& plan) {
+ParticleMover MakeMpiParticleMover(MPI_Comm comm, double* busy_seconds) {
+  return [comm, busy_seconds](const TemperedSmc& smc, const SmcStagePlan& plan) {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
@@ -84,6 +84,7 @@ ParticleMover MakeMpiParticleMover(MPI_Comm comm) {
     const ParticleBlock mine = ParticleBlockOf(m, ranks, rank);
     std::vector<double> send(counts[rank], 0.0);
     std::string error;
+    const double busy_start = MPI_Wtime();
     try {
       for (int i = mine.first; i < mine.end; ++i) {
         PackMovedParticle(smc.MoveParticle(plan, i), d, noise,
@@ -96,6 +97,7 @@ ParticleMover MakeMpiParticleMover(MPI_Comm comm) {
       error = "unexpected internal error";
       send[0] = 1.0;
     }
+    if (busy_seconds != nullptr) *busy_seconds += MPI_Wtime() - busy_start;
     std::vector<double> all(total);
     MPI_Allgatherv(send.data(), counts[rank], MPI_DOUBLE, all.data(), counts.data(),
                    offsets.data(), MPI_DOUBLE, comm);

@@ -53,8 +53,11 @@ SmcMovedParticle UnpackMovedParticle(const double* in, int dimension, int noise_
 
 #ifdef BPS_HAVE_MPI
 /// The mover over the ranks of `comm` (collective: every rank of `comm` must call it for the
-/// same stage of identical samplers, as SmcRunner does on every rank).
-ParticleMover MakeMpiParticleMover(MPI_Comm comm = MPI_COMM_WORLD);
+/// same stage of identical samplers, as SmcRunner does on every rank). `busy_seconds`, if
+/// given, accumulates this rank's wall time in MoveParticle (the bench's load balance); it
+/// must outlive the mover.
+ParticleMover MakeMpiParticleMover(MPI_Comm comm = MPI_COMM_WORLD,
+                                   double* busy_seconds = nullptr);
 #endif
 
 }  // namespace bps::cli

@@ -52,9 +52,12 @@ bool MpiRunning() {
   return initialised && !finalised;
 }
 
-// A barrier that sleeps: a rank that is done early must not spin a core that the working
-// ranks need (OpenMPI's blocking collectives poll). 2 ms is far below any stage's time.
-void SleepingBarrier() {
+}  // namespace
+
+// A rank that is done early must not spin a core that the working ranks need (OpenMPI's
+// blocking collectives poll). 2 ms is far below any stage's time.
+void MpiSleepingBarrier() {
+  if (MpiSize() == 1) return;
   MPI_Request request;
   MPI_Ibarrier(MPI_COMM_WORLD, &request);
   int arrived = 0;
@@ -64,8 +67,6 @@ void SleepingBarrier() {
     MPI_Test(&request, &arrived, MPI_STATUS_IGNORE);
   }
 }
-
-}  // namespace
 
 MpiSession::MpiSession(int* argc, char*** argv) {
   if (!LaunchedByMpirun()) return;
@@ -95,7 +96,7 @@ CommandOutcome MpiAgree(CommandOutcome local) {
   const int size = MpiSize();
   if (size == 1) return local;
   const int rank = MpiRank();
-  SleepingBarrier();
+  MpiSleepingBarrier();
   const int mine = local.status != 0 ? rank : size;
   int first = size;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
@@ -114,6 +115,7 @@ MpiSession::MpiSession(int*, char***) {}
 MpiSession::~MpiSession() = default;
 int MpiRank() { return 0; }
 int MpiSize() { return 1; }
+void MpiSleepingBarrier() {}
 CommandOutcome MpiAgree(CommandOutcome local) { return local; }
 
 #endif

@@ -67,6 +67,10 @@ inline bool MpiDistributed() { return MpiSize() > 1; }
 /// early sleeps while the others work). With one rank: `local`.
 CommandOutcome MpiAgree(CommandOutcome local);
 
+/// Collective: MPI_Barrier that sleeps between polls (2 ms) instead of spinning a core, for a
+/// rank with nothing to do while the others work. No-op with one rank.
+void MpiSleepingBarrier();
+
 /// Collective: runs `step` here, then agrees (MpiAgree) on whether it failed on any rank; if it
 /// did, throws that AgreedError on every rank. A step that can fail on one rank alone (reading
 /// a file, creating a directory) goes through this before the ranks start talking.
