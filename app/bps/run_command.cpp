@@ -215,7 +215,8 @@ std::optional<PreparedRun> PrepareRun(const Arguments& arguments) {
 
 // The run into `directory`, reporting on stderr and stdout: what `bps run` has always done on
 // one process, and rank 0's part of a distributed run (`prepare` gives the runner its mover;
-// there the interrupt handler stays out, Ctrl-C ending every rank through mpirun).
+// there the interrupt handler stays out: mpirun kills every rank on Ctrl-C, leaving the
+// output directory with its empty hidden temporaries).
 int RunAndReport(const PreparedRun& run, OutputDirectory& directory,
                  bool install_interrupt_handler, const RunnerPreparation& prepare = {}) {
   const int total = PlannedIterations(run.experiment);
