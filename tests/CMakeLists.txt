@@ -53,6 +53,11 @@ endforeach()
 if(BPS_HAVE_MPI)
   target_compile_definitions(app_bps_mpi_test PRIVATE BPS_MPIRUN_PATH="${MPIEXEC_EXECUTABLE}")
 endif()
+# The MPI mover's blocks and packing are plain C++: tested with or without MPI (its MPI part is
+# compiled out here, as BPS_HAVE_MPI is not defined for the test).
+target_sources(app_mpi_particle_mover_test PRIVATE
+               ${PROJECT_SOURCE_DIR}/app/bps/mpi_particle_mover.cpp)
+target_include_directories(app_mpi_particle_mover_test PRIVATE ${PROJECT_SOURCE_DIR}/app/bps)
 
 # The CI check that every CMake package the build found is installed by .ci/install-dependencies
 # (through Depends, not Recommends). It asks dpkg and apt-cache, so it exists on Debian only.
