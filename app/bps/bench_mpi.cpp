@@ -22,6 +22,44 @@
 
 namespace bps::cli {
 
+
+std::string MpiBenchFigures::Lines(const std::string& label) const {
+  const double t_rollout = one_rank_seconds / static_cast<double>(stage_rollouts);
+  const long long doubles = static_cast<long long>(population) *
+                            (dimension + 1 + noise_dimension + 5);
+  const double per_stage_one = one_rank_seconds / stages;
+  std::string text = internal::Format(
+      "%s MPI: tempered SMC on %s's model, M = %d, N = %d, K = %d, %d stages (d = %d, D = %d), "
+      "%lld rollouts in the stages:\n",
+      label.c_str(), preset.c_str(), population, particles, moves, stages, dimension,
+      noise_dimension, stage_rollouts);
+  text += internal::Format("    1 rank:   %8.3f s for the stages (the initial population, %d "
+                           "rollouts on every rank, %.3f s, left out)\n",
+                           one_rank_seconds, population * particles, initial_seconds);
+  text += internal::Format("    %d ranks:  %8.3f s    speed-up %.2fx    target >= 1.8x  %s\n",
+                           ranks, all_ranks_seconds, Speedup(),
+                           Speedup() >= 1.8 ? "PASS" : "MISS");
+  std::string busy;
+  for (std::size_t r = 0; r < busy_seconds.size(); ++r) {
+    busy += internal::Format("%s%.3f", r == 0 ? "" : ", ", busy_seconds[r]);
+  }
+  text += internal::Format("    time moving particles per rank: %s s (the rest: waiting for the "
+                           "slowest block, the gather, the stage's plan and finish)\n",
+                           busy.c_str());
+  text += internal::Format("    outputs identical (every record, bit for bit): %s\n",
+                           identical ? "yes" : "NO");
+  text += internal::Format(
+      "    scaling law: per stage M K N = %d rollouts / R ranks + one allgather of M (d + 1 + D "
+      "+ 5) = %lld doubles;\n    time per stage ~ M K N t_rollout / R + comm = %.3g s / R + "
+      "%.3g s here (t_rollout %.3g us mean, allgather measured alone); predicted %.2fx for R = "
+      "%d\n",
+      population * moves * particles, doubles, per_stage_one, allgather_seconds, t_rollout * 1e6,
+      per_stage_one / (per_stage_one / ranks + allgather_seconds), ranks);
+  return text;
+}
+
+#ifdef BPS_HAVE_MPI
+
 namespace {
 
 constexpr char kPreset[] = "cartpole-quadratic-default";
@@ -85,43 +123,6 @@ TimedRun Run(const ExperimentModel& model, const ParticleMover& mover) {
 }
 
 }  // namespace
-
-std::string MpiBenchFigures::Lines(const std::string& label) const {
-  const double t_rollout = one_rank_seconds / static_cast<double>(stage_rollouts);
-  const long long doubles = static_cast<long long>(population) *
-                            (dimension + 1 + noise_dimension + 5);
-  const double per_stage_one = one_rank_seconds / stages;
-  std::string text = internal::Format(
-      "%s MPI: tempered SMC on %s's model, M = %d, N = %d, K = %d, %d stages (d = %d, D = %d), "
-      "%lld rollouts in the stages:\n",
-      label.c_str(), preset.c_str(), population, particles, moves, stages, dimension,
-      noise_dimension, stage_rollouts);
-  text += internal::Format("    1 rank:   %8.3f s for the stages (the initial population, %d "
-                           "rollouts on every rank, %.3f s, left out)\n",
-                           one_rank_seconds, population * particles, initial_seconds);
-  text += internal::Format("    %d ranks:  %8.3f s    speed-up %.2fx    target >= 1.8x  %s\n",
-                           ranks, all_ranks_seconds, Speedup(),
-                           Speedup() >= 1.8 ? "PASS" : "MISS");
-  std::string busy;
-  for (std::size_t r = 0; r < busy_seconds.size(); ++r) {
-    busy += internal::Format("%s%.3f", r == 0 ? "" : ", ", busy_seconds[r]);
-  }
-  text += internal::Format("    time moving particles per rank: %s s (the rest: waiting for the "
-                           "slowest block, the gather, the stage's plan and finish)\n",
-                           busy.c_str());
-  text += internal::Format("    outputs identical (every record, bit for bit): %s\n",
-                           identical ? "yes" : "NO");
-  text += internal::Format(
-      "    scaling law: per stage M K N = %d rollouts / R ranks + one allgather of M (d + 1 + D "
-      "+ 5) = %lld doubles;\n    time per stage ~ M K N t_rollout / R + comm = %.3g s / R + "
-      "%.3g s here (t_rollout %.3g us mean, allgather measured alone); predicted %.2fx for R = "
-      "%d\n",
-      population * moves * particles, doubles, per_stage_one, allgather_seconds, t_rollout * 1e6,
-      per_stage_one / (per_stage_one / ranks + allgather_seconds), ranks);
-  return text;
-}
-
-#ifdef BPS_HAVE_MPI
 
 MpiBenchFigures BenchMpi(int population, int moves, int stages, int repeats) {
   const int rank = MpiRank(), ranks = MpiSize();

@@ -1,6 +1,7 @@
 #include "mpi_session.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <thread>
@@ -111,7 +112,32 @@ CommandOutcome MpiAgree(CommandOutcome local) {
 
 #else  // one process
 
-MpiSession::MpiSession(int*, char***) {}
+namespace {
+
+// An environment variable as a whole number; -1 when absent or malformed.
+int EnvironmentNumber(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return -1;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  return *text != '\0' && *end == '\0' && value >= 0 && value < 1 << 30 ? static_cast<int>(value)
+                                                                       : -1;
+}
+
+}  // namespace
+
+// Started by mpirun with several ranks, this build would run R independent copies, all
+// printing and writing the same files: every copy refuses instead (rank 0 says why).
+MpiSession::MpiSession(int*, char***) {
+  const int ranks = EnvironmentNumber("OMPI_COMM_WORLD_SIZE");
+  if (ranks <= 1) return;
+  if (EnvironmentNumber("OMPI_COMM_WORLD_RANK") == 0) {
+    std::fprintf(stderr, "bps: error: started by mpirun with %d ranks, but this bps was built "
+                         "without MPI (configure with libopenmpi-dev installed and "
+                         "BPS_WITH_MPI=ON); run it without mpirun\n", ranks);
+  }
+  std::exit(kExitUsage);
+}
 MpiSession::~MpiSession() = default;
 int MpiRank() { return 0; }
 int MpiSize() { return 1; }

@@ -251,6 +251,7 @@ int RunAndReport(const PreparedRun& run, OutputDirectory& directory,
   return kExitSuccess;
 }
 
+#ifdef BPS_HAVE_MPI
 // A rank other than 0 of a distributed smc_tempered run: the same runner with the same mover,
 // stepped to the end in silence (every rank's sampler is identical; rank 0 writes the files).
 void RunSilently(const Experiment& experiment, const RunnerPreparation& prepare) {
@@ -260,6 +261,7 @@ void RunSilently(const Experiment& experiment, const RunnerPreparation& prepare)
   runner->Initialize();
   while (!runner->done()) runner->Step();
 }
+#endif
 
 // Under mpirun with R > 1 ranks (mpi_session.h): the setup agreed on by all ranks (a file
 // missing on one machine fails every rank), then an smc_tempered run on all ranks with the
