@@ -1,9 +1,11 @@
 #include "mpi_particle_mover.h"
 
+#include <chrono>
 #include <climits>
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace bps::cli {
 
@@ -99,8 +101,18 @@ ParticleMover MakeMpiParticleMover(MPI_Comm comm, double* busy_seconds) {
     }
     if (busy_seconds != nullptr) *busy_seconds += MPI_Wtime() - busy_start;
     std::vector<double> all(total);
-    MPI_Allgatherv(send.data(), counts[rank], MPI_DOUBLE, all.data(), counts.data(),
-                   offsets.data(), MPI_DOUBLE, comm);
+    // Non-blocking, and the wait sleeps: a rank whose block is done early must not spin the
+    // core a slower rank needs (OpenMPI's blocking collectives poll; on a shared machine that
+    // steals from the straggler). 100 us is far below a stage's time.
+    MPI_Request request;
+    MPI_Iallgatherv(send.data(), counts[rank], MPI_DOUBLE, all.data(), counts.data(),
+                    offsets.data(), MPI_DOUBLE, comm, &request);
+    int gathered = 0;
+    MPI_Test(&request, &gathered, MPI_STATUS_IGNORE);
+    while (!gathered) {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+      MPI_Test(&request, &gathered, MPI_STATUS_IGNORE);
+    }
 
     for (int r = 0; r < ranks; ++r) {
       if (all[offsets[r]] == 0.0) continue;

@@ -4,7 +4,8 @@
 /// contiguous block ParticleBlockOf(M, R, r) of the M particles (TemperedSmc::MoveParticle:
 /// a particle's moves depend only on the plan, the population and its index, each particle
 /// drawing from its own stream), then every rank gathers all M results in index order with one
-/// MPI_Allgatherv of a flat double buffer, so every rank's FinishStage gets the same input and
+/// MPI_Iallgatherv of a flat double buffer (its wait sleeping between polls, so that an early
+/// rank leaves the core to a slower one), so every rank's FinishStage gets the same input and
 /// every rank's sampler stays identical to a single process's, bit for bit.
 ///
 /// Per particle the buffer holds ParticleDoubles(d, D) = d + 1 + D + 5 doubles: theta, the
