@@ -43,6 +43,10 @@ std::string MpiBenchFigures::Lines(const std::string& label) const {
   for (std::size_t r = 0; r < busy_seconds.size(); ++r) {
     busy += internal::Format("%s%.3f", r == 0 ? "" : ", ", busy_seconds[r]);
   }
+  text += internal::Format("    1 rank moving particles: %.3f s of its %.3f s (the rest, %.3f s, is "
+                           "the stages' plan, finish and records, done on every rank)\n",
+                           one_rank_busy_seconds, one_rank_seconds,
+                           one_rank_seconds - one_rank_busy_seconds);
   text += internal::Format("    time moving particles per rank: %s s (the rest: waiting for the "
                            "slowest block, the gather, the stage's plan and finish)\n",
                            busy.c_str());
@@ -143,7 +147,15 @@ MpiBenchFigures BenchMpi(int population, int moves, int stages, int repeats) {
   for (int r = 0; r < std::max(repeats, 1); ++r) {
     // One rank: rank 0 moves every particle; the others sleep until it is done.
     if (rank == 0) {
-      TimedRun run = Run(model, {});
+      // The default mover, timed: what a stage costs besides the moves is the serial part.
+      double moving = 0.0;
+      TimedRun run = Run(model, [&moving](const TemperedSmc& smc, const SmcStagePlan& plan) {
+        const BenchClock::time_point start = BenchClock::now();
+        std::vector<SmcMovedParticle> moved = MoveParticlesInTurn(smc, plan);
+        moving += SecondsSince(start);
+        return moved;
+      });
+      if (run.stage_seconds < figures.one_rank_seconds) figures.one_rank_busy_seconds = moving;
       figures.one_rank_seconds = std::min(figures.one_rank_seconds, run.stage_seconds);
       figures.initial_seconds = std::min(figures.initial_seconds, run.initial_seconds);
       figures.stages = run.stages;

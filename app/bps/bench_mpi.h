@@ -30,6 +30,7 @@ struct MpiBenchFigures {
   long long stage_rollouts = 0;          ///< rollouts in those stages (all ranks together)
   double initial_seconds = 0.0;          ///< best wall time of the initial population
   double one_rank_seconds = 0.0;         ///< best wall time of the stages on one rank
+  double one_rank_busy_seconds = 0.0;    ///< of that run, the time in the moves
   double all_ranks_seconds = 0.0;        ///< best wall time of the stages on R ranks
   double allgather_seconds = 0.0;        ///< one stage's allgather alone (mean of many)
   /// Per rank, its time moving particles in the spread run with the best time: the balance of
