@@ -43,6 +43,7 @@
 #include "bench_correlated.h"
 #include "bench_diagnostics.h"
 #include "bench_mpi.h"
+#include "bench_smc.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "bench_whole_run.h"
@@ -63,6 +64,7 @@ namespace bps::cli {
 
 const char kBenchUsage[] =
     "Usage: bps bench [--quick]\n"
+    "       bps bench smc [--quick]      (l) alone\n"
     "       mpirun -np R bps bench mpi [--quick]\n"
     "\n"
     "Measures, for the thesis' cart-pole (n = 1000, dt = 0.01 s, RK4; linear policy with\n"
@@ -96,8 +98,15 @@ const char kBenchUsage[] =
     "      process, as bps run does it (outputs to a temporary directory), against the scalar\n"
     "      loop running as many episodes (best of 2, alternating; target <= 1.15x), and the\n"
     "      chain summary of 50,000 samples x 4 parameters (ESS, R-hat, bulk/tail ESS, MCSE)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 80 s\n"
-    "on an idle machine.\n"
+    "  (l) from theta = 0 at the thesis' kappa = 1 with N = 1, quadratic and interval reward,\n"
+    "      seeds 1-3: the rollouts and wall time until the answer balances the pole (the\n"
+    "      noise-free test run from phi = 10 deg) for the tempered SMC sampler\n"
+    "      (cartpole-REWARD-n1-smc, its population's mean after each stage) and for plain\n"
+    "      PMMH (cartpole-REWARD-n1, its point estimate every 500 iterations) given the\n"
+    "      rollouts the SMC run spent; and both final answers' balance rate from 100 starts\n"
+    "Each figure of (a)-(j) is the best of 9 interleaved timed runs after a warm-up; (l) is one\n"
+    "run per seed and sampler (its times are single runs). Takes about 4 minutes on an idle\n"
+    "machine.\n"
     "\n"
     "bps bench mpi, under mpirun with R >= 2 ranks (e.g. mpirun -np 2 --oversubscribe bps\n"
     "bench mpi), times instead a tempered SMC run of cartpole-quadratic-default's model\n"
@@ -202,6 +211,19 @@ double ReturnDifference(const EpisodeModel& model, int episodes) {
   return largest;
 }
 
+// (l) issue 13: the tempered SMC sampler against plain PMMH from theta = 0 at kappa = 1.
+void PrintSmcBench(bool quick) {
+  std::printf("\n(l) to a balancing policy at the thesis' kappa = 1, N = 1: tempered SMC from the\n"
+              "    prior against plain PMMH from theta = 0 with the rollouts the SMC run spent\n");
+  for (const char* reward : {"quadratic", "interval"}) {
+    if (quick && std::string(reward) == "interval") break;
+    const SmcBenchFigures smc = BenchSmc(reward, quick ? 1 : 3, quick ? 200 : 0);
+    std::printf("  %s reward, seeds 1-%d, M = %d:\n%s", reward, smc.seeds, smc.population,
+                smc.Lines().c_str());
+    std::fflush(stdout);
+  }
+}
+
 // bps bench mpi: collective on every rank; rank 0 prints.
 int BenchMpiCommand(bool quick) {
   if (!MpiDistributed()) {
@@ -226,9 +248,15 @@ int BenchCommand(const Arguments& arguments) {
     return kExitSuccess;
   }
   if (!args.positional().empty()) {
+    if (args.positional().front() == "smc") {
+      if (MpiDistributed() && MpiRank() != 0) return kExitSuccess;
+      PrintSmcBench(args.Has("--quick"));
+      return kExitSuccess;
+    }
     if (args.positional().front() != "mpi") {
-      throw UsageError(args.positional().front(), "unknown figure (bps bench [--quick], or "
-                                                  "mpirun -np 2 bps bench mpi [--quick])");
+      throw UsageError(args.positional().front(), "unknown figure (bps bench [--quick], bps "
+                                                  "bench smc [--quick], or mpirun -np 2 bps "
+                                                  "bench mpi [--quick])");
     }
     return BenchMpiCommand(args.Has("--quick"));
   }
@@ -449,6 +477,8 @@ int BenchCommand(const Arguments& arguments) {
 
   // (j) the whole thesis run against the scalar loop, and the summary on its own.
   PrintWholeRunBench(BenchWholeRun(quick ? 2000 : 0, quick ? 1 : 2), "(j)", quick);
+
+  PrintSmcBench(quick);
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;
