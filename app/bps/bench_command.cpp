@@ -23,6 +23,10 @@
 //     50,000 samples of 4 parameters, bench_whole_run.cpp.
 // Each figure is the best of several timed runs after a warm-up, on one thread, at the fixed
 // stabilising LQR gain of SPEC.md 3.1 so that no episode ends early.
+//
+// `bps bench mpi` (bench_mpi.cpp, issue 13) is separate: run under `mpirun -np 2`, it times a
+// tempered SMC run's stages on one rank and spread over the ranks (target >= 1.8x). Under
+// mpirun the other figures run on rank 0 alone.
 
 #include <algorithm>
 #include <chrono>
@@ -38,12 +42,15 @@
 #include "bench_chains.h"
 #include "bench_correlated.h"
 #include "bench_diagnostics.h"
+#include "bench_mpi.h"
+#include "bench_smc.h"
 #include "bench_pantograph.h"
 #include "bench_scalar_cart_pole.h"
 #include "bench_whole_run.h"
 #include "cli_error.h"
 #include "command_line_args.h"
 #include "commands.h"
+#include "mpi_session.h"
 #include "experiment/experiment.h"
 #include "experiment/run/pmmh_run.h"
 #include "filters/particle_filter.h"
@@ -57,6 +64,8 @@ namespace bps::cli {
 
 const char kBenchUsage[] =
     "Usage: bps bench [--quick]\n"
+    "       bps bench smc [--quick]      (l) alone\n"
+    "       mpirun -np R bps bench mpi [--quick]\n"
     "\n"
     "Measures, for the thesis' cart-pole (n = 1000, dt = 0.01 s, RK4; linear policy with\n"
     "sigma = 2; quadratic reward; theta = the LQR gain 73.8,15.8,10.9,12.7), on one thread:\n"
@@ -89,8 +98,22 @@ const char kBenchUsage[] =
     "      process, as bps run does it (outputs to a temporary directory), against the scalar\n"
     "      loop running as many episodes (best of 2, alternating; target <= 1.15x), and the\n"
     "      chain summary of 50,000 samples x 4 parameters (ESS, R-hat, bulk/tail ESS, MCSE)\n"
-    "Each figure is the best of 9 interleaved timed runs after a warm-up. Takes about 80 s\n"
-    "on an idle machine.\n"
+    "  (l) from theta = 0 at the thesis' kappa = 1 with N = 1, quadratic and interval reward,\n"
+    "      seeds 1-3: the rollouts and wall time until the answer balances the pole (the\n"
+    "      noise-free test run from phi = 10 deg) for the tempered SMC sampler\n"
+    "      (cartpole-REWARD-n1-smc, its population's mean after each stage) and for plain\n"
+    "      PMMH (cartpole-REWARD-n1, its point estimate every 500 iterations) given the\n"
+    "      rollouts the SMC run spent; and both final answers' balance rate from 100 starts\n"
+    "Each figure of (a)-(j) is the best of 9 interleaved timed runs after a warm-up; (l) is one\n"
+    "run per seed and sampler (its times are single runs). Takes about 4 minutes on an idle\n"
+    "machine.\n"
+    "\n"
+    "bps bench mpi, under mpirun with R >= 2 ranks (e.g. mpirun -np 2 --oversubscribe bps\n"
+    "bench mpi), times instead a tempered SMC run of cartpole-quadratic-default's model\n"
+    "(M = 400, N = 1, K = 5, 4 stages; --quick: M = 100, K = 2) with every particle moved on\n"
+    "rank 0 and spread over the R ranks (best of 3, alternating): the wall times of the stages,\n"
+    "the speed-up (target >= 1.8x with 2 ranks on a 2-core machine), whether both runs' records\n"
+    "are identical, and the scaling law M K N t_rollout / R + one allgather per stage.\n"
     "\n"
     "Options:\n"
     "  --quick      one short run each, (j) with 2,000 iterations (a smoke test; the figures\n"
@@ -188,13 +211,60 @@ double ReturnDifference(const EpisodeModel& model, int episodes) {
   return largest;
 }
 
+// (l) issue 13: the tempered SMC sampler against plain PMMH from theta = 0 at kappa = 1.
+void PrintSmcBench(bool quick) {
+  std::printf("\n(l) to a balancing policy at the thesis' kappa = 1, N = 1: tempered SMC from the\n"
+              "    prior against plain PMMH from theta = 0 with the rollouts the SMC run spent\n");
+  for (const char* reward : {"quadratic", "interval"}) {
+    if (quick && std::string(reward) == "interval") break;
+    const SmcBenchFigures smc = BenchSmc(reward, quick ? 1 : 3, quick ? 200 : 0);
+    std::printf("  %s reward, seeds 1-%d, M = %d:\n%s", reward, smc.seeds, smc.population,
+                smc.Lines().c_str());
+    std::fflush(stdout);
+  }
+}
+
+// bps bench mpi: collective on every rank; rank 0 prints.
+int BenchMpiCommand(bool quick) {
+  if (!MpiDistributed()) {
+    throw UsageError("mpi", "needs two or more MPI ranks: run it as 'mpirun -np 2 "
+                            "--oversubscribe bps bench mpi' (add --allow-run-as-root as root)");
+  }
+  const MpiBenchFigures figures =
+      quick ? BenchMpi(100, 2, 4, 1) : BenchMpi(400, 5, 4, 3);
+  if (MpiRank() == 0) {
+    std::fputs(figures.Lines("(k)").c_str(), stdout);
+    std::fflush(stdout);
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 int BenchCommand(const Arguments& arguments) {
-  const CommandLineArgs args(arguments, {{"--quick", false}}, 0);
+  const CommandLineArgs args(arguments, {{"--quick", false}}, 1);
   if (args.help()) {
-    std::fputs(kBenchUsage, stdout);
+    if (MpiRank() == 0) std::fputs(kBenchUsage, stdout);
     return kExitSuccess;
+  }
+  if (!args.positional().empty()) {
+    if (args.positional().front() == "smc") {
+      if (MpiDistributed() && MpiRank() != 0) return kExitSuccess;
+      PrintSmcBench(args.Has("--quick"));
+      return kExitSuccess;
+    }
+    if (args.positional().front() != "mpi") {
+      throw UsageError(args.positional().front(), "unknown figure (bps bench [--quick], bps "
+                                                  "bench smc [--quick], or mpirun -np 2 bps "
+                                                  "bench mpi [--quick])");
+    }
+    return BenchMpiCommand(args.Has("--quick"));
+  }
+  // The single-process figures: on rank 0 alone under mpirun.
+  if (MpiDistributed()) {
+    if (MpiRank() != 0) return kExitSuccess;
+    std::fprintf(stderr, "bps bench: note: under mpirun only 'bps bench mpi' uses the ranks; "
+                         "these figures run on rank 0 alone\n");
   }
   BenchSettings settings;
   if (args.Has("--quick")) settings = {1, 0.05, 100, 1};
@@ -407,6 +477,8 @@ int BenchCommand(const Arguments& arguments) {
 
   // (j) the whole thesis run against the scalar loop, and the summary on its own.
   PrintWholeRunBench(BenchWholeRun(quick ? 2000 : 0, quick ? 1 : 2), "(j)", quick);
+
+  PrintSmcBench(quick);
   // Uses the sink, and says so if any episode diverged (it should not at the LQR gain).
   if (!std::isfinite(return_sum)) std::printf("note: a non-finite return or estimate was seen\n");
   return kExitSuccess;
