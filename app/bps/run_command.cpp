@@ -38,7 +38,7 @@ namespace bps::cli {
 
 const char kRunUsage[] =
     "Usage: bps run EXPERIMENT.json|--preset NAME [--iterations K] [--seed S] [--particles N]\n"
-    "               [--chains K] [--rho RHO] [--kappa KAPPA] [--episodes M]\n"
+    "               [--chains K] [--rho RHO] [--kappa KAPPA] [--episodes M] [--population M]\n"
     "               [--format csv|cmdstan] [--quiet] --out DIR\n"
     "\n"
     "Runs the learning algorithm of the experiment (algorithm.type) and writes, into DIR\n"
@@ -89,25 +89,29 @@ const char kRunUsage[] =
     "\n"
     "Options:\n"
     "  --preset NAME     run a preset instead of a file (see 'bps presets')\n"
-    "  --iterations K    override algorithm.iterations (K >= 1; adaptive_pd: the limit)\n"
+    "  --iterations K    override algorithm.iterations (K >= 1; adaptive_pd: the limit;\n"
+    "                    smc_tempered: algorithm.stages, the limit)\n"
     "  --seed S          override the experiment's seed (same seed, same run)\n"
-    "  --particles N     pmmh: override algorithm.particles (N >= 1; 1 is one rollout per\n"
-    "                    iteration)\n"
+    "  --particles N     pmmh, smc_tempered: override algorithm.particles (N >= 1; 1 is one\n"
+    "                    rollout per estimate)\n"
+    "  --population M    smc_tempered: override algorithm.population, the theta-particles\n"
+    "                    (M >= 2)\n"
     "  --chains K        pmmh: override algorithm.chains (K >= 1 independent chains, run in\n"
     "                    parallel; chains after the first start at a draw from the prior)\n"
-    "  --rho RHO         pmmh: override algorithm.rho in [0, 1): with RHO > 0 the chain is\n"
-    "                    correlated pseudo-marginal MH (the estimator's random numbers u move\n"
-    "                    with theta, u' = RHO u + sqrt(1 - RHO^2) eps, so far more proposals are\n"
-    "                    accepted; try 0.99, or 0.999 at kappa = 1); 0 is ordinary PMMH\n"
-    "  --kappa KAPPA     pmmh: override kappa > 0, the posterior's inverse temperature: the\n"
+    "  --rho RHO         pmmh, smc_tempered: override algorithm.rho in [0, 1): with RHO > 0\n"
+    "                    the moves are correlated pseudo-marginal MH (the estimator's random\n"
+    "                    numbers u move with theta, u' = RHO u + sqrt(1 - RHO^2) eps, so far\n"
+    "                    more proposals are accepted; try 0.99, or 0.999 at kappa = 1); 0 is\n"
+    "                    ordinary PMMH\n"
+    "  --kappa KAPPA     MCMC: override kappa > 0, the posterior's inverse temperature: the\n"
     "                    target is prior(theta) * E[exp(kappa R)], so a large kappa sharpens the\n"
     "                    posterior around high returns and lowers the acceptance rate; with\n"
     "                    cart-pole returns of order -100, kappa = 1 (the thesis) accepts few\n"
     "                    proposals (about 3% for cartpole-quadratic-n1); the default preset\n"
     "                    uses 0.05\n"
     "  --episodes M      policy gradients: override algorithm.episodes, the batch size (M >= 1)\n"
-"  --format F        pmmh: csv (the default: samples.csv) or cmdstan (samples.csv and the\n"
-"                    CmdStan files output_1.csv, ..., beside it)\n"
+"  --format F        pmmh, smc_tempered: csv (the default: samples.csv) or cmdstan\n"
+"                    (samples.csv and the CmdStan files output_1.csv, ..., beside it)\n"
     "  --out DIR         output directory (required)\n"
     "  --quiet           no progress on stderr\n"
     "  -h, --help        this text\n"
@@ -172,6 +176,7 @@ std::optional<PreparedRun> PrepareRun(const Arguments& arguments) {
                               {"--rho", true},
                               {"--kappa", true},
                               {"--episodes", true},
+                              {"--population", true},
                               {"--format", true},
                               {"--out", true},
                               {"--quiet", false}},
@@ -188,6 +193,7 @@ std::optional<PreparedRun> PrepareRun(const Arguments& arguments) {
   RejectUnless(args, "--rho", experiment, AlgorithmTypesWithOption("rho"));
   RejectUnless(args, "--kappa", experiment, AlgorithmTypesUsingKappa());
   RejectUnless(args, "--episodes", experiment, AlgorithmTypesWithCount("episodes"));
+  RejectUnless(args, "--population", experiment, AlgorithmTypesWithCount("population"));
   const RunFormat format = ParseFormat(args);
   // cmdstan needs draws: an MCMC algorithm (they are those that use kappa); csv is for all.
   if (format == RunFormat::kCmdStan) {
@@ -209,6 +215,9 @@ std::optional<PreparedRun> PrepareRun(const Arguments& arguments) {
   if (const auto kappa = args.PositiveDouble("--kappa")) experiment.kappa = *kappa;
   if (const auto episodes = args.PositiveInt("--episodes")) {
     SetAlgorithmCount(experiment, "episodes", *episodes);
+  }
+  if (const auto population = args.PositiveInt("--population")) {
+    SetAlgorithmCount(experiment, "population", *population);
   }
   ValidateExperiment(experiment);
   const std::string source =

@@ -174,6 +174,9 @@ void RunWorker::RunSteps() {
   progress.done = runner_->iterations_done();
   progress.iterations_per_second = rate.per_second();
   progress.seconds_left = runner_->done() ? 0.0 : -1.0;
+  // A run that stops before its planned count (tempered SMC at final_beta before its stage
+  // limit, adaptive PD when it has converged) is complete: the bar says so.
+  if (runner_->done()) progress.total = progress.done;
   if (events_.progress) events_.progress(progress);
 }
 

@@ -56,7 +56,8 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
       QStringLiteral("view"),
       QCoreApplication::translate("WorkbenchOptions",
                                   "Show the results tab <name> (traces, histograms, return, "
-                                  "acceptance, adaptation, time, path, animation)."),
+                                  "acceptance, adaptation, time, path, animation, diagnostics, "
+                                  "autocorrelation, stages)."),
       QStringLiteral("name"));
   const QCommandLineOption compare(
       QStringLiteral("compare"),
@@ -202,7 +203,7 @@ ParsedOptions ParseWorkbenchOptions(const QStringList& arguments) {
   options.view = parser.value(view);
   static const QStringList kViews = {"traces", "histograms", "return", "acceptance",
                                      "adaptation", "time", "path", "animation",
-                                     "diagnostics", "autocorrelation"};
+                                     "diagnostics", "autocorrelation", "stages"};
   if (!options.view.isEmpty() && !kViews.contains(options.view)) {
     return fail(QCoreApplication::translate("WorkbenchOptions", "--view: expected one of %1, got '%2'")
                     .arg(kViews.join(QStringLiteral(", ")), options.view));

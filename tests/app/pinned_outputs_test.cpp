@@ -145,11 +145,17 @@ class PinnedOutputsTest : public QObject {
     QFETCH(QString, preset);
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const auto result =
-        bps::testing::RunCli(BPS_CLI_PATH, dir.path(),
-                             {"run", "--preset", preset, "--iterations", kIterations, "--seed",
-                              kSeed, "--out", "run"},
-                             600000);
+    QStringList arguments = {"run", "--preset", preset, "--iterations", kIterations,
+                             "--seed", kSeed, "--out", "run"};
+    if (preset.endsWith(QStringLiteral("-smc"))) {
+      // A tempered SMC preset's iteration is a whole stage of M K N rollouts: 3 stages of 20
+      // theta-particles pin its behaviour (reweighting, resampling, moves) in well under a
+      // second, where its own population (800 with N = 1, 200 with N = 100) would take a
+      // minute.
+      arguments = QStringList{"run", "--preset", preset, "--iterations", "3", "--population",
+                              "20", "--seed", kSeed, "--out", "run"};
+    }
+    const auto result = bps::testing::RunCli(BPS_CLI_PATH, dir.path(), arguments, 600000);
     QVERIFY2(result.exit_code == 0, qPrintable(result.err));
     const QDir run(dir.filePath("run"));
     const QDir pinned(QStringLiteral(BPS_TEST_DATA_DIR "/pinned/") + preset);

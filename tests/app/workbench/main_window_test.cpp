@@ -249,9 +249,10 @@ class MainWindowTest : public QObject {
     compare->StartComparison();
     QVERIFY(done.wait(kRunTimeoutMs));
     QCOMPARE(done.first().at(0).toBool(), false);
-    QCOMPARE(static_cast<int>(compare->results().size()), 4 * 2);
-    QCOMPARE(compare->curve_plot()->curve_count(), 4);
-    QCOMPARE(compare->table()->rowCount(), 4);
+    // The thesis' four methods and the tempered SMC sampler (issue 13).
+    QCOMPARE(static_cast<int>(compare->results().size()), 5 * 2);
+    QCOMPARE(compare->curve_plot()->curve_count(), 5);
+    QCOMPARE(compare->table()->rowCount(), 5);
     QTemporaryDir directory;
     QString error;
     QVERIFY2(compare->ExportTo(directory.path(), &error), qPrintable(error));
