@@ -1175,6 +1175,86 @@
         <source>Correlated pseudo-marginal MH: the estimator&apos;s random numbers move with theta, u&apos; = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains agree and far more proposals are accepted (try 0.99). 0 is ordinary PMMH.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Population</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>M theta-particles carried from the prior to the posterior (&gt;= 2; default 500).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N of Algorithm 7: particles per estimate of J(theta) for each theta-particle (thesis 5.2: 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The particle filter resamples when its effective sample size falls below this fraction of N; 1 resamples at every step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target ESS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fraction of M each stage&apos;s reweighting keeps as effective sample size, in (0, 1); the next temperature is found by bisection (default 0.5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fixed schedule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optional fixed temperatures beta_1 &lt; ... &lt; beta_S, the last equal to the final beta; empty: adaptive temperatures.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Final beta</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The last temperature, in (0, 1]; 1 (default) targets the posterior mu(theta) J(theta), so kappa keeps its meaning.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moves per stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>K pseudo-marginal MH moves of every particle at every stage (default 5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Proposal scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c of the moves&apos; random walk N(theta, c^2 Sigma), Sigma the population&apos;s covariance; 0 (default) means 2.38 / sqrt(d).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlated moves: each particle&apos;s estimator noise moves with it, u&apos; = rho u + sqrt(1 - rho^2) eps (try 0.99); 0 draws fresh noise. Needs a simulated plant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stages at most</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run stops after this many stages even before the final beta (default 100); an adaptive run usually ends much earlier.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) the population is drawn from (thesis 5.2: 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tempered SMC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A population of gains carried from the prior to the posterior through tempered targets mu J^beta, with pseudo-marginal moves and the marginal likelihood on the way.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -1258,6 +1338,14 @@
     </message>
     <message>
         <source>log Ĵ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log Ĵ of the population&apos;s particles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage × population + particle</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1372,10 +1460,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Runs per algorithm for --compare and --figure.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1429,6 +1513,10 @@
     </message>
     <message>
         <source>give either --figure or --list-figures, not both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation, diagnostics, autocorrelation, stages).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1974,6 +2062,97 @@ torques zero · Clear fault, then Enable</source>
     </message>
 </context>
 <context>
+    <name>bps::widgets::SmcStageHistogramPlot</name>
+    <message>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage %1, β %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStagePage</name>
+    <message>
+        <source>No stage yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage %1, β %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No complete stage yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Newest stage %1: temperature β = %2, log evidence %3; %n particles per stage. Below, each parameter&apos;s population at the first, some intermediate and the newest stage, lighter to darker:</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStageRatePlot</name>
+    <message>
+        <source>ESS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acceptance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ESS and acceptance per stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction of M</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStageTemperaturePlot</name>
+    <message>
+        <source>temperature β</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature β per stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>log scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperatures on a log axis: the early stages&apos; small steps show (stage 0, β = 0, is drawn on the linear axis only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::StripChart</name>
     <message>
         <source>%1 s</source>
@@ -2264,6 +2443,14 @@ torques zero · Clear fault, then Enable</source>
     </message>
     <message>
         <source>Make one of the thesis&apos; figures from this group, with these runs and iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>100 starts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The share of 100 noise-free test runs of each run&apos;s answer, from random starts of the plant&apos;s initial distribution, that balanced; the mean over the runs.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3192,6 +3379,30 @@ The device goes to idle with its motors off; nothing moves until you press Enabl
     </message>
     <message>
         <source>%1 rows in all, burn-in up to iteration %2; computed in %3 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>record, %1 a stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A tempered SMC run has no burn-in: the histograms, the diagnostics and the posterior band are of the newest complete stage&apos;s population (at the end, the weighted posterior sample), and the traces shade the stages before it. The Stages tab shows every stage.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Burn-in: none for SMC (see the tooltip)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>population of stage %1 (β %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no complete stage yet</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1175,6 +1175,86 @@
         <source>Correlated pseudo-marginal MH: the estimator&apos;s random numbers move with theta, u&apos; = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains agree and far more proposals are accepted (try 0.99). 0 is ordinary PMMH.</source>
         <translation>Korelasyonlu sözde-marjinal MH: kestiricinin rastgele sayıları theta ile birlikte hareket eder, u&apos; = rho u + sqrt(1 - rho^2) eps; böylece yakın kazançlardaki kestirimler birbirine uyar ve çok daha fazla öneri kabul edilir (0.99 deneyin). 0 sıradan PMMH&apos;dir.</translation>
     </message>
+    <message>
+        <source>Population</source>
+        <translation>Popülasyon</translation>
+    </message>
+    <message>
+        <source>M theta-particles carried from the prior to the posterior (&gt;= 2; default 500).</source>
+        <translation>Öncülden sonsala taşınan M theta-parçacığı (&gt;= 2; varsayılan 500).</translation>
+    </message>
+    <message>
+        <source>N of Algorithm 7: particles per estimate of J(theta) for each theta-particle (thesis 5.2: 1).</source>
+        <translation>Algoritma 7&apos;nin N&apos;si: her theta-parçacığı için J(theta) kestirimi başına parçacık sayısı (tez 5.2: 1).</translation>
+    </message>
+    <message>
+        <source>The particle filter resamples when its effective sample size falls below this fraction of N; 1 resamples at every step.</source>
+        <translation>Parçacık filtresi, etkin örneklem büyüklüğü N&apos;nin bu kesrinin altına düştüğünde yeniden örnekler; 1 her adımda yeniden örnekler.</translation>
+    </message>
+    <message>
+        <source>Target ESS</source>
+        <translation>Hedef ESS</translation>
+    </message>
+    <message>
+        <source>The fraction of M each stage&apos;s reweighting keeps as effective sample size, in (0, 1); the next temperature is found by bisection (default 0.5).</source>
+        <translation>Her aşamanın yeniden ağırlıklandırmasının etkin örneklem büyüklüğü olarak koruduğu M kesri, (0, 1) aralığında; sonraki sıcaklık ikiye bölmeyle bulunur (varsayılan 0.5).</translation>
+    </message>
+    <message>
+        <source>Fixed schedule</source>
+        <translation>Sabit çizelge</translation>
+    </message>
+    <message>
+        <source>Optional fixed temperatures beta_1 &lt; ... &lt; beta_S, the last equal to the final beta; empty: adaptive temperatures.</source>
+        <translation>İsteğe bağlı sabit sıcaklıklar beta_1 &lt; ... &lt; beta_S, sonuncusu son betaya eşit; boş: uyarlamalı sıcaklıklar.</translation>
+    </message>
+    <message>
+        <source>Final beta</source>
+        <translation>Son beta</translation>
+    </message>
+    <message>
+        <source>The last temperature, in (0, 1]; 1 (default) targets the posterior mu(theta) J(theta), so kappa keeps its meaning.</source>
+        <translation>Son sıcaklık, (0, 1] aralığında; 1 (varsayılan) sonsal mu(theta) J(theta)&apos;yı hedefler, böylece kappa anlamını korur.</translation>
+    </message>
+    <message>
+        <source>Moves per stage</source>
+        <translation>Aşama başına hamle</translation>
+    </message>
+    <message>
+        <source>K pseudo-marginal MH moves of every particle at every stage (default 5).</source>
+        <translation>Her aşamada her parçacığın K sözde-marjinal MH hamlesi (varsayılan 5).</translation>
+    </message>
+    <message>
+        <source>Proposal scale</source>
+        <translation>Öneri ölçeği</translation>
+    </message>
+    <message>
+        <source>c of the moves&apos; random walk N(theta, c^2 Sigma), Sigma the population&apos;s covariance; 0 (default) means 2.38 / sqrt(d).</source>
+        <translation>Hamlelerin rastgele yürüyüşü N(theta, c^2 Sigma)&apos;nın c&apos;si, Sigma popülasyonun kovaryansı; 0 (varsayılan) 2.38 / sqrt(d) demektir.</translation>
+    </message>
+    <message>
+        <source>Correlated moves: each particle&apos;s estimator noise moves with it, u&apos; = rho u + sqrt(1 - rho^2) eps (try 0.99); 0 draws fresh noise. Needs a simulated plant.</source>
+        <translation>İlişkili hamleler: her parçacığın kestirici gürültüsü onunla birlikte hareket eder, u&apos; = rho u + sqrt(1 - rho^2) eps (0.99 deneyin); 0 yeni gürültü çeker. Benzetimli bir sistem gerektirir.</translation>
+    </message>
+    <message>
+        <source>Stages at most</source>
+        <translation>En çok aşama</translation>
+    </message>
+    <message>
+        <source>The run stops after this many stages even before the final beta (default 100); an adaptive run usually ends much earlier.</source>
+        <translation>Koşu, son betaya ulaşmadan da bu kadar aşamadan sonra durur (varsayılan 100); uyarlamalı bir koşu genellikle çok daha önce biter.</translation>
+    </message>
+    <message>
+        <source>m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) the population is drawn from (thesis 5.2: 0).</source>
+        <translation>Popülasyonun çekildiği öncül mu(theta) = N(m_mu, Sigma_mu)&apos;nun m_mu&apos;su (tez 5.2: 0).</translation>
+    </message>
+    <message>
+        <source>Tempered SMC</source>
+        <translation>Tavlanmış SMC</translation>
+    </message>
+    <message>
+        <source>A population of gains carried from the prior to the posterior through tempered targets mu J^beta, with pseudo-marginal moves and the marginal likelihood on the way.</source>
+        <translation>Kazançlardan oluşan bir popülasyon, tavlanmış hedefler mu J^beta üzerinden öncülden sonsala taşınır; sözde-marjinal hamlelerle ve yol boyunca marjinal olabilirlikle.</translation>
+    </message>
 </context>
 <context>
     <name>PlotExport</name>
@@ -1259,6 +1339,14 @@
     <message>
         <source>log Ĵ</source>
         <translation>log Ĵ</translation>
+    </message>
+    <message>
+        <source>log Ĵ of the population&apos;s particles</source>
+        <translation>popülasyonun parçacıklarının log Ĵ değeri</translation>
+    </message>
+    <message>
+        <source>stage × population + particle</source>
+        <translation>aşama × popülasyon + parçacık</translation>
     </message>
 </context>
 <context>
@@ -1372,10 +1460,6 @@
         <translation>--tune için --link gerekir</translation>
     </message>
     <message>
-        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation).</source>
-        <translation>Sonuçlar sekmesini &lt;name&gt; gösterir (traces, histograms, return, acceptance, adaptation, time, path, animation).</translation>
-    </message>
-    <message>
         <source>Runs per algorithm for --compare and --figure.</source>
         <translation>--compare ve --figure için algoritma başına koşu sayısı.</translation>
     </message>
@@ -1430,6 +1514,10 @@
     <message>
         <source>give either --figure or --list-figures, not both</source>
         <translation>ya --figure ya da --list-figures verin, ikisini birden değil</translation>
+    </message>
+    <message>
+        <source>Show the results tab &lt;name&gt; (traces, histograms, return, acceptance, adaptation, time, path, animation, diagnostics, autocorrelation, stages).</source>
+        <translation>Sonuçlar sekmesi &lt;name&gt; gösterilir (traces, histograms, return, acceptance, adaptation, time, path, animation, diagnostics, autocorrelation, stages).</translation>
     </message>
 </context>
 <context>
@@ -1977,6 +2065,96 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     </message>
 </context>
 <context>
+    <name>bps::widgets::SmcStageHistogramPlot</name>
+    <message>
+        <source>value</source>
+        <translation>değer</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <source>stage %1, β %2</source>
+        <translation>aşama %1, β %2</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStagePage</name>
+    <message>
+        <source>No stage yet.</source>
+        <translation>Henüz aşama yok.</translation>
+    </message>
+    <message>
+        <source>stage %1, β %2</source>
+        <translation>aşama %1, β %2</translation>
+    </message>
+    <message>
+        <source>No complete stage yet.</source>
+        <translation>Henüz tamamlanmış aşama yok.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Newest stage %1: temperature β = %2, log evidence %3; %n particles per stage. Below, each parameter&apos;s population at the first, some intermediate and the newest stage, lighter to darker:</source>
+        <translation>
+            <numerusform>En yeni aşama %1: sıcaklık β = %2, log kanıt %3; aşama başına %n parçacık. Aşağıda her parametrenin ilk, bazı ara ve en yeni aşamadaki popülasyonu, açıktan koyuya:</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStageRatePlot</name>
+    <message>
+        <source>ESS</source>
+        <translation>ESS</translation>
+    </message>
+    <message>
+        <source>acceptance</source>
+        <translation>kabul</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>hedef</translation>
+    </message>
+    <message>
+        <source>ESS and acceptance per stage</source>
+        <translation>Aşama başına ESS ve kabul</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>aşama</translation>
+    </message>
+    <message>
+        <source>fraction of M</source>
+        <translation>M&apos;nin kesri</translation>
+    </message>
+</context>
+<context>
+    <name>bps::widgets::SmcStageTemperaturePlot</name>
+    <message>
+        <source>temperature β</source>
+        <translation>sıcaklık β</translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <source>Temperature β per stage</source>
+        <translation>Aşama başına sıcaklık β</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>aşama</translation>
+    </message>
+    <message>
+        <source>log scale</source>
+        <translation>logaritmik ölçek</translation>
+    </message>
+    <message>
+        <source>Temperatures on a log axis: the early stages&apos; small steps show (stage 0, β = 0, is drawn on the linear axis only)</source>
+        <translation>Sıcaklıklar logaritmik eksende: erken aşamaların küçük adımları görünür (aşama 0, β = 0, yalnızca doğrusal eksende çizilir)</translation>
+    </message>
+</context>
+<context>
     <name>bps::widgets::StripChart</name>
     <message>
         <source>%1 s</source>
@@ -2266,6 +2444,14 @@ torklar sıfır · Arızayı temizle, sonra Etkinleştir</translation>
     <message>
         <source>Make one of the thesis&apos; figures from this group, with these runs and iterations</source>
         <translation>Bu gruptan, bu koşu ve yineleme sayılarıyla tezin şekillerinden birini üret</translation>
+    </message>
+    <message>
+        <source>100 starts</source>
+        <translation>100 başlangıç</translation>
+    </message>
+    <message>
+        <source>The share of 100 noise-free test runs of each run&apos;s answer, from random starts of the plant&apos;s initial distribution, that balanced; the mean over the runs.</source>
+        <translation>Her koşunun yanıtının, sistemin başlangıç dağılımından rastgele başlangıçlarla yapılan 100 gürültüsüz test koşusundan dengede kalanların payı; koşular üzerinden ortalama.</translation>
     </message>
 </context>
 <context>
@@ -3200,6 +3386,30 @@ Cihaz motorları kapalı olarak boşta durumuna geçer; Etkinleştir’e basana 
     <message>
         <source>%1 rows in all, burn-in up to iteration %2; computed in %3 ms</source>
         <translation>toplam %1 satır, ısınma %2. iterasyona kadar; %3 ms içinde hesaplandı</translation>
+    </message>
+    <message>
+        <source>Stages</source>
+        <translation>Aşamalar</translation>
+    </message>
+    <message>
+        <source>record, %1 a stage</source>
+        <translation>kayıt, aşama başına %1</translation>
+    </message>
+    <message>
+        <source>A tempered SMC run has no burn-in: the histograms, the diagnostics and the posterior band are of the newest complete stage&apos;s population (at the end, the weighted posterior sample), and the traces shade the stages before it. The Stages tab shows every stage.</source>
+        <translation>Tavlanmış SMC koşusunda ısınma dönemi yoktur: histogramlar, tanılar ve sonsal bant en yeni tamamlanmış aşamanın popülasyonundandır (sonunda ağırlıklı sonsal örneklem) ve izler ondan önceki aşamaları gölgeler. Aşamalar sekmesi her aşamayı gösterir.</translation>
+    </message>
+    <message>
+        <source>Burn-in: none for SMC (see the tooltip)</source>
+        <translation>Isınma: SMC için yok (ipucuna bakın)</translation>
+    </message>
+    <message>
+        <source>population of stage %1 (β %2)</source>
+        <translation>aşama %1 popülasyonu (β %2)</translation>
+    </message>
+    <message>
+        <source>no complete stage yet</source>
+        <translation>henüz tamamlanmış aşama yok</translation>
     </message>
 </context>
 <context>

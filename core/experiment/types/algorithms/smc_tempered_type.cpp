@@ -162,7 +162,7 @@ class SmcTemperedType final : public AlgorithmType {
             QT_TRANSLATE_NOOP("OptionSchema",
                               "A population of gains carried from the prior to the posterior "
                               "through tempered targets mu J^beta, with pseudo-marginal moves "
-                              "and the marginal likelihood on the way (issue 13).")};
+                              "and the marginal likelihood on the way.")};
   }
   const std::vector<OptionEntry>& options() const override { return Rows(); }
 
