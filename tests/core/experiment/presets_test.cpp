@@ -2,6 +2,7 @@
 // parses, carries its own name and builds its model and algorithm; they have the thesis' 5.1
 // and 5.2 settings; the comparison groups hold the expected members at equal computational
 // load; exactly one is the default.
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -10,7 +11,9 @@
 #include "experiment/experiment.h"
 #include "experiment/run/adaptive_pd_runner.h"
 #include "experiment/run/gradient_run.h"
+#include "experiment/run/experiment_runner.h"
 #include "experiment/run/pmmh_run.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 #include "experiment/presets/presets.h"
 #include "support/experiment_access.h"
 
@@ -101,6 +104,10 @@ class PresetsTest : public QObject {
         QCOMPARE(model.policy().parameter_dim(),
                  static_cast<int>(AdaptivePdOf(experiment).initial_theta.size()));
         QVERIFY(MakeAdaptivePd(model) != nullptr);
+      } else if (experiment.algorithm.Holds<SmcTemperedSpec>()) {
+        const SmcTemperedSpec& smc = experiment.algorithm.As<SmcTemperedSpec>();
+        QCOMPARE(model.policy().parameter_dim(), smc.smc.dimension());
+        QVERIFY(ExperimentRunner::Make(model) != nullptr);
       } else {
         QCOMPARE(model.policy().parameter_dim(), PmmhOf(experiment).mh.dimension());
         QVERIFY(MakePmmhSampler(model) != nullptr);
@@ -142,6 +149,53 @@ class PresetsTest : public QObject {
     QCOMPARE(PmmhOf(quadratic).filter.particles, 1);
     QCOMPARE(PmmhOf(Preset("cartpole-quadratic-n10")).filter.particles, 10);
     QCOMPARE(PmmhOf(Preset("cartpole-quadratic-n100")).filter.particles, 100);
+  }
+
+  void TemperedPresetsKeepTheThesisSettings() {
+    // Issue 13: the tempered sampler at the thesis' own settings. Each preset is its PMMH twin
+    // (the same plant, policy, reward, horizon, gamma and kappa = 1, the same prior) with the
+    // sampler replaced, and spends at most the twin's rollouts: (1 + stages K) M N, the
+    // initial population and K moves per particle and stage.
+    struct Twin {
+      const char* smc;
+      const char* pmmh;
+      int particles;
+      long long budget;  // the PMMH twin's 50,000 iterations x N
+    };
+    for (const Twin& twin : {Twin{"cartpole-quadratic-n1-smc", "cartpole-quadratic-n1", 1, 50000},
+                             Twin{"cartpole-interval-n1-smc", "cartpole-interval-n1", 1, 50000},
+                             Twin{"cartpole-quadratic-n100-smc", "cartpole-quadratic-n100", 100,
+                                  5000000},
+                             Twin{"cartpole-interval-n100-smc", "cartpole-interval-n1", 100,
+                                  5000000}}) {
+      Experiment smc = Preset(twin.smc);
+      const Experiment pmmh = Preset(twin.pmmh);
+      const SmcTemperedSpec& spec = smc.algorithm.As<SmcTemperedSpec>();
+      QCOMPARE(smc.kappa, 1.0);
+      QCOMPARE(spec.filter.particles, twin.particles);
+      QCOMPARE(spec.smc.final_beta, 1.0);
+      QVERIFY(spec.smc.schedule.empty());  // adaptive temperatures
+      QVERIFY(spec.smc.prior_mean == PmmhOf(pmmh).mh.prior_mean);
+      QVERIFY(spec.smc.prior_cov == PmmhOf(pmmh).mh.prior_cov);
+      const long long rollouts = (1LL + static_cast<long long>(spec.max_stages) *
+                                            spec.smc.moves_per_stage) *
+                                 spec.smc.particles * spec.filter.particles;
+      QVERIFY2(rollouts <= twin.budget, twin.smc);
+      // Everything but the sampler, the name, description and groups is the twin's.
+      smc.algorithm = pmmh.algorithm;
+      smc.name = pmmh.name;
+      smc.description = pmmh.description;
+      smc.groups = pmmh.groups;
+      smc.reference = pmmh.reference;
+      if (twin.particles == 1) QCOMPARE(ExperimentToJson(smc), ExperimentToJson(pmmh));
+      // The N = 1 presets sit beside the thesis' methods in their reward's group.
+      const std::string group = std::string("thesis-5.2-") +
+                                (pmmh.reward.type() == "quadratic" ? "quadratic" : "interval");
+      const std::vector<std::string> members = PresetsInGroup(group);
+      QCOMPARE(std::count(members.begin(), members.end(), twin.smc), twin.particles == 1 ? 1 : 0);
+      const std::vector<std::string> additions = PresetsInGroup("thesis-5.2-smc");
+      QCOMPARE(std::count(additions.begin(), additions.end(), twin.smc), 1);
+    }
   }
 
   void ProposalAndSigmaVariants() {
@@ -190,21 +244,28 @@ class PresetsTest : public QObject {
             std::vector<std::string>({"thesis-5.1-absolute", "thesis-5.1-interval",
                                       "thesis-5.2-interval", "thesis-5.2-particles",
                                       "thesis-5.2-quadratic", "thesis-5.2-sigmaq-sigma1p5",
-                                      "thesis-5.2-sigmaq-sigma2p5", "thesis-5.3", "thesis-5.4",
-                                      "thesis-6"}));
+                                      "thesis-5.2-sigmaq-sigma2p5", "thesis-5.2-smc",
+                                      "thesis-5.3", "thesis-5.4", "thesis-6"}));
     // The variants of thesis Figs. 5.14-5.18 as their own groups (issue 14).
     QVERIFY(PresetsInGroup("thesis-5.2-particles") ==
             std::vector<std::string>({"cartpole-quadratic-n1", "cartpole-quadratic-n10",
-                                      "cartpole-quadratic-n100"}));
+                                      "cartpole-quadratic-n100", "cartpole-quadratic-n100-smc"}));
     QVERIFY(PresetsInGroup("thesis-5.2-sigmaq-sigma2p5") ==
             std::vector<std::string>({"cartpole-quadratic-sigmaq-large-sigma2p5",
                                       "cartpole-quadratic-sigmaq-small-sigma2p5"}));
     QVERIFY(PresetsInGroup("thesis-5.2-quadratic") ==
             std::vector<std::string>({"cartpole-quadratic-enac", "cartpole-quadratic-gpomdp",
-                                      "cartpole-quadratic-n1", "cartpole-quadratic-reinforce"}));
+                                      "cartpole-quadratic-n1", "cartpole-quadratic-n1-smc",
+                                      "cartpole-quadratic-reinforce"}));
     QVERIFY(PresetsInGroup("thesis-5.2-interval") ==
             std::vector<std::string>({"cartpole-interval-enac", "cartpole-interval-gpomdp",
-                                      "cartpole-interval-n1", "cartpole-interval-reinforce"}));
+                                      "cartpole-interval-n1", "cartpole-interval-n1-smc",
+                                      "cartpole-interval-reinforce"}));
+    // This project's additions to the thesis' groups (issue 13).
+    QVERIFY(PresetsInGroup("thesis-5.2-smc") ==
+            std::vector<std::string>({"cartpole-interval-n1-smc", "cartpole-interval-n100-smc",
+                                      "cartpole-quadratic-n1-smc",
+                                      "cartpole-quadratic-n100-smc"}));
     QVERIFY(PresetsInGroup("thesis-5.1-interval") ==
             std::vector<std::string>({"cartpole-fuzzy-interval-enac",
                                       "cartpole-fuzzy-interval-gpomdp",
@@ -219,9 +280,18 @@ class PresetsTest : public QObject {
 
   void ThesisFiveTwoComparisonsHaveEqualLoad() {
     // Thesis 5.2.2: 500 iterations x 100 episodes against 50,000 PMMH iterations with N = 1,
-    // the same plant, policy, reward, horizon and gamma; the gradient methods start at 0.
+    // the same plant, policy, reward, horizon and gamma; the gradient methods start at 0. The
+    // tempered SMC preset each group also holds (issue 13) spends at most as much: see
+    // TemperedPresetsKeepTheThesisSettings.
     for (const char* group : {"thesis-5.2-quadratic", "thesis-5.2-interval"}) {
-      const std::vector<std::string> members = PresetsInGroup(group);
+      std::vector<std::string> members = PresetsInGroup(group);
+      QCOMPARE(members.size(), std::size_t{5});
+      members.erase(std::remove_if(members.begin(), members.end(),
+                                   [](const std::string& name) {
+                                     return name.size() > 4 &&
+                                            name.compare(name.size() - 4, 4, "-smc") == 0;
+                                   }),
+                    members.end());
       QCOMPARE(members.size(), std::size_t{4});
       const Experiment first = Preset(members.front());
       std::set<std::string> types;

@@ -9,6 +9,7 @@
 #include "experiment/json/value_checks.h"
 #include "experiment/run/pmmh_runner.h"
 #include "experiment/schema/general_options.h"
+#include "experiment/types/algorithms/filter_fields.h"
 #include "experiment/types/algorithms/pmmh_adaptive_fields.h"
 #include "experiment/types/descriptors.h"
 #include "experiment/types/number_fields.h"
@@ -32,11 +33,6 @@ constexpr double kMaximumRho = 0.99999;
 // gains of order 10-100 (and for the fuzzy controller's k_e, k_d of order 1-10).
 constexpr double kDefaultPriorVariance = 1000.0;
 
-const std::vector<std::string>& ResamplingNames() {
-  static const std::vector<std::string> names = {"multinomial", "systematic", "stratified",
-                                                 "residual"};
-  return names;
-}
 
 enum Row {
   kIterations,
@@ -51,52 +47,45 @@ enum Row {
 };
 
 const std::vector<OptionEntry>& Rows() {
-  static const std::vector<OptionEntry> rows = {
-      {"algorithm.iterations", QT_TRANSLATE_NOOP("OptionSchema", "Iterations"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "MCMC iterations of Algorithm 6, one proposal each "
-                         "(thesis 5.2: 50,000)."),
-       Kind::kInteger, 1},
-      {"algorithm.particles", QT_TRANSLATE_NOOP("OptionSchema", "Particles"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "N of Algorithm 7: particles per estimate of J(theta) "
-                         "(thesis 5.2: 1)."),
-       Kind::kInteger, 1},
-      {"algorithm.resampling", QT_TRANSLATE_NOOP("OptionSchema", "Resampling"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The particle filter's resampling scheme (Algorithm 7: multinomial)."),
-       Kind::kChoice, kNoLimit, kNoLimit, false, false, &ResamplingNames()},
-      {"algorithm.ess_threshold", QT_TRANSLATE_NOOP("OptionSchema", "ESS threshold"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Resample when the effective sample size falls below this fraction of "
-                         "N; 1 resamples at every step as Algorithm 7 does."),
-       Kind::kNumber, 0, 1, false, true},
-      {"algorithm.rho", QT_TRANSLATE_NOOP("OptionSchema", "Noise correlation (rho)"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Correlated pseudo-marginal MH: the estimator's random numbers move with "
-                         "theta, u' = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains "
-                         "agree and far more proposals are accepted (try 0.99). 0 is ordinary "
-                         "PMMH."),
-       Kind::kNumber, 0, kMaximumRho},
-      {"algorithm.proposal_cov", QT_TRANSLATE_NOOP("OptionSchema", "Proposal covariance"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Sigma_q, random-walk proposal covariance: theta' ~ N(theta, Sigma_q) "
-                         "(Alg. 6; thesis 5.2: diag(10, 1, 1, 1)); positive definite."),
-       Kind::kMatrix, kNoLimit, kNoLimit, true},
-      {"algorithm.prior_mean", QT_TRANSLATE_NOOP("OptionSchema", "Prior mean"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) (thesis 5.2: 0)."),
-       Kind::kVector},
-      {"algorithm.prior_cov", QT_TRANSLATE_NOOP("OptionSchema", "Prior covariance"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
-       Kind::kMatrix, kNoLimit, kNoLimit, true},
-      {"algorithm.chains", QT_TRANSLATE_NOOP("OptionSchema", "Chains"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Independent chains run in parallel, each with its own random numbers; "
-                         "chains after the first start at a draw from the prior (the thesis: 1)."),
-       Kind::kInteger, 1},
-  };
+  // The filter's three rows (filter_fields.h) after the first, in the Row order.
+  static const std::vector<OptionEntry> rows = [] {
+    std::vector<OptionEntry> all = {
+        {"algorithm.iterations", QT_TRANSLATE_NOOP("OptionSchema", "Iterations"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "MCMC iterations of Algorithm 6, one proposal each "
+                           "(thesis 5.2: 50,000)."),
+         Kind::kInteger, 1},
+    };
+    all.insert(all.end(), internal::FilterRows().begin(), internal::FilterRows().end());
+    all.insert(all.end(), {
+        {"algorithm.rho", QT_TRANSLATE_NOOP("OptionSchema", "Noise correlation (rho)"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Correlated pseudo-marginal MH: the estimator's random numbers move with "
+                           "theta, u' = rho u + sqrt(1 - rho^2) eps, so estimates at nearby gains "
+                           "agree and far more proposals are accepted (try 0.99). 0 is ordinary "
+                           "PMMH."),
+         Kind::kNumber, 0, kMaximumRho},
+        {"algorithm.proposal_cov", QT_TRANSLATE_NOOP("OptionSchema", "Proposal covariance"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Sigma_q, random-walk proposal covariance: theta' ~ N(theta, Sigma_q) "
+                           "(Alg. 6; thesis 5.2: diag(10, 1, 1, 1)); positive definite."),
+         Kind::kMatrix, kNoLimit, kNoLimit, true},
+        {"algorithm.prior_mean", QT_TRANSLATE_NOOP("OptionSchema", "Prior mean"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) (thesis 5.2: 0)."),
+         Kind::kVector},
+        {"algorithm.prior_cov", QT_TRANSLATE_NOOP("OptionSchema", "Prior covariance"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
+         Kind::kMatrix, kNoLimit, kNoLimit, true},
+        {"algorithm.chains", QT_TRANSLATE_NOOP("OptionSchema", "Chains"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Independent chains run in parallel, each with its own random numbers; "
+                           "chains after the first start at a draw from the prior (the thesis: 1)."),
+         Kind::kInteger, 1},
+    });
+    return all;
+  }();
   return rows;
 }
 
@@ -138,15 +127,7 @@ class PmmhType final : public AlgorithmType {
     ParticleFilterOptions& filter = spec.filter;
     mh.iterations = 5000;
     read("iterations", mh.iterations, internal::ReadInt);
-    // One particle: the thesis' PMMH setting for the cart-pole (5.2) and the hardware (Alg. 11).
-    filter.particles = 1;
-    read("particles", filter.particles, internal::ReadInt);
-    std::string resampling = ResamplingName(filter.resampling);
-    read("resampling", resampling, internal::ReadString);
-    internal::CheckKnownName(resampling, ResamplingNames(), "resampling scheme",
-                             fields.PathOf("resampling"));
-    filter.resampling = *ParseResampling(resampling);
-    read("ess_threshold", filter.ess_threshold, internal::ReadNumber);
+    filter = internal::ReadFilterFields(fields);
     read("rho", spec.rho, internal::ReadNumber);
 
     const int d = context.parameter_dim;
@@ -178,9 +159,7 @@ class PmmhType final : public AlgorithmType {
   void Write(const AlgorithmSpec& algorithm, Json& json) const override {
     const PmmhSpec& spec = algorithm.As<PmmhSpec>();
     json["iterations"] = spec.mh.iterations;
-    json["particles"] = spec.filter.particles;
-    json["resampling"] = ResamplingName(spec.filter.resampling);
-    json["ess_threshold"] = spec.filter.ess_threshold;
+    internal::WriteFilterFields(spec.filter, json);
     json["rho"] = spec.rho;
     json["proposal_cov"] = internal::MatrixToJson(spec.mh.proposal_cov);
     internal::WriteAdaptive(spec.adaptive, json);
@@ -196,9 +175,7 @@ class PmmhType final : public AlgorithmType {
     const MetropolisHastingsOptions& mh = spec.mh;
     const int d = context.parameter_dim;
     internal::CheckInRange(mh.iterations, Rows()[kIterations], "algorithm.iterations");
-    internal::CheckInRange(spec.filter.particles, Rows()[kParticles], "algorithm.particles");
-    internal::CheckInRange(spec.filter.ess_threshold, Rows()[kEssThreshold],
-                           "algorithm.ess_threshold");
+    internal::ValidateFilterFields(spec.filter);
     internal::CheckInRange(spec.rho, Rows()[kRho], "algorithm.rho");
     if (!(spec.rho <= kMaximumRho)) {
       throw ExperimentError("algorithm.rho",

@@ -9,6 +9,7 @@
 #include "experiment/experiment.h"
 #include "experiment/json/value_checks.h"
 #include "experiment/run/smc_runner.h"
+#include "experiment/types/algorithms/filter_fields.h"
 #include "experiment/types/descriptors.h"
 #include "experiment/types/number_fields.h"
 #include "experiment/types/registry.h"
@@ -30,11 +31,6 @@ constexpr double kDefaultPriorVariance = 1000.0;
 constexpr int kDefaultPopulation = 500;
 constexpr int kDefaultStages = 100;
 
-const std::vector<std::string>& ResamplingNames() {
-  static const std::vector<std::string> names = {"multinomial", "systematic", "stratified",
-                                                 "residual"};
-  return names;
-}
 
 enum Row {
   kPopulation,
@@ -53,73 +49,66 @@ enum Row {
 };
 
 const std::vector<OptionEntry>& Rows() {
-  static const std::vector<OptionEntry> rows = {
-      {"algorithm.population", QT_TRANSLATE_NOOP("OptionSchema", "Population"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "M theta-particles carried from the prior to the posterior (>= 2; "
-                         "default 500)."),
-       Kind::kInteger, 2},
-      {"algorithm.particles", QT_TRANSLATE_NOOP("OptionSchema", "Particles"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "N of Algorithm 7: particles per estimate of J(theta) for each "
-                         "theta-particle (thesis 5.2: 1)."),
-       Kind::kInteger, 1},
-      {"algorithm.resampling", QT_TRANSLATE_NOOP("OptionSchema", "Resampling"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The particle filter's resampling scheme (Algorithm 7: multinomial)."),
-       Kind::kChoice, kNoLimit, kNoLimit, false, false, &ResamplingNames()},
-      {"algorithm.ess_threshold", QT_TRANSLATE_NOOP("OptionSchema", "ESS threshold"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The particle filter resamples when its effective sample size falls "
-                         "below this fraction of N; 1 resamples at every step."),
-       Kind::kNumber, 0, 1, false, true},
-      {"algorithm.target_ess", QT_TRANSLATE_NOOP("OptionSchema", "Target ESS"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The fraction of M each stage's reweighting keeps as effective sample "
-                         "size, in (0, 1); the next temperature is found by bisection "
-                         "(default 0.5)."),
-       Kind::kNumber, 0, 1, false, true},
-      {"algorithm.schedule", QT_TRANSLATE_NOOP("OptionSchema", "Fixed schedule"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Optional fixed temperatures beta_1 < ... < beta_S, the last equal to "
-                         "the final beta; empty: adaptive temperatures."),
-       Kind::kVector},
-      {"algorithm.final_beta", QT_TRANSLATE_NOOP("OptionSchema", "Final beta"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The last temperature, in (0, 1]; 1 (default) targets the posterior "
-                         "mu(theta) J(theta), so kappa keeps its meaning."),
-       Kind::kNumber, 0, 1, false, true},
-      {"algorithm.moves", QT_TRANSLATE_NOOP("OptionSchema", "Moves per stage"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "K pseudo-marginal MH moves of every particle at every stage "
-                         "(default 5)."),
-       Kind::kInteger, 1},
-      {"algorithm.proposal_scale", QT_TRANSLATE_NOOP("OptionSchema", "Proposal scale"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "c of the moves' random walk N(theta, c^2 Sigma), Sigma the "
-                         "population's covariance; 0 (default) means 2.38 / sqrt(d)."),
-       Kind::kNumber, 0},
-      {"algorithm.rho", QT_TRANSLATE_NOOP("OptionSchema", "Noise correlation (rho)"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Correlated moves: each particle's estimator noise moves with it, "
-                         "u' = rho u + sqrt(1 - rho^2) eps (try 0.99); 0 draws fresh noise. "
-                         "Needs a simulated plant."),
-       Kind::kNumber, 0, kMaximumRho},
-      {"algorithm.stages", QT_TRANSLATE_NOOP("OptionSchema", "Stages at most"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "The run stops after this many stages even before the final beta "
-                         "(default 100); an adaptive run usually ends much earlier."),
-       Kind::kInteger, 1},
-      {"algorithm.prior_mean", QT_TRANSLATE_NOOP("OptionSchema", "Prior mean"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) the population is "
-                         "drawn from (thesis 5.2: 0)."),
-       Kind::kVector},
-      {"algorithm.prior_cov", QT_TRANSLATE_NOOP("OptionSchema", "Prior covariance"), "",
-       QT_TRANSLATE_NOOP("OptionSchema",
-                         "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
-       Kind::kMatrix, kNoLimit, kNoLimit, true},
-  };
+  // The filter's three rows (filter_fields.h) after the first, in the Row order.
+  static const std::vector<OptionEntry> rows = [] {
+    std::vector<OptionEntry> all = {
+        {"algorithm.population", QT_TRANSLATE_NOOP("OptionSchema", "Population"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "M theta-particles carried from the prior to the posterior (>= 2; "
+                           "default 500)."),
+         Kind::kInteger, 2},
+    };
+    all.insert(all.end(), internal::FilterRows().begin(), internal::FilterRows().end());
+    all.insert(all.end(), {
+        {"algorithm.target_ess", QT_TRANSLATE_NOOP("OptionSchema", "Target ESS"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "The fraction of M each stage's reweighting keeps as effective sample "
+                           "size, in (0, 1); the next temperature is found by bisection "
+                           "(default 0.5)."),
+         Kind::kNumber, 0, 1, false, true},
+        {"algorithm.schedule", QT_TRANSLATE_NOOP("OptionSchema", "Fixed schedule"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Optional fixed temperatures beta_1 < ... < beta_S, the last equal to "
+                           "the final beta; empty: adaptive temperatures."),
+         Kind::kVector},
+        {"algorithm.final_beta", QT_TRANSLATE_NOOP("OptionSchema", "Final beta"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "The last temperature, in (0, 1]; 1 (default) targets the posterior "
+                           "mu(theta) J(theta), so kappa keeps its meaning."),
+         Kind::kNumber, 0, 1, false, true},
+        {"algorithm.moves", QT_TRANSLATE_NOOP("OptionSchema", "Moves per stage"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "K pseudo-marginal MH moves of every particle at every stage "
+                           "(default 5)."),
+         Kind::kInteger, 1},
+        {"algorithm.proposal_scale", QT_TRANSLATE_NOOP("OptionSchema", "Proposal scale"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "c of the moves' random walk N(theta, c^2 Sigma), Sigma the "
+                           "population's covariance; 0 (default) means 2.38 / sqrt(d)."),
+         Kind::kNumber, 0},
+        {"algorithm.rho", QT_TRANSLATE_NOOP("OptionSchema", "Noise correlation (rho)"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Correlated moves: each particle's estimator noise moves with it, "
+                           "u' = rho u + sqrt(1 - rho^2) eps (try 0.99); 0 draws fresh noise. "
+                           "Needs a simulated plant."),
+         Kind::kNumber, 0, kMaximumRho},
+        {"algorithm.stages", QT_TRANSLATE_NOOP("OptionSchema", "Stages at most"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "The run stops after this many stages even before the final beta "
+                           "(default 100); an adaptive run usually ends much earlier."),
+         Kind::kInteger, 1},
+        {"algorithm.prior_mean", QT_TRANSLATE_NOOP("OptionSchema", "Prior mean"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "m_mu of the prior mu(theta) = N(m_mu, Sigma_mu) the population is "
+                           "drawn from (thesis 5.2: 0)."),
+         Kind::kVector},
+        {"algorithm.prior_cov", QT_TRANSLATE_NOOP("OptionSchema", "Prior covariance"), "",
+         QT_TRANSLATE_NOOP("OptionSchema",
+                           "Sigma_mu of the prior, positive definite (thesis 5.2: 1000 I)."),
+         Kind::kMatrix, kNoLimit, kNoLimit, true},
+    });
+    return all;
+  }();
   return rows;
 }
 
@@ -179,15 +168,7 @@ class SmcTemperedType final : public AlgorithmType {
     ParticleFilterOptions& filter = spec.filter;
     smc.particles = kDefaultPopulation;
     read("population", smc.particles, internal::ReadInt);
-    // One particle per estimate: the thesis' PMMH setting for the cart-pole (5.2).
-    filter.particles = 1;
-    read("particles", filter.particles, internal::ReadInt);
-    std::string resampling = ResamplingName(filter.resampling);
-    read("resampling", resampling, internal::ReadString);
-    internal::CheckKnownName(resampling, ResamplingNames(), "resampling scheme",
-                             fields.PathOf("resampling"));
-    filter.resampling = *ParseResampling(resampling);
-    read("ess_threshold", filter.ess_threshold, internal::ReadNumber);
+    filter = internal::ReadFilterFields(fields);
     read("target_ess", smc.target_ess_fraction, internal::ReadNumber);
     read("schedule", smc.schedule, internal::ReadNumbers);
     read("final_beta", smc.final_beta, internal::ReadNumber);
@@ -209,9 +190,7 @@ class SmcTemperedType final : public AlgorithmType {
     const SmcTemperedSpec& spec = algorithm.As<SmcTemperedSpec>();
     const TemperedSmcOptions& smc = spec.smc;
     json["population"] = smc.particles;
-    json["particles"] = spec.filter.particles;
-    json["resampling"] = ResamplingName(spec.filter.resampling);
-    json["ess_threshold"] = spec.filter.ess_threshold;
+    internal::WriteFilterFields(spec.filter, json);
     json["target_ess"] = smc.target_ess_fraction;
     json["schedule"] = smc.schedule;
     json["final_beta"] = smc.final_beta;
@@ -228,9 +207,7 @@ class SmcTemperedType final : public AlgorithmType {
     const TemperedSmcOptions& smc = spec.smc;
     const int d = context.parameter_dim;
     internal::CheckInRange(smc.particles, Rows()[kPopulation], Path(kPopulation));
-    internal::CheckInRange(spec.filter.particles, Rows()[kParticles], Path(kParticles));
-    internal::CheckInRange(spec.filter.ess_threshold, Rows()[kEssThreshold],
-                           Path(kEssThreshold));
+    internal::ValidateFilterFields(spec.filter);
     CheckOpenUnitInterval(smc.target_ess_fraction, kTargetEss);
     internal::CheckInRange(smc.final_beta, Rows()[kFinalBeta], Path(kFinalBeta));
     CheckSchedule(smc.schedule, smc.final_beta);
