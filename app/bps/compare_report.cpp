@@ -98,11 +98,11 @@ std::string BalanceRateText(double rate) {
 void PrintBlock(const std::vector<CompareRow>& rows, bool with_dt, int name_width) {
   const std::vector<std::string>& names = rows.front().figure_names;
   const int count = static_cast<int>(names.size());
-  std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
+  std::printf("  %-12s  %-*s", "algorithm", name_width, "preset");
   for (int i = 0; i < count; ++i) std::printf("  %18s", names[i].c_str());
   std::printf("  %8s  %10s%s\n", "balanced", "100 starts", with_dt ? "" : "  thesis 5.3");
   for (const CompareRow& row : rows) {
-    std::printf("  %-11s  %-*s", row.algorithm.c_str(), name_width, row.name.c_str());
+    std::printf("  %-12s  %-*s", row.algorithm.c_str(), name_width, row.name.c_str());
     for (int i = 0; i < count; ++i) {
       std::printf("  %18s", MeanSdText(with_dt ? row.iae[i] : row.step_sum[i]).c_str());
     }
@@ -118,13 +118,13 @@ void PrintTrackingBlock(const Comparison& comparison, const std::vector<CompareR
                         int name_width) {
   std::printf("\ntracking error of the test run (mm; IAE = sum_t |e_t| dt in mm s), beside the\n"
               "thesis' table 5.5 IAE (mm):\n");
-  std::printf("  %-11s  %-*s", "algorithm", name_width, "preset");
+  std::printf("  %-12s  %-*s", "algorithm", name_width, "preset");
   for (const char* name : {"RMSE x", "RMSE y", "IAE x", "IAE y"}) std::printf("  %18s", name);
   std::printf("  %s\n", "thesis 5.5");
   const PlanarTracking tracking = *ComparisonTracking(comparison);
   for (std::size_t e = 0; e < rows.size(); ++e) {
     const std::vector<CompareRun> runs = comparison.RunsOf(static_cast<int>(e));
-    std::printf("  %-11s  %-*s", rows[e].algorithm.c_str(), name_width, rows[e].name.c_str());
+    std::printf("  %-12s  %-*s", rows[e].algorithm.c_str(), name_width, rows[e].name.c_str());
     for (int figure = 0; figure < 4; ++figure) {
       const MeanSd moments = FiniteMoments(TrackingOverRuns(runs, tracking, figure));
       std::printf("  %18s", MeanSdText(moments).c_str());
@@ -136,7 +136,7 @@ void PrintTrackingBlock(const Comparison& comparison, const std::vector<CompareR
               "at which the learning curve first came within 10%% of its last-quarter mean\n"
               "(of its rise from the first value; mean over the runs):\n");
   for (const CompareRow& row : rows) {
-    std::printf("  %-*s  theta = (%s), settled at iteration %.0f of %d\n", name_width + 13,
+    std::printf("  %-*s  theta = (%s), settled at iteration %.0f of %d\n", name_width + 14,
                 row.name.c_str(), JoinTheta(row.mean_point_estimate).c_str(),
                 row.mean_settled_iteration, row.iterations_done);
   }

@@ -79,9 +79,8 @@ void Comparison::FinishRun() {
     run.balance = MeasureBalanceRate(*model_, run.point_estimate);
   }
   iterations_before_ += run.iterations_done;
-  rollouts_before_ += static_cast<long long>(run.iterations_done +
-                                             (DescribeAlgorithm(current_experiment_).evaluates_initial_state ? 1 : 0)) *
-                      run.rollouts_per_iteration;
+  rollouts_before_ += DescribeAlgorithm(current_experiment_).initial_rollouts +
+                      static_cast<long long>(run.iterations_done) * run.rollouts_per_iteration;
   unplanned_iterations_ += entry.iterations - run.iterations_done;
   unplanned_rollouts_ += static_cast<long long>(entry.iterations - run.iterations_done) *
                          entry.rollouts_per_iteration;
@@ -108,9 +107,8 @@ long long Comparison::iterations_planned() const {
 
 long long Comparison::rollouts_done() const {
   if (runner_ == nullptr || runner_->done()) return rollouts_before_;
-  const int estimates =
-      runner_->iterations_done() + (DescribeAlgorithm(current_experiment_).evaluates_initial_state ? 1 : 0);
-  return rollouts_before_ + static_cast<long long>(estimates) * runner_->rollouts_per_iteration();
+  return rollouts_before_ + DescribeAlgorithm(current_experiment_).initial_rollouts +
+         static_cast<long long>(runner_->iterations_done()) * runner_->rollouts_per_iteration();
 }
 
 long long Comparison::rollouts_planned() const {

@@ -158,10 +158,13 @@ struct AlgorithmFacts {
   int iterations = 0;              ///< what `--iterations` sets (adaptive PD: at most)
   int rollouts_per_iteration = 1;  ///< PMMH its particles, a gradient method its batch
   bool evaluates_initial_state = false;  ///< PMMH also estimates its start (iteration 0)
+  /// Rollouts before the first iteration: PMMH N (its initial state), tempered SMC M N (its
+  /// initial population), the others 0.
+  long long initial_rollouts = 0;
   bool uses_kappa = false;         ///< kappa changes the run (MCMC); a gradient method ignores it
-  /// Rollouts the whole run simulates: (iterations + evaluates_initial_state) x rollouts.
+  /// Rollouts the whole run simulates: initial_rollouts + iterations x rollouts per iteration.
   long long planned_rollouts() const {
-    return (iterations + (evaluates_initial_state ? 1LL : 0LL)) * rollouts_per_iteration;
+    return initial_rollouts + static_cast<long long>(iterations) * rollouts_per_iteration;
   }
 };
 AlgorithmFacts DescribeAlgorithm(const Experiment& experiment);

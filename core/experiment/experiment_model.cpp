@@ -51,6 +51,7 @@ AlgorithmFacts DescribeAlgorithm(const Experiment& experiment) {
   facts.iterations = type.iterations(experiment.algorithm);
   facts.rollouts_per_iteration = type.rollouts_per_iteration(experiment.algorithm);
   facts.evaluates_initial_state = type.evaluates_initial_state();
+  facts.initial_rollouts = type.initial_rollouts(experiment.algorithm);
   facts.uses_kappa = type.uses_kappa();
   return facts;
 }

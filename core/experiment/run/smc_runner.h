@@ -35,9 +35,10 @@
 /// and the stage table; Report() the brief line per stage and the posterior table.
 ///
 /// Where the moves run: by default on the caller's thread, particle by particle, in index
-/// order. set_particle_mover() replaces that (an MPI run spreads the particles over ranks,
-/// parallel/mpi_particle_mover.h): the mover returns MoveParticle(plan, i) for every i in
-/// index order, computed anywhere; the output is the same bits whichever mover is used.
+/// order. set_particle_mover() replaces that (an MPI run spreads the particles over ranks:
+/// app/bps/mpi_particle_mover.h, outside the core): the mover returns MoveParticle(plan, i)
+/// for every i in index order, computed anywhere; the output is the same bits whichever mover
+/// is used.
 
 #include <cstddef>
 #include <cstdint>

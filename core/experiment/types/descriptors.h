@@ -134,6 +134,11 @@ class AlgorithmType {
   virtual int rollouts_per_iteration(const AlgorithmSpec& spec) const = 0;
   /// True when the run also evaluates its starting point (PMMH's iteration 0).
   virtual bool evaluates_initial_state() const { return false; }
+  /// Rollouts before the first iteration: by default one iteration's when the run evaluates
+  /// its starting point (PMMH's N), else none; tempered SMC its initial population's M N.
+  virtual long long initial_rollouts(const AlgorithmSpec& spec) const {
+    return evaluates_initial_state() ? rollouts_per_iteration(spec) : 0;
+  }
   /// True when kappa, the posterior's inverse temperature, changes the run (MCMC targets
   /// exp(kappa R)); a gradient method ignores it.
   virtual bool uses_kappa() const { return false; }

@@ -64,7 +64,8 @@ class CompareWorkerTest : public QObject {
     QVERIFY(worker.Start(GroupExperiments("thesis-5.2-interval"), runs, iterations));
     QVERIFY(finished.wait(kTimeoutMs));
     QCOMPARE(finished.first().at(0).toBool(), false);
-    QCOMPARE(static_cast<int>(results.size()), 4 * runs);
+    // The thesis' four methods and the tempered SMC sampler (issue 13).
+    QCOMPARE(static_cast<int>(results.size()), 5 * runs);
 
     QTemporaryDir directory;
     QVERIFY(directory.isValid());
@@ -76,7 +77,7 @@ class CompareWorkerTest : public QObject {
     QVERIFY2(cli.exit_code == 0, qPrintable(cli.err));
     const QStringList lines =
         bps::testing::ReadLines(QDir(directory.path()).filePath("cmp/test_runs.csv"));
-    QCOMPARE(lines.size(), 1 + 4 * runs);
+    QCOMPARE(lines.size(), 1 + 5 * runs);
     const QStringList header = lines.front().split(',');
     const int seed = header.indexOf("seed");
     const int sum_total = header.indexOf("sum_total");

@@ -10,6 +10,7 @@
 
 #include "compare/compare_plan.h"
 #include "experiment/presets/presets.h"
+#include "experiment/types/algorithms/smc_tempered_type.h"
 #include "support/experiment_access.h"
 
 // The typed-section accessors (PmmhOf, CartPoleOf, ...).
@@ -32,8 +33,11 @@ class ComparePlanTest : public QObject {
       algorithms.push_back(entry.experiment.algorithm.type());
       names.push_back(entry.name);
     }
-    QVERIFY(algorithms == std::vector<std::string>({"pmmh", "enac", "gpomdp", "reinforce"}));
-    QVERIFY(names == std::vector<std::string>({"cartpole-interval-n1", "cartpole-interval-enac",
+    // Table 5.3's order, the tempered SMC sampler (issue 13) beside the thesis' MCMC.
+    QVERIFY(algorithms == std::vector<std::string>(
+                              {"pmmh", "smc_tempered", "enac", "gpomdp", "reinforce"}));
+    QVERIFY(names == std::vector<std::string>({"cartpole-interval-n1", "cartpole-interval-n1-smc",
+                                               "cartpole-interval-enac",
                                                "cartpole-interval-gpomdp",
                                                "cartpole-interval-reinforce"}));
     // The pantograph group: adaptive PD last.
@@ -72,10 +76,18 @@ class ComparePlanTest : public QObject {
     for (const CompareEntry& entry : plan.entries) {
       QCOMPARE(entry.iterations, 5);
       const AlgorithmSpec& algorithm = entry.experiment.algorithm;
-      // PMMH: K + 1 estimates of N rollouts; a gradient method K batches.
-      const long long expected = algorithm.Holds<PmmhSpec>()
-                                     ? 6LL * PmmhOf(entry.experiment).filter.particles
-                                     : 5LL * GradientOf(entry.experiment).episodes;
+      // PMMH: K + 1 estimates of N rollouts; tempered SMC its M estimates of N rollouts and K
+      // stages of M moves (5 per particle in the preset) of N; a gradient method K batches.
+      long long expected = 0;
+      if (algorithm.Holds<PmmhSpec>()) {
+        expected = 6LL * PmmhOf(entry.experiment).filter.particles;
+      } else if (algorithm.Holds<SmcTemperedSpec>()) {
+        const SmcTemperedSpec& smc = algorithm.As<SmcTemperedSpec>();
+        QCOMPARE(smc.smc.moves_per_stage, 5);
+        expected = (1LL + 5LL * 5LL) * smc.smc.particles * smc.filter.particles;
+      } else {
+        expected = 5LL * GradientOf(entry.experiment).episodes;
+      }
       QCOMPARE(entry.rollouts_per_run, expected);
       iterations += 2 * 5;
       rollouts += 2 * expected;

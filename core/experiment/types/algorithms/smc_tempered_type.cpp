@@ -248,9 +248,12 @@ class SmcTemperedType final : public AlgorithmType {
     const SmcTemperedSpec& spec = algorithm.As<SmcTemperedSpec>();
     return spec.smc.particles * spec.smc.moves_per_stage * spec.filter.particles;
   }
-  // Stage 0, the prior draw and its M estimates (its M N rollouts are counted as one stage's
-  // M K N in the planned rollouts: an upper bound, as the stages are).
+  // Stage 0: the prior draw and its M estimates of N rollouts each.
   bool evaluates_initial_state() const override { return true; }
+  long long initial_rollouts(const AlgorithmSpec& algorithm) const override {
+    const SmcTemperedSpec& spec = algorithm.As<SmcTemperedSpec>();
+    return static_cast<long long>(spec.smc.particles) * spec.filter.particles;
+  }
   bool uses_kappa() const override { return true; }
   std::vector<std::string> counts() const override { return {"population", "particles"}; }
   bool SetCount(AlgorithmSpec& spec, const std::string& key, int value) const override {
