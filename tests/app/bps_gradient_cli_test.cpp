@@ -366,7 +366,9 @@ void BpsGradientCliTest::compareWritesCurvesTableAndRuns() {
     for (int k = 1; k <= runs; ++k) {
       const QString run = QString("cmp/%1/run_%2/").arg(group_presets_[p]).arg(k);
       QVERIFY2(ReadJson(Path(run + "summary.json"))["complete"].toBool(), qPrintable(run));
-      const QString curve = group_algorithms_[p] == "pmmh" ? "samples.csv" : "learning.csv";
+      // Draws from a posterior (PMMH, tempered SMC) or an optimiser's path.
+      const bool mcmc = group_algorithms_[p] == "pmmh" || group_algorithms_[p] == "smc_tempered";
+      const QString curve = mcmc ? "samples.csv" : "learning.csv";
       QVERIFY2(QFileInfo::exists(Path(run + curve)), qPrintable(run + curve));
       QCOMPARE(ReadJson(Path(run + "experiment.json"))["seed"].toInteger(),
                ReadJson(Path(QString("cmp/%1/run_1/experiment.json").arg(group_presets_[p])))
@@ -374,19 +376,22 @@ void BpsGradientCliTest::compareWritesCurvesTableAndRuns() {
     }
   }
 
-  // curves.csv: long format, PMMH iterations 0..N, gradient 1..N.
+  // curves.csv: long format, PMMH iterations 0..N, tempered SMC stages 0..N (the quadratic
+  // reward takes 8 or more stages to reach beta = 1, so N = 5 stops at the cap), gradient 1..N.
   const QStringList curves = ReadLines(Path("cmp/curves.csv"));
   QCOMPARE(curves[0], QString("preset,algorithm,quantity,iteration,rollouts,mean,sd,runs"));
   int expected_rows = 0;
   for (const QString& algorithm : group_algorithms_) {
-    expected_rows += algorithm == "pmmh" ? iterations + 1 : iterations;
+    const bool from_zero = algorithm == "pmmh" || algorithm == "smc_tempered";
+    expected_rows += from_zero ? iterations + 1 : iterations;
   }
   QCOMPARE(curves.size(), 1 + expected_rows);
   for (int i = 1; i < curves.size(); ++i) {
     const QStringList fields = curves[i].split(',');
     QCOMPARE(fields.size(), 8);
     QVERIFY(group_presets_.contains(fields[0]));
-    QCOMPARE(fields[2], QString(fields[1] == "pmmh" ? "log_J_hat" : "average_return"));
+    const bool mcmc = fields[1] == "pmmh" || fields[1] == "smc_tempered";
+    QCOMPARE(fields[2], QString(mcmc ? "log_J_hat" : "average_return"));
     QCOMPARE(fields[7].toInt(), runs);
     bool ok = false;
     fields[5].toDouble(&ok);

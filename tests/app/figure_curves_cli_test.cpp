@@ -50,6 +50,9 @@ class FigureCurvesCliTest : public QObject {
                             testing::CsvNumber(f[6])});
     }
     const FigureData figure = run->Build();
+    // The group also holds this project's tempered SMC preset (issue 13), which the thesis
+    // figure leaves out.
+    QVERIFY(rows.erase("cartpole-interval-n1-smc") == 1);
     QCOMPARE(rows.size(), run->plan().entries.size());
     const std::vector<std::string> labels = EntryLabels(run->plan());  // the legend's names
     for (std::size_t e = 0; e < labels.size(); ++e) {

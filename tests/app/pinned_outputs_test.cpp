@@ -38,7 +38,7 @@ constexpr char kSeed[] = "11";
 constexpr double kRelativeTolerance = 1e-12;
 
 // Keys of summary.json that depend on the machine's speed, not on the run's numbers.
-const QStringList kWallClockKeys = {"seconds", "brief_report"};
+const QStringList kWallClockKeys = {"seconds", "brief_report", "rollouts_per_second"};
 const QStringList kTables = {"samples.csv", "learning.csv"};
 
 bool UpdateRequested() { return qEnvironmentVariableIntValue("BPS_UPDATE_PINNED") == 1; }

@@ -328,6 +328,12 @@ class FigureWindowTest : public QObject {
         QCOMPARE(fields.size(), 8);
         const bool pmmh = fields[1] == QLatin1String("pmmh");
         if (pmmh != (QLatin1String(iterations) == QLatin1String("50"))) continue;
+        // The group also holds this project's tempered SMC preset (issue 13), which the
+        // thesis figure leaves out; every other entry is the figure's.
+        if (fields[1] == QLatin1String("smc_tempered")) {
+          QVERIFY(!label_of.contains(fields[0]));
+          continue;
+        }
         QVERIFY2(label_of.contains(fields[0]), qPrintable(fields[0]));
         expected.insert(label_of.value(fields[0]) + QLatin1Char('@') + fields[4],
                         {fields[5].toDouble(), fields[6].toDouble()});

@@ -54,7 +54,9 @@ class FigureRunTest : public QObject {
     options.seed = 77;
     const FigureRun run(spec, options);
     QCOMPARE(run.plan().runs, 2);
-    QCOMPARE(run.plan().entries.size(), PresetsInGroup("thesis-5.2-interval").size());
+    // The group's thesis runs: all its members but this project's tempered SMC (issue 13).
+    QCOMPARE(run.plan().entries.size(), PresetsInGroup("thesis-5.2-interval").size() - 1);
+    QCOMPARE(run.plan().entries.size(), spec.presets.size());
     for (std::size_t e = 0; e < run.plan().entries.size(); ++e) {
       const CompareEntry& entry = run.plan().entries[e];
       const CompareEntry& full = plain.plan().entries[e];

@@ -169,8 +169,10 @@ class FigureSamplesTest : public QObject {
 
   void HistogramsLeaveOutGradientMethods() {
     FigureSpec spec = *FindFigure("5.7");
-    spec.presets.clear();
-    spec.group = "thesis-5.2-interval";
+    // The thesis' four runs of the interval group (its MCMC and three gradient methods).
+    spec.presets = {"cartpole-interval-n1", "cartpole-interval-enac", "cartpole-interval-gpomdp",
+                    "cartpole-interval-reinforce"};
+    spec.group.clear();
     FigureOptions options;
     options.iteration_fraction = 0.002;
     FigureRun run(spec, options);
