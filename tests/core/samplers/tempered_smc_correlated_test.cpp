@@ -35,6 +35,7 @@
 #include "support/linear_gaussian_exact.h"
 #include "support/linear_gaussian_experiment.h"
 #include "support/linear_gaussian_recursion.h"
+#include "support/smc_checks.h"
 #include "support/statistics.h"
 
 namespace bps {
@@ -167,31 +168,8 @@ QStringList CheckRuns(const TemperedSmcOptions& options, const NoiseTarget& targ
         "acceptance %.3f, %.2f s per run",
         qPrintable(label), log_z.mean, log_z.sd, exact.log_evidence, ratio.mean,
         ratio.standard_error, stages / repeats, accepted / moves, seconds / repeats);
-  if (std::abs(ratio.mean - 1.0) > 4.0 * ratio.standard_error) {
-    problems << QString("%1: Z / Z_exact %2 +- %3 (log Z %4, exact %5)")
-                    .arg(label).arg(ratio.mean).arg(ratio.standard_error).arg(log_z.mean)
-                    .arg(exact.log_evidence);
-  }
+  problems << testing::EvidenceProblems(label, ratios, log_zs, exact.log_evidence);
   return problems;
-}
-
-// Every stage's record and population, the normals included, bit for bit.
-bool SameRun(const TemperedSmc& a, const TemperedSmc& b) {
-  if (a.stages().size() != b.stages().size()) return false;
-  for (std::size_t s = 0; s < a.stages().size(); ++s) {
-    const SmcStageRecord &x = a.stages()[s], &y = b.stages()[s];
-    if (x.beta != y.beta || x.ess_fraction != y.ess_fraction || x.accepted != y.accepted ||
-        x.moves != y.moves || x.log_evidence != y.log_evidence || x.estimates != y.estimates) {
-      return false;
-    }
-    const SmcPopulation &p = a.populations()[s], &q = b.populations()[s];
-    if (p.theta != q.theta || p.weights != q.weights || p.log_j_hat != q.log_j_hat ||
-        p.noise.rows() != q.noise.rows() || p.noise.cols() != q.noise.cols() ||
-        p.noise != q.noise) {
-      return false;
-    }
-  }
-  return true;
 }
 
 double AcceptanceRate(const TemperedSmc& smc) {
@@ -375,8 +353,8 @@ class TemperedSmcCorrelatedTest : public QObject {
     RunToEnd(a);
     RunToEnd(b);
     RunToEnd(c);
-    QVERIFY(SameRun(a, b));
-    QVERIFY(!SameRun(a, c));
+    QVERIFY(testing::SameSmcRun(a, b));
+    QVERIFY(!testing::SameSmcRun(a, c));
   }
 
   void particlesMoveIndependently() {
@@ -396,7 +374,7 @@ class TemperedSmcCorrelatedTest : public QObject {
       split.FinishStage(std::move(plan), std::move(moved));
     }
     QVERIFY(stepped.stages().size() >= 3);
-    QVERIFY(SameRun(stepped, split));
+    QVERIFY(testing::SameSmcRun(stepped, split));
   }
 
   void finishStageChecksTheNoise() {
