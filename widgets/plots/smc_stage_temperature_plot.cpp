@@ -7,6 +7,7 @@
 #include <QChart>
 #include <QCheckBox>
 #include <QLineSeries>
+#include <QFont>
 #include <QLogValueAxis>
 #include <QPen>
 #include <QValueAxis>
@@ -24,6 +25,11 @@ SmcStageTemperaturePlot::SmcStageTemperaturePlot(QWidget* parent)
   // Both y axes stay on the chart (it owns them); the series is attached to one at a time.
   log_axis_->setBase(10.0);
   log_axis_->setLabelFormat(QStringLiteral("%.0e"));
+  // Eight decades of "1e-07" labels are elided to "..." in a narrow plot (the window beside
+  // the Hardware dock): a slightly smaller font keeps them whole.
+  QFont labels = log_axis_->labelsFont();
+  labels.setPointSizeF(labels.pointSizeF() * 0.8);
+  log_axis_->setLabelsFont(labels);
   log_axis_->setTitleText(tr("β"));
   chart()->addAxis(log_axis_, Qt::AlignLeft);
   log_axis_->setVisible(false);
